@@ -1,0 +1,252 @@
+//! The comparison of slides 7-9 drawn with affine functions only.
+//!
+//! For each triangle of the `quad` scene:
+//!
+//! 1. project its vertices, `window = viewport(PM p / w)`;
+//! 2. coverage: a pixel centre is inside when the three edge functions
+//!    (affine in window coordinates) are all positive, or zero on a top or
+//!    left edge;
+//! 3. **wrong**: `u` and `v` as the affine functions of window coordinates
+//!    that take the vertices' values at the projected vertices, evaluated
+//!    incrementally along each row;
+//! 4. **correct**: `u` and `v` as the affine functions of object
+//!    coordinates on the triangle, evaluated at the object-space point seen
+//!    through the pixel centre: unproject the centre at `z_n = -1` and
+//!    `z_n = 1` with `(P M)⁻¹` and meet the triangle's plane (slides 19-21).
+//!
+//! This binary does not clip: a quad that reaches the near or far plane is
+//! refused (the `clipping` crate handles it).
+
+use crate::{AffineFunction2, eval_row, interpolant_2d, interpolant_on_triangle};
+use canvas::{Picture, Raster, UvBuffer, figure, shade_checker, shade_uv};
+use glam::{DMat4, DVec2, DVec3, DVec4};
+use scenes::Scene;
+use scenes::cli::{Panel, Request, SceneRequest, Shade};
+use std::fmt;
+
+/// How the texture coordinates are interpolated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// Affine in window coordinates: the wrong, bent checkerboard.
+    Affine,
+    /// Affine in object coordinates: the correct one.
+    Correct,
+}
+
+/// Why a comparison could not be drawn.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DemoError {
+    /// A vertex lies outside the near or far plane: it needs clipping.
+    NeedsClipping {
+        /// The vertex's eye-space depth `z_e`.
+        z_eye: f32,
+    },
+    /// This binary draws only the `quad` scene.
+    Unsupported,
+}
+
+impl fmt::Display for DemoError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DemoError::NeedsClipping { z_eye } => write!(
+                f,
+                "a vertex at z_e = {z_eye} lies outside the near (0.1) or far (100) plane; this binary does not clip (the clipping crate does)"
+            ),
+            DemoError::Unsupported => f.write_str("this binary draws only the quad scene"),
+        }
+    }
+}
+
+impl std::error::Error for DemoError {}
+
+/// The texture coordinates seen at every pixel of `scene`, interpolated as
+/// `mode` says; `None` where no triangle covers the pixel centre.
+pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, DemoError> {
+    let vp = scene.viewport;
+    let pm = scene.clip_from_object().as_dmat4();
+    let object_from_ndc = pm.inverse();
+    let mut buffer = UvBuffer::new(vp.width, vp.height, None);
+    let mut row_u = vec![0.0; vp.width as usize];
+    let mut row_v = vec![0.0; vp.width as usize];
+
+    for tri in &scene.triangles {
+        let object = tri.map(|k| scene.positions[k].as_dvec3());
+        let uv = tri.map(|k| scene.tex_coords[k].as_dvec2());
+        let clip = object.map(|p| pm * p.extend(1.0));
+        if let Some(k) = (0..3).find(|&k| clip[k].z < -clip[k].w || clip[k].z > clip[k].w) {
+            let z_eye = scene.model_view.transform_point3(scene.positions[tri[k]]).z;
+            return Err(DemoError::NeedsClipping { z_eye });
+        }
+        let window = clip.map(|c| vp.window(c.truncate() / c.w).truncate());
+        let us = uv.map(|t| t.x);
+        let vs = uv.map(|t| t.y);
+
+        // The wrong way: u, v affine in window coordinates.
+        let (Some(u_window), Some(v_window)) =
+            (interpolant_2d(window, us), interpolant_2d(window, vs))
+        else {
+            continue; // seen edge-on: the triangle covers no pixel centre
+        };
+        // The right way: u, v affine in object coordinates.
+        let (Some(u_object), Some(v_object)) = (
+            interpolant_on_triangle(object, us),
+            interpolant_on_triangle(object, vs),
+        ) else {
+            continue;
+        };
+        let plane = Plane::through(object);
+        let edges = Edges::new(window);
+        let Some((i0, i1, j0, j1)) = pixel_box(window, vp.width, vp.height) else {
+            continue;
+        };
+
+        for j in j0..j1 {
+            let y = j as f64 + 0.5;
+            let n = (i1 - i0) as usize;
+            let start = DVec2::new(i0 as f64 + 0.5, y);
+            eval_row(&u_window, start, &mut row_u[..n]);
+            eval_row(&v_window, start, &mut row_v[..n]);
+            for i in i0..i1 {
+                let centre = DVec2::new(i as f64 + 0.5, y);
+                if !edges.covers(centre) {
+                    continue;
+                }
+                let k = (i - i0) as usize;
+                let seen = match mode {
+                    Mode::Affine => Some(DVec2::new(row_u[k], row_v[k])),
+                    Mode::Correct => {
+                        let ndc = vp.ndc(centre);
+                        plane
+                            .seen_through(object_from_ndc, ndc)
+                            .map(|p| DVec2::new(u_object.eval(p), v_object.eval(p)))
+                    }
+                };
+                if let Some(t) = seen {
+                    buffer.set(i, j, Some(t.as_vec2()));
+                }
+            }
+        }
+    }
+    Ok(buffer)
+}
+
+/// The picture a request asks for: one raw panel, or the labelled figure.
+pub fn comparison(request: &Request) -> Result<Picture, DemoError> {
+    let SceneRequest::Quad(quad) = request.scene else {
+        return Err(DemoError::Unsupported);
+    };
+    let scene = quad.scene();
+    let shade = |uv: &UvBuffer| match request.shade {
+        Shade::Uv => Picture::from(&shade_uv(uv)),
+        _ => Picture::from(&shade_checker(uv, scene.checks)),
+    };
+    let display = |uv: &UvBuffer| -> Raster<[u8; 3]> {
+        match request.shade {
+            Shade::Uv => shade_uv(uv).map(|p| p.map(|c| (c >> 8) as u8)),
+            _ => shade_checker(uv, scene.checks),
+        }
+    };
+    match request.panel {
+        Panel::Affine => Ok(shade(&render(&scene, Mode::Affine)?)),
+        Panel::Correct => Ok(shade(&render(&scene, Mode::Correct)?)),
+        Panel::Both => {
+            let wrong = display(&render(&scene, Mode::Affine)?);
+            let right = display(&render(&scene, Mode::Correct)?);
+            let title = format!(
+                "quad: tilt {} deg, fov {} deg, distance {}",
+                quad.tilt_deg, quad.fov_deg, quad.distance
+            );
+            Ok(Picture::Rgb8(figure(
+                &title,
+                &[
+                    ("affine in window coordinates (wrong)", &wrong),
+                    ("affine in object coordinates (correct)", &right),
+                ],
+            )))
+        }
+    }
+}
+
+/// The three edge functions of a triangle in window coordinates, oriented
+/// so that its inside is where all three are positive.
+struct Edges {
+    functions: [AffineFunction2; 3],
+    top_left: [bool; 3],
+}
+
+impl Edges {
+    fn new(window: [DVec2; 3]) -> Self {
+        let [p0, mut p1, mut p2] = window;
+        if AffineFunction2::edge(p0, p1).eval(p2) < 0.0 {
+            std::mem::swap(&mut p1, &mut p2); // make it counter-clockwise
+        }
+        let directed = [(p1, p2), (p2, p0), (p0, p1)];
+        Edges {
+            functions: directed.map(|(p, q)| AffineFunction2::edge(p, q)),
+            top_left: directed.map(|(p, q)| is_top_left(p, q)),
+        }
+    }
+
+    /// Inside: every edge function positive, or zero on a top or left edge.
+    fn covers(&self, centre: DVec2) -> bool {
+        (0..3).all(|k| {
+            let e = self.functions[k].eval(centre);
+            e > 0.0 || (e == 0.0 && self.top_left[k])
+        })
+    }
+}
+
+/// The top-left rule for a counter-clockwise triangle with window `y` up:
+/// a top edge is horizontal and runs right to left (the triangle is below
+/// it); a left edge runs downward (the triangle is on its right).
+fn is_top_left(p: DVec2, q: DVec2) -> bool {
+    (p.y == q.y && q.x < p.x) || q.y < p.y
+}
+
+/// The pixels whose centres can lie in the triangle: its bounding box,
+/// clamped to the viewport, as half-open column and row ranges.
+fn pixel_box(window: [DVec2; 3], width: u32, height: u32) -> Option<(u32, u32, u32, u32)> {
+    let lo = window[0].min(window[1]).min(window[2]);
+    let hi = window[0].max(window[1]).max(window[2]);
+    if !(lo.is_finite() && hi.is_finite()) {
+        return None;
+    }
+    // Centre i + 0.5 lies in [lo, hi] for ceil(lo - 0.5) <= i <= floor(hi - 0.5).
+    let first = |x: f64, n: u32| (x - 0.5).ceil().clamp(0.0, n as f64) as u32;
+    let end = |x: f64, n: u32| ((x - 0.5).floor() + 1.0).clamp(0.0, n as f64) as u32;
+    let (i0, i1) = (first(lo.x, width), end(hi.x, width));
+    let (j0, j1) = (first(lo.y, height), end(hi.y, height));
+    (i0 < i1 && j0 < j1).then_some((i0, i1, j0, j1))
+}
+
+/// The plane of a triangle in object coordinates.
+struct Plane {
+    point: DVec3,
+    normal: DVec3,
+}
+
+impl Plane {
+    fn through([p0, p1, p2]: [DVec3; 3]) -> Self {
+        Plane {
+            point: p0,
+            normal: (p1 - p0).cross(p2 - p0),
+        }
+    }
+
+    /// The object-space point of the plane seen through `ndc`: the line
+    /// through the unprojected points at `z_n = -1` and `z_n = 1`, met with
+    /// the plane. `None` if the line runs parallel to the plane.
+    fn seen_through(&self, object_from_ndc: DMat4, ndc: DVec2) -> Option<DVec3> {
+        let unproject = |z: f64| {
+            let h = object_from_ndc * DVec4::new(ndc.x, ndc.y, z, 1.0);
+            h.truncate() / h.w
+        };
+        let (near, far) = (unproject(-1.0), unproject(1.0));
+        let along = self.normal.dot(far - near);
+        if along == 0.0 {
+            return None;
+        }
+        let t = self.normal.dot(self.point - near) / along;
+        Some(near + t * (far - near))
+    }
+}

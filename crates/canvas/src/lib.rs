@@ -1,0 +1,31 @@
+//! # canvas: where a panel is drawn
+//!
+//! Support for every other crate of the workspace; nothing here is the
+//! lecture's subject. It holds
+//!
+//! - [`Raster`], an image addressed the way OpenGL addresses the window:
+//!   pixel `(i, j)` is column `i` from the left and row `j` **from the bottom**,
+//!   and its centre is the window point `(i + 0.5, j + 0.5)`;
+//! - the procedural checkerboard and the uv encoding of `SCENES.md`
+//!   ([`checker`], [`uv_rgb16`]), and the shading of a buffer of texture
+//!   coordinates into a picture ([`shade_checker`], [`shade_uv`]);
+//! - [`figure`], panels side by side with a label over each (text from the
+//!   public-domain 8x8 font of the `font8x8` crate, lines with `tiny-skia`);
+//! - [`Picture`] and [`Picture::save`], which writes a PNG to a temporary file
+//!   beside the target and renames it, so a failed run never leaves a
+//!   half-written file.
+//!
+//! A PNG's first row is the top of the window (`j = height - 1`), so
+//! [`Raster`] flips its rows when it becomes an image.
+
+mod figure;
+mod png;
+mod raster;
+mod texture;
+
+pub use figure::{draw_text, figure, text_width};
+pub use png::{Picture, SaveError};
+pub use raster::Raster;
+pub use texture::{
+    BACKGROUND, DARK, LIGHT, UV_BACKGROUND, UvBuffer, checker, shade_checker, shade_uv, uv_rgb16,
+};

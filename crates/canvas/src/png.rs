@@ -1,0 +1,125 @@
+//! PNG output that never leaves a half-written file.
+
+use crate::Raster;
+use image::{ImageBuffer, Rgb};
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// A finished image, ready to be written: 8-bit RGB (checker panels and
+/// figures) or 16-bit RGB (the uv panels of `SCENES.md`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Picture {
+    /// 8 bits a channel.
+    Rgb8(image::RgbImage),
+    /// 16 bits a channel.
+    Rgb16(ImageBuffer<Rgb<u16>, Vec<u16>>),
+}
+
+/// Why a picture could not be written.
+#[derive(Debug)]
+pub struct SaveError {
+    path: PathBuf,
+    reason: String,
+}
+
+impl fmt::Display for SaveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "cannot write {}: {}", self.path.display(), self.reason)
+    }
+}
+
+impl std::error::Error for SaveError {}
+
+impl From<&Raster<[u8; 3]>> for Picture {
+    fn from(r: &Raster<[u8; 3]>) -> Self {
+        let data = r.rows_top_down().flatten().flatten().copied().collect();
+        Picture::Rgb8(ImageBuffer::from_raw(r.width(), r.height(), data).expect("sizes agree"))
+    }
+}
+
+impl From<&Raster<[u16; 3]>> for Picture {
+    fn from(r: &Raster<[u16; 3]>) -> Self {
+        let data = r.rows_top_down().flatten().flatten().copied().collect();
+        Picture::Rgb16(ImageBuffer::from_raw(r.width(), r.height(), data).expect("sizes agree"))
+    }
+}
+
+impl Picture {
+    /// Width and height in pixels.
+    pub fn dimensions(&self) -> (u32, u32) {
+        match self {
+            Picture::Rgb8(i) => i.dimensions(),
+            Picture::Rgb16(i) => i.dimensions(),
+        }
+    }
+
+    /// Writes the picture as a PNG at `path`: first to a temporary file in
+    /// the same folder, then renamed over `path`, so `path` is either left
+    /// as it was or holds the whole new picture. The folder must exist.
+    pub fn save(&self, path: &Path) -> Result<(), SaveError> {
+        let fail = |reason: String| SaveError {
+            path: path.to_path_buf(),
+            reason,
+        };
+        let name = path
+            .file_name()
+            .ok_or_else(|| fail("the path names no file".into()))?;
+        if path.is_dir() {
+            return Err(fail("it is a folder".into()));
+        }
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        if !dir.is_dir() {
+            return Err(fail(format!("the folder {} does not exist", dir.display())));
+        }
+        let tmp = dir.join(format!(
+            ".{}.{}.tmp",
+            name.to_string_lossy(),
+            std::process::id()
+        ));
+        let written = match self {
+            Picture::Rgb8(i) => i.save_with_format(&tmp, image::ImageFormat::Png),
+            Picture::Rgb16(i) => i.save_with_format(&tmp, image::ImageFormat::Png),
+        };
+        let result = written
+            .map_err(|e| fail(e.to_string()))
+            .and_then(|()| std::fs::rename(&tmp, path).map_err(|e| fail(e.to_string())));
+        if result.is_err() {
+            let _ = std::fs::remove_file(&tmp);
+        }
+        result
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_are_flipped_to_top_down() {
+        let mut r = Raster::new(1, 2, [0u8; 3]);
+        r.set(0, 1, [255, 0, 0]);
+        let Picture::Rgb8(img) = Picture::from(&r) else {
+            panic!("8-bit")
+        };
+        assert_eq!(img.get_pixel(0, 0).0, [255, 0, 0]);
+    }
+
+    #[test]
+    fn failed_save_leaves_nothing() {
+        let dir = std::env::temp_dir().join(format!("canvas-save-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let pic = Picture::from(&Raster::new(2, 2, [1u8; 3]));
+        assert!(pic.save(&dir.join("missing/x.png")).is_err());
+        assert!(pic.save(&dir).is_err());
+        pic.save(&dir.join("ok.png")).unwrap();
+        let names: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names, ["ok.png"]);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

@@ -1,0 +1,64 @@
+//! The checkerboard texture and the uv encoding of `SCENES.md`.
+
+use crate::Raster;
+use glam::Vec2;
+
+/// The light checker colour, `k` even.
+pub const LIGHT: [u8; 3] = [240, 240, 240];
+/// The dark checker colour, `k` odd.
+pub const DARK: [u8; 3] = [40, 40, 40];
+/// Every 8-bit raw panel's colour where nothing is drawn.
+pub const BACKGROUND: [u8; 3] = [90, 110, 140];
+/// The 16-bit uv panel's colour where nothing is drawn.
+pub const UV_BACKGROUND: [u16; 3] = [0, 0, 65535];
+
+/// The texture coordinates `(u, v)` seen at each pixel, `None` where no
+/// triangle covers the pixel centre.
+pub type UvBuffer = Raster<Option<Vec2>>;
+
+/// The procedural checkerboard with `checks` squares a side:
+/// `k = floor(u checks) + floor(v checks)`, light where `k` is even, dark
+/// where it is odd. Outside `[0, 1]²` the pattern simply continues.
+pub fn checker(uv: Vec2, checks: u32) -> [u8; 3] {
+    let n = checks as f32;
+    let k = (uv.x * n).floor() as i64 + (uv.y * n).floor() as i64;
+    if k.rem_euclid(2) == 0 { LIGHT } else { DARK }
+}
+
+/// The 16-bit encoding of texture coordinates:
+/// `R = round(u · 65535)`, `G = round(v · 65535)`, `B = 0`, each clamped to
+/// `[0, 65535]` (halves round away from zero, as `f32::round`).
+pub fn uv_rgb16(uv: Vec2) -> [u16; 3] {
+    let channel = |x: f32| (x * 65535.0).round().clamp(0.0, 65535.0) as u16;
+    [channel(uv.x), channel(uv.y), 0]
+}
+
+/// Each covered pixel coloured by [`checker`], the rest [`BACKGROUND`].
+pub fn shade_checker(uv: &UvBuffer, checks: u32) -> Raster<[u8; 3]> {
+    uv.map(|p| p.map_or(BACKGROUND, |t| checker(t, checks)))
+}
+
+/// Each covered pixel coloured by [`uv_rgb16`], the rest [`UV_BACKGROUND`].
+pub fn shade_uv(uv: &UvBuffer) -> Raster<[u16; 3]> {
+    uv.map(|p| p.map_or(UV_BACKGROUND, uv_rgb16))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn checker_alternates_and_starts_light() {
+        assert_eq!(checker(Vec2::new(0.01, 0.01), 8), LIGHT);
+        assert_eq!(checker(Vec2::new(0.13, 0.01), 8), DARK);
+        assert_eq!(checker(Vec2::new(0.13, 0.13), 8), LIGHT);
+        assert_eq!(checker(Vec2::new(-0.01, 0.01), 8), DARK);
+    }
+
+    #[test]
+    fn uv_encoding_rounds_and_clamps() {
+        assert_eq!(uv_rgb16(Vec2::new(0.0, 1.0)), [0, 65535, 0]);
+        assert_eq!(uv_rgb16(Vec2::new(-0.5, 1.5)), [0, 65535, 0]);
+        assert_eq!(uv_rgb16(Vec2::new(0.75 / 65535.0, 0.5)), [1, 32768, 0]);
+    }
+}

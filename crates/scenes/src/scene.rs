@@ -1,0 +1,318 @@
+//! The geometry and cameras of `SCENES.md`.
+
+use glam::{DVec2, DVec3, Mat4, Vec2, Vec3};
+
+/// Distance from the eye to the near plane, `near = 0.1`.
+pub const NEAR: f32 = 0.1;
+/// Distance from the eye to the far plane, `far = 100`.
+pub const FAR: f32 = 100.0;
+
+/// OpenGL's `gluPerspective(fov_y, aspect, near, far)`: with
+/// `f = 1 / tan(fov_y / 2)`, the rows `[f/a, 0, 0, 0]`, `[0, f, 0, 0]`,
+/// `[0, 0, (far + near)/(near - far), 2 far near/(near - far)]`,
+/// `[0, 0, -1, 0]`. `fov_y` in degrees.
+pub fn perspective(fov_y_deg: f32, aspect: f32) -> Mat4 {
+    glam::camera::rh::proj::opengl::perspective(fov_y_deg.to_radians(), aspect, NEAR, FAR)
+}
+
+/// The window: `width × height` pixels, `y` growing upward.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Viewport {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+}
+
+impl Viewport {
+    /// Normalized device coordinates to window coordinates:
+    /// `x_w = (x_n + 1) width / 2`, `y_w = (y_n + 1) height / 2`, `z_w = (z_n + 1) / 2`.
+    pub fn window(&self, ndc: DVec3) -> DVec3 {
+        DVec3::new(
+            (ndc.x + 1.0) * self.width as f64 / 2.0,
+            (ndc.y + 1.0) * self.height as f64 / 2.0,
+            (ndc.z + 1.0) / 2.0,
+        )
+    }
+
+    /// Window `(x_w, y_w)` back to NDC `(x_n, y_n)`: the inverse of [`Viewport::window`].
+    pub fn ndc(&self, window: DVec2) -> DVec2 {
+        DVec2::new(
+            2.0 * window.x / self.width as f64 - 1.0,
+            2.0 * window.y / self.height as f64 - 1.0,
+        )
+    }
+
+    /// `width / height`, the aspect ratio `P` is built with.
+    pub fn aspect(&self) -> f32 {
+        self.width as f32 / self.height as f32
+    }
+}
+
+/// A textured triangle mesh and the camera that sees it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// Object-space vertex positions `(x_o, y_o, z_o)`.
+    pub positions: Vec<Vec3>,
+    /// The texture coordinates `(u, v)` glued to each vertex.
+    pub tex_coords: Vec<Vec2>,
+    /// Triples of indices into `positions`.
+    pub triangles: Vec<[usize; 3]>,
+    /// Object to eye coordinates (`M` for the quad, `V` for the floor).
+    pub model_view: Mat4,
+    /// Eye to clip coordinates, `P`.
+    pub projection: Mat4,
+    /// NDC to window coordinates.
+    pub viewport: Viewport,
+    /// Squares along each side of the checkerboard.
+    pub checks: u32,
+}
+
+impl Scene {
+    /// `P M`: object coordinates to clip coordinates.
+    pub fn clip_from_object(&self) -> Mat4 {
+        self.projection * self.model_view
+    }
+}
+
+/// Scene `quad`: the square `[-1, 1]²` in the plane `z = 0`, tilted about
+/// `x` and pushed down the `-z` axis (slides 7-9).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Quad {
+    /// Panel width in pixels.
+    pub width: u32,
+    /// Panel height in pixels.
+    pub height: u32,
+    /// Degrees; a positive tilt tips the top edge away from the eye.
+    pub tilt_deg: f32,
+    /// Vertical field of view in degrees.
+    pub fov_deg: f32,
+    /// Distance from the eye to the quad's centre.
+    pub distance: f32,
+    /// Squares along each side of the checkerboard.
+    pub checks: u32,
+}
+
+impl Default for Quad {
+    fn default() -> Self {
+        Quad {
+            width: 512,
+            height: 512,
+            tilt_deg: 60.0,
+            fov_deg: 60.0,
+            distance: 3.0,
+            checks: 8,
+        }
+    }
+}
+
+impl Quad {
+    /// `M = translation(0, 0, -distance) · rotation_x(-tilt)`.
+    pub fn model(&self) -> Mat4 {
+        Mat4::from_translation(Vec3::new(0.0, 0.0, -self.distance))
+            * Mat4::from_rotation_x(-self.tilt_deg.to_radians())
+    }
+
+    /// The scene: corners `p0..p3` counter-clockwise from `(-1, -1, 0)` with
+    /// `t0..t3` from `(0, 0)`, triangles `(p0, p1, p2)` and `(p0, p2, p3)`.
+    pub fn scene(&self) -> Scene {
+        let viewport = Viewport {
+            width: self.width,
+            height: self.height,
+        };
+        Scene {
+            positions: vec![
+                Vec3::new(-1.0, -1.0, 0.0),
+                Vec3::new(1.0, -1.0, 0.0),
+                Vec3::new(1.0, 1.0, 0.0),
+                Vec3::new(-1.0, 1.0, 0.0),
+            ],
+            tex_coords: vec![
+                Vec2::new(0.0, 0.0),
+                Vec2::new(1.0, 0.0),
+                Vec2::new(1.0, 1.0),
+                Vec2::new(0.0, 1.0),
+            ],
+            triangles: vec![[0, 1, 2], [0, 2, 3]],
+            model_view: self.model(),
+            projection: perspective(self.fov_deg, viewport.aspect()),
+            viewport,
+            checks: self.checks,
+        }
+    }
+}
+
+/// Scene `floor`: the square of half-size `extent` in the plane `y = -1`,
+/// which runs behind the eye, so its triangles must be clipped.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Floor {
+    /// Panel width in pixels.
+    pub width: u32,
+    /// Panel height in pixels.
+    pub height: u32,
+    /// Degrees; a positive pitch looks down.
+    pub pitch_deg: f32,
+    /// Half the side of the floor, `F`.
+    pub extent: f32,
+    /// Vertical field of view in degrees.
+    pub fov_deg: f32,
+    /// Squares along each side of the checkerboard.
+    pub checks: u32,
+}
+
+impl Default for Floor {
+    fn default() -> Self {
+        Floor {
+            width: 512,
+            height: 512,
+            pitch_deg: 20.0,
+            extent: 50.0,
+            fov_deg: 60.0,
+            checks: 100,
+        }
+    }
+}
+
+impl Floor {
+    /// `V = rotation_x(pitch)`.
+    pub fn view(&self) -> Mat4 {
+        Mat4::from_rotation_x(self.pitch_deg.to_radians())
+    }
+
+    /// The scene: corners `c0 = (-F, -1, F)`, `c1 = (F, -1, F)`,
+    /// `c2 = (F, -1, -F)`, `c3 = (-F, -1, -F)` with texture coordinates
+    /// `(0, 0)`, `(1, 0)`, `(1, 1)`, `(0, 1)`, triangles `(c0, c1, c2)` and
+    /// `(c0, c2, c3)`.
+    pub fn scene(&self) -> Scene {
+        let f = self.extent;
+        let viewport = Viewport {
+            width: self.width,
+            height: self.height,
+        };
+        Scene {
+            positions: vec![
+                Vec3::new(-f, -1.0, f),
+                Vec3::new(f, -1.0, f),
+                Vec3::new(f, -1.0, -f),
+                Vec3::new(-f, -1.0, -f),
+            ],
+            tex_coords: vec![
+                Vec2::new(0.0, 0.0),
+                Vec2::new(1.0, 0.0),
+                Vec2::new(1.0, 1.0),
+                Vec2::new(0.0, 1.0),
+            ],
+            triangles: vec![[0, 1, 2], [0, 2, 3]],
+            model_view: self.view(),
+            projection: perspective(self.fov_deg, viewport.aspect()),
+            viewport,
+            checks: self.checks,
+        }
+    }
+}
+
+/// Scene `skybox`: the eye at the centre of the cube `[-1, 1]³`, looking
+/// around inside a cube map (slides 37-39). Only the camera lives here; the
+/// cube and its cube map belong to the `cubemap` crate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Skybox {
+    /// Panel width in pixels.
+    pub width: u32,
+    /// Panel height in pixels.
+    pub height: u32,
+    /// Vertical field of view in degrees.
+    pub fov_deg: f32,
+    /// Degrees; a positive yaw turns the view to the right.
+    pub yaw_deg: f32,
+    /// Degrees; a positive pitch looks down.
+    pub pitch_deg: f32,
+}
+
+impl Default for Skybox {
+    fn default() -> Self {
+        Skybox {
+            width: 512,
+            height: 512,
+            fov_deg: 90.0,
+            yaw_deg: 30.0,
+            pitch_deg: 20.0,
+        }
+    }
+}
+
+impl Skybox {
+    /// `V = rotation_x(pitch) · rotation_y(yaw)`.
+    pub fn view(&self) -> Mat4 {
+        Mat4::from_rotation_x(self.pitch_deg.to_radians())
+            * Mat4::from_rotation_y(self.yaw_deg.to_radians())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec4;
+
+    #[test]
+    fn perspective_is_glu_perspective() {
+        let (fov, a) = (60f32, 1.5f32);
+        let f = 1.0 / (fov.to_radians() / 2.0).tan();
+        let p = perspective(fov, a);
+        let rows = [
+            Vec4::new(f / a, 0.0, 0.0, 0.0),
+            Vec4::new(0.0, f, 0.0, 0.0),
+            Vec4::new(
+                0.0,
+                0.0,
+                (FAR + NEAR) / (NEAR - FAR),
+                2.0 * FAR * NEAR / (NEAR - FAR),
+            ),
+            Vec4::new(0.0, 0.0, -1.0, 0.0),
+        ];
+        for (k, row) in rows.iter().enumerate() {
+            assert!((p.row(k) - *row).abs().max_element() < 1e-5, "row {k}");
+        }
+    }
+
+    #[test]
+    fn positive_tilt_tips_the_top_edge_away() {
+        let m = Quad::default().model();
+        let top = m.transform_point3(Vec3::new(0.0, 1.0, 0.0));
+        let bottom = m.transform_point3(Vec3::new(0.0, -1.0, 0.0));
+        assert!(top.z < bottom.z);
+    }
+
+    #[test]
+    fn positive_pitch_looks_down() {
+        let ahead = Floor::default()
+            .view()
+            .transform_point3(Vec3::new(0.0, 0.0, -10.0));
+        assert!(
+            ahead.y > 0.0,
+            "a point straight ahead appears above the centre"
+        );
+    }
+
+    #[test]
+    fn positive_yaw_turns_right() {
+        let v = Skybox {
+            pitch_deg: 0.0,
+            ..Skybox::default()
+        }
+        .view();
+        let right = v.transform_point3(Vec3::new(1.0, 0.0, -1.0));
+        assert!(right.x > 0.0 && right.x < 1.0 && right.z < -1.0);
+    }
+
+    #[test]
+    fn viewport_maps_ndc_corners_to_window_corners() {
+        let vp = Viewport {
+            width: 333,
+            height: 217,
+        };
+        assert_eq!(vp.window(DVec3::new(-1.0, -1.0, -1.0)), DVec3::ZERO);
+        assert_eq!(vp.window(DVec3::ONE), DVec3::new(333.0, 217.0, 1.0));
+        let w = DVec2::new(10.5, 20.5);
+        assert!((vp.window(vp.ndc(w).extend(0.0)).truncate() - w).length() < 1e-12);
+    }
+}
