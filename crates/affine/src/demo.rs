@@ -18,10 +18,10 @@
 //! refused (the `clipping` crate handles it).
 
 use crate::{AffineFunction2, eval_row, interpolant_2d, interpolant_on_triangle};
-use canvas::{Picture, Raster, UvBuffer, figure, shade_checker, shade_uv};
+use canvas::{Picture, Raster, UvBuffer, shade_checker, shade_uv};
 use glam::{DMat4, DVec2, DVec3, DVec4};
-use scenes::Scene;
 use scenes::cli::{Panel, Request, SceneRequest, Shade};
+use scenes::{Quad, Scene};
 use std::fmt;
 
 /// How the texture coordinates are interpolated.
@@ -135,36 +135,44 @@ pub fn comparison(request: &Request) -> Result<Picture, DemoError> {
     let SceneRequest::Quad(quad) = request.scene else {
         return Err(DemoError::Unsupported);
     };
+    match request.panel {
+        Panel::Affine => panel(&quad, Mode::Affine, request.shade),
+        Panel::Correct => panel(&quad, Mode::Correct, request.shade),
+        Panel::Both => figure(&quad, request.shade),
+    }
+}
+
+/// One raw panel of `SCENES.md`: 8-bit checker colours, or the 16-bit uv image.
+pub fn panel(quad: &Quad, mode: Mode, shade: Shade) -> Result<Picture, DemoError> {
+    let uv = render(&quad.scene(), mode)?;
+    Ok(match shade {
+        Shade::Uv => Picture::from(&shade_uv(&uv)),
+        _ => Picture::from(&shade_checker(&uv, quad.checks)),
+    })
+}
+
+/// The labelled figure: the wrong panel beside the correct one.
+pub fn figure(quad: &Quad, shade: Shade) -> Result<Picture, DemoError> {
     let scene = quad.scene();
-    let shade = |uv: &UvBuffer| match request.shade {
-        Shade::Uv => Picture::from(&shade_uv(uv)),
-        _ => Picture::from(&shade_checker(uv, scene.checks)),
-    };
     let display = |uv: &UvBuffer| -> Raster<[u8; 3]> {
-        match request.shade {
+        match shade {
             Shade::Uv => shade_uv(uv).map(|p| p.map(|c| (c >> 8) as u8)),
             _ => shade_checker(uv, scene.checks),
         }
     };
-    match request.panel {
-        Panel::Affine => Ok(shade(&render(&scene, Mode::Affine)?)),
-        Panel::Correct => Ok(shade(&render(&scene, Mode::Correct)?)),
-        Panel::Both => {
-            let wrong = display(&render(&scene, Mode::Affine)?);
-            let right = display(&render(&scene, Mode::Correct)?);
-            let title = format!(
-                "quad: tilt {} deg, fov {} deg, distance {}",
-                quad.tilt_deg, quad.fov_deg, quad.distance
-            );
-            Ok(Picture::Rgb8(figure(
-                &title,
-                &[
-                    ("affine in window coordinates (wrong)", &wrong),
-                    ("affine in object coordinates (correct)", &right),
-                ],
-            )))
-        }
-    }
+    let wrong = display(&render(&scene, Mode::Affine)?);
+    let right = display(&render(&scene, Mode::Correct)?);
+    let title = format!(
+        "quad: tilt {} deg, fov {} deg, distance {}",
+        quad.tilt_deg, quad.fov_deg, quad.distance
+    );
+    Ok(Picture::Rgb8(canvas::figure(
+        &title,
+        &[
+            ("affine in window coordinates (wrong)", &wrong),
+            ("affine in object coordinates (correct)", &right),
+        ],
+    )))
 }
 
 /// The three edge functions of a triangle in window coordinates, oriented

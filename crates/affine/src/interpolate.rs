@@ -18,7 +18,7 @@ pub fn interpolant_2d(points: [DVec2; 3], values: [f64; 3]) -> Option<AffineFunc
     let (e1, e2) = (p1 - p0, p2 - p0);
     let rows = DMat2::from_cols(e1, e2).transpose();
     let det = rows.determinant();
-    if !(det.abs() > FLAT * e1.length() * e2.length()) {
+    if !det.is_finite() || det.abs() <= FLAT * e1.length() * e2.length() {
         return None;
     }
     let g = rows.inverse() * DVec2::new(values[1] - values[0], values[2] - values[0]);
@@ -52,7 +52,7 @@ pub fn interpolant_3d(points: [DVec3; 4], values: [f64; 4]) -> Option<AffineFunc
     let (e1, e2, e3) = (p1 - p0, p2 - p0, p3 - p0);
     let rows = DMat3::from_cols(e1, e2, e3).transpose();
     let det = rows.determinant();
-    if !(det.abs() > FLAT * e1.length() * e2.length() * e3.length()) {
+    if !det.is_finite() || det.abs() <= FLAT * e1.length() * e2.length() * e3.length() {
         return None;
     }
     let dv = DVec3::new(

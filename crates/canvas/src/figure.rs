@@ -25,17 +25,28 @@ pub fn figure(title: &str, panels: &[(&str, &Raster<[u8; 3]>)]) -> image::RgbIma
         .map(|(label, p)| wrap(label, (p.width() / (GLYPH * scale)).max(1) as usize))
         .collect();
     let label_lines = wrapped.iter().map(Vec::len).max().unwrap_or(0) as u32;
-    let title_h = if title.is_empty() {
-        0
-    } else {
-        line_h + MARGIN / 2
-    };
-
     let width = MARGIN + panels.iter().map(|(_, p)| p.width() + MARGIN).sum::<u32>();
+    let title_lines = match title {
+        "" => Vec::new(),
+        t => wrap(t, ((width - 2 * MARGIN) / (GLYPH * scale)).max(1) as usize),
+    };
+    let title_h = match title_lines.len() as u32 {
+        0 => 0,
+        n => n * line_h + MARGIN / 2,
+    };
     let height = MARGIN + title_h + label_lines * line_h + 4 + panel_h + MARGIN;
     let mut pixmap = Pixmap::new(width, height).expect("figure size is positive");
     pixmap.fill(color(PAPER));
-    draw_text(&mut pixmap, MARGIN, MARGIN, scale, title, INK);
+    for (k, line) in title_lines.iter().enumerate() {
+        draw_text(
+            &mut pixmap,
+            MARGIN,
+            MARGIN + k as u32 * line_h,
+            scale,
+            line,
+            INK,
+        );
+    }
 
     let mut x = MARGIN;
     for ((_, panel), lines) in panels.iter().zip(&wrapped) {
@@ -93,16 +104,35 @@ fn wrap(text: &str, max_chars: usize) -> Vec<String> {
     lines
 }
 
-fn draw_raster(pixmap: &mut Pixmap, x: u32, y: u32, raster: &Raster<[u8; 3]>) {
-    let Some(mut src) = Pixmap::new(raster.width(), raster.height()) else {
-        return;
-    };
+/// The raster as an opaque tiny-skia pixmap (rows top down, as pixmaps
+/// store them), to draw over; `None` for an empty raster.
+pub fn to_pixmap(raster: &Raster<[u8; 3]>) -> Option<Pixmap> {
+    let mut pixmap = Pixmap::new(raster.width(), raster.height())?;
     let rgba: Vec<u8> = raster
         .rows_top_down()
         .flatten()
         .flat_map(|&[r, g, b]| [r, g, b, 255])
         .collect();
-    src.data_mut().copy_from_slice(&rgba);
+    pixmap.data_mut().copy_from_slice(&rgba);
+    Some(pixmap)
+}
+
+/// An opaque pixmap back as a raster (alpha dropped, rows flipped to bottom up).
+pub fn from_pixmap(pixmap: &Pixmap) -> Raster<[u8; 3]> {
+    let (w, h) = (pixmap.width(), pixmap.height());
+    let mut raster = Raster::new(w, h, [0; 3]);
+    for (y, row) in pixmap.data().chunks_exact(4 * w as usize).enumerate() {
+        for (i, p) in row.chunks_exact(4).enumerate() {
+            raster.set(i as u32, h - 1 - y as u32, [p[0], p[1], p[2]]);
+        }
+    }
+    raster
+}
+
+fn draw_raster(pixmap: &mut Pixmap, x: u32, y: u32, raster: &Raster<[u8; 3]>) {
+    let Some(src) = to_pixmap(raster) else {
+        return;
+    };
     pixmap.draw_pixmap(
         x as i32,
         y as i32,

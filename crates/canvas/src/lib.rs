@@ -23,9 +23,10 @@ mod png;
 mod raster;
 mod texture;
 
-pub use figure::{draw_text, figure, text_width};
+pub use figure::{draw_text, figure, from_pixmap, text_width, to_pixmap};
 pub use png::{Picture, SaveError};
 pub use raster::Raster;
 pub use texture::{
     BACKGROUND, DARK, LIGHT, UV_BACKGROUND, UvBuffer, checker, shade_checker, shade_uv, uv_rgb16,
 };
+pub use tiny_skia;

@@ -285,11 +285,9 @@ impl Request {
     /// The path to write, creating the default `out/` folder when the path
     /// is the binary's own default (a folder named by `--out` must exist).
     pub fn prepare_out(&self) -> Result<&std::path::Path, String> {
-        if self.default_out {
-            if let Some(dir) = self.out.parent() {
-                std::fs::create_dir_all(dir)
-                    .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-            }
+        if let (true, Some(dir)) = (self.default_out, self.out.parent()) {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         }
         Ok(&self.out)
     }

@@ -1,1 +1,65 @@
-fn main() {}
+//! `cargo run --release -p ch15`: every figure of the lecture, in slide order.
+//!
+//! ```text
+//! cargo run --release -p ch15                  # all figures, under out/ch15/
+//! cargo run --release -p ch15 -- doc-figures   # the figures the README and the docs embed
+//! ```
+
+mod figures;
+mod plots;
+
+use clap::{Parser, Subcommand};
+use std::path::Path;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "ch15",
+    about = "Chapter 15, texture mapping: the lecture's figures"
+)]
+struct Args {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Write every figure under out/ch15/ (the default)
+    Figures,
+    /// Rewrite the small figures committed for the README and the crate docs
+    DocFigures,
+}
+
+fn main() -> ExitCode {
+    let args = match Args::try_parse() {
+        Ok(a) => a,
+        Err(e) if !e.use_stderr() => {
+            print!("{e}");
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            let line = e.to_string();
+            eprintln!(
+                "ch15: {}",
+                line.lines()
+                    .next()
+                    .unwrap_or("bad arguments")
+                    .trim_start_matches("error: ")
+            );
+            return ExitCode::from(2);
+        }
+    };
+    let result = match args.command.unwrap_or(Command::Figures) {
+        Command::Figures => figures::write_all(Path::new("out/ch15")),
+        Command::DocFigures => {
+            figures::write_doc_figures(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../.."))
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("ch15: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

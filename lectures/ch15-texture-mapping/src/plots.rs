@@ -1,0 +1,131 @@
+//! Figures that are plots rather than renders of a scene.
+
+use affine::{AffineFunction2, interpolant_2d};
+use canvas::tiny_skia::{Color, Paint, PathBuilder, Pixmap, Stroke, Transform};
+use canvas::{Picture, Raster, draw_text, figure, from_pixmap, to_pixmap};
+use glam::DVec2;
+
+const SIZE: u32 = 384;
+const TRIANGLE: [DVec2; 3] = [
+    DVec2::new(60.0, 70.0),
+    DVec2::new(330.0, 120.0),
+    DVec2::new(170.0, 330.0),
+];
+const VALUES: [f64; 3] = [0.0, 1.0, 0.5];
+
+/// Slides 11-13: the interpolant of three values over the whole window,
+/// with its level lines (straight, parallel, evenly spaced: it is affine),
+/// beside the three edge functions whose signs make the triangle.
+pub fn affine_function() -> Result<Picture, String> {
+    let v = interpolant_2d(TRIANGLE, VALUES).ok_or("the triangle is degenerate")?;
+    let edges =
+        [(0, 1), (1, 2), (2, 0)].map(|(p, q)| AffineFunction2::edge(TRIANGLE[p], TRIANGLE[q]));
+    let inside = |p: DVec2| edges.iter().all(|e| e.eval(p) >= 0.0);
+    let slope = DVec2::new(v.a, v.b).length();
+
+    let field = Raster::new(SIZE, SIZE, [0u8; 3]);
+    let mut left = field.clone();
+    let mut right = field;
+    for j in 0..SIZE {
+        for i in 0..SIZE {
+            let p = DVec2::new(i as f64 + 0.5, j as f64 + 0.5);
+            // Distance in pixels to the nearest level v = k / 8.
+            let steps = v.eval(p) * 8.0;
+            let on_level_line = (steps - steps.round()).abs() / (8.0 * slope) < 1.1;
+            let mut c = ramp(v.eval(p));
+            if !inside(p) {
+                c = mix(c, [255; 3], 0.55);
+            }
+            if on_level_line {
+                c = mix(c, [0; 3], 0.7);
+            }
+            left.set(i, j, c);
+            let positive = edges.iter().filter(|e| e.eval(p) >= 0.0).count();
+            right.set(
+                i,
+                j,
+                [
+                    [250, 250, 250],
+                    [225, 225, 225],
+                    [195, 195, 195],
+                    [150, 210, 150],
+                ][positive],
+            );
+        }
+    }
+
+    let mut a = to_pixmap(&left).ok_or("empty panel")?;
+    outline(&mut a);
+    for (k, label) in ["v0 = 0", "v1 = 1", "v2 = 0.5"].iter().enumerate() {
+        let p = TRIANGLE[k];
+        let x = (p.x as u32).saturating_sub(20).min(SIZE - 80);
+        let y = if k == 2 {
+            SIZE - p.y as u32 - 22
+        } else {
+            SIZE - p.y as u32 + 8
+        };
+        draw_text(&mut a, x, y, 1, label, [0, 0, 0]);
+    }
+    let mut b = to_pixmap(&right).ok_or("empty panel")?;
+    for (k, &(p, q)) in [(0, 1), (1, 2), (2, 0)].iter().enumerate() {
+        let (p, q) = (TRIANGLE[p], TRIANGLE[q]);
+        let d = (q - p) * 4.0;
+        line(&mut b, p - d, q + d, [200, 60, 60], 1.0);
+        let mid = (p + q) / 2.0;
+        draw_text(
+            &mut b,
+            mid.x as u32 + 6,
+            SIZE - mid.y as u32,
+            1,
+            &format!("E{k} = 0"),
+            [160, 40, 40],
+        );
+    }
+    outline(&mut b);
+    draw_text(&mut b, 8, 8, 1, "green: E0, E1, E2 >= 0", [0, 0, 0]);
+
+    let title = "slides 11-13: v = a x + b y + c through three values; edge functions";
+    Ok(Picture::Rgb8(figure(
+        title,
+        &[
+            (
+                "v over the whole plane, level lines every 1/8",
+                &from_pixmap(&a),
+            ),
+            ("the three edge functions (affine too)", &from_pixmap(&b)),
+        ],
+    )))
+}
+
+/// A blue-to-yellow ramp over `[0, 1]`.
+fn ramp(t: f64) -> [u8; 3] {
+    let t = t.clamp(0.0, 1.0);
+    mix([40, 70, 170], [250, 210, 60], t)
+}
+
+fn mix(a: [u8; 3], b: [u8; 3], t: f64) -> [u8; 3] {
+    [0, 1, 2].map(|k| (a[k] as f64 + (b[k] as f64 - a[k] as f64) * t).round() as u8)
+}
+
+/// A line between two window points (y up) on a pixmap (y down).
+fn line(pixmap: &mut Pixmap, p: DVec2, q: DVec2, rgb: [u8; 3], width: f32) {
+    let h = pixmap.height() as f64;
+    let mut path = PathBuilder::new();
+    path.move_to(p.x as f32, (h - p.y) as f32);
+    path.line_to(q.x as f32, (h - q.y) as f32);
+    let Some(path) = path.finish() else { return };
+    let mut paint = Paint::default();
+    paint.set_color(Color::from_rgba8(rgb[0], rgb[1], rgb[2], 255));
+    paint.anti_alias = true;
+    let stroke = Stroke {
+        width,
+        ..Stroke::default()
+    };
+    pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
+}
+
+fn outline(pixmap: &mut Pixmap) {
+    for k in 0..3 {
+        line(pixmap, TRIANGLE[k], TRIANGLE[(k + 1) % 3], [0, 0, 0], 2.0);
+    }
+}
