@@ -16,6 +16,22 @@
 //!
 //! Run the lecture with `cargo run --release -p ch15`; run the exercises
 //! with `cargo test -p <crate> --features exercise`.
+//!
+//! The lecture's first claim in a few lines: at tilt 0 every vertex of the
+//! quad has the same `w`, and interpolating in window coordinates is then
+//! right; tilt it, and it is not.
+//!
+//! ```
+//! use texture_mapping::affine::demo::{Mode, render};
+//! use texture_mapping::scenes::Quad;
+//!
+//! let flat = Quad { width: 64, height: 64, tilt_deg: 0.0, ..Quad::default() }.scene();
+//! assert_eq!(render(&flat, Mode::Affine)?, render(&flat, Mode::Correct)?);
+//!
+//! let tilted = Quad { width: 64, height: 64, ..Quad::default() }.scene();
+//! assert_ne!(render(&tilted, Mode::Affine)?, render(&tilted, Mode::Correct)?);
+//! # Ok::<(), texture_mapping::affine::demo::DemoError>(())
+//! ```
 
 pub use affine;
 pub use canvas;

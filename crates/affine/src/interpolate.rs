@@ -13,6 +13,19 @@ use glam::{DMat2, DMat3, DVec2, DVec3};
 /// other two vertices give the 2×2 system `(p_k - p0) · g = v_k - v0`;
 /// then `c = v0 - g · p0`. `None` when the points are collinear, or any
 /// input is not finite.
+///
+/// ```
+/// use affine::interpolant_2d;
+/// use glam::DVec2;
+///
+/// // v = 2x + 4y + 1 takes 1, 3, 5 at (0, 0), (1, 0), (0, 1).
+/// let v = interpolant_2d([DVec2::ZERO, DVec2::X, DVec2::Y], [1.0, 3.0, 5.0]).unwrap();
+/// assert_eq!((v.a, v.b, v.c), (2.0, 4.0, 1.0));
+/// assert_eq!(v.eval(DVec2::new(0.5, 0.5)), 4.0);
+///
+/// // Three points on a line fix nothing.
+/// assert!(interpolant_2d([DVec2::ZERO, DVec2::X, 2.0 * DVec2::X], [1.0, 3.0, 5.0]).is_none());
+/// ```
 pub fn interpolant_2d(points: [DVec2; 3], values: [f64; 3]) -> Option<AffineFunction2> {
     let [p0, p1, p2] = points;
     let (e1, e2) = (p1 - p0, p2 - p0);
@@ -33,6 +46,16 @@ pub fn interpolant_2d(points: [DVec2; 3], values: [f64; 3]) -> Option<AffineFunc
 /// Exercise 2 (slide 12): incremental evaluation along a row. Writes
 /// `out[k] = v(start.x + k, start.y)` for every `k`, by plugging in once,
 /// at `start`, and then stepping: `v(x + 1, y) = v(x, y) + a`.
+///
+/// ```
+/// use affine::{AffineFunction2, eval_row};
+/// use glam::DVec2;
+///
+/// let v = AffineFunction2 { a: 0.25, b: 1.0, c: 0.0 };
+/// let mut row = [0.0; 4];
+/// eval_row(&v, DVec2::new(0.5, 2.5), &mut row);
+/// assert_eq!(row, [2.625, 2.875, 3.125, 3.375]);
+/// ```
 pub fn eval_row(f: &AffineFunction2, start: DVec2, out: &mut [f64]) {
     let mut v = f.eval(start);
     for slot in out {
