@@ -17,11 +17,11 @@
 //! This binary does not clip: a quad that reaches the near or far plane is
 //! refused (the `clipping` crate handles it).
 
-use crate::{AffineFunction2, eval_row, interpolant_2d, interpolant_on_triangle};
+use crate::{AffineFunction2, eval_row, interpolant_2d, interpolant_on_triangle, seen_through};
 use canvas::{Picture, Raster, UvBuffer, shade_checker, shade_uv};
-use glam::{DMat4, DVec2, DVec3, DVec4};
+use glam::DVec2;
 use scenes::cli::{Panel, Request, SceneRequest, Shade};
-use scenes::{Quad, Scene};
+use scenes::{NeedsClipping, Quad, Scene};
 use std::fmt;
 
 /// How the texture coordinates are interpolated.
@@ -37,10 +37,7 @@ pub enum Mode {
 #[derive(Clone, Debug, PartialEq)]
 pub enum DemoError {
     /// A vertex lies outside the near or far plane: it needs clipping.
-    NeedsClipping {
-        /// The vertex's eye-space depth `z_e`.
-        z_eye: f32,
-    },
+    NeedsClipping(NeedsClipping),
     /// This binary draws only the `quad` scene.
     Unsupported,
 }
@@ -48,10 +45,7 @@ pub enum DemoError {
 impl fmt::Display for DemoError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            DemoError::NeedsClipping { z_eye } => write!(
-                f,
-                "a vertex at z_e = {z_eye} lies outside the near (0.1) or far (100) plane; this binary does not clip (the clipping crate does)"
-            ),
+            DemoError::NeedsClipping(e) => e.fmt(f),
             DemoError::Unsupported => f.write_str("this binary draws only the quad scene"),
         }
     }
@@ -59,12 +53,17 @@ impl fmt::Display for DemoError {
 
 impl std::error::Error for DemoError {}
 
+impl From<NeedsClipping> for DemoError {
+    fn from(e: NeedsClipping) -> Self {
+        DemoError::NeedsClipping(e)
+    }
+}
+
 /// The texture coordinates seen at every pixel of `scene`, interpolated as
 /// `mode` says; `None` where no triangle covers the pixel centre.
 pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, DemoError> {
     let vp = scene.viewport;
-    let pm = scene.clip_from_object().as_dmat4();
-    let object_from_ndc = pm.inverse();
+    let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
     let mut buffer = UvBuffer::new(vp.width, vp.height, None);
     let mut row_u = vec![0.0; vp.width as usize];
     let mut row_v = vec![0.0; vp.width as usize];
@@ -72,12 +71,7 @@ pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, DemoError> {
     for tri in &scene.triangles {
         let object = tri.map(|k| scene.positions[k].as_dvec3());
         let uv = tri.map(|k| scene.tex_coords[k].as_dvec2());
-        let clip = object.map(|p| pm * p.extend(1.0));
-        if let Some(k) = (0..3).find(|&k| clip[k].z < -clip[k].w || clip[k].z > clip[k].w) {
-            let z_eye = scene.model_view.transform_point3(scene.positions[tri[k]]).z;
-            return Err(DemoError::NeedsClipping { z_eye });
-        }
-        let window = clip.map(|c| vp.window(c.truncate() / c.w).truncate());
+        let window = scene.project_unclipped(*tri)?.map(|v| v.window.truncate());
         let us = uv.map(|t| t.x);
         let vs = uv.map(|t| t.y);
 
@@ -94,7 +88,6 @@ pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, DemoError> {
         ) else {
             continue;
         };
-        let plane = Plane::through(object);
         let edges = Edges::new(window);
         let Some((i0, i1, j0, j1)) = pixel_box(window, vp.width, vp.height) else {
             continue;
@@ -115,9 +108,7 @@ pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, DemoError> {
                 let seen = match mode {
                     Mode::Affine => Some(DVec2::new(row_u[k], row_v[k])),
                     Mode::Correct => {
-                        let ndc = vp.ndc(centre);
-                        plane
-                            .seen_through(object_from_ndc, ndc)
+                        seen_through(object_from_ndc, object, vp.ndc(centre))
                             .map(|p| DVec2::new(u_object.eval(p), v_object.eval(p)))
                     }
                 };
@@ -225,36 +216,4 @@ fn pixel_box(window: [DVec2; 3], width: u32, height: u32) -> Option<(u32, u32, u
     let (i0, i1) = (first(lo.x, width), end(hi.x, width));
     let (j0, j1) = (first(lo.y, height), end(hi.y, height));
     (i0 < i1 && j0 < j1).then_some((i0, i1, j0, j1))
-}
-
-/// The plane of a triangle in object coordinates.
-struct Plane {
-    point: DVec3,
-    normal: DVec3,
-}
-
-impl Plane {
-    fn through([p0, p1, p2]: [DVec3; 3]) -> Self {
-        Plane {
-            point: p0,
-            normal: (p1 - p0).cross(p2 - p0),
-        }
-    }
-
-    /// The object-space point of the plane seen through `ndc`: the line
-    /// through the unprojected points at `z_n = -1` and `z_n = 1`, met with
-    /// the plane. `None` if the line runs parallel to the plane.
-    fn seen_through(&self, object_from_ndc: DMat4, ndc: DVec2) -> Option<DVec3> {
-        let unproject = |z: f64| {
-            let h = object_from_ndc * DVec4::new(ndc.x, ndc.y, z, 1.0);
-            h.truncate() / h.w
-        };
-        let (near, far) = (unproject(-1.0), unproject(1.0));
-        let along = self.normal.dot(far - near);
-        if along == 0.0 {
-            return None;
-        }
-        let t = self.normal.dot(self.point - near) / along;
-        Some(near + t * (far - near))
-    }
 }

@@ -87,6 +87,8 @@ pub mod demo;
 mod function;
 #[cfg_attr(feature = "exercise", path = "exercise.rs")]
 mod interpolate;
+mod seen;
 
 pub use function::{AffineFunction2, AffineFunction3, FLAT, interpolant_on_triangle};
 pub use interpolate::{eval_row, interpolant_2d, interpolant_3d};
+pub use seen::seen_through;

@@ -25,4 +25,6 @@
 pub mod cli;
 mod scene;
 
-pub use scene::{FAR, Floor, NEAR, Quad, Scene, Skybox, Viewport, perspective};
+pub use scene::{
+    FAR, Floor, NEAR, NeedsClipping, Projected, Quad, Scene, Skybox, Viewport, perspective,
+};

@@ -1,6 +1,7 @@
 //! The geometry and cameras of `SCENES.md`.
 
-use glam::{DVec2, DVec3, Mat4, Vec2, Vec3};
+use glam::{DVec2, DVec3, DVec4, Mat4, Vec2, Vec3};
+use std::fmt;
 
 /// Distance from the eye to the near plane, `near = 0.1`.
 pub const NEAR: f32 = 0.1;
@@ -73,7 +74,57 @@ impl Scene {
     pub fn clip_from_object(&self) -> Mat4 {
         self.projection * self.model_view
     }
+
+    /// The triangle's three vertices through `P M`, the divide and the
+    /// viewport, for a renderer that does not clip: refused when a vertex
+    /// lies outside the near or far plane (`z_c < -w_c` or `z_c > w_c`),
+    /// where only clipping gives the right picture.
+    pub fn project_unclipped(&self, triangle: [usize; 3]) -> Result<[Projected; 3], NeedsClipping> {
+        let pm = self.clip_from_object().as_dmat4();
+        let mut out = [Projected::default(); 3];
+        for (slot, &k) in out.iter_mut().zip(&triangle) {
+            let clip = pm * self.positions[k].as_dvec3().extend(1.0);
+            if !(clip.z >= -clip.w && clip.z <= clip.w) {
+                let z_eye = self.model_view.transform_point3(self.positions[k]).z;
+                return Err(NeedsClipping { z_eye });
+            }
+            let ndc = clip.truncate() / clip.w;
+            *slot = Projected {
+                clip,
+                window: self.viewport.window(ndc),
+            };
+        }
+        Ok(out)
+    }
 }
+
+/// A vertex after the vertex shader (`clip = P M p`), the divide and the viewport.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Projected {
+    /// Clip coordinates `(x_c, y_c, z_c, w_c)`.
+    pub clip: DVec4,
+    /// Window coordinates `(x_w, y_w, z_w)`.
+    pub window: DVec3,
+}
+
+/// A vertex lies outside the near or far plane: the triangle needs clipping.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NeedsClipping {
+    /// The vertex's eye-space depth `z_e`.
+    pub z_eye: f32,
+}
+
+impl fmt::Display for NeedsClipping {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "a vertex at z_e = {} lies outside the near ({NEAR}) or far ({FAR}) plane; this binary does not clip (the clipping crate does)",
+            self.z_eye
+        )
+    }
+}
+
+impl std::error::Error for NeedsClipping {}
 
 /// Scene `quad`: the square `[-1, 1]²` in the plane `z = 0`, tilted about
 /// `x` and pushed down the `-z` axis (slides 7-9).
