@@ -13,6 +13,7 @@
 //! | [`canvas`] | | support: images in window coordinates, the checkerboard, figures, PNG |
 //! | [`scenes`] | 7-9 | support: the canonical scenes and the shared command line |
 //! | [`affine`] | 10-17 | affine functions `v = a x + b y + c`, interpolants, incremental evaluation |
+//! | [`barycentric`] | 12-17 | barycentric coordinates, edge functions, the watertight rasterizer |
 //!
 //! Run the lecture with `cargo run --release -p ch15`; run the exercises
 //! with `cargo test -p <crate> --features exercise`.
@@ -30,9 +31,10 @@
 //!
 //! let tilted = Quad { width: 64, height: 64, ..Quad::default() }.scene();
 //! assert_ne!(render(&tilted, Mode::Affine)?, render(&tilted, Mode::Correct)?);
-//! # Ok::<(), texture_mapping::affine::demo::DemoError>(())
+//! # Ok::<(), texture_mapping::scenes::NeedsClipping>(())
 //! ```
 
 pub use affine;
+pub use barycentric;
 pub use canvas;
 pub use scenes;

@@ -18,50 +18,16 @@
 //! refused (the `clipping` crate handles it).
 
 use crate::{AffineFunction2, eval_row, interpolant_2d, interpolant_on_triangle, seen_through};
-use canvas::{Picture, Raster, UvBuffer, shade_checker, shade_uv};
+use canvas::{Picture, UvBuffer};
 use glam::DVec2;
-use scenes::cli::{Panel, Request, SceneRequest, Shade};
-use scenes::{NeedsClipping, Quad, Scene};
-use std::fmt;
-
-/// How the texture coordinates are interpolated.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Mode {
-    /// Affine in window coordinates: the wrong, bent checkerboard.
-    Affine,
-    /// Affine in object coordinates: the correct one.
-    Correct,
-}
-
-/// Why a comparison could not be drawn.
-#[derive(Clone, Debug, PartialEq)]
-pub enum DemoError {
-    /// A vertex lies outside the near or far plane: it needs clipping.
-    NeedsClipping(NeedsClipping),
-    /// This binary draws only the `quad` scene.
-    Unsupported,
-}
-
-impl fmt::Display for DemoError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            DemoError::NeedsClipping(e) => e.fmt(f),
-            DemoError::Unsupported => f.write_str("this binary draws only the quad scene"),
-        }
-    }
-}
-
-impl std::error::Error for DemoError {}
-
-impl From<NeedsClipping> for DemoError {
-    fn from(e: NeedsClipping) -> Self {
-        DemoError::NeedsClipping(e)
-    }
-}
+use scenes::cli::Request;
+pub use scenes::comparison::{DrawError, Mode};
+use scenes::comparison::{Labels, draw, quad_title};
+use scenes::{NeedsClipping, Scene};
 
 /// The texture coordinates seen at every pixel of `scene`, interpolated as
 /// `mode` says; `None` where no triangle covers the pixel centre.
-pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, DemoError> {
+pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, NeedsClipping> {
     let vp = scene.viewport;
     let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
     let mut buffer = UvBuffer::new(vp.width, vp.height, None);
@@ -107,10 +73,8 @@ pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, DemoError> {
                 let k = (i - i0) as usize;
                 let seen = match mode {
                     Mode::Affine => Some(DVec2::new(row_u[k], row_v[k])),
-                    Mode::Correct => {
-                        seen_through(object_from_ndc, object, vp.ndc(centre))
-                            .map(|p| DVec2::new(u_object.eval(p), v_object.eval(p)))
-                    }
+                    Mode::Correct => seen_through(object_from_ndc, object, vp.ndc(centre))
+                        .map(|p| DVec2::new(u_object.eval(p), v_object.eval(p))),
                 };
                 if let Some(t) = seen {
                     buffer.set(i, j, Some(t.as_vec2()));
@@ -122,48 +86,12 @@ pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, DemoError> {
 }
 
 /// The picture a request asks for: one raw panel, or the labelled figure.
-pub fn comparison(request: &Request) -> Result<Picture, DemoError> {
-    let SceneRequest::Quad(quad) = request.scene else {
-        return Err(DemoError::Unsupported);
+pub fn comparison(request: &Request) -> Result<Picture, DrawError> {
+    let labels = Labels {
+        affine: "affine in window coordinates (wrong)",
+        correct: "affine in object coordinates (correct)",
     };
-    match request.panel {
-        Panel::Affine => panel(&quad, Mode::Affine, request.shade),
-        Panel::Correct => panel(&quad, Mode::Correct, request.shade),
-        Panel::Both => figure(&quad, request.shade),
-    }
-}
-
-/// One raw panel of `SCENES.md`: 8-bit checker colours, or the 16-bit uv image.
-pub fn panel(quad: &Quad, mode: Mode, shade: Shade) -> Result<Picture, DemoError> {
-    let uv = render(&quad.scene(), mode)?;
-    Ok(match shade {
-        Shade::Uv => Picture::from(&shade_uv(&uv)),
-        _ => Picture::from(&shade_checker(&uv, quad.checks)),
-    })
-}
-
-/// The labelled figure: the wrong panel beside the correct one.
-pub fn figure(quad: &Quad, shade: Shade) -> Result<Picture, DemoError> {
-    let scene = quad.scene();
-    let display = |uv: &UvBuffer| -> Raster<[u8; 3]> {
-        match shade {
-            Shade::Uv => shade_uv(uv).map(|p| p.map(|c| (c >> 8) as u8)),
-            _ => shade_checker(uv, scene.checks),
-        }
-    };
-    let wrong = display(&render(&scene, Mode::Affine)?);
-    let right = display(&render(&scene, Mode::Correct)?);
-    let title = format!(
-        "quad: tilt {} deg, fov {} deg, distance {}",
-        quad.tilt_deg, quad.fov_deg, quad.distance
-    );
-    Ok(Picture::Rgb8(canvas::figure(
-        &title,
-        &[
-            ("affine in window coordinates (wrong)", &wrong),
-            ("affine in object coordinates (correct)", &right),
-        ],
-    )))
+    draw(request, render, labels, &quad_title(request, "quad"))
 }
 
 /// The three edge functions of a triangle in window coordinates, oriented

@@ -22,7 +22,9 @@
 //! comparison binary calls it with an [`cli::Offer`] saying which scenes and
 //! shadings it draws.
 
+pub mod check;
 pub mod cli;
+pub mod comparison;
 mod scene;
 
 pub use scene::{

@@ -3,8 +3,8 @@
 use crate::plots;
 use base64::Engine;
 use canvas::Picture;
-use scenes::Quad;
-use scenes::cli::Shade;
+use scenes::cli::{Offer, Request, SceneName, parse};
+use scenes::comparison::DrawError;
 use std::path::Path;
 
 /// One figure of the lecture.
@@ -22,12 +22,12 @@ pub const FIGURES: &[Figure] = &[
     Figure {
         file: "01-slides-07-09-wrong-and-right.png",
         caption: "The tilted checkerboard with u, v affine in window coordinates (bent) and affine in object coordinates (foreshortened).",
-        draw: || affine::demo::figure(&Quad::default(), Shade::Checker).map_err(|e| e.to_string()),
+        draw: || compare("affine", affine::demo::comparison, &[]),
     },
     Figure {
         file: "02-slides-07-09-the-varyings-as-colour.png",
         caption: "The same two panels coloured by (u, v) itself: red grows with u, green with v.",
-        draw: || affine::demo::figure(&Quad::default(), Shade::Uv).map_err(|e| e.to_string()),
+        draw: || compare("affine", affine::demo::comparison, &["--shade", "uv"]),
     },
     Figure {
         file: "03-slides-11-13-an-affine-function.png",
@@ -74,12 +74,8 @@ fn index_html() -> String {
 /// README, and each crate's `doc/figure.md`, a PNG inlined as a data URI so
 /// that `cargo doc` shows it offline.
 pub fn write_doc_figures(root: &Path) -> Result<(), String> {
-    let small = Quad {
-        width: 256,
-        height: 256,
-        ..Quad::default()
-    };
-    let comparison = affine::demo::figure(&small, Shade::Checker).map_err(|e| e.to_string())?;
+    let small = ["--width", "256", "--height", "256"];
+    let comparison = compare("affine", affine::demo::comparison, &small)?;
     let docs = root.join("docs");
     std::fs::create_dir_all(&docs).map_err(|e| e.to_string())?;
     let readme_png = docs.join("affine.png");
@@ -101,4 +97,20 @@ fn inline(picture: &Picture, alt: &str, path: &Path) -> Result<(), String> {
     std::fs::write(path, md).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     println!("{}", path.display());
     Ok(())
+}
+
+/// A comparison binary's picture for the command line `args`, exactly as
+/// `cargo run -p <binary> -- <args>` draws it.
+fn compare(
+    binary: &'static str,
+    comparison: fn(&Request) -> Result<Picture, DrawError>,
+    args: &[&str],
+) -> Result<Picture, String> {
+    let offer = Offer {
+        binary,
+        about: "",
+        scenes: &[SceneName::Quad],
+    };
+    let request = parse(&offer, args).map_err(|e| e.to_string())?;
+    comparison(&request).map_err(|e| e.to_string())
 }

@@ -1,0 +1,81 @@
+//! # barycentric: barycentric coordinates and the rasterizer (slides 12-17)
+//!
+//! ## Three affine functions that are 1 at one vertex
+//!
+//! Of all the affine functions over a triangle `p0 p1 p2`, three are
+//! special: `λ_k`, which is 1 at `p_k` and 0 at the other two vertices.
+//! They are the triangle's **barycentric coordinates**
+//! ([`barycentric_functions`]). Any linear interpolant is a blend of them,
+//!
+//! ```text
+//! v(p) = λ0(p) v0 + λ1(p) v1 + λ2(p) v2,
+//! ```
+//!
+//! because the right side is affine and takes the value `v_k` at each
+//! `p_k`; so is the point itself, `p = Σ λ_k p_k`, and `Σ λ_k = 1`
+//! everywhere. `λ_k` vanishes on the edge opposite `p_k`: it is that
+//! edge's **edge function** (affine in window coordinates, slide 12)
+//! scaled to be 1 at `p_k`. Its value is the ratio of the signed area of
+//! the small triangle `p` makes with that edge to the whole triangle's
+//! area, which carries over to a point on the plane of a triangle in 3D
+//! ([`barycentric_3d`]).
+//!
+#![doc = include_str!("../doc/figure.md")]
+//!
+//! ## The rasterizer
+//!
+//! [`rasterize`] visits the pixels a window-space triangle covers, each
+//! with its window weights `λ` and its depth `z_w = Σ λ_k z_k` (depth is
+//! affine in window coordinates, so the weights interpolate it exactly).
+//!
+//! - Pixel `(i, j)` is tested at its centre `(i + 0.5, j + 0.5)`, over the
+//!   triangle's bounding box clamped to the viewport.
+//! - A centre is covered when all three edge functions are positive. A
+//!   centre exactly on an edge goes to the triangle for which the edge is
+//!   a *top* or *left* edge ([`is_top_left`]): two triangles that share the
+//!   edge walk it in opposite directions, so exactly one of them gets it.
+//! - The edge functions are evaluated in integers on vertices snapped to
+//!   `2⁻¹⁶` pixel ([`SUBPIXEL_BITS`]): plugged in at the start of each row,
+//!   then stepped one pixel at a time by adding `a` (slide 12's incremental
+//!   evaluation). In integers the steps are exact, so the rule above holds
+//!   exactly and a mesh is drawn **watertight**: no pixel twice, none
+//!   missed. Hardware rasterizers do the same, with fewer bits.
+//! - The weights are `f64` affine functions of the unsnapped vertices,
+//!   stepped the same way.
+//!
+//! ## The figure
+//!
+//! `cargo run -p barycentric` draws the `quad` scene through the
+//! rasterizer ([`demo`]). The wrong panel blends the texture coordinates
+//! with the window weights `λ`. The correct one finds the point of the
+//! triangle seen through the pixel centre (slides 19-21), takes *its*
+//! barycentric coordinates in 3D, and blends with those: the same picture
+//! as `affine`'s, by another road.
+//!
+//! ## Exercises
+//!
+//! In `src/exercise.rs`, each with its task and a hint:
+//!
+//! 1. [`barycentric_functions`]: the three `λ_k` from the edge functions.
+//! 2. [`is_top_left`]: the tie rule on shared edges.
+//! 3. [`barycentric_3d`]: coordinates of a point on a 3D triangle.
+//!
+//! ```text
+//! cargo test -p barycentric --features exercise
+//! cargo run  -p barycentric --features exercise
+//! ```
+
+#[cfg_attr(feature = "exercise", path = "exercise.rs")]
+mod coordinates;
+pub mod demo;
+mod raster;
+
+pub use coordinates::{barycentric_3d, barycentric_functions, is_top_left};
+pub use raster::{Fragment, GUARD_BAND, SUBPIXEL_BITS, rasterize};
+
+/// The barycentric coordinates `[λ0, λ1, λ2]` of the point `p` with
+/// respect to a triangle in the plane: [`barycentric_functions`]
+/// evaluated at `p`. `None` for a degenerate triangle.
+pub fn barycentric_2d(triangle: [glam::DVec2; 3], p: glam::DVec2) -> Option<[f64; 3]> {
+    barycentric_functions(triangle).map(|l| l.map(|f| f.eval(p)))
+}

@@ -1,0 +1,159 @@
+//! The triangle rasterizer: which pixel centres a triangle covers, with
+//! their window barycentric weights and depth.
+
+use crate::{barycentric_functions, is_top_left};
+use glam::{DVec2, DVec3};
+use scenes::Viewport;
+
+/// Bits of sub-pixel precision: vertices are snapped to multiples of
+/// `2⁻¹⁶` pixel before coverage is decided.
+pub const SUBPIXEL_BITS: u32 = 16;
+/// The guard band: a triangle with a window coordinate larger than this
+/// (in pixels), or not finite, is not drawn.
+pub const GUARD_BAND: f64 = (1u64 << 40) as f64;
+
+const ONE: i64 = 1 << SUBPIXEL_BITS;
+const HALF: i64 = ONE / 2;
+
+/// A pixel covered by a triangle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fragment {
+    /// Column, from the left.
+    pub i: u32,
+    /// Row, from the bottom.
+    pub j: u32,
+    /// The window barycentric weights `λ_k(x_w, y_w)` of the pixel centre,
+    /// for the vertices in the order given.
+    pub weights: [f64; 3],
+    /// `z_w = Σ λ_k z_k`: window depth is affine in window coordinates.
+    pub z_w: f64,
+}
+
+/// Visits every pixel of `viewport` whose centre `(i + 0.5, j + 0.5)` the
+/// triangle with window-coordinate vertices `window` covers, row by row
+/// from the bottom, left to right.
+///
+/// Coverage: the centre is inside when each of the three edge functions is
+/// positive, or zero on a top or left edge ([`is_top_left`]). The edge
+/// functions are evaluated exactly, in integers, on vertices snapped to
+/// `2⁻¹⁶` px; plugged in once per row and then stepped one pixel at a time
+/// (slide 12), which in integers is exact too. Two triangles sharing an edge
+/// therefore split the centres along it with no gap and no overlap.
+///
+/// The weights and `z_w` are affine functions of window coordinates
+/// (`f64`, on the unsnapped vertices), also stepped along each row.
+/// A triangle that is degenerate, not finite or outside the guard band
+/// visits nothing; no visit ever lies outside the viewport.
+pub fn rasterize(window: [DVec3; 3], viewport: Viewport, mut visit: impl FnMut(Fragment)) {
+    let Some(snapped) = snap(window) else { return };
+    let xy = window.map(|p| p.truncate());
+    let Some(lambda) = barycentric_functions(xy) else {
+        return;
+    };
+    let Some(edges) = Edges::new(snapped) else {
+        return;
+    };
+    let Some((i0, i1, j0, j1)) = pixel_box(snapped, viewport) else {
+        return;
+    };
+    let z = [0, 1, 2].map(|k| window[k].z);
+    // The two weights λ1, λ2 and the depth, stepped; λ0 = 1 - λ1 - λ2.
+    let step = [lambda[1].a, lambda[2].a];
+    let z_step = lambda[1].a * (z[1] - z[0]) + lambda[2].a * (z[2] - z[0]);
+
+    for j in j0..j1 {
+        let y = j as i64 * ONE + HALF;
+        let mut e = edges.at(i0 as i64 * ONE + HALF, y);
+        let start = DVec2::new(i0 as f64 + 0.5, j as f64 + 0.5);
+        let mut l = [lambda[1].eval(start), lambda[2].eval(start)];
+        let mut z_w = z[0] + l[0] * (z[1] - z[0]) + l[1] * (z[2] - z[0]);
+        for i in i0..i1 {
+            if (e[0] | e[1] | e[2]) >= 0 {
+                let weights = [1.0 - l[0] - l[1], l[0], l[1]];
+                visit(Fragment { i, j, weights, z_w });
+            }
+            for (e, step) in e.iter_mut().zip(edges.step_x) {
+                *e += step;
+            }
+            l[0] += step[0];
+            l[1] += step[1];
+            z_w += z_step;
+        }
+    }
+}
+
+/// The three edge functions of the counter-clockwise snapped triangle, in
+/// units of `2⁻³²` px², each lowered by one where its edge is not top-left,
+/// so that "inside" is all three `>= 0`.
+struct Edges {
+    a: [i128; 3],
+    b: [i128; 3],
+    c: [i128; 3],
+    step_x: [i128; 3],
+}
+
+impl Edges {
+    fn new(p: [[i64; 2]; 3]) -> Option<Self> {
+        let cross = |o: [i64; 2], a: [i64; 2], b: [i64; 2]| {
+            (a[0] - o[0]) as i128 * (b[1] - o[1]) as i128
+                - (a[1] - o[1]) as i128 * (b[0] - o[0]) as i128
+        };
+        let area2 = cross(p[0], p[1], p[2]);
+        let ccw = match area2.signum() {
+            0 => return None,
+            1 => p,
+            _ => [p[0], p[2], p[1]],
+        };
+        let (mut a, mut b, mut c) = ([0; 3], [0; 3], [0; 3]);
+        for k in 0..3 {
+            let (s, t) = (ccw[(k + 1) % 3], ccw[(k + 2) % 3]);
+            let (s64, t64) = (s.map(|x| x as i128), t.map(|x| x as i128));
+            // E(x, y) = (s_y - t_y) x + (t_x - s_x) y + (s_x t_y - s_y t_x)
+            a[k] = s64[1] - t64[1];
+            b[k] = t64[0] - s64[0];
+            c[k] = s64[0] * t64[1] - s64[1] * t64[0];
+            let to_px = |q: [i64; 2]| DVec2::new(q[0] as f64, q[1] as f64);
+            if !is_top_left(to_px(s), to_px(t)) {
+                c[k] -= 1;
+            }
+        }
+        let step_x = a.map(|a| a * ONE as i128);
+        Some(Edges { a, b, c, step_x })
+    }
+
+    /// The three (biased) edge functions at the fixed-point point `(x, y)`.
+    fn at(&self, x: i64, y: i64) -> [i128; 3] {
+        [0, 1, 2].map(|k| self.a[k] * x as i128 + self.b[k] * y as i128 + self.c[k])
+    }
+}
+
+/// The vertices in fixed point, `round(x · 2¹⁶)`; `None` outside the guard band.
+fn snap(window: [DVec3; 3]) -> Option<[[i64; 2]; 3]> {
+    let fix =
+        |x: f64| (x.is_finite() && x.abs() <= GUARD_BAND).then(|| (x * ONE as f64).round() as i64);
+    let mut out = [[0; 2]; 3];
+    for (slot, p) in out.iter_mut().zip(window) {
+        *slot = [fix(p.x)?, fix(p.y)?];
+        if !p.z.is_finite() {
+            return None;
+        }
+    }
+    Some(out)
+}
+
+/// The columns `i0..i1` and rows `j0..j1` whose centres lie in the
+/// triangle's bounding box, clamped to the viewport.
+fn pixel_box(p: [[i64; 2]; 3], viewport: Viewport) -> Option<(u32, u32, u32, u32)> {
+    let range = |axis: usize, n: u32| {
+        let lo = p.iter().map(|q| q[axis]).min().expect("three vertices");
+        let hi = p.iter().map(|q| q[axis]).max().expect("three vertices");
+        // centre k * ONE + HALF lies in [lo, hi] for ceil((lo - HALF) / ONE) <= k <= floor((hi - HALF) / ONE)
+        let first = (lo - HALF).div_euclid(ONE) + i64::from((lo - HALF).rem_euclid(ONE) != 0);
+        let last = (hi - HALF).div_euclid(ONE);
+        let clamp = |k: i64| k.clamp(0, n as i64) as u32;
+        (clamp(first), clamp(last + 1))
+    };
+    let (i0, i1) = range(0, viewport.width);
+    let (j0, j1) = range(1, viewport.height);
+    (i0 < i1 && j0 < j1).then_some((i0, i1, j0, j1))
+}

@@ -1,0 +1,154 @@
+//! Checks every comparison binary's tests run on the binary itself, as a
+//! student runs it: what `SCENES.md` asks of its command line.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// Command lines that every binary of the `quad` scene must refuse.
+pub const BAD_QUAD_INPUTS: &[&[&str]] = &[
+    &["--bogus"],
+    &["--width"],
+    &["--width", "-5"],
+    &["--width", "0"],
+    &["--width", "abc"],
+    &["--height", "99999"],
+    &["--checks", "0"],
+    &["--tilt", "90"],
+    &["--tilt", "-120"],
+    &["--fov", "0"],
+    &["--fov", "180"],
+    &["--fov", "nan"],
+    &["--distance", "-1"],
+    &["--pitch", "10"],
+    &["--panel", "left"],
+    &["--shade", "normal"],
+];
+
+/// A fresh, empty scratch folder for one test.
+pub fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("scenes-check-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp folder");
+    dir
+}
+
+/// Runs `binary` with `args` in the folder `dir`.
+pub fn run(binary: &Path, dir: &Path, args: &[&str]) -> Output {
+    Command::new(binary)
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the binary runs")
+}
+
+/// Asserts that `binary` refuses each command line of `cases` (plus an
+/// `--out` into a folder that does not exist): exit status 2, exactly one
+/// line on standard error, an existing `--out` file left untouched, and no
+/// other file written.
+pub fn assert_refuses(binary: &Path, cases: &[&[&str]]) {
+    let dir = scratch(&format!(
+        "bad-{}",
+        binary.file_name().unwrap_or_default().to_string_lossy()
+    ));
+    let out = dir.join("x.png");
+    std::fs::write(&out, b"keep me").expect("write");
+    let out_arg = out.to_str().expect("utf-8 path").to_string();
+    let missing = dir.join("no/such/folder/x.png");
+    let missing_arg = missing.to_str().expect("utf-8 path").to_string();
+    let mut all: Vec<Vec<&str>> = cases
+        .iter()
+        .map(|c| c.iter().copied().chain(["--out", &out_arg]).collect())
+        .collect();
+    all.push(vec!["--width", "8", "--height", "8", "--out", &missing_arg]);
+    for args in &all {
+        let r = run(binary, &dir, args);
+        let stderr = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {stderr}");
+        assert_eq!(
+            stderr.lines().count(),
+            1,
+            "{args:?}: not one line: {stderr}"
+        );
+        assert!(r.stdout.is_empty(), "{args:?} printed a path");
+        assert_eq!(
+            std::fs::read(&out).expect("read"),
+            b"keep me",
+            "{args:?} touched --out"
+        );
+    }
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .expect("read dir")
+        .map(|e| e.expect("entry").file_name())
+        .collect();
+    assert_eq!(names, ["x.png"], "stray files were left");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Asserts the facts every comparison of the `quad` scene shows, whatever
+/// crate draws it with `render`:
+///
+/// - at tilt 0 every vertex has the same `w`, and the two panels are the
+///   same picture, bit for bit (`SCENES.md`);
+/// - tilted, both panels cover the same pixels, and the affine one is off
+///   by more than 0.05 in uv somewhere (so the modes cannot be swapped or
+///   made equal unnoticed);
+/// - the diagonal shared by the two triangles leaves no hole where it
+///   passes exactly through pixel centres (tilt 0, square panel);
+/// - a quad reaching the near plane is refused, naming the clipping crate.
+pub fn assert_comparison_facts(render: crate::comparison::Render) {
+    use crate::Quad;
+    use crate::comparison::Mode;
+    let quad = |width, height, tilt_deg, fov_deg| Quad {
+        width,
+        height,
+        tilt_deg,
+        fov_deg,
+        ..Quad::default()
+    };
+    for (w, h, fov) in [(512, 512, 60.0), (333, 217, 45.0), (64, 200, 100.0)] {
+        let scene = quad(w, h, 0.0, fov).scene();
+        let (a, c) = (
+            render(&scene, Mode::Affine).unwrap(),
+            render(&scene, Mode::Correct).unwrap(),
+        );
+        let differ = a
+            .pixels()
+            .iter()
+            .zip(c.pixels())
+            .filter(|(x, y)| x != y)
+            .count();
+        assert_eq!(
+            differ, 0,
+            "tilt 0, {w}x{h}, fov {fov}: {differ} pixels differ"
+        );
+    }
+
+    let scene = quad(333, 217, 60.0, 60.0).scene();
+    let (a, c) = (
+        render(&scene, Mode::Affine).unwrap(),
+        render(&scene, Mode::Correct).unwrap(),
+    );
+    let mut max_error = 0f32;
+    for (x, y) in a.pixels().iter().zip(c.pixels()) {
+        assert_eq!(x.is_some(), y.is_some(), "the modes cover different pixels");
+        if let (Some(x), Some(y)) = (x, y) {
+            max_error = max_error.max((*x - *y).abs().max_element());
+        }
+    }
+    assert!(
+        max_error > 0.05,
+        "max uv error {max_error}: too small for a 60 degree tilt"
+    );
+
+    let uv = render(&quad(512, 512, 0.0, 60.0).scene(), Mode::Correct).unwrap();
+    for k in 110..402 {
+        assert!(uv.get(k, k).is_some(), "hole on the diagonal at ({k}, {k})");
+    }
+
+    let near = Quad {
+        distance: 0.5,
+        ..Quad::default()
+    };
+    let err = render(&near.scene(), Mode::Correct).unwrap_err();
+    assert!(err.to_string().contains("clipping"), "{err}");
+}
