@@ -14,6 +14,7 @@
 //! | [`scenes`] | 7-9 | support: the canonical scenes and the shared command line |
 //! | [`affine`] | 10-17 | affine functions `v = a x + b y + c`, interpolants, incremental evaluation |
 //! | [`barycentric`] | 12-17 | barycentric coordinates, edge functions, the watertight rasterizer |
+//! | [`rational`] | 18-30 | rational-linear interpolation, `v = (v/w) / (1/w)` |
 //!
 //! Run the lecture with `cargo run --release -p ch15`; run the exercises
 //! with `cargo test -p <crate> --features exercise`.
@@ -37,4 +38,5 @@
 pub use affine;
 pub use barycentric;
 pub use canvas;
+pub use rational;
 pub use scenes;

@@ -67,7 +67,11 @@ proptest! {
 
     /// Slide 13: three collinear points fix no affine function.
     #[test]
-    fn exercise_1_collinear_points_have_no_interpolant(p0 in point2(), p1 in point2(), t in -3.0..3.0f64, v in [value(), value(), value()]) {
+    fn exercise_1_collinear_points_have_no_interpolant(
+        p0 in point2(), p1 in point2(), v in [value(), value(), value()],
+        // Not near 0 or 1: there the third point, rounded, is a tiny but honest triangle.
+        t in prop_oneof![-3.0..-0.1f64, 0.1..0.9f64, 1.1..3.0f64],
+    ) {
         let p2 = p0 + t * (p1 - p0);
         prop_assert_eq!(interpolant_2d([p0, p1, p2], v), None);
         prop_assert_eq!(interpolant_2d([p0, p0, p1], v), None);
@@ -109,6 +113,8 @@ proptest! {
     /// Slide 14: four coplanar points fix no 3D affine function.
     #[test]
     fn exercise_3_coplanar_points_have_no_interpolant(t in triangle3(), s in -2.0..2.0f64, r in -2.0..2.0f64, v in [value(), value(), value(), value()]) {
+        // Away from the vertices, where the rounded fourth point is a tiny but honest tetrahedron.
+        prop_assume!([s, r, 1.0 - s - r].iter().all(|x| x.abs() > 0.1) && (s - 1.0).abs() > 0.1 && (r - 1.0).abs() > 0.1);
         let inside = t[0] + s * (t[1] - t[0]) + r * (t[2] - t[0]);
         prop_assert_eq!(interpolant_3d([t[0], t[1], t[2], inside], v), None);
     }

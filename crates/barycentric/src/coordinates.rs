@@ -9,8 +9,9 @@ use glam::{DVec2, DVec3};
 /// `λ_k(p_k) = 1` and `λ_k(p_m) = 0` for `m ≠ k`.
 ///
 /// `λ_k` vanishes on the edge opposite `p_k`, so it is that edge's edge
-/// function scaled to be 1 at `p_k`:
-/// `λ_k = E_k / E_k(p_k)` with `E_k = edge(p_{k+1}, p_{k+2})` (indices mod 3).
+/// function scaled to be 1 at `p_k`, where it equals twice the triangle's
+/// signed area: `λ_k = E_k / 2A` with `E_k = edge(p_{k+1}, p_{k+2})`
+/// (indices mod 3) and `2A = (p1 - p0) × (p2 - p0)`.
 /// `None` when the points are collinear or not finite.
 ///
 /// ```
@@ -22,25 +23,21 @@ use glam::{DVec2, DVec3};
 /// assert_eq!([l0.eval(p), l1.eval(p), l2.eval(p)], [0.25, 0.25, 0.5]);
 /// ```
 pub fn barycentric_functions(triangle: [DVec2; 3]) -> Option<[AffineFunction2; 3]> {
-    let scale = (triangle[1] - triangle[0]).length() * (triangle[2] - triangle[0]).length();
-    let mut out = [AffineFunction2 {
-        a: 0.0,
-        b: 0.0,
-        c: 0.0,
-    }; 3];
-    for (k, slot) in out.iter_mut().enumerate() {
-        let e = AffineFunction2::edge(triangle[(k + 1) % 3], triangle[(k + 2) % 3]);
-        let at_vertex = e.eval(triangle[k]);
-        if !at_vertex.is_finite() || at_vertex.abs() <= affine::FLAT * scale {
-            return None;
-        }
-        *slot = AffineFunction2 {
-            a: e.a / at_vertex,
-            b: e.b / at_vertex,
-            c: e.c / at_vertex,
-        };
+    let [p0, p1, p2] = triangle;
+    // Twice the signed area, from differences (accurate even far from the origin).
+    let area2 = (p1 - p0).perp_dot(p2 - p0);
+    let scale = (p1 - p0).length() * (p2 - p0).length();
+    if !area2.is_finite() || area2.abs() <= affine::FLAT * scale {
+        return None;
     }
-    Some(out)
+    Some([0, 1, 2].map(|k| {
+        let e = AffineFunction2::edge(triangle[(k + 1) % 3], triangle[(k + 2) % 3]);
+        AffineFunction2 {
+            a: e.a / area2,
+            b: e.b / area2,
+            c: e.c / area2,
+        }
+    }))
 }
 
 /// Exercise 2 (`SCENES.md`, coverage): the top-left rule. For the directed

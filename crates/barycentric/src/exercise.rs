@@ -23,8 +23,10 @@ use glam::{DVec2, DVec3};
 ///
 /// Hint: `λ_k` is zero along the edge opposite `p_k`, and so is that edge's
 /// edge function `AffineFunction2::edge(p_{k+1}, p_{k+2})` (indices mod 3).
-/// Divide its three coefficients by its value at `p_k`. Call the triangle
-/// flat when that value is at most `affine::FLAT · |p1 - p0| |p2 - p0|`.
+/// At `p_k` that edge function equals twice the triangle's signed area,
+/// `2A = (p1 - p0) × (p2 - p0)` (`DVec2::perp_dot`): divide its three
+/// coefficients by `2A`. Call the triangle flat when
+/// `|2A| <= affine::FLAT · |p1 - p0| |p2 - p0|`.
 pub fn barycentric_functions(triangle: [DVec2; 3]) -> Option<[AffineFunction2; 3]> {
     todo!("exercise 1: barycentric::barycentric_functions in crates/barycentric/src/exercise.rs")
 }

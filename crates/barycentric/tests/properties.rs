@@ -100,7 +100,11 @@ proptest! {
     }
 
     #[test]
-    fn exercise_1_degenerate_triangles_have_no_weights(p in point2(100.0), q in point2(100.0), s in -2.0..2.0f64) {
+    fn exercise_1_degenerate_triangles_have_no_weights(
+        p in point2(100.0), q in point2(100.0),
+        // Not near 0 or 1: there the third point, rounded, is a tiny but honest triangle.
+        s in prop_oneof![-2.0..-0.1f64, 0.1..0.9f64, 1.1..2.0f64],
+    ) {
         prop_assert_eq!(barycentric_functions([p, q, p + s * (q - p)]), None);
         prop_assert_eq!(barycentric_functions([p, q, DVec2::new(f64::NAN, 0.0)]), None);
     }
@@ -223,7 +227,7 @@ proptest! {
         let count = visits(&triangles, vp);
         check_region(&count, |p| {
             let d = (p - lo).min(hi - p).min_element();
-            if d > 1e-9 { Some(true) } else if d < -1e-9 { Some(false) } else { None }
+            if d > SNAP_SLACK { Some(true) } else if d < -SNAP_SLACK { Some(false) } else { None }
         })?;
     }
 
@@ -269,14 +273,19 @@ fn check_region(
     Ok(())
 }
 
-/// Point in polygon by the crossing number; `None` within 1e-9 px of an edge.
+/// Centres closer than this to a region's outline may go either way: the
+/// rasterizer snaps vertices to `2⁻¹⁶` px, which moves an edge by up to
+/// `2⁻¹⁶·√2 / 2` px. (Inside the region, shared edges are exact: no slack.)
+const SNAP_SLACK: f64 = 1.0 / 32768.0;
+
+/// Point in polygon by the crossing number; `None` within [`SNAP_SLACK`] of an edge.
 fn crossing_number(ring: &[DVec2], p: DVec2) -> Option<bool> {
     let mut inside = false;
     for k in 0..ring.len() {
         let (a, b) = (ring[k], ring[(k + 1) % ring.len()]);
         let along = (b - a).dot(p - a) / (b - a).length_squared();
         let closest = a + along.clamp(0.0, 1.0) * (b - a);
-        if (p - closest).length() < 1e-9 {
+        if (p - closest).length() < SNAP_SLACK {
             return None;
         }
         if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y) {

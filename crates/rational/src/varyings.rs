@@ -1,0 +1,55 @@
+//! A triangle's varyings, ready to be interpolated either way.
+
+use crate::{internal, noperspective, smooth};
+
+/// The internal variables of one vertex (slide 25): `v/w` for each of its
+/// `N` varyings, and `1/w`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Internal<const N: usize> {
+    /// `v/w` for each varying `v`.
+    pub v_over_w: [f64; N],
+    /// `1/w`.
+    pub inv_w: f64,
+}
+
+/// How a varying is interpolated across a triangle: GLSL's qualifiers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interpolation {
+    /// `smooth` (the default): rational-linear, `v = (v/w) / (1/w)`,
+    /// equal to the interpolant that is affine in object coordinates.
+    Smooth,
+    /// `noperspective`: linear in window coordinates (the wrong picture
+    /// for texture coordinates).
+    NoPerspective,
+}
+
+/// A triangle's `N` varyings at its three vertices, with the internal
+/// variables `v/w`, `1/w` made once per triangle (slide 25), so that each
+/// pixel costs only the blend and, for `smooth`, one divide per varying.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TriangleVaryings<const N: usize> {
+    varyings: [[f32; N]; 3],
+    internal: [Internal<N>; 3],
+}
+
+impl<const N: usize> TriangleVaryings<N> {
+    /// The varyings of the three vertices with their clip coordinates
+    /// `w`. `None` if a `w` is not positive (the triangle needs clipping)
+    /// or an input is not finite.
+    pub fn new(varyings: [[f32; N]; 3], w: [f64; 3]) -> Option<Self> {
+        let internal = [
+            internal(varyings[0], w[0])?,
+            internal(varyings[1], w[1])?,
+            internal(varyings[2], w[2])?,
+        ];
+        Some(TriangleVaryings { varyings, internal })
+    }
+
+    /// The varyings at a pixel with window barycentric weights `weights`.
+    pub fn at(&self, mode: Interpolation, weights: [f64; 3]) -> [f32; N] {
+        match mode {
+            Interpolation::Smooth => smooth(weights, &self.internal),
+            Interpolation::NoPerspective => noperspective(weights, &self.varyings),
+        }
+    }
+}
