@@ -4,79 +4,13 @@
 //! coordinates to its window positions. That is exactly "texture
 //! coordinates affine in window coordinates", done by a 2D library.
 
-use canvas::{BACKGROUND, DARK, LIGHT, shade_checker};
-use glam::{DMat3, DVec3};
+use canvas::{BACKGROUND, shade_checker};
 use scenes::Quad;
 use scenes::comparison::Mode;
-use tiny_skia::{
-    FillRule, FilterQuality, Paint, PathBuilder, Pattern, Pixmap, SpreadMode, Transform,
-};
 
-/// The checkerboard as a `checks × checks` texture, one texel per square.
-fn checker_texture(checks: u32) -> Pixmap {
-    let mut tex = Pixmap::new(checks, checks).unwrap();
-    for (k, px) in tex.pixels_mut().iter_mut().enumerate() {
-        let (a, b) = (k as u32 % checks, k as u32 / checks);
-        let [r, g, bl] = if (a + b) % 2 == 0 { LIGHT } else { DARK };
-        *px = tiny_skia::ColorU8::from_rgba(r, g, bl, 255).premultiply();
-    }
-    tex
-}
-
-/// tiny-skia's picture of the quad, rows top down as tiny-skia keeps them.
-fn tiny_skia_panel(q: &Quad) -> Pixmap {
-    let scene = q.scene();
-    let (w, h) = (q.width, q.height);
-    let mut target = Pixmap::new(w, h).unwrap();
-    let [r, g, b] = BACKGROUND;
-    target.fill(tiny_skia::Color::from_rgba8(r, g, b, 255));
-    let texture = checker_texture(q.checks);
-    for &tri in &scene.triangles {
-        let window = scene.project_unclipped(tri).unwrap().map(|v| v.window);
-        // tiny-skia's y runs down from the top of the window.
-        let device = window.map(|p| DVec3::new(p.x, h as f64 - p.y, 1.0));
-        let texel = tri.map(|k| {
-            (scene.tex_coords[k] * q.checks as f32)
-                .as_dvec2()
-                .extend(1.0)
-        });
-        // The affine map T with T (s, t, 1) = (x, y, 1) at the three vertices.
-        let t = DMat3::from_cols(device[0], device[1], device[2])
-            * DMat3::from_cols(texel[0], texel[1], texel[2]).inverse();
-        let transform = Transform::from_row(
-            t.x_axis.x as f32,
-            t.x_axis.y as f32,
-            t.y_axis.x as f32,
-            t.y_axis.y as f32,
-            t.z_axis.x as f32,
-            t.z_axis.y as f32,
-        );
-        let mut path = PathBuilder::new();
-        path.move_to(device[0].x as f32, device[0].y as f32);
-        path.line_to(device[1].x as f32, device[1].y as f32);
-        path.line_to(device[2].x as f32, device[2].y as f32);
-        path.close();
-        let paint = Paint {
-            shader: Pattern::new(
-                texture.as_ref(),
-                SpreadMode::Pad,
-                FilterQuality::Nearest,
-                1.0,
-                transform,
-            ),
-            anti_alias: false,
-            ..Paint::default()
-        };
-        target.fill_path(
-            &path.finish().unwrap(),
-            &paint,
-            FillRule::Winding,
-            Transform::identity(),
-            None,
-        );
-    }
-    target
-}
+#[path = "reference/tiny_skia_fill.rs"]
+mod tiny_skia_fill;
+use tiny_skia_fill::tiny_skia_panel;
 
 #[test]
 fn the_affine_panel_is_tiny_skias_affine_pattern_fill() {

@@ -36,12 +36,14 @@ pub struct Fragment {
 /// Coverage: the centre is inside when each of the three edge functions is
 /// positive, or zero on a top or left edge ([`is_top_left`]). The edge
 /// functions are evaluated exactly, in integers, on vertices snapped to
-/// `2⁻¹⁶` px; plugged in once per row and then stepped one pixel at a time
-/// (slide 12), which in integers is exact too. Two triangles sharing an edge
+/// `2⁻¹⁶` px. Along a row each is an affine function of the column, so
+/// the covered columns form one span, whose ends are found exactly by
+/// solving `E(i) >= 0` for each edge. Two triangles sharing an edge
 /// therefore split the centres along it with no gap and no overlap.
 ///
 /// The weights and `z_w` are affine functions of window coordinates
-/// (`f64`, on the unsnapped vertices), also stepped along each row.
+/// (`f64`, on the unsnapped vertices), plugged in at the start of the span
+/// and then stepped one pixel at a time: `λ(x + 1) = λ(x) + a` (slide 12).
 /// A triangle that is degenerate, not finite or outside the guard band
 /// visits nothing; no visit ever lies outside the viewport.
 pub fn rasterize(window: [DVec3; 3], viewport: Viewport, mut visit: impl FnMut(Fragment)) {
@@ -63,18 +65,15 @@ pub fn rasterize(window: [DVec3; 3], viewport: Viewport, mut visit: impl FnMut(F
 
     for j in j0..j1 {
         let y = j as i64 * ONE + HALF;
-        let mut e = edges.at(i0 as i64 * ONE + HALF, y);
-        let start = DVec2::new(i0 as f64 + 0.5, j as f64 + 0.5);
+        let Some((first, end)) = edges.span(y, i0, i1) else {
+            continue;
+        };
+        let start = DVec2::new(first as f64 + 0.5, j as f64 + 0.5);
         let mut l = [lambda[1].eval(start), lambda[2].eval(start)];
         let mut z_w = z[0] + l[0] * (z[1] - z[0]) + l[1] * (z[2] - z[0]);
-        for i in i0..i1 {
-            if (e[0] | e[1] | e[2]) >= 0 {
-                let weights = [1.0 - l[0] - l[1], l[0], l[1]];
-                visit(Fragment { i, j, weights, z_w });
-            }
-            for (e, step) in e.iter_mut().zip(edges.step_x) {
-                *e += step;
-            }
+        for i in first..end {
+            let weights = [1.0 - l[0] - l[1], l[0], l[1]];
+            visit(Fragment { i, j, weights, z_w });
             l[0] += step[0];
             l[1] += step[1];
             z_w += z_step;
@@ -89,7 +88,6 @@ struct Edges {
     a: [i128; 3],
     b: [i128; 3],
     c: [i128; 3],
-    step_x: [i128; 3],
 }
 
 impl Edges {
@@ -117,13 +115,30 @@ impl Edges {
                 c[k] -= 1;
             }
         }
-        let step_x = a.map(|a| a * ONE as i128);
-        Some(Edges { a, b, c, step_x })
+        Some(Edges { a, b, c })
     }
 
-    /// The three (biased) edge functions at the fixed-point point `(x, y)`.
-    fn at(&self, x: i64, y: i64) -> [i128; 3] {
-        [0, 1, 2].map(|k| self.a[k] * x as i128 + self.b[k] * y as i128 + self.c[k])
+    /// The covered columns `first..end` of the row of centres at fixed-point
+    /// height `y`, within `i0..i1`: along the row each edge function is
+    /// `E(i) = α i + β` (an affine function of the column, stepping by `α`),
+    /// and `E(i) >= 0` holds on one side of the column where it crosses
+    /// zero, found exactly by integer division.
+    fn span(&self, y: i64, i0: u32, i1: u32) -> Option<(u32, u32)> {
+        let (mut first, mut end) = (i0 as i128, i1 as i128);
+        for k in 0..3 {
+            let alpha = self.a[k] * ONE as i128;
+            let beta = self.a[k] * HALF as i128 + self.b[k] * y as i128 + self.c[k];
+            match alpha.signum() {
+                1 => {
+                    first = first
+                        .max((-beta).div_euclid(alpha) + i128::from((-beta).rem_euclid(alpha) != 0))
+                }
+                -1 => end = end.min(beta.div_euclid(-alpha) + 1),
+                _ if beta < 0 => return None,
+                _ => {}
+            }
+        }
+        (first < end).then_some((first as u32, end as u32))
     }
 }
 

@@ -19,15 +19,27 @@ pub type UvBuffer = Raster<Option<Vec2>>;
 /// The procedural checkerboard with `checks` squares a side:
 /// `k = floor(u checks) + floor(v checks)`, light where `k` is even, dark
 /// where it is odd. Outside `[0, 1]²` the pattern simply continues.
+#[inline]
 pub fn checker(uv: Vec2, checks: u32) -> [u8; 3] {
     let n = checks as f32;
-    let k = (uv.x * n).floor() as i64 + (uv.y * n).floor() as i64;
+    let k = floor(uv.x * n) + floor(uv.y * n);
     if k.rem_euclid(2) == 0 { LIGHT } else { DARK }
+}
+
+/// `floor(x)` as an integer, for the finite `x` of texture lookups. The
+/// same value as `x.floor() as i64`, without the call into the C library
+/// that `f32::floor` becomes on a baseline x86-64 target: this is the
+/// innermost line of every textured pixel.
+#[inline]
+fn floor(x: f32) -> i64 {
+    let t = x as i64; // rounds toward zero
+    t - i64::from((t as f32) > x)
 }
 
 /// The 16-bit encoding of texture coordinates:
 /// `R = round(u · 65535)`, `G = round(v · 65535)`, `B = 0`, each clamped to
 /// `[0, 65535]` (halves round away from zero, as `f32::round`).
+#[inline]
 pub fn uv_rgb16(uv: Vec2) -> [u16; 3] {
     let channel = |x: f32| (x * 65535.0).round().clamp(0.0, 65535.0) as u16;
     [channel(uv.x), channel(uv.y), 0]
@@ -53,6 +65,15 @@ mod tests {
         assert_eq!(checker(Vec2::new(0.13, 0.01), 8), DARK);
         assert_eq!(checker(Vec2::new(0.13, 0.13), 8), LIGHT);
         assert_eq!(checker(Vec2::new(-0.01, 0.01), 8), DARK);
+    }
+
+    #[test]
+    fn floor_is_floor() {
+        for x in [
+            -2.5f32, -2.0, -1.0e-7, -0.0, 0.0, 0.3, 1.0, 7.999_999, 8.0, 1.0e9, -1.0e9,
+        ] {
+            assert_eq!(floor(x), x.floor() as i64, "{x}");
+        }
     }
 
     #[test]

@@ -56,8 +56,9 @@ pub fn smooth<const N: usize>(weights: [f64; 3], vertices: &[Internal<N>; 3]) ->
     let [a, b, c] = vertices;
     let [la, lb, lc] = weights;
     let inv_w = la * a.inv_w + lb * b.inv_w + lc * c.inv_w;
+    let w = 1.0 / inv_w; // one divide a pixel, however many varyings
     std::array::from_fn(|j| {
         let v_over_w = la * a.v_over_w[j] + lb * b.v_over_w[j] + lc * c.v_over_w[j];
-        (v_over_w / inv_w) as f32
+        (v_over_w * w) as f32
     })
 }
