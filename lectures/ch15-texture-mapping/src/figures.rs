@@ -1,6 +1,6 @@
 //! The lecture's figures, in slide order.
 
-use crate::plots;
+use crate::{plots, scanline};
 use base64::Engine;
 use canvas::Picture;
 use scenes::cli::{Offer, Request, SceneName, parse};
@@ -33,6 +33,26 @@ pub const FIGURES: &[Figure] = &[
         file: "03-slides-11-13-an-affine-function.png",
         caption: "v = a x + b y + c fixed by its values at three points, over the whole plane; and the three edge functions whose signs say which pixels the triangle covers.",
         draw: plots::affine_function,
+    },
+    Figure {
+        file: "04-slides-12-17-through-the-rasterizer.png",
+        caption: "The same comparison through the rasterizer: blending with the window barycentric weights (wrong), or with the 3D barycentric coordinates of the point seen through each pixel (correct).",
+        draw: || compare("barycentric", barycentric::demo::comparison, &[]),
+    },
+    Figure {
+        file: "05-slide-22-along-one-column.png",
+        caption: "Along the centre column of pixels: v interpolated affinely is a straight line, the correct v a rational curve; v/w and 1/w, the quantities OpenGL interpolates, are straight lines.",
+        draw: scanline::along_a_column,
+    },
+    Figure {
+        file: "06-slides-24-30-noperspective-and-smooth.png",
+        caption: "As OpenGL draws it: the texture coordinates declared noperspective (wrong) or smooth, v = (v/w) / (1/w) (correct).",
+        draw: || compare("rational", rational::demo::comparison, &[]),
+    },
+    Figure {
+        file: "07-slides-24-30-error-of-the-affine-mode.png",
+        caption: "How wrong the affine mode is, pixel by pixel: zero along the top and bottom edges, where the vertices sit, and largest midway up the quad.",
+        draw: scanline::error_heat_map,
     },
 ];
 
@@ -82,7 +102,17 @@ pub fn write_doc_figures(root: &Path) -> Result<(), String> {
     comparison.save(&readme_png).map_err(|e| e.to_string())?;
     println!("{}", readme_png.display());
     let alt = "The tilted checkerboard: affine in window coordinates (left, bent) and in object coordinates (right)";
-    inline(&comparison, alt, &root.join("crates/affine/doc/figure.md"))
+    inline(&comparison, alt, &root.join("crates/affine/doc/figure.md"))?;
+    let through = compare("barycentric", barycentric::demo::comparison, &small)?;
+    let alt = "The tilted checkerboard through the rasterizer: window weights (left) and 3D barycentric coordinates (right)";
+    inline(
+        &through,
+        alt,
+        &root.join("crates/barycentric/doc/figure.md"),
+    )?;
+    let opengl = compare("rational", rational::demo::comparison, &small)?;
+    let alt = "The tilted checkerboard as OpenGL draws it: noperspective (left) and smooth (right)";
+    inline(&opengl, alt, &root.join("crates/rational/doc/figure.md"))
 }
 
 fn inline(picture: &Picture, alt: &str, path: &Path) -> Result<(), String> {

@@ -7,6 +7,7 @@
 
 mod figures;
 mod plots;
+mod scanline;
 
 use clap::{Parser, Subcommand};
 use std::path::Path;

@@ -103,12 +103,13 @@ fn ramp(t: f64) -> [u8; 3] {
     mix([40, 70, 170], [250, 210, 60], t)
 }
 
-fn mix(a: [u8; 3], b: [u8; 3], t: f64) -> [u8; 3] {
+/// `a + (b - a) t`, per channel.
+pub fn mix(a: [u8; 3], b: [u8; 3], t: f64) -> [u8; 3] {
     [0, 1, 2].map(|k| (a[k] as f64 + (b[k] as f64 - a[k] as f64) * t).round() as u8)
 }
 
 /// A line between two window points (y up) on a pixmap (y down).
-fn line(pixmap: &mut Pixmap, p: DVec2, q: DVec2, rgb: [u8; 3], width: f32) {
+pub fn line(pixmap: &mut Pixmap, p: DVec2, q: DVec2, rgb: [u8; 3], width: f32) {
     let h = pixmap.height() as f64;
     let mut path = PathBuilder::new();
     path.move_to(p.x as f32, (h - p.y) as f32);

@@ -1,0 +1,156 @@
+//! Slides 18-23 as pictures: one line of pixels through the tilted quad,
+//! and the error of the affine mode over the whole quad.
+
+use crate::plots::{line, mix};
+use canvas::tiny_skia::Pixmap;
+use canvas::{BACKGROUND, Picture, Raster, draw_text, figure, from_pixmap};
+use glam::{DVec2, Vec2};
+use scenes::Quad;
+use scenes::comparison::Mode;
+
+/// The texture coordinate `v`, `1/w` and `v/w` along the centre column of
+/// the default quad, plotted against the window height `y_w`: `v` affine
+/// in window coordinates is a straight line, the correct `v` is a rational
+/// curve, and `v/w` and `1/w` are straight lines again (slide 22).
+pub fn along_a_column() -> Result<Picture, String> {
+    let quad = Quad::default();
+    let scene = quad.scene();
+    let affine = rational::demo::render(&scene, Mode::Affine).map_err(|e| e.to_string())?;
+    let correct = rational::demo::render(&scene, Mode::Correct).map_err(|e| e.to_string())?;
+    let i = quad.width / 2;
+    let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
+    let pm = scene.clip_from_object().as_dmat4();
+    let object = [0, 1, 2].map(|k| scene.positions[k].as_dvec3());
+
+    // (y_w, v affine, v correct, 1/w, v/w) for each covered pixel of the column.
+    let mut samples = Vec::new();
+    for j in 0..quad.height {
+        let (Some(a), Some(c)) = (affine.get(i, j), correct.get(i, j)) else {
+            continue;
+        };
+        let centre = DVec2::new(i as f64 + 0.5, j as f64 + 0.5);
+        let seen = affine::seen_through(object_from_ndc, object, scene.viewport.ndc(centre))
+            .ok_or("the column misses the quad's plane")?;
+        let w = (pm * seen.extend(1.0)).w;
+        samples.push((centre.y, a.y as f64, c.y as f64, 1.0 / w, c.y as f64 / w));
+    }
+    if samples.len() < 2 {
+        return Err("the centre column does not cross the quad".into());
+    }
+
+    let (w, h) = (560u32, 360u32);
+    let mut plot = Pixmap::new(w, h).ok_or("plot size")?;
+    plot.fill(canvas::tiny_skia::Color::WHITE);
+    let (x0, x1, y0, y1) = (50.0, w as f64 - 20.0, 30.0, h as f64 - 40.0);
+    let (ymin, ymax) = (samples[0].0, samples[samples.len() - 1].0);
+    let max_inv_w = samples.iter().map(|s| s.3).fold(0.0, f64::max);
+    // Window height along the horizontal axis; each curve scaled to [0, 1].
+    let to_plot = |y_w: f64, value: f64| {
+        DVec2::new(
+            x0 + (y_w - ymin) / (ymax - ymin) * (x1 - x0),
+            y1 - value * (y1 - y0),
+        )
+    };
+    let frame = [(x0, y1), (x1, y1), (x1, y0), (x0, y0), (x0, y1)];
+    for k in 0..4 {
+        let (a, b) = (frame[k], frame[k + 1]);
+        line(
+            &mut plot,
+            DVec2::new(a.0, h as f64 - a.1),
+            DVec2::new(b.0, h as f64 - b.1),
+            [150; 3],
+            1.0,
+        );
+    }
+    // 1/w and v/w share one scale: both over the largest 1/w.
+    let curves: [(&str, [u8; 3], fn(&(f64, f64, f64, f64, f64), f64) -> f64); 4] = [
+        ("v, affine in window coordinates", [200, 60, 60], |s, _| s.1),
+        ("v, correct: (v/w) / (1/w)", [40, 120, 40], |s, _| s.2),
+        ("1/w, over its largest value", [60, 90, 200], |s, m| s.3 / m),
+        ("v/w, over the largest 1/w", [150, 80, 180], |s, m| s.4 / m),
+    ];
+    for (n, (label, colour, value)) in curves.iter().enumerate() {
+        for pair in samples.windows(2) {
+            let p = to_plot(pair[0].0, value(&pair[0], max_inv_w));
+            let q = to_plot(pair[1].0, value(&pair[1], max_inv_w));
+            line(
+                &mut plot,
+                DVec2::new(p.x, h as f64 - p.y),
+                DVec2::new(q.x, h as f64 - q.y),
+                *colour,
+                2.0,
+            );
+        }
+        draw_text(&mut plot, 290, 230 + 12 * n as u32, 1, label, *colour);
+    }
+    draw_text(
+        &mut plot,
+        x0 as u32,
+        h - 30,
+        1,
+        &format!("y_w = {ymin:.1}"),
+        [0; 3],
+    );
+    draw_text(
+        &mut plot,
+        x1 as u32 - 100,
+        h - 30,
+        1,
+        &format!("y_w = {ymax:.1}"),
+        [0; 3],
+    );
+    draw_text(
+        &mut plot,
+        x0 as u32,
+        h - 16,
+        1,
+        "window height along the centre column ->",
+        [0; 3],
+    );
+
+    let title = "slide 22: along one line of pixels, v/w and 1/w are straight, v is not";
+    Ok(Picture::Rgb8(figure(
+        title,
+        &[("the centre column of the tilted quad", &from_pixmap(&plot))],
+    )))
+}
+
+/// `|uv_affine - uv_correct|` (the larger of the two coordinates) at every
+/// pixel of the default quad, as a heat map from black (no error) to
+/// yellow (the largest error).
+pub fn error_heat_map() -> Result<Picture, String> {
+    let quad = Quad::default();
+    let scene = quad.scene();
+    let affine = rational::demo::render(&scene, Mode::Affine).map_err(|e| e.to_string())?;
+    let correct = rational::demo::render(&scene, Mode::Correct).map_err(|e| e.to_string())?;
+    let error =
+        |a: Option<Vec2>, c: Option<Vec2>| a.zip(c).map(|(a, c)| (a - c).abs().max_element());
+    let max = affine
+        .pixels()
+        .iter()
+        .zip(correct.pixels())
+        .filter_map(|(a, c)| error(*a, *c))
+        .fold(0f32, f32::max);
+    let mut heat = Raster::new(quad.width, quad.height, BACKGROUND);
+    for j in 0..quad.height {
+        for i in 0..quad.width {
+            if let Some(e) = error(affine.get(i, j), correct.get(i, j)) {
+                heat.set(i, j, ramp((e / max.max(f32::MIN_POSITIVE)) as f64));
+            }
+        }
+    }
+    let title = format!("|uv affine - uv correct|: black 0, yellow {max:.3} (texture units)");
+    Ok(Picture::Rgb8(figure(
+        &title,
+        &[("error of the affine mode, quad tilted 60 deg", &heat)],
+    )))
+}
+
+/// Black through red to yellow over `[0, 1]`.
+fn ramp(t: f64) -> [u8; 3] {
+    if t < 0.5 {
+        mix([0, 0, 0], [200, 30, 20], t * 2.0)
+    } else {
+        mix([200, 30, 20], [255, 230, 60], t * 2.0 - 1.0)
+    }
+}
