@@ -22,8 +22,7 @@ pub fn along_a_column() -> Result<Picture, String> {
     let pm = scene.clip_from_object().as_dmat4();
     let object = [0, 1, 2].map(|k| scene.positions[k].as_dvec3());
 
-    // (y_w, v affine, v correct, 1/w, v/w) for each covered pixel of the column.
-    let mut samples = Vec::new();
+    let mut samples: Vec<Sample> = Vec::new();
     for j in 0..quad.height {
         let (Some(a), Some(c)) = (affine.get(i, j), correct.get(i, j)) else {
             continue;
@@ -32,7 +31,13 @@ pub fn along_a_column() -> Result<Picture, String> {
         let seen = affine::seen_through(object_from_ndc, object, scene.viewport.ndc(centre))
             .ok_or("the column misses the quad's plane")?;
         let w = (pm * seen.extend(1.0)).w;
-        samples.push((centre.y, a.y as f64, c.y as f64, 1.0 / w, c.y as f64 / w));
+        samples.push(Sample {
+            y_w: centre.y,
+            v_affine: a.y as f64,
+            v_correct: c.y as f64,
+            inv_w: 1.0 / w,
+            v_over_w: c.y as f64 / w,
+        });
     }
     if samples.len() < 2 {
         return Err("the centre column does not cross the quad".into());
@@ -42,8 +47,8 @@ pub fn along_a_column() -> Result<Picture, String> {
     let mut plot = Pixmap::new(w, h).ok_or("plot size")?;
     plot.fill(canvas::tiny_skia::Color::WHITE);
     let (x0, x1, y0, y1) = (50.0, w as f64 - 20.0, 30.0, h as f64 - 40.0);
-    let (ymin, ymax) = (samples[0].0, samples[samples.len() - 1].0);
-    let max_inv_w = samples.iter().map(|s| s.3).fold(0.0, f64::max);
+    let (ymin, ymax) = (samples[0].y_w, samples[samples.len() - 1].y_w);
+    let max_inv_w = samples.iter().map(|s| s.inv_w).fold(0.0, f64::max);
     // Window height along the horizontal axis; each curve scaled to [0, 1].
     let to_plot = |y_w: f64, value: f64| {
         DVec2::new(
@@ -63,16 +68,19 @@ pub fn along_a_column() -> Result<Picture, String> {
         );
     }
     // 1/w and v/w share one scale: both over the largest 1/w.
-    let curves: [(&str, [u8; 3], fn(&(f64, f64, f64, f64, f64), f64) -> f64); 4] = [
-        ("v, affine in window coordinates", [200, 60, 60], |s, _| s.1),
-        ("v, correct: (v/w) / (1/w)", [40, 120, 40], |s, _| s.2),
-        ("1/w, over its largest value", [60, 90, 200], |s, m| s.3 / m),
-        ("v/w, over the largest 1/w", [150, 80, 180], |s, m| s.4 / m),
+    let curves: [Curve; 4] = [
+        ("v, affine in window coordinates", [200, 60, 60], |s| {
+            s.v_affine
+        }),
+        ("v, correct: (v/w) / (1/w)", [40, 120, 40], |s| s.v_correct),
+        ("1/w, over its largest value", [60, 90, 200], |s| s.inv_w),
+        ("v/w, over the largest 1/w", [150, 80, 180], |s| s.v_over_w),
     ];
     for (n, (label, colour, value)) in curves.iter().enumerate() {
+        let scale = if n < 2 { 1.0 } else { max_inv_w };
         for pair in samples.windows(2) {
-            let p = to_plot(pair[0].0, value(&pair[0], max_inv_w));
-            let q = to_plot(pair[1].0, value(&pair[1], max_inv_w));
+            let p = to_plot(pair[0].y_w, value(&pair[0]) / scale);
+            let q = to_plot(pair[1].y_w, value(&pair[1]) / scale);
             line(
                 &mut plot,
                 DVec2::new(p.x, h as f64 - p.y),
@@ -113,6 +121,18 @@ pub fn along_a_column() -> Result<Picture, String> {
         title,
         &[("the centre column of the tilted quad", &from_pixmap(&plot))],
     )))
+}
+
+/// A curve of the plot: its legend, its colour, its value at a sample.
+type Curve = (&'static str, [u8; 3], fn(&Sample) -> f64);
+
+/// One covered pixel of the column.
+struct Sample {
+    y_w: f64,
+    v_affine: f64,
+    v_correct: f64,
+    inv_w: f64,
+    v_over_w: f64,
 }
 
 /// `|uv_affine - uv_correct|` (the larger of the two coordinates) at every
