@@ -18,7 +18,7 @@ pub fn text_width(text: &str, scale: u32) -> u32 {
 pub fn figure(title: &str, panels: &[(&str, &Raster<[u8; 3]>)]) -> image::RgbImage {
     let panel_h = panels.iter().map(|(_, p)| p.height()).max().unwrap_or(0);
     let min_w = panels.iter().map(|(_, p)| p.width()).min().unwrap_or(0);
-    let scale = if min_w >= 256 { 2 } else { 1 };
+    let scale = if min_w >= 384 { 2 } else { 1 };
     let line_h = GLYPH * scale + 4;
     let wrapped: Vec<Vec<String>> = panels
         .iter()
