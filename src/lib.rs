@@ -15,6 +15,7 @@
 //! | [`affine`] | 10-17 | affine functions `v = a x + b y + c`, interpolants, incremental evaluation |
 //! | [`barycentric`] | 12-17 | barycentric coordinates, edge functions, the watertight rasterizer |
 //! | [`rational`] | 18-30 | rational-linear interpolation, `v = (v/w) / (1/w)` |
+//! | [`clipping`] | 24 | clipping in clip space before the divide, varyings carried linearly |
 //!
 //! Run the lecture with `cargo run --release -p ch15`; run the exercises
 //! with `cargo test -p <crate> --features exercise`.
@@ -38,5 +39,6 @@
 pub use affine;
 pub use barycentric;
 pub use canvas;
+pub use clipping;
 pub use rational;
 pub use scenes;

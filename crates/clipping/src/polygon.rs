@@ -1,0 +1,111 @@
+//! Clip-space vertices, the six planes of the view volume, and polygons.
+
+use glam::DVec4;
+
+/// A vertex after the vertex shader: clip coordinates `(x_c, y_c, z_c,
+/// w_c)` and `N` varyings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClipVertex<const N: usize> {
+    /// Clip coordinates.
+    pub clip: DVec4,
+    /// The varying variables.
+    pub varyings: [f32; N],
+}
+
+/// One of the six planes that bound the view volume
+/// `-w <= x <= w`, `-w <= y <= w`, `-w <= z <= w`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Plane {
+    /// `x = -w`.
+    Left,
+    /// `x = w`.
+    Right,
+    /// `y = -w`.
+    Bottom,
+    /// `y = w`.
+    Top,
+    /// `z = -w`: the near plane.
+    Near,
+    /// `z = w`: the far plane.
+    Far,
+}
+
+impl Plane {
+    /// All six, in the order the clipper visits them (near first: after it
+    /// every vertex has `w >= 0`).
+    pub const ALL: [Plane; 6] = [
+        Plane::Near,
+        Plane::Far,
+        Plane::Left,
+        Plane::Right,
+        Plane::Bottom,
+        Plane::Top,
+    ];
+}
+
+/// The most vertices a clipped triangle can have: each of the six planes
+/// adds at most one, `3 + 6`.
+pub const MAX_VERTICES: usize = 9;
+
+/// A convex polygon of at most [`MAX_VERTICES`] clip-space vertices, kept
+/// in a fixed array so that clipping never allocates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Polygon<const N: usize> {
+    vertices: [ClipVertex<N>; MAX_VERTICES],
+    len: usize,
+}
+
+impl<const N: usize> Polygon<N> {
+    /// The polygon with no vertices.
+    pub fn empty() -> Self {
+        let zero = ClipVertex {
+            clip: DVec4::ZERO,
+            varyings: [0.0; N],
+        };
+        Polygon {
+            vertices: [zero; MAX_VERTICES],
+            len: 0,
+        }
+    }
+
+    /// A triangle.
+    pub fn triangle(t: [ClipVertex<N>; 3]) -> Self {
+        let mut p = Self::empty();
+        for v in t {
+            p.push(v);
+        }
+        p
+    }
+
+    /// Appends a vertex; beyond [`MAX_VERTICES`] it is dropped (a convex
+    /// polygon clipped by one plane gains at most one vertex, so a
+    /// triangle never gets there).
+    pub fn push(&mut self, v: ClipVertex<N>) {
+        if self.len < MAX_VERTICES {
+            self.vertices[self.len] = v;
+            self.len += 1;
+        }
+    }
+
+    /// The vertices, in order around the polygon.
+    pub fn vertices(&self) -> &[ClipVertex<N>] {
+        &self.vertices[..self.len]
+    }
+
+    /// The number of vertices.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether it has no vertices.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The fan of triangles `(v0, v_k, v_{k+1})` that covers the convex
+    /// polygon: `len - 2` triangles, none for fewer than three vertices.
+    pub fn fan(&self) -> impl Iterator<Item = [ClipVertex<N>; 3]> + '_ {
+        let v = self.vertices();
+        (1..v.len().saturating_sub(1)).map(move |k| [v[0], v[k], v[k + 1]])
+    }
+}
