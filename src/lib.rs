@@ -16,6 +16,7 @@
 //! | [`barycentric`] | 12-17 | barycentric coordinates, edge functions, the watertight rasterizer |
 //! | [`rational`] | 18-30 | rational-linear interpolation, `v = (v/w) / (1/w)` |
 //! | [`clipping`] | 24 | clipping in clip space before the divide, varyings carried linearly |
+//! | [`pipeline`] | 24-30 | the stages assembled: shaders, clipping, divide, viewport, rasterizer, interpolation, depth test |
 //!
 //! Run the lecture with `cargo run --release -p ch15`; run the exercises
 //! with `cargo test -p <crate> --features exercise`.
@@ -40,5 +41,6 @@ pub use affine;
 pub use barycentric;
 pub use canvas;
 pub use clipping;
+pub use pipeline;
 pub use rational;
 pub use scenes;

@@ -104,3 +104,8 @@ fn check(render: Render, name: &str) {
 fn the_clipped_floor_is_the_ray_plane_intersection() {
     check(clipping::demo::render, "clipping");
 }
+
+#[test]
+fn the_pipelines_floor_is_the_ray_plane_intersection() {
+    check(pipeline::demo::render, "pipeline");
+}

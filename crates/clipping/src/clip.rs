@@ -34,9 +34,7 @@ pub fn intersect<const N: usize>(
     let t = da / (da - db);
     ClipVertex {
         clip: a.clip + t * (b.clip - a.clip),
-        varyings: std::array::from_fn(|j| {
-            (a.varyings[j] as f64 + t * (b.varyings[j] - a.varyings[j]) as f64) as f32
-        }),
+        varyings: std::array::from_fn(|j| a.varyings[j] + t * (b.varyings[j] - a.varyings[j])),
     }
 }
 

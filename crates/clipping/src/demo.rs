@@ -25,7 +25,7 @@ pub fn clip_triangles(scene: &Scene) -> impl Iterator<Item = [ClipVertex<2>; 3]>
     scene.triangles.iter().map(move |tri| {
         tri.map(|k| ClipVertex {
             clip: pm * scene.positions[k].as_dvec3().extend(1.0),
-            varyings: scene.tex_coords[k].to_array(),
+            varyings: scene.tex_coords[k].as_dvec2().to_array(),
         })
     })
 }
@@ -71,8 +71,8 @@ pub fn divided_before_clipping(scene: &Scene) -> UvBuffer {
             let l = f.weights;
             let blend = |g: &dyn Fn(usize) -> f64| l[0] * g(0) + l[1] * g(1) + l[2] * g(2);
             let q = blend(&|k| inv_w[k]);
-            let u = blend(&|k| t[k].varyings[0] as f64 * inv_w[k]) / q;
-            let v = blend(&|k| t[k].varyings[1] as f64 * inv_w[k]) / q;
+            let u = blend(&|k| t[k].varyings[0] * inv_w[k]) / q;
+            let v = blend(&|k| t[k].varyings[1] * inv_w[k]) / q;
             buffer.set(f.i, f.j, Some(Vec2::new(u as f32, v as f32)));
         });
     }

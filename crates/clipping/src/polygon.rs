@@ -3,13 +3,14 @@
 use glam::DVec4;
 
 /// A vertex after the vertex shader: clip coordinates `(x_c, y_c, z_c,
-/// w_c)` and `N` varyings.
+/// w_c)` and `N` varyings (kept in `f64` through clipping, so that a vertex
+/// made on a plane is not rounded to `f32` before it is interpolated).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ClipVertex<const N: usize> {
     /// Clip coordinates.
     pub clip: DVec4,
     /// The varying variables.
-    pub varyings: [f32; N],
+    pub varyings: [f64; N],
 }
 
 /// One of the six planes that bound the view volume

@@ -48,9 +48,9 @@ fn setup() -> impl Strategy<Value = Setup> {
 }
 
 impl Setup {
-    fn varying(&self, p: DVec3) -> [f32; 2] {
+    fn varying(&self, p: DVec3) -> [f64; 2] {
         self.functions
-            .map(|[a, b, c, d]| (a * p.x + b * p.y + c * p.z + d) as f32)
+            .map(|[a, b, c, d]| a * p.x + b * p.y + c * p.z + d)
     }
     fn triangle(&self) -> [ClipVertex<2>; 3] {
         self.object.map(|p| ClipVertex {
@@ -117,7 +117,7 @@ proptest! {
         let object = h.truncate() / h.w;
         let want = s.varying(object);
         for (got, want) in v.varyings.iter().zip(want) {
-            prop_assert!((got - want).abs() <= 1e-5 * (1.0 + want.abs()), "{got} vs {want}");
+            prop_assert!((got - want).abs() <= 1e-9 * (1.0 + want.abs()), "{got} vs {want}");
         }
     }
 
@@ -151,7 +151,7 @@ proptest! {
             let h = s.pm.inverse() * v.clip;
             let want = s.varying(h.truncate() / h.w);
             for (got, want) in v.varyings.iter().zip(want) {
-                prop_assert!((got - want).abs() <= 1e-4 * (1.0 + want.abs()));
+                prop_assert!((got - want).abs() <= 1e-8 * (1.0 + want.abs()));
             }
         }
         // The fan covers the polygon with len - 2 triangles.
@@ -164,7 +164,7 @@ proptest! {
     fn inside_is_kept_and_outside_is_dropped(x in prop::array::uniform3(-0.9..0.9f64), y in prop::array::uniform3(-0.9..0.9f64), z in prop::array::uniform3(-0.9..0.9f64), w in prop::array::uniform3(0.2..20.0f64), shift in 2.0..5.0f64) {
         let t: [ClipVertex<2>; 3] = std::array::from_fn(|k| ClipVertex {
             clip: DVec4::new(x[k] * w[k], y[k] * w[k], z[k] * w[k], w[k]),
-            varyings: [k as f32, 1.0],
+            varyings: [k as f64, 1.0],
         });
         let kept = clip_triangle(t);
         prop_assert_eq!(kept.vertices(), &t[..]);

@@ -29,7 +29,7 @@ pub fn fill(
     let how = interpolation(mode);
     for &tri in &scene.triangles {
         let projected = scene.project_unclipped(tri)?;
-        let uv = tri.map(|k| scene.tex_coords[k].to_array());
+        let uv = tri.map(|k| scene.tex_coords[k].as_dvec2().to_array());
         let Some(varyings) = TriangleVaryings::new(uv, projected.map(|v| v.clip.w)) else {
             continue; // unreachable once project_unclipped accepted the triangle
         };

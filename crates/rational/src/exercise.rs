@@ -20,8 +20,8 @@ use crate::Internal;
 /// window barycentric weights.
 ///
 /// Hint: `std::array::from_fn(|j| ...)` builds the `[f32; N]`; add up in
-/// `f64` and convert once at the end.
-pub fn noperspective<const N: usize>(weights: [f64; 3], varyings: &[[f32; N]; 3]) -> [f32; N] {
+/// `f64` and convert to `f32` (the fragment shader's precision) once at the end.
+pub fn noperspective<const N: usize>(weights: [f64; 3], varyings: &[[f64; N]; 3]) -> [f32; N] {
     todo!("exercise 1: rational::noperspective in crates/rational/src/exercise.rs")
 }
 
@@ -33,7 +33,7 @@ pub fn noperspective<const N: usize>(weights: [f64; 3], varyings: &[[f32; N]; 3]
 /// Hint: a vertex with `w <= 0` is behind the eye; OpenGL clips it away
 /// before it gets here, so refuse it rather than divide by it. Compute
 /// `1/w` once and multiply.
-pub fn internal<const N: usize>(varying: [f32; N], w: f64) -> Option<Internal<N>> {
+pub fn internal<const N: usize>(varying: [f64; N], w: f64) -> Option<Internal<N>> {
     todo!("exercise 2: rational::internal in crates/rational/src/exercise.rs")
 }
 

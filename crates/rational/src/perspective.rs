@@ -12,10 +12,10 @@ use crate::Internal;
 /// let v = rational::noperspective([0.5, 0.25, 0.25], &[[0.0], [1.0], [2.0]]);
 /// assert_eq!(v, [0.75]);
 /// ```
-pub fn noperspective<const N: usize>(weights: [f64; 3], varyings: &[[f32; N]; 3]) -> [f32; N] {
+pub fn noperspective<const N: usize>(weights: [f64; 3], varyings: &[[f64; N]; 3]) -> [f32; N] {
     let [a, b, c] = varyings;
     let [la, lb, lc] = weights;
-    std::array::from_fn(|j| (la * a[j] as f64 + lb * b[j] as f64 + lc * c[j] as f64) as f32)
+    std::array::from_fn(|j| (la * a[j] + lb * b[j] + lc * c[j]) as f32)
 }
 
 /// Exercise 2 (slide 25): the internal variables OpenGL makes for one
@@ -29,13 +29,13 @@ pub fn noperspective<const N: usize>(weights: [f64; 3], varyings: &[[f32; N]; 3]
 /// assert_eq!((i.v_over_w, i.inv_w), ([0.5, 1.5], 0.25));
 /// assert!(rational::internal([1.0], 0.0).is_none());
 /// ```
-pub fn internal<const N: usize>(varying: [f32; N], w: f64) -> Option<Internal<N>> {
+pub fn internal<const N: usize>(varying: [f64; N], w: f64) -> Option<Internal<N>> {
     if !(w > 0.0 && w.is_finite() && varying.iter().all(|v| v.is_finite())) {
         return None;
     }
     let inv_w = 1.0 / w;
     Some(Internal {
-        v_over_w: varying.map(|v| v as f64 * inv_w),
+        v_over_w: varying.map(|v| v * inv_w),
         inv_w,
     })
 }

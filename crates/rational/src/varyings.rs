@@ -28,7 +28,7 @@ pub enum Interpolation {
 /// pixel costs only the blend and, for `smooth`, one divide per varying.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TriangleVaryings<const N: usize> {
-    varyings: [[f32; N]; 3],
+    varyings: [[f64; N]; 3],
     internal: [Internal<N>; 3],
 }
 
@@ -36,7 +36,7 @@ impl<const N: usize> TriangleVaryings<N> {
     /// The varyings of the three vertices with their clip coordinates
     /// `w`. `None` if a `w` is not positive (the triangle needs clipping)
     /// or an input is not finite.
-    pub fn new(varyings: [[f32; N]; 3], w: [f64; 3]) -> Option<Self> {
+    pub fn new(varyings: [[f64; N]; 3], w: [f64; 3]) -> Option<Self> {
         let internal = [
             internal(varyings[0], w[0])?,
             internal(varyings[1], w[1])?,

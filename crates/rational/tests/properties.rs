@@ -90,9 +90,9 @@ impl Setup {
 
 /// The internal variables of a vertex, made here rather than by
 /// `internal`, so that the tests of `smooth` judge `smooth` alone.
-fn by_hand<const N: usize>(v: [f32; N], w: f64) -> Internal<N> {
+fn by_hand<const N: usize>(v: [f64; N], w: f64) -> Internal<N> {
     Internal {
-        v_over_w: v.map(|x| x as f64 / w),
+        v_over_w: v.map(|x| x / w),
         inv_w: 1.0 / w,
     }
 }
@@ -130,7 +130,7 @@ proptest! {
         let pixel = s.at(l);
         let window = s.window();
         let lambda = barycentric_2d(window, pixel).expect("not degenerate on screen");
-        let vertices = [0, 1, 2].map(|k| by_hand([s.values[k]], s.w()[k]));
+        let vertices = [0, 1, 2].map(|k| by_hand([s.values[k] as f64], s.w()[k]));
         let got = smooth(lambda, &vertices)[0] as f64;
         let want = s.seen(pixel);
         let size = s.values.iter().fold(1f32, |m, v| m.max(v.abs())) as f64;
@@ -147,7 +147,7 @@ proptest! {
         let pts = [s.at(la), s.at(lb), s.at(lc)];
         prop_assume!(sine_of_smallest_angle(pts) > 0.05 && (pts[1] - pts[0]).length() > 1.0);
         let probe = ld[0] * pts[0] + ld[1] * pts[1] + ld[2] * pts[2];
-        let at = |p: DVec2| internal([s.seen(p) as f32], s.w_at(p)).unwrap();
+        let at = |p: DVec2| internal([s.seen(p)], s.w_at(p)).unwrap();
         let known = pts.map(at);
         let f_v = interpolant_2d(pts, known.map(|i| i.v_over_w[0])).unwrap();
         let f_inv = interpolant_2d(pts, known.map(|i| i.inv_w)).unwrap();
@@ -161,7 +161,7 @@ proptest! {
     /// When every vertex has the same `w`, the two modes agree.
     #[test]
     fn exercise_1_and_3_equal_w_makes_the_modes_agree(
-        v in prop::array::uniform3(prop::array::uniform2(-10.0..10.0f32)), w in 0.1..50.0f64, l in weights(),
+        v in prop::array::uniform3(prop::array::uniform2(-10.0..10.0f64)), w in 0.1..50.0f64, l in weights(),
     ) {
         let a = noperspective(l, &v);
         let b = smooth(l, &v.map(|x| by_hand(x, w)));
@@ -175,7 +175,7 @@ proptest! {
     /// values' range (so a test would catch the modes swapped).
     #[test]
     fn exercise_1_noperspective_is_wrong_when_w_varies(l in weights(), w0 in 0.5..2.0f64) {
-        let v = [[0.0f32], [1.0], [0.0]];
+        let v = [[0.0f64], [1.0], [0.0]];
         let w = [w0, 3.0 * w0, w0];
         let wrong = noperspective(l, &v)[0];
         let right = smooth(l, &[0, 1, 2].map(|k| by_hand(v[k], w[k])))[0];
@@ -190,9 +190,9 @@ proptest! {
 
     /// `w <= 0` (or anything not finite) has no internal variables.
     #[test]
-    fn exercise_2_w_must_be_positive(v in -10.0..10.0f32, w in -10.0..=0.0f64) {
+    fn exercise_2_w_must_be_positive(v in -10.0..10.0f64, w in -10.0..=0.0f64) {
         prop_assert_eq!(internal([v], w), None);
-        prop_assert_eq!(internal([f32::NAN], 1.0), None);
+        prop_assert_eq!(internal([f64::NAN], 1.0), None);
         prop_assert_eq!(internal([v], f64::INFINITY), None);
         prop_assert!(TriangleVaryings::new([[v]; 3], [1.0, w, 1.0]).is_none());
     }
@@ -200,11 +200,11 @@ proptest! {
     /// The internal variables are `v/w` and `1/w`, and the triangle's
     /// varyings hand them to `smooth`.
     #[test]
-    fn exercise_2_internal_variables_are_v_over_w_and_inv_w(v in prop::array::uniform3(-10.0..10.0f32), w in 0.1..50.0f64, l in weights()) {
+    fn exercise_2_internal_variables_are_v_over_w_and_inv_w(v in prop::array::uniform3(-10.0..10.0f64), w in 0.1..50.0f64, l in weights()) {
         let i = internal(v, w).unwrap();
         prop_assert!((i.inv_w * w - 1.0).abs() < 1e-15);
         for (v_over_w, v) in i.v_over_w.iter().zip(v) {
-            prop_assert!((v_over_w * w - v as f64).abs() < 1e-12 * v.abs().max(1.0) as f64);
+            prop_assert!((v_over_w * w - v).abs() < 1e-12 * v.abs().max(1.0));
         }
         let t = TriangleVaryings::new([[v[0]], [v[1]], [v[2]]], [w, 2.0 * w, 3.0 * w]).unwrap();
         let expected = smooth(l, &[by_hand([v[0]], w), by_hand([v[1]], 2.0 * w), by_hand([v[2]], 3.0 * w)]);

@@ -1,0 +1,43 @@
+//! # pipeline: the varying-variable pipeline, assembled (slides 24-30)
+//!
+//! The earlier crates each taught one step; here they run in OpenGL's
+//! order, as one function, [`draw`]:
+//!
+//! | step | slide | where |
+//! | --- | --- | --- |
+//! | vertex shader: clip coordinates and varyings per vertex | 24 | a closure you pass |
+//! | clipping in clip space; new vertices' varyings interpolated linearly there | 24 | [`clipping::clip_triangle`] |
+//! | `v/w` per varying and `1/w` per vertex | 25 | [`rational::TriangleVaryings`] |
+//! | the divide, `x_n = x_c / w_c` | 26 | [`divide`] |
+//! | the viewport: window coordinates place the triangle | 27 | [`scenes::Viewport::window`] |
+//! | per pixel, `z_w`, `v/w` and `1/w` interpolated linearly | 28 | [`barycentric::rasterize`] |
+//! | the z-buffer test on `z_w` ("less", cleared to 1) | 28 | [`Framebuffer`] |
+//! | `v = (v/w) / (1/w)` | 29 | [`rational::smooth`] |
+//! | the fragment shader: varyings to a colour, or discard | 30 | a closure you pass |
+//!
+//! Everything is generic over the number of varyings `N`; nothing is
+//! allocated per pixel; and because every fragment passes the depth test
+//! only when it is nearer than what is already there, the picture does not
+//! depend on the order the triangles are drawn in (when their depths
+//! differ).
+//!
+#![doc = include_str!("../doc/figure.md")]
+//!
+//! ## The figure
+//!
+//! `cargo run -p pipeline -- --scene quad|floor` draws a scene through
+//! [`draw`] with two shaders as short as the slides' ([`demo`]), and walks
+//! the stages: eye space seen from above, with the sides of the view
+//! volume, the triangles (grey) and the part clipping keeps (coloured); the
+//! clipped pieces in normalized device coordinates; the pixels each piece
+//! covers in the window; and the final `noperspective` and `smooth` panels.
+//!
+//! This crate has no exercises of its own: it is the assembly of the
+//! earlier crates' exercises. With their `exercise` features on, it runs
+//! on your functions.
+
+pub mod demo;
+mod stages;
+mod stages_figure;
+
+pub use stages::{Framebuffer, divide, draw};

@@ -1,0 +1,100 @@
+//! The stages of slides 24-30, in the order OpenGL runs them.
+
+use barycentric::{Fragment, rasterize};
+use canvas::Raster;
+use clipping::{ClipVertex, clip_triangle};
+use glam::{DVec3, DVec4};
+use rational::{Interpolation, TriangleVaryings};
+use scenes::Viewport;
+
+/// The frame buffer: a colour per pixel and a depth per pixel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Framebuffer<P> {
+    /// The colour buffer.
+    pub color: Raster<P>,
+    /// The z-buffer of window depths `z_w`, cleared to 1 (the far plane).
+    pub depth: Raster<f64>,
+}
+
+impl<P: Copy> Framebuffer<P> {
+    /// A frame buffer cleared to `clear` and depth 1.
+    pub fn new(viewport: Viewport, clear: P) -> Self {
+        Framebuffer {
+            color: Raster::new(viewport.width, viewport.height, clear),
+            depth: Raster::new(viewport.width, viewport.height, 1.0),
+        }
+    }
+}
+
+/// The divide (slide 26): `(x_n, y_n, z_n) = (x_c, y_c, z_c) / w_c`.
+/// `None` unless `w_c > 0`: after clipping that holds everywhere but at
+/// the eye itself.
+pub fn divide(clip: DVec4) -> Option<DVec3> {
+    (clip.w > 0.0).then(|| clip.truncate() / clip.w)
+}
+
+/// Draws triangles through the pipeline into `framebuffer`:
+///
+/// 1. `vertex_shader` gives each vertex its clip coordinates and `N`
+///    varyings (once per vertex, shared by the triangles that use it);
+/// 2. each triangle is clipped in clip space ([`clip_triangle`]); a new
+///    vertex gets its varyings by linear interpolation there;
+/// 3. each piece (the fan of the clipped polygon) gets its internal
+///    variables `v/w` and `1/w` ([`TriangleVaryings`]);
+/// 4. the divide ([`divide`]) and the viewport give window coordinates;
+/// 5. the rasterizer visits each covered pixel with its window weights
+///    and `z_w` ([`rasterize`]);
+/// 6. the depth test: the pixel is drawn only if `z_w` (clamped to the
+///    depth range `[0, 1]`) is less than the z-buffer's value;
+/// 7. the varyings are interpolated (`smooth` or `noperspective`) and the
+///    fragment shader makes the colour, or discards the fragment
+///    (`None`); a colour is written with its depth.
+///
+/// Nothing is allocated per pixel.
+pub fn draw<V, P: Copy, const N: usize>(
+    framebuffer: &mut Framebuffer<P>,
+    interpolation: Interpolation,
+    vertices: &[V],
+    triangles: &[[usize; 3]],
+    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    mut fragment_shader: impl FnMut([f32; N]) -> Option<P>,
+) {
+    let viewport = Viewport {
+        width: framebuffer.color.width(),
+        height: framebuffer.color.height(),
+    };
+    let shaded: Vec<ClipVertex<N>> = vertices.iter().map(vertex_shader).collect();
+    for tri in triangles {
+        let (Some(&a), Some(&b), Some(&c)) =
+            (shaded.get(tri[0]), shaded.get(tri[1]), shaded.get(tri[2]))
+        else {
+            continue; // an index past the end names no vertex
+        };
+        for piece in clip_triangle([a, b, c]).fan() {
+            let (Some(n0), Some(n1), Some(n2)) = (
+                divide(piece[0].clip),
+                divide(piece[1].clip),
+                divide(piece[2].clip),
+            ) else {
+                continue;
+            };
+            let Some(varyings) =
+                TriangleVaryings::new(piece.map(|v| v.varyings), piece.map(|v| v.clip.w))
+            else {
+                continue;
+            };
+            let window = [n0, n1, n2].map(|n| viewport.window(n));
+            rasterize(window, viewport, |f: Fragment| {
+                // Window depth is clamped to the depth range [0, 1], as in OpenGL.
+                let z_w = f.z_w.clamp(0.0, 1.0);
+                if z_w >= framebuffer.depth.get(f.i, f.j) {
+                    return; // the depth test "less" fails
+                }
+                if let Some(colour) = fragment_shader(varyings.at(interpolation, f.weights)) {
+                    framebuffer.color.set(f.i, f.j, colour);
+                    framebuffer.depth.set(f.i, f.j, z_w);
+                }
+            });
+        }
+    }
+}

@@ -1,0 +1,176 @@
+//! Pictures of the stages: where the triangles are before and after
+//! clipping, in NDC, and in the window.
+
+use barycentric::{Fragment, rasterize};
+use canvas::tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
+use canvas::{Raster, from_pixmap, to_pixmap};
+use clipping::clip_triangle;
+use clipping::demo::{clip_triangles, window};
+use glam::{DVec2, DVec4};
+use scenes::Scene;
+
+const PAPER: [u8; 3] = [250, 250, 250];
+const PIECES: [[u8; 3]; 6] = [
+    [141, 211, 199],
+    [190, 186, 218],
+    [251, 128, 114],
+    [128, 177, 211],
+    [253, 180, 98],
+    [179, 222, 105],
+];
+
+/// Three panels of the scene's size: eye space seen from above (`x_e`
+/// across, depth `-z_e` up) with the view volume's sides, the triangles
+/// and the clipped pieces; the pieces in NDC; the pixels each piece covers.
+pub fn stages(scene: &Scene) -> [Raster<[u8; 3]>; 3] {
+    let (w, h) = (scene.viewport.width, scene.viewport.height);
+    let blank = Raster::new(w, h, PAPER);
+    let eye_from_clip = scene.projection.as_dmat4().inverse();
+    let eye_of = |clip: DVec4| {
+        let e = eye_from_clip * clip;
+        e.truncate() / e.w
+    };
+    let eye_from_object = scene.model_view.as_dmat4();
+    let triangles: Vec<_> = clip_triangles(scene).collect();
+
+    // 1. Eye space from above. Scale so the scene's farthest point fits.
+    let reach = scene
+        .positions
+        .iter()
+        .map(|p| eye_from_object.transform_point3(p.as_dvec3()).length())
+        .fold(1.0, f64::max)
+        .min(scenes::FAR as f64);
+    let (pw, ph) = (w as f64, h as f64);
+    let top = |x_e: f64, z_e: f64| {
+        DVec2::new(
+            pw / 2.0 + x_e / reach * pw * 0.45,
+            ph * 0.9 + z_e / reach * ph * 0.85,
+        )
+    };
+    let mut eye = to_pixmap(&blank).expect("panel");
+    let half_x = (scene.projection.x_axis.x as f64).recip(); // tan(fov_x / 2)
+    for side in [-1.0, 1.0] {
+        polyline(
+            &mut eye,
+            &[
+                top(0.0, 0.0),
+                top(side * half_x * reach * 2.0, -reach * 2.0),
+            ],
+            [90, 90, 90],
+            false,
+        );
+    }
+    for t in &triangles {
+        let outline: Vec<DVec2> = t
+            .iter()
+            .map(|v| eye_of(v.clip))
+            .map(|e| top(e.x, e.z))
+            .collect();
+        polyline(&mut eye, &outline, [150, 150, 150], true);
+    }
+    for (n, t) in triangles.iter().enumerate() {
+        let kept = clip_triangle(*t);
+        let outline: Vec<DVec2> = kept
+            .vertices()
+            .iter()
+            .map(|v| eye_of(v.clip))
+            .map(|e| top(e.x, e.z))
+            .collect();
+        fill(&mut eye, &outline, PIECES[n % PIECES.len()]);
+        polyline(&mut eye, &outline, [40, 40, 40], true);
+    }
+    dot(&mut eye, top(0.0, 0.0), [200, 40, 40]);
+
+    // 2. NDC: the square [-1, 1]², each clipped piece in its colour.
+    let square =
+        |x_n: f64, y_n: f64| DVec2::new(pw / 2.0 + x_n * pw * 0.4, ph / 2.0 - y_n * ph * 0.4);
+    let mut ndc = to_pixmap(&blank).expect("panel");
+    let corners = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].map(|(x, y)| square(x, y));
+    polyline(&mut ndc, &corners, [90, 90, 90], true);
+    let mut piece = 0;
+    for t in &triangles {
+        for fan in clip_triangle(*t).fan() {
+            let outline: Vec<DVec2> = fan
+                .iter()
+                .map(|v| v.clip.truncate() / v.clip.w)
+                .map(|n| square(n.x, n.y))
+                .collect();
+            fill(&mut ndc, &outline, PIECES[piece % PIECES.len()]);
+            polyline(&mut ndc, &outline, [40, 40, 40], true);
+            piece += 1;
+        }
+    }
+
+    // 3. The window: which piece the rasterizer gives each pixel.
+    let mut pixels = blank.clone();
+    let mut piece = 0;
+    for t in &triangles {
+        for fan in clip_triangle(*t).fan() {
+            let colour = PIECES[piece % PIECES.len()];
+            rasterize(
+                fan.map(|v| window(scene, v.clip)),
+                scene.viewport,
+                |f: Fragment| {
+                    pixels.set(f.i, f.j, colour);
+                },
+            );
+            piece += 1;
+        }
+    }
+    [from_pixmap(&eye), from_pixmap(&ndc), pixels]
+}
+
+fn paint(rgb: [u8; 3]) -> Paint<'static> {
+    let mut p = Paint::default();
+    p.set_color(Color::from_rgba8(rgb[0], rgb[1], rgb[2], 255));
+    p.anti_alias = true;
+    p
+}
+
+fn path(points: &[DVec2], closed: bool) -> Option<canvas::tiny_skia::Path> {
+    let finite: Vec<_> = points.iter().filter(|p| p.is_finite()).collect();
+    let (first, rest) = finite.split_first()?;
+    let mut b = PathBuilder::new();
+    b.move_to(first.x as f32, first.y as f32);
+    for p in rest {
+        b.line_to(p.x as f32, p.y as f32);
+    }
+    if closed {
+        b.close();
+    }
+    b.finish()
+}
+
+fn polyline(pixmap: &mut Pixmap, points: &[DVec2], rgb: [u8; 3], closed: bool) {
+    if let Some(p) = path(points, closed) {
+        let stroke = Stroke {
+            width: 1.5,
+            ..Stroke::default()
+        };
+        pixmap.stroke_path(&p, &paint(rgb), &stroke, Transform::identity(), None);
+    }
+}
+
+fn fill(pixmap: &mut Pixmap, points: &[DVec2], rgb: [u8; 3]) {
+    if let Some(p) = path(points, true) {
+        pixmap.fill_path(
+            &p,
+            &paint(rgb),
+            FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
+    }
+}
+
+fn dot(pixmap: &mut Pixmap, at: DVec2, rgb: [u8; 3]) {
+    if let Some(c) = PathBuilder::from_circle(at.x as f32, at.y as f32, 4.0) {
+        pixmap.fill_path(
+            &c,
+            &paint(rgb),
+            FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
+    }
+}

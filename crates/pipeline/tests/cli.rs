@@ -1,0 +1,51 @@
+//! The binary as a student runs it.
+
+use scenes::check::{BAD_QUAD_INPUTS, assert_refuses, run, scratch};
+use std::path::Path;
+
+const BIN: &str = env!("CARGO_BIN_EXE_pipeline");
+
+#[test]
+fn bad_input_is_one_line_exit_2_and_no_file() {
+    let quad: Vec<&[&str]> = BAD_QUAD_INPUTS
+        .iter()
+        .copied()
+        .filter(|c| c[0] != "--pitch")
+        .collect();
+    assert_refuses(Path::new(BIN), &quad);
+    let floor: &[&[&str]] = &[
+        &["--scene", "floor", "--tilt", "30"],
+        &["--scene", "floor", "--pitch", "91"],
+        &["--scene", "floor", "--extent", "0"],
+        &["--scene", "skybox"],
+        &["--scene", "floor", "--distance", "2"],
+    ];
+    assert_refuses(Path::new(BIN), floor);
+}
+
+#[test]
+fn both_scenes_write_raw_panels_of_the_panel_size() {
+    let dir = scratch("pipeline-raw");
+    for scene in ["quad", "floor"] {
+        let out = dir.join(format!("{scene}.png"));
+        let args = [
+            "--scene",
+            scene,
+            "--width",
+            "333",
+            "--height",
+            "217",
+            "--panel",
+            "correct",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        assert!(run(Path::new(BIN), &dir, &args).status.success());
+        let img = image::open(&out).unwrap();
+        assert_eq!(
+            (img.width(), img.height(), img.color()),
+            (333, 217, image::ColorType::Rgb8)
+        );
+    }
+    std::fs::remove_dir_all(dir).unwrap();
+}
