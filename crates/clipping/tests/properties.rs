@@ -100,25 +100,33 @@ proptest! {
         prop_assert!((signed_distance(Plane::Top, c) - (w - y * w)).abs() < 1e-12);
     }
 
-    /// Slide 24: the new vertex lies on the plane, and its varyings are the
-    /// object-space affine functions at its object-space position (clip
-    /// space is linear in object space, so linear interpolation there is
-    /// exact).
+    /// Slide 24: a vertex made where an edge crosses a plane lies on the
+    /// plane, and its varyings are the object-space affine functions at its
+    /// object-space position (clip space is linear in object space, so
+    /// linear interpolation there is exact).
     #[test]
-    fn exercise_2_new_vertices_carry_the_right_varyings(s in setup(), plane in prop::sample::select(Plane::ALL.to_vec())) {
+    fn exercise_2_new_vertices_carry_the_right_varyings(s in setup()) {
         let t = s.triangle();
-        let (a, b) = (t[0], t[1]);
-        let (da, db) = (by_hand(plane, a.clip), by_hand(plane, b.clip));
-        prop_assume!(da > 1e-3 && db < -1e-3);
-        let v = intersect(&a, &b, da, db);
-        let scale = a.clip.abs().max_element().max(b.clip.abs().max_element());
-        prop_assert!(by_hand(plane, v.clip).abs() <= 1e-12 * scale);
-        let h = s.pm.inverse() * v.clip;
-        let object = h.truncate() / h.w;
-        let want = s.varying(object);
-        for (got, want) in v.varyings.iter().zip(want) {
-            prop_assert!((got - want).abs() <= 1e-9 * (1.0 + want.abs()), "{got} vs {want}");
+        let mut crossings = 0;
+        for plane in Plane::ALL {
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                let (da, db) = (by_hand(plane, a.clip), by_hand(plane, b.clip));
+                if !(da > 1e-3 && db < -1e-3) {
+                    continue;
+                }
+                crossings += 1;
+                let v = intersect(&a, &b, da, db);
+                let scale = a.clip.abs().max_element().max(b.clip.abs().max_element());
+                prop_assert!(by_hand(plane, v.clip).abs() <= 1e-12 * scale);
+                let h = s.pm.inverse() * v.clip;
+                let want = s.varying(h.truncate() / h.w);
+                for (got, want) in v.varyings.iter().zip(want) {
+                    prop_assert!((got - want).abs() <= 1e-9 * (1.0 + want.abs()), "{got} vs {want}");
+                }
+            }
         }
+        prop_assume!(crossings > 0);
     }
 
     /// One pass keeps the inside part: every vertex out is inside the plane,
