@@ -4,7 +4,11 @@
 //! - `rational_smooth`: the rasterizer with `smooth` interpolation (correct);
 //! - `rational_noperspective`: the same with `noperspective` (affine);
 //! - `tiny_skia_pattern`: tiny-skia's affine pattern fill of the same
-//!   triangles, the outside reference.
+//!   triangles, the outside reference;
+//!
+//! and the `floor` scene at 1024x1024 through the whole pipeline (vertex
+//! shader, clipping, divide, rasterizer, interpolation, fragment shader,
+//! depth test): `pipeline_floor_smooth`, `pipeline_floor_noperspective`.
 //!
 //! Throughput is in covered pixels per second.
 
@@ -13,10 +17,13 @@
 mod tiny_skia_fill;
 
 use canvas::{BACKGROUND, Raster, checker};
+use clipping::ClipVertex;
 use divan::counter::ItemsCount;
 use divan::{Bencher, black_box};
-use scenes::Quad;
+use glam::Vec2;
+use pipeline::{Framebuffer, draw};
 use scenes::comparison::Mode;
+use scenes::{Floor, Quad};
 use tiny_skia::{FillRule, Pixmap, Transform};
 
 const SIZE: u32 = 1024;
@@ -71,6 +78,49 @@ fn tiny_skia_pattern(bencher: Bencher) {
                 target.fill_path(path, paint, FillRule::Winding, Transform::identity(), None);
             }
         });
+}
+
+fn floor(bencher: Bencher, mode: Mode) {
+    let f = Floor {
+        width: SIZE,
+        height: SIZE,
+        ..Floor::default()
+    };
+    let scene = f.scene();
+    let pm = scene.clip_from_object().as_dmat4();
+    let vertices: Vec<_> = scene.positions.iter().zip(&scene.tex_coords).collect();
+    let covered = clipping::demo::render(&scene, Mode::Correct)
+        .unwrap()
+        .pixels()
+        .iter()
+        .filter(|p| p.is_some())
+        .count();
+    let interpolation = rational::demo::interpolation(mode);
+    bencher.counter(ItemsCount::new(covered)).bench_local(|| {
+        let mut fb = Framebuffer::new(scene.viewport, BACKGROUND);
+        draw(
+            &mut fb,
+            interpolation,
+            black_box(&vertices),
+            &scene.triangles,
+            |(p, t)| ClipVertex {
+                clip: pm * p.as_dvec3().extend(1.0),
+                varyings: t.as_dvec2().to_array(),
+            },
+            |uv| Some(checker(Vec2::from_array(uv), f.checks)),
+        );
+        fb
+    });
+}
+
+#[divan::bench]
+fn pipeline_floor_smooth(bencher: Bencher) {
+    floor(bencher, Mode::Correct);
+}
+
+#[divan::bench]
+fn pipeline_floor_noperspective(bencher: Bencher) {
+    floor(bencher, Mode::Affine);
 }
 
 fn main() {

@@ -54,6 +54,22 @@ pub const FIGURES: &[Figure] = &[
         caption: "How wrong the affine mode is, pixel by pixel: zero along the top and bottom edges, where the vertices sit, and largest midway up the quad.",
         draw: scanline::error_heat_map,
     },
+    Figure {
+        file: "08-slide-24-the-floor-clipped-before-the-divide.png",
+        caption: "The floor runs behind the eye. Divided before clipping, its near corners land mirrored and the floor is lost; clipped in clip space first, it reaches the horizon, wrong with noperspective and right with smooth.",
+        draw: || compare_floor("clipping", clipping::demo::comparison, &[]),
+    },
+    Figure {
+        file: "09-slides-24-30-the-pipeline-stage-by-stage.png",
+        caption: "The floor through the whole pipeline: eye space from above with the view volume and what clipping keeps, the clipped pieces in NDC, the pixels each piece covers, and the final panels.",
+        draw: || {
+            compare_floor(
+                "pipeline",
+                pipeline::demo::comparison,
+                &["--scene", "floor"],
+            )
+        },
+    },
 ];
 
 /// Writes every figure under `dir`, printing each path as it is written.
@@ -112,7 +128,17 @@ pub fn write_doc_figures(root: &Path) -> Result<(), String> {
     )?;
     let opengl = compare("rational", rational::demo::comparison, &small)?;
     let alt = "The tilted checkerboard as OpenGL draws it: noperspective (left) and smooth (right)";
-    inline(&opengl, alt, &root.join("crates/rational/doc/figure.md"))
+    inline(&opengl, alt, &root.join("crates/rational/doc/figure.md"))?;
+    let floor = compare_floor("clipping", clipping::demo::comparison, &small)?;
+    let alt = "The floor: divided before clipping (left), clipped with noperspective (middle) and smooth (right)";
+    inline(&floor, alt, &root.join("crates/clipping/doc/figure.md"))?;
+    let stages = compare_floor(
+        "pipeline",
+        pipeline::demo::comparison,
+        &["--scene", "floor", "--width", "200", "--height", "200"],
+    )?;
+    let alt = "The floor through the pipeline, stage by stage";
+    inline(&stages, alt, &root.join("crates/pipeline/doc/figure.md"))
 }
 
 fn inline(picture: &Picture, alt: &str, path: &Path) -> Result<(), String> {
@@ -131,15 +157,37 @@ fn inline(picture: &Picture, alt: &str, path: &Path) -> Result<(), String> {
 
 /// A comparison binary's picture for the command line `args`, exactly as
 /// `cargo run -p <binary> -- <args>` draws it.
-fn compare(
+fn compare(binary: &'static str, comparison: Comparison, args: &[&str]) -> Result<Picture, String> {
+    draw_with(binary, &[SceneName::Quad], comparison, args)
+}
+
+/// [`compare`] for the binaries whose default scene is the floor.
+fn compare_floor(
     binary: &'static str,
-    comparison: fn(&Request) -> Result<Picture, DrawError>,
+    comparison: Comparison,
+    args: &[&str],
+) -> Result<Picture, String> {
+    draw_with(
+        binary,
+        &[SceneName::Floor, SceneName::Quad],
+        comparison,
+        args,
+    )
+}
+
+/// A concept crate's comparison function.
+type Comparison = fn(&Request) -> Result<Picture, DrawError>;
+
+fn draw_with(
+    binary: &'static str,
+    scenes: &'static [SceneName],
+    comparison: Comparison,
     args: &[&str],
 ) -> Result<Picture, String> {
     let offer = Offer {
         binary,
         about: "",
-        scenes: &[SceneName::Quad],
+        scenes,
     };
     let request = parse(&offer, args).map_err(|e| e.to_string())?;
     comparison(&request).map_err(|e| e.to_string())
