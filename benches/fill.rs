@@ -96,8 +96,9 @@ fn floor(bencher: Bencher, mode: Mode) {
         .filter(|p| p.is_some())
         .count();
     let interpolation = rational::demo::interpolation(mode);
+    let mut fb = Framebuffer::new(scene.viewport, BACKGROUND);
     bencher.counter(ItemsCount::new(covered)).bench_local(|| {
-        let mut fb = Framebuffer::new(scene.viewport, BACKGROUND);
+        fb.clear(BACKGROUND);
         draw(
             &mut fb,
             interpolation,
@@ -109,7 +110,6 @@ fn floor(bencher: Bencher, mode: Mode) {
             },
             |uv| Some(checker(Vec2::from_array(uv), f.checks)),
         );
-        fb
     });
 }
 

@@ -60,6 +60,11 @@ impl<P: Copy> Raster<P> {
         &mut self.pixels[start..start + w]
     }
 
+    /// Sets every pixel to `p`.
+    pub fn fill(&mut self, p: P) {
+        self.pixels.fill(p);
+    }
+
     /// Every pixel, row by row from the bottom.
     pub fn pixels(&self) -> &[P] {
         &self.pixels

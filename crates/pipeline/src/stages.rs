@@ -24,6 +24,12 @@ impl<P: Copy> Framebuffer<P> {
             depth: Raster::new(viewport.width, viewport.height, 1.0),
         }
     }
+
+    /// `glClear`: every colour to `clear`, every depth to 1.
+    pub fn clear(&mut self, clear: P) {
+        self.color.fill(clear);
+        self.depth.fill(1.0);
+    }
 }
 
 /// The divide (slide 26): `(x_n, y_n, z_n) = (x_c, y_c, z_c) / w_c`.

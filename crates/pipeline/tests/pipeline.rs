@@ -240,3 +240,16 @@ fn bad_indices_draw_nothing() {
     );
     assert!(fb.color.pixels().iter().all(|&p| p == 0));
 }
+
+/// The divide refuses `w <= 0`: after clipping only the eye itself has
+/// `w = 0`, and nothing there is drawn.
+#[test]
+fn the_divide_needs_positive_w() {
+    assert_eq!(
+        pipeline::divide(DVec4::new(1.0, 2.0, 3.0, 2.0)),
+        Some(glam::DVec3::new(0.5, 1.0, 1.5))
+    );
+    assert_eq!(pipeline::divide(DVec4::new(1.0, 2.0, 3.0, 0.0)), None);
+    assert_eq!(pipeline::divide(DVec4::new(1.0, 2.0, 3.0, -2.0)), None);
+    assert_eq!(pipeline::divide(DVec4::new(1.0, 2.0, 3.0, f64::NAN)), None);
+}
