@@ -11,40 +11,15 @@ fn run(dir: &Path, args: &[&str]) -> std::process::Output {
 
 #[test]
 fn raw_panels_have_exactly_the_panel_size() {
-    let dir = scratch("raw");
-    for (shade, depth) in [
-        ("checker", image::ColorType::Rgb8),
-        ("uv", image::ColorType::Rgb16),
-    ] {
-        let out = dir.join(format!("{shade}.png"));
-        let o = run(
-            &dir,
-            &[
-                "--width",
-                "333",
-                "--height",
-                "217",
-                "--tilt",
-                "35",
-                "--fov",
-                "75",
-                "--panel",
-                "correct",
-                "--shade",
-                shade,
-                "--out",
-                out.to_str().unwrap(),
-            ],
-        );
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        assert_eq!(
-            String::from_utf8_lossy(&o.stdout).trim(),
-            out.to_str().unwrap()
-        );
-        let img = image::open(&out).unwrap();
-        assert_eq!((img.width(), img.height(), img.color()), (333, 217, depth));
-    }
-    std::fs::remove_dir_all(dir).unwrap();
+    let bin = Path::new(BIN);
+    scenes::check::assert_writes_raw_panel(
+        bin,
+        &[
+            "--tilt", "35", "--fov", "75", "--panel", "correct", "--shade", "uv",
+        ],
+        true,
+    );
+    scenes::check::assert_writes_raw_panel(bin, &["--panel", "affine"], false);
 }
 
 #[test]

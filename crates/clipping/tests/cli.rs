@@ -1,6 +1,6 @@
 //! The binary as a student runs it.
 
-use scenes::check::{assert_refuses, run, scratch};
+use scenes::check::{assert_refuses, assert_writes_raw_panel};
 use std::path::Path;
 
 const BIN: &str = env!("CARGO_BIN_EXE_clipping");
@@ -23,28 +23,11 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
 }
 
 #[test]
-fn a_raw_panel_has_exactly_the_panel_size() {
-    let dir = scratch("clipping-raw");
-    let out = dir.join("p.png");
-    let args = [
-        "--width",
-        "333",
-        "--height",
-        "217",
-        "--pitch",
-        "35",
-        "--panel",
-        "correct",
-        "--shade",
-        "uv",
-        "--out",
-        out.to_str().unwrap(),
-    ];
-    assert!(run(Path::new(BIN), &dir, &args).status.success());
-    let img = image::open(&out).unwrap();
-    assert_eq!(
-        (img.width(), img.height(), img.color()),
-        (333, 217, image::ColorType::Rgb16)
+fn raw_panels_have_exactly_the_panel_size() {
+    assert_writes_raw_panel(
+        Path::new(BIN),
+        &["--pitch", "35", "--panel", "correct", "--shade", "uv"],
+        true,
     );
-    std::fs::remove_dir_all(dir).unwrap();
+    assert_writes_raw_panel(Path::new(BIN), &["--panel", "affine"], false);
 }

@@ -1,6 +1,6 @@
 //! The binary as a student runs it.
 
-use scenes::check::{BAD_QUAD_INPUTS, assert_refuses, run, scratch};
+use scenes::check::{BAD_QUAD_INPUTS, assert_refuses, assert_writes_raw_panel};
 use std::path::Path;
 
 const BIN: &str = env!("CARGO_BIN_EXE_pipeline");
@@ -25,27 +25,14 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
 
 #[test]
 fn both_scenes_write_raw_panels_of_the_panel_size() {
-    let dir = scratch("pipeline-raw");
-    for scene in ["quad", "floor"] {
-        let out = dir.join(format!("{scene}.png"));
-        let args = [
-            "--scene",
-            scene,
-            "--width",
-            "333",
-            "--height",
-            "217",
-            "--panel",
-            "correct",
-            "--out",
-            out.to_str().unwrap(),
-        ];
-        assert!(run(Path::new(BIN), &dir, &args).status.success());
-        let img = image::open(&out).unwrap();
-        assert_eq!(
-            (img.width(), img.height(), img.color()),
-            (333, 217, image::ColorType::Rgb8)
-        );
-    }
-    std::fs::remove_dir_all(dir).unwrap();
+    assert_writes_raw_panel(
+        Path::new(BIN),
+        &["--scene", "floor", "--panel", "correct", "--shade", "uv"],
+        true,
+    );
+    assert_writes_raw_panel(
+        Path::new(BIN),
+        &["--scene", "quad", "--panel", "affine"],
+        false,
+    );
 }

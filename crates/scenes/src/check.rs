@@ -152,3 +152,40 @@ pub fn assert_comparison_facts(render: crate::comparison::Render) {
     let err = render(&near.scene(), Mode::Correct).unwrap_err();
     assert!(err.to_string().contains("clipping"), "{err}");
 }
+
+/// Asserts that `binary`, run with `args` plus `--width 333 --height 217`
+/// (an odd size on purpose) and `--out`, writes exactly one PNG of that
+/// size, 16-bit when `sixteen_bit`, 8-bit otherwise, and prints its path.
+pub fn assert_writes_raw_panel(binary: &Path, args: &[&str], sixteen_bit: bool) {
+    let dir = scratch(&format!(
+        "raw-{}",
+        binary.file_name().unwrap_or_default().to_string_lossy()
+    ));
+    let out = dir.join("panel.png");
+    let out_arg = out.to_str().expect("utf-8 path");
+    let mut all = vec!["--width", "333", "--height", "217", "--out", out_arg];
+    all.extend_from_slice(args);
+    let r = run(binary, &dir, &all);
+    assert!(
+        r.status.success(),
+        "{all:?}: {}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    assert_eq!(
+        String::from_utf8_lossy(&r.stdout).trim(),
+        out_arg,
+        "{all:?} must print the path it wrote"
+    );
+    let img = image::open(&out).expect("a PNG");
+    let colour = if sixteen_bit {
+        image::ColorType::Rgb16
+    } else {
+        image::ColorType::Rgb8
+    };
+    assert_eq!(
+        (img.width(), img.height(), img.color()),
+        (333, 217, colour),
+        "{all:?}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
