@@ -17,6 +17,7 @@
 //! | [`rational`] | 18-30 | rational-linear interpolation, `v = (v/w) / (1/w)` |
 //! | [`clipping`] | 24 | clipping in clip space before the divide, varyings carried linearly |
 //! | [`pipeline`] | 24-30 | the stages assembled: shaders, clipping, divide, viewport, rasterizer, interpolation, depth test |
+//! | [`normals`] | 32-33 | normal maps: `n = 2 rgb - 1`, tangent frames, the two conventions |
 //!
 //! Run the lecture with `cargo run --release -p ch15`; run the exercises
 //! with `cargo test -p <crate> --features exercise`.
@@ -41,6 +42,7 @@ pub use affine;
 pub use barycentric;
 pub use canvas;
 pub use clipping;
+pub use normals;
 pub use pipeline;
 pub use rational;
 pub use scenes;

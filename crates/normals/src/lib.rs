@@ -1,0 +1,85 @@
+//! # normals: normal maps (slides 32-33)
+//!
+//! ## A texture that stores directions
+//!
+//! A texel's three channels need not be a colour. In a **normal map** they
+//! are the three coordinates of the surface normal at that point, which the
+//! fragment shader then lights with: fine relief without more triangles.
+//! A unit normal's coordinates lie in `[-1, 1]`, a texel's channels in
+//! `[0, 1]` (bytes `0..=255`), hence the two conversions of slide 33:
+//!
+//! ```text
+//! rgb = n / 2 + 0.5            (encode, then round to the nearest code)
+//! n   = 2 rgb - 1              (decode, then renormalize)
+//! ```
+//!
+//! ([`encode`], [`decode`], at 8 or 16 bits a channel.) Red is `x`
+//! (right), green `y` (up), blue `z` (out of the surface), so a flat map is
+//! the familiar lilac `(128, 128, 255)`.
+//!
+#![doc = include_str!("../doc/figure.md")]
+//!
+//! ## Which frame
+//!
+//! The usual map is written in **tangent space**: `x` along the texture's
+//! `u`, `y` along `v`, `z` along the surface normal. The shader turns a
+//! decoded `n_t` into eye space with the surface's tangent frame,
+//! `n = normalize(n_t.x T + n_t.y B + n_t.z N)` ([`TangentFrame`]), where
+//! `T = ∂p/∂u` and `B = ∂p/∂v` come from a triangle's positions and texture
+//! coordinates ([`tangent_frame`]). Two conventions exist: OpenGL and glTF
+//! store `+y` in green, DirectX stores `-y` ([`flip_green`], its own
+//! inverse). Reading one as the other turns bumps into dents wherever light
+//! comes from above or below.
+//!
+//! ## Precision, beyond the slides
+//!
+//! Rounding each channel to a code moves it by at most half a step, so
+//! `decode(encode(n))` lies within `2 · √3 / (2 · max) · 2 = 2√3 / max` of
+//! `n` (half a step `1/max` per channel in `n`'s units, `√3` of them,
+//! at most doubled by renormalizing): 0.0136 at 8 bits, 5.3e-5 at 16.
+//! Octahedral encoding ([`encode_octahedral`], Cigolle et al. 2014) stores
+//! the same direction in two channels, far more precisely for the same
+//! bits. Measured over 10⁶ directions spread evenly over the sphere
+//! (`cargo run --release -p normals --example encoding_table`):
+//!
+#![doc = include_str!("../doc/table.md")]
+//!
+//! ## The figure
+//!
+//! `cargo run -p normals` draws the `bumps` scene of `SCENES.md` ([`demo`]):
+//! the tilted quad with one bevelled tile a checker square (a map made
+//! from a height field, [`normal_map_from_heights`]; or yours with
+//! `--normal-map FILE.png`, `--convention gl|dx`), lit by one directional
+//! light, with the texture coordinates `noperspective` (wrong) and `smooth`
+//! (correct), and the two mistakes: decoding without `2 rgb - 1`, and the
+//! green channel read the wrong way. `--shade normal` writes the eye-space
+//! normal as `round((n / 2 + 0.5) 255)`.
+//!
+//! ## Exercises
+//!
+//! In `src/exercise.rs`, each with its task and a hint:
+//!
+//! 1. [`encode`]: `rgb = n / 2 + 0.5`, rounded.
+//! 2. [`decode`]: `n = 2 rgb - 1`, renormalized.
+//! 3. [`tangent_frame`]: `T` and `B` from a textured triangle.
+//!
+//! ```text
+//! cargo test -p normals --features exercise
+//! cargo run  -p normals --features exercise
+//! ```
+
+pub mod demo;
+#[cfg_attr(feature = "exercise", path = "exercise.rs")]
+mod encoding;
+mod frame;
+mod maps;
+mod octahedral;
+
+pub use encoding::{decode, encode, tangent_frame};
+pub use frame::{TangentFrame, flip_green};
+pub use maps::{
+    MAX_SIDE, MapError, bevelled_tiles, normal_map_from_heights, read_normal_map, sample_nearest,
+};
+pub use octahedral::{
+    decode_octahedral, encode_octahedral, octahedral_direction, octahedral_point,
+};

@@ -1,0 +1,111 @@
+//! The binary as a student runs it, with normal maps that are missing,
+//! broken, or claim to be enormous.
+
+use scenes::check::{BAD_QUAD_INPUTS, assert_refuses, assert_writes_raw_panel, scratch};
+use std::path::Path;
+
+const BIN: &str = env!("CARGO_BIN_EXE_normals");
+
+/// CRC-32 (the PNG chunk checksum), bit by bit.
+fn crc32(bytes: &[u8]) -> u32 {
+    let mut crc = 0xffff_ffffu32;
+    for &b in bytes {
+        crc ^= b as u32;
+        for _ in 0..8 {
+            crc = if crc & 1 == 1 {
+                (crc >> 1) ^ 0xedb8_8320
+            } else {
+                crc >> 1
+            };
+        }
+    }
+    !crc
+}
+
+/// A PNG whose header claims `width × height` pixels (and holds none).
+fn claimed_png(width: u32, height: u32) -> Vec<u8> {
+    let mut ihdr = b"IHDR".to_vec();
+    ihdr.extend(width.to_be_bytes());
+    ihdr.extend(height.to_be_bytes());
+    ihdr.extend([8, 2, 0, 0, 0]); // 8-bit RGB
+    let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
+    png.extend(13u32.to_be_bytes());
+    png.extend(&ihdr);
+    png.extend(crc32(&ihdr).to_be_bytes());
+    png
+}
+
+#[test]
+fn bad_input_is_one_line_exit_2_and_no_file() {
+    let dir = scratch("normals-maps");
+    let huge = dir.join("huge.png");
+    std::fs::write(&huge, claimed_png(100_000, 100_000)).unwrap();
+    let text = dir.join("text.png");
+    std::fs::write(&text, "not an image").unwrap();
+    let (huge, text) = (huge.to_str().unwrap(), text.to_str().unwrap());
+    let missing = dir.join("missing.png");
+    let missing = missing.to_str().unwrap();
+    let quad: Vec<&[&str]> = BAD_QUAD_INPUTS
+        .iter()
+        .copied()
+        .filter(|c| c[0] != "--shade")
+        .collect();
+    assert_refuses(Path::new(BIN), &quad);
+    let maps: &[&[&str]] = &[
+        &["--normal-map", huge],
+        &["--normal-map", text],
+        &["--normal-map", missing],
+        &["--normal-map", dir.to_str().unwrap()],
+        &["--convention", "opengl"],
+        &["--shade", "shiny"],
+        &["--cubemap", "sky"],
+    ];
+    assert_refuses(Path::new(BIN), maps);
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn raw_panels_have_exactly_the_panel_size() {
+    assert_writes_raw_panel(
+        Path::new(BIN),
+        &[
+            "--panel",
+            "correct",
+            "--shade",
+            "normal",
+            "--convention",
+            "dx",
+        ],
+        false,
+    );
+    assert_writes_raw_panel(
+        Path::new(BIN),
+        &["--panel", "affine", "--shade", "uv"],
+        true,
+    );
+    assert_writes_raw_panel(Path::new(BIN), &["--panel", "correct"], false);
+}
+
+#[test]
+fn a_users_normal_map_is_read() {
+    let dir = scratch("normals-user-map");
+    let path = dir.join("map.png");
+    image::RgbImage::from_fn(16, 16, |x, _| {
+        image::Rgb([if x < 8 { 60 } else { 196 }, 128, 230])
+    })
+    .save(&path)
+    .unwrap();
+    assert_writes_raw_panel(
+        Path::new(BIN),
+        &[
+            "--normal-map",
+            path.to_str().unwrap(),
+            "--panel",
+            "correct",
+            "--shade",
+            "normal",
+        ],
+        false,
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}

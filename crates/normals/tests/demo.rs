@@ -1,0 +1,116 @@
+//! The `bumps` scene: `--shade normal` as SCENES.md defines it, for both
+//! conventions, held against a computation that takes the texture
+//! coordinates from `rational` and the frame from the tilt alone.
+
+use canvas::Raster;
+use glam::{DVec3, Vec2};
+use normals::demo::{Decoding, Mode, normal_colour, render};
+use normals::{bevelled_tiles, decode, sample_nearest};
+use scenes::Quad;
+use scenes::cli::Convention;
+
+/// SCENES.md's normal at texture coordinates `uv` for a quad tilted by
+/// `tilt`: `n_t = 2 c - 1` (green negated for DirectX maps), then
+/// `normalize(n_t.x T + n_t.y B + n_t.z N)` with `T = (1, 0, 0)`,
+/// `B = (0, cos, -sin)`, `N = (0, sin, cos)` (`rotation_x(-tilt)`).
+fn reference(map: &Raster<[u8; 3]>, uv: Vec2, tilt_deg: f32, dx: bool) -> [u8; 3] {
+    let c = sample_nearest(map, uv).map(|c| 2.0 * c as f64 / 255.0 - 1.0);
+    let (x, y, z) = (c[0], if dx { -c[1] } else { c[1] }, c[2]);
+    let (s, co) = (tilt_deg as f64).to_radians().sin_cos();
+    let n = DVec3::new(x, y * co + z * s, -y * s + z * co).normalize();
+    normal_colour(n)
+}
+
+#[test]
+fn the_normal_panel_is_scenes_mds_for_either_convention() {
+    let gl_map = bevelled_tiles(8, 16);
+    // The same map as a DirectX map: green stores -y.
+    let dx_map = gl_map.map(|[r, g, b]| [r, 255 - g, b]);
+    for (w, h, tilt_deg, fov_deg) in [
+        (512, 512, 60.0, 60.0),
+        (333, 217, -35.0, 75.0),
+        (200, 300, 80.0, 30.0),
+    ] {
+        let quad = Quad {
+            width: w,
+            height: h,
+            tilt_deg,
+            fov_deg,
+            ..Quad::default()
+        };
+        let uv = rational::demo::render(&quad.scene(), Mode::Correct).unwrap();
+        for (map, convention) in [(&gl_map, Convention::Gl), (&dx_map, Convention::Dx)] {
+            let panel = render(&quad, map, convention, Decoding::Right, Mode::Correct).unwrap();
+            let mut covered = 0;
+            for j in 0..h {
+                for i in 0..w {
+                    match (panel.get(i, j), uv.get(i, j)) {
+                        (Some((n, _)), Some(t)) => {
+                            covered += 1;
+                            let want = reference(map, t, tilt_deg, convention == Convention::Dx);
+                            assert_eq!(
+                                normal_colour(n),
+                                want,
+                                "{quad:?} {convention:?} at ({i}, {j})"
+                            );
+                        }
+                        (None, None) => {}
+                        _ => panic!("{quad:?}: coverage differs from rational's at ({i}, {j})"),
+                    }
+                }
+            }
+            assert!(covered > 1000);
+        }
+        // The two maps are the same relief: the same normal image.
+        let image = |map, convention| {
+            render(&quad, map, convention, Decoding::Right, Mode::Correct)
+                .unwrap()
+                .map(|p| p.map(|(n, _)| normal_colour(n)))
+        };
+        let (a, b) = (
+            image(&gl_map, Convention::Gl),
+            image(&dx_map, Convention::Dx),
+        );
+        let differ = a
+            .pixels()
+            .iter()
+            .zip(b.pixels())
+            .filter(|(x, y)| x != y)
+            .count();
+        assert_eq!(
+            differ, 0,
+            "{quad:?}: the DirectX copy of the map gives {differ} other pixels"
+        );
+    }
+}
+
+/// The two mistakes change the picture, and a flat map lights the quad evenly.
+#[test]
+fn the_mistakes_show() {
+    let quad = Quad {
+        width: 160,
+        height: 160,
+        ..Quad::default()
+    };
+    let map = bevelled_tiles(quad.checks, 16);
+    let normal = |d: Decoding| render(&quad, &map, Convention::Gl, d, Mode::Correct).unwrap();
+    let right = normal(Decoding::Right);
+    for mistake in [Decoding::Without2cMinus1, Decoding::GreenFlipped] {
+        let wrong = normal(mistake);
+        let differ = right
+            .pixels()
+            .iter()
+            .zip(wrong.pixels())
+            .filter(|(a, b)| a != b)
+            .count();
+        assert!(differ > 500, "{mistake:?} changed only {differ} pixels");
+    }
+    let flat = Raster::new(4, 4, [128u8, 128, 255]);
+    let panel = render(&quad, &flat, Convention::Gl, Decoding::Right, Mode::Correct).unwrap();
+    let n0 = decode([128, 128, 255], 255).unwrap();
+    let frame = normals::demo::quad_frame(&quad);
+    let expected = frame.to_frame(n0).unwrap();
+    for (n, _) in panel.pixels().iter().flatten() {
+        assert!((*n - expected).length() < 1e-12);
+    }
+}
