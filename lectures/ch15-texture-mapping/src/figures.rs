@@ -70,6 +70,16 @@ pub const FIGURES: &[Figure] = &[
             )
         },
     },
+    Figure {
+        file: "10-slides-32-33-a-normal-map.png",
+        caption: "A normal map is a texture whose texels are directions: rgb = n / 2 + 0.5, so the flat tops of these bevelled tiles are lilac (128, 128, 255) and each bevel takes the colour of its slope. Beside it, the eye-space normal of the tilted quad, --shade normal.",
+        draw: plots::normal_map,
+    },
+    Figure {
+        file: "11-slides-32-33-the-lit-relief-and-two-mistakes.png",
+        caption: "The normal-mapped quad lit by one light: noperspective (wrong) and smooth (correct) texture coordinates, and the two mistakes: decoding without 2 rgb - 1, and the green channel read in the wrong convention, which turns bumps into dents.",
+        draw: || compare_bumps(&[]),
+    },
 ];
 
 /// Writes every figure under `dir`, printing each path as it is written.
@@ -138,7 +148,10 @@ pub fn write_doc_figures(root: &Path) -> Result<(), String> {
         &["--scene", "floor", "--width", "200", "--height", "200"],
     )?;
     let alt = "The floor through the pipeline, stage by stage";
-    inline(&stages, alt, &root.join("crates/pipeline/doc/figure.md"))
+    inline(&stages, alt, &root.join("crates/pipeline/doc/figure.md"))?;
+    let bumps = compare_bumps(&["--width", "200", "--height", "200"])?;
+    let alt = "The normal-mapped quad, lit: noperspective, smooth, and the two mistakes";
+    inline(&bumps, alt, &root.join("crates/normals/doc/figure.md"))
 }
 
 fn inline(picture: &Picture, alt: &str, path: &Path) -> Result<(), String> {
@@ -157,14 +170,18 @@ fn inline(picture: &Picture, alt: &str, path: &Path) -> Result<(), String> {
 
 /// A comparison binary's picture for the command line `args`, exactly as
 /// `cargo run -p <binary> -- <args>` draws it.
-fn compare(binary: &'static str, comparison: Comparison, args: &[&str]) -> Result<Picture, String> {
+fn compare(
+    binary: &'static str,
+    comparison: Comparison<DrawError>,
+    args: &[&str],
+) -> Result<Picture, String> {
     draw_with(binary, &[SceneName::Quad], comparison, args)
 }
 
 /// [`compare`] for the binaries whose default scene is the floor.
 fn compare_floor(
     binary: &'static str,
-    comparison: Comparison,
+    comparison: Comparison<DrawError>,
     args: &[&str],
 ) -> Result<Picture, String> {
     draw_with(
@@ -175,13 +192,23 @@ fn compare_floor(
     )
 }
 
-/// A concept crate's comparison function.
-type Comparison = fn(&Request) -> Result<Picture, DrawError>;
+/// [`compare`] for the `bumps` scene.
+fn compare_bumps(args: &[&str]) -> Result<Picture, String> {
+    draw_with(
+        "normals",
+        &[SceneName::Bumps],
+        normals::demo::comparison,
+        args,
+    )
+}
 
-fn draw_with(
+/// A concept crate's comparison function.
+type Comparison<E> = fn(&Request) -> Result<Picture, E>;
+
+fn draw_with<E: std::fmt::Display>(
     binary: &'static str,
     scenes: &'static [SceneName],
-    comparison: Comparison,
+    comparison: Comparison<E>,
     args: &[&str],
 ) -> Result<Picture, String> {
     let offer = Offer {

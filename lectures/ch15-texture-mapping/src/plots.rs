@@ -130,3 +130,27 @@ fn outline(pixmap: &mut Pixmap) {
         line(pixmap, TRIANGLE[k], TRIANGLE[(k + 1) % 3], [0, 0, 0], 2.0);
     }
 }
+
+/// Slides 32-33: the procedural normal map of the `bumps` scene as the
+/// image it is, beside the eye-space normals of the tilted quad.
+pub fn normal_map() -> Result<Picture, String> {
+    let quad = scenes::Quad::default();
+    let map = normals::bevelled_tiles(quad.checks, normals::demo::TILE_TEXELS);
+    let eye = normals::demo::render(
+        &quad,
+        &map,
+        scenes::cli::Convention::Gl,
+        normals::demo::Decoding::Right,
+        scenes::comparison::Mode::Correct,
+    )
+    .map_err(|e| e.to_string())?
+    .map(|p| p.map_or(canvas::BACKGROUND, |(n, _)| normals::demo::normal_colour(n)));
+    let title = "slides 32-33: a texture of directions, rgb = n / 2 + 0.5";
+    Ok(Picture::Rgb8(figure(
+        title,
+        &[
+            ("the normal map (tangent space, OpenGL convention)", &map),
+            ("the quad's eye-space normals, --shade normal", &eye),
+        ],
+    )))
+}
