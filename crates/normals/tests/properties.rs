@@ -103,6 +103,20 @@ proptest! {
         prop_assert!(u.gradient().dot(f.t) > 0.0);
     }
 
+    /// Tangent space to the frame's space and back is the identity.
+    #[test]
+    fn exercise_3_tangent_space_round_trip(
+        p in prop::array::uniform3((-5.0..5.0f64, -5.0..5.0f64, -5.0..5.0f64)),
+        uv in prop::array::uniform3((0.0..1.0f64, 0.0..1.0f64)), n_t in unit(),
+    ) {
+        let p = p.map(|(x, y, z)| DVec3::new(x, y, z));
+        let uv = uv.map(|(u, v)| DVec2::new(u, v));
+        let Some(f) = tangent_frame(p, uv) else { return Ok(()) };
+        prop_assume!(f.t.is_finite() && f.b.is_finite());
+        let back = f.to_tangent(f.to_frame(n_t).unwrap());
+        prop_assert!((back - n_t).length() < 1e-9, "{n_t} -> {back}");
+    }
+
     /// Octahedral encoding, within its measured bound (the table of the
     /// front page, plus 10%): 1.04° at 8 + 8 bits, 0.065° at 12 + 12,
     /// 0.0041° at 16 + 16.
