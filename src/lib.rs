@@ -18,6 +18,7 @@
 //! | [`clipping`] | 24 | clipping in clip space before the divide, varyings carried linearly |
 //! | [`pipeline`] | 24-30 | the stages assembled: shaders, clipping, divide, viewport, rasterizer, interpolation, depth test |
 //! | [`normals`] | 32-33 | normal maps: `n = 2 rgb - 1`, tangent frames, the two conventions |
+//! | [`cubemap`] | 37-39 | cube maps looked up with a direction, `textureCube` |
 //!
 //! Run the lecture with `cargo run --release -p ch15`; run the exercises
 //! with `cargo test -p <crate> --features exercise`.
@@ -42,6 +43,7 @@ pub use affine;
 pub use barycentric;
 pub use canvas;
 pub use clipping;
+pub use cubemap;
 pub use normals;
 pub use pipeline;
 pub use rational;

@@ -1,0 +1,128 @@
+//! The `skybox` scene: the eye at the centre of the cube `[-1, 1]³`,
+//! each fragment coloured by the cube map in the direction of its
+//! object-space position `p`, the varying.
+
+use crate::CubeMap;
+use canvas::{BACKGROUND, Picture, Raster};
+use clipping::ClipVertex;
+use glam::{DMat4, DVec3};
+use pipeline::{Framebuffer, draw};
+use scenes::cli::{Panel, Request, SceneRequest};
+pub use scenes::comparison::Mode;
+use scenes::{Skybox, Viewport, perspective};
+use std::fmt;
+
+/// The side of the procedural cube map's faces.
+pub const PROCEDURAL_SIZE: u32 = 256;
+
+/// The cube `[-1, 1]³`: its eight corners and its twelve triangles, two a face.
+pub fn cube() -> ([DVec3; 8], [[usize; 3]; 12]) {
+    let corners = std::array::from_fn(|k| {
+        let bit = |b: usize| if k >> b & 1 == 1 { 1.0 } else { -1.0 };
+        DVec3::new(bit(0), bit(1), bit(2))
+    });
+    // Corner k has x = bit 0, y = bit 1, z = bit 2.
+    let faces = [
+        [1, 3, 7, 5],
+        [0, 4, 6, 2],
+        [2, 6, 7, 3],
+        [0, 1, 5, 4],
+        [4, 5, 7, 6],
+        [0, 2, 3, 1],
+    ];
+    let mut triangles = [[0; 3]; 12];
+    for (k, [a, b, c, d]) in faces.into_iter().enumerate() {
+        triangles[2 * k] = [a, b, c];
+        triangles[2 * k + 1] = [a, c, d];
+    }
+    (corners, triangles)
+}
+
+/// `P V`: eye at the origin, `V = rotation_x(pitch) · rotation_y(yaw)`.
+pub fn clip_from_world(sky: &Skybox) -> DMat4 {
+    let vp = Viewport {
+        width: sky.width,
+        height: sky.height,
+    };
+    (perspective(sky.fov_deg, vp.aspect()) * sky.view()).as_dmat4()
+}
+
+/// What the eye sees looking around inside `map`: the cube through the
+/// pipeline, `p` interpolated as `mode` says, `textureCube(map, p)` per
+/// fragment (nearest); background where nothing is drawn.
+pub fn render(sky: &Skybox, map: &CubeMap, mode: Mode) -> Raster<[u8; 3]> {
+    let (corners, triangles) = cube();
+    let pv = clip_from_world(sky);
+    let mut fb = Framebuffer::new(
+        Viewport {
+            width: sky.width,
+            height: sky.height,
+        },
+        BACKGROUND,
+    );
+    draw(
+        &mut fb,
+        rational::demo::interpolation(mode),
+        &corners,
+        &triangles,
+        |&p| ClipVertex {
+            clip: pv * p.extend(1.0),
+            varyings: p.to_array(),
+        },
+        |p| map.sample_nearest(DVec3::from_array(p.map(f64::from))),
+    );
+    fb.color
+}
+
+/// Why the skybox could not be drawn.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SkyboxError(pub String);
+
+impl fmt::Display for SkyboxError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for SkyboxError {}
+
+/// The cube map a request names (`--cubemap DIR`, or `DIR` naming a
+/// horizontal-cross PNG), or the procedural one.
+pub fn map_for(path: Option<&std::path::Path>) -> Result<CubeMap, crate::CubeMapError> {
+    match path {
+        None => Ok(CubeMap::procedural(PROCEDURAL_SIZE)),
+        Some(p) if p.is_file() => CubeMap::from_cross(&crate::read_image(p)?),
+        Some(p) => CubeMap::read_folder(p),
+    }
+}
+
+/// The picture a request asks for: a raw panel, or the labelled figure.
+pub fn comparison(request: &Request) -> Result<Picture, SkyboxError> {
+    let SceneRequest::Skybox(sky, path) = &request.scene else {
+        return Err(SkyboxError(
+            "this binary draws only the skybox scene".into(),
+        ));
+    };
+    let map = map_for(path.as_deref()).map_err(|e| SkyboxError(e.to_string()))?;
+    Ok(match request.panel {
+        Panel::Affine => Picture::from(&render(sky, &map, Mode::Affine)),
+        Panel::Correct => Picture::from(&render(sky, &map, Mode::Correct)),
+        Panel::Both => {
+            let (a, c) = (
+                render(sky, &map, Mode::Affine),
+                render(sky, &map, Mode::Correct),
+            );
+            let title = format!(
+                "skybox: yaw {} deg, pitch {} deg, fov {} deg",
+                sky.yaw_deg, sky.pitch_deg, sky.fov_deg
+            );
+            Picture::Rgb8(canvas::figure(
+                &title,
+                &[
+                    ("direction noperspective (wrong)", &a),
+                    ("direction smooth (correct)", &c),
+                ],
+            ))
+        }
+    })
+}

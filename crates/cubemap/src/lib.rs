@@ -1,0 +1,56 @@
+//! # cubemap: cube maps (slides 37-39)
+//!
+//! ## Six textures around the scene
+//!
+//! The environment far from an object (sky, room, horizon) can be stored
+//! as six square textures on the faces of a large cube around it: a
+//! **cube map**. Each texel is the colour seen along one direction, so a
+//! cube map is looked up not with texture coordinates but with a
+//! *direction*: GLSL's `textureCube(sampler, r)` (a `samplerCube`).
+//!
+//! ## The lookup
+//!
+//! The direction's largest coordinate in magnitude, the *major axis*,
+//! picks the face ([`face`]); dividing the other two by it projects `r`
+//! onto that face at distance 1, where OpenGL's table turns them into
+//! `(s, t)` in `[0, 1]²` ([`face_coordinates`]), and `(s, t)` picks a texel
+//! as for any 2D texture, with row 0 at the top of the face's file. The
+//! lookup is the same for `r` and `k r` (`k > 0`): only the direction
+//! matters. [`direction`] goes back from a face point to its direction;
+//! bilinear filtering that crosses an edge fetches its missing texels from
+//! the neighbouring face ([`CubeMap::sample_bilinear`]).
+//!
+#![doc = include_str!("../doc/figure.md")]
+//!
+//! ## The figure
+//!
+//! `cargo run -p cubemap` draws the `skybox` scene of `SCENES.md`
+//! ([`demo`]): the eye at the centre of the cube `[-1, 1]³` (drawn as 12
+//! triangles, clipped, since most of the cube is behind the eye), the
+//! varying being each vertex's position `p`, and each fragment the cube
+//! map at direction `p`. With `p` interpolated `smooth`, every pixel shows
+//! the direction of its own ray; `noperspective` bends the cube's straight
+//! edges and checks. `--cubemap DIR` takes six faces (`px.png` ...
+//! `nz.png`), `--cubemap FILE.png` a horizontal cross.
+//!
+//! ## Exercises
+//!
+//! In `src/exercise.rs`, each with its task and a hint:
+//!
+//! 1. [`face`]: the major axis and its side, with the tie rule.
+//! 2. [`face_coordinates`]: OpenGL's table.
+//!
+//! ```text
+//! cargo test -p cubemap --features exercise
+//! cargo run  -p cubemap --features exercise
+//! ```
+
+pub mod demo;
+mod face;
+#[cfg_attr(feature = "exercise", path = "exercise.rs")]
+mod lookup;
+mod map;
+
+pub use face::Face;
+pub use lookup::{face, face_coordinates};
+pub use map::{CubeMap, CubeMapError, MAX_FACE, direction, read_image};

@@ -1,0 +1,268 @@
+//! A cube map: six square faces, looked up with a direction.
+
+use crate::{Face, face, face_coordinates};
+use canvas::tiny_skia::{Color, Pixmap};
+use glam::DVec3;
+use image::RgbImage;
+use std::fmt;
+use std::path::Path;
+
+/// The largest face side read from files, in pixels.
+pub const MAX_FACE: u32 = 4096;
+
+/// Six square faces of one size, in [`Face::ALL`]'s order. Texel `(i, j)`
+/// of a face is column `i` and row `j` *from the top* of its file (faces
+/// are uploaded unflipped, as OpenGL cube-map programs do).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CubeMap {
+    size: u32,
+    faces: Vec<RgbImage>,
+}
+
+/// Why a cube map could not be read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CubeMapError(pub String);
+
+impl fmt::Display for CubeMapError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for CubeMapError {}
+
+/// The direction through the point `(s, t)` of `face` (the inverse of
+/// [`face_coordinates`]): with `sc = 2 s - 1` and `tc = 2 t - 1`, the
+/// table solved for `r` with `|ma| = 1`. Works for `(s, t)` outside
+/// `[0, 1]²` too, pointing past the face's edge.
+pub fn direction(face: Face, s: f64, t: f64) -> DVec3 {
+    let (sc, tc) = (2.0 * s - 1.0, 2.0 * t - 1.0);
+    match face {
+        Face::PosX => DVec3::new(1.0, -tc, -sc),
+        Face::NegX => DVec3::new(-1.0, -tc, sc),
+        Face::PosY => DVec3::new(sc, 1.0, tc),
+        Face::NegY => DVec3::new(sc, -1.0, -tc),
+        Face::PosZ => DVec3::new(sc, -tc, 1.0),
+        Face::NegZ => DVec3::new(-sc, -tc, -1.0),
+    }
+}
+
+impl CubeMap {
+    /// A cube map from six square faces of one size, in [`Face::ALL`]'s order.
+    pub fn new(faces: [RgbImage; 6]) -> Result<Self, CubeMapError> {
+        let size = faces[0].width();
+        for (f, img) in Face::ALL.iter().zip(&faces) {
+            if img.width() != img.height() || img.width() != size || size == 0 {
+                return Err(CubeMapError(format!(
+                    "face {} is {}x{}; all six must be square and {size}x{size}",
+                    f.file_name(),
+                    img.width(),
+                    img.height()
+                )));
+            }
+        }
+        Ok(CubeMap {
+            size,
+            faces: faces.to_vec(),
+        })
+    }
+
+    /// The side of a face, in texels.
+    pub fn size(&self) -> u32 {
+        self.size
+    }
+
+    /// One face's image.
+    pub fn face_image(&self, f: Face) -> &RgbImage {
+        &self.faces[f.index()]
+    }
+
+    /// The texel `(i, j)` of a face (`j` from the top), clamped to the face.
+    pub fn texel(&self, f: Face, i: i64, j: i64) -> [u8; 3] {
+        let clamp = |k: i64| k.clamp(0, self.size as i64 - 1) as u32;
+        self.faces[f.index()].get_pixel(clamp(i), clamp(j)).0
+    }
+
+    /// `textureCube` with nearest sampling (`SCENES.md`): the face of `r`,
+    /// its `(s, t)`, texel `i = floor(s size)`, `j = floor(t size)`,
+    /// clamped. `None` for a zero or non-finite direction.
+    pub fn sample_nearest(&self, r: DVec3) -> Option<[u8; 3]> {
+        let f = face(r)?;
+        let (s, t) = face_coordinates(f, r);
+        let n = self.size as f64;
+        Some(self.texel(f, (s * n).floor() as i64, (t * n).floor() as i64))
+    }
+
+    /// `textureCube` with bilinear filtering, seamless across face edges
+    /// (as `GL_TEXTURE_CUBE_MAP_SEAMLESS`): the four texel centres around
+    /// `(s, t)` are blended by their distances, and a centre that falls
+    /// off the face is fetched from the face its direction points at.
+    pub fn sample_bilinear(&self, r: DVec3) -> Option<[u8; 3]> {
+        let f = face(r)?;
+        let (s, t) = face_coordinates(f, r);
+        let n = self.size as f64;
+        let (x, y) = (s * n - 0.5, t * n - 0.5);
+        let (i0, j0) = (x.floor(), y.floor());
+        let (fx, fy) = (x - i0, y - j0);
+        let fetch = |i: f64, j: f64| -> [f64; 3] {
+            let inside = (0.0..n).contains(&i) && (0.0..n).contains(&j);
+            let texel = if inside {
+                self.texel(f, i as i64, j as i64)
+            } else {
+                // Off the face: the neighbour face's texel in that direction.
+                let d = direction(f, (i + 0.5) / n, (j + 0.5) / n);
+                self.sample_nearest(d).unwrap_or([0; 3])
+            };
+            texel.map(f64::from)
+        };
+        let (a, b, c, d) = (
+            fetch(i0, j0),
+            fetch(i0 + 1.0, j0),
+            fetch(i0, j0 + 1.0),
+            fetch(i0 + 1.0, j0 + 1.0),
+        );
+        Some([0, 1, 2].map(|k| {
+            let top = a[k] + fx * (b[k] - a[k]);
+            let bottom = c[k] + fx * (d[k] - c[k]);
+            (top + fy * (bottom - top)).round() as u8
+        }))
+    }
+
+    /// The procedural cube map: each face tinted its own colour, checkered
+    /// 4 x 4, and labelled `+X` ... `-Z` upright, so orientation shows.
+    pub fn procedural(size: u32) -> Self {
+        let tints: [[u8; 3]; 6] = [
+            [220, 90, 80],
+            [90, 200, 200],
+            [110, 200, 90],
+            [200, 110, 200],
+            [90, 120, 220],
+            [220, 200, 90],
+        ];
+        let faces = Face::ALL.map(|f| {
+            let tint = tints[f.index()];
+            let mut img = RgbImage::from_fn(size, size, |i, j| {
+                let k = (i * 4 / size.max(1)) + (j * 4 / size.max(1));
+                let shade = if k.is_multiple_of(2) { 1.0 } else { 0.7 };
+                image::Rgb(tint.map(|c| (c as f64 * shade) as u8))
+            });
+            let scale = (size / 64).max(1);
+            let mut pix = Pixmap::new(size, size).expect("face size");
+            pix.fill(Color::TRANSPARENT);
+            let w = canvas::text_width(f.label(), scale);
+            canvas::draw_text(
+                &mut pix,
+                (size.saturating_sub(w)) / 2,
+                (size.saturating_sub(8 * scale)) / 2,
+                scale,
+                f.label(),
+                [20, 20, 20],
+            );
+            for (k, p) in pix.pixels().iter().enumerate() {
+                if p.alpha() > 0 {
+                    img.put_pixel(k as u32 % size, k as u32 / size, image::Rgb([20, 20, 20]));
+                }
+            }
+            img
+        });
+        CubeMap {
+            size,
+            faces: faces.to_vec(),
+        }
+    }
+
+    /// The six faces `px.png nx.png py.png ny.png pz.png nz.png` of a folder.
+    pub fn read_folder(dir: &Path) -> Result<Self, CubeMapError> {
+        if !dir.is_dir() {
+            return Err(CubeMapError(format!(
+                "cube map folder {} does not exist",
+                dir.display()
+            )));
+        }
+        let mut faces = Vec::with_capacity(6);
+        for f in Face::ALL {
+            faces.push(read_image(&dir.join(f.file_name()))?);
+        }
+        let faces: [RgbImage; 6] = faces.try_into().expect("six faces");
+        CubeMap::new(faces)
+            .map_err(|e| CubeMapError(format!("cube map {}: {}", dir.display(), e.0)))
+    }
+
+    /// A horizontal cross image, 4 x 3 faces: `-x +z +x -z` in the middle
+    /// row, `+y` above `+z`, `-y` below it.
+    pub fn from_cross(cross: &RgbImage) -> Result<Self, CubeMapError> {
+        let (w, h) = cross.dimensions();
+        if w == 0 || !w.is_multiple_of(4) || !h.is_multiple_of(3) || w / 4 != h / 3 {
+            return Err(CubeMapError(format!(
+                "a horizontal cross is 4 x 3 square faces; this image is {w}x{h}"
+            )));
+        }
+        let size = w / 4;
+        let cell = |cx: u32, cy: u32| {
+            image::imageops::crop_imm(cross, cx * size, cy * size, size, size).to_image()
+        };
+        CubeMap::new([
+            cell(2, 1),
+            cell(0, 1),
+            cell(1, 0),
+            cell(1, 2),
+            cell(1, 1),
+            cell(3, 1),
+        ])
+    }
+
+    /// The faces laid out as a horizontal cross (the inverse of
+    /// [`CubeMap::from_cross`]), the rest of the image `background`.
+    pub fn to_cross(&self, background: [u8; 3]) -> RgbImage {
+        let n = self.size;
+        let mut out = RgbImage::from_pixel(4 * n, 3 * n, image::Rgb(background));
+        let places = [(2, 1), (0, 1), (1, 0), (1, 2), (1, 1), (3, 1)];
+        for (f, (cx, cy)) in Face::ALL.iter().zip(places) {
+            image::imageops::replace(
+                &mut out,
+                self.face_image(*f),
+                (cx * n) as i64,
+                (cy * n) as i64,
+            );
+        }
+        out
+    }
+
+    /// The cube map the function `colour(direction)` describes, sampled at
+    /// every texel centre.
+    pub fn from_directions(size: u32, colour: impl Fn(DVec3) -> [u8; 3]) -> Self {
+        let faces = Face::ALL.map(|f| {
+            RgbImage::from_fn(size, size, |i, j| {
+                let d = direction(
+                    f,
+                    (i as f64 + 0.5) / size as f64,
+                    (j as f64 + 0.5) / size as f64,
+                );
+                image::Rgb(colour(d.normalize()))
+            })
+        });
+        CubeMap {
+            size,
+            faces: faces.to_vec(),
+        }
+    }
+}
+
+/// An 8-bit image from a file, refused before decoding when its header
+/// claims more than [`MAX_FACE`] pixels a side.
+pub fn read_image(path: &Path) -> Result<RgbImage, CubeMapError> {
+    let fail = |why: String| CubeMapError(format!("cannot read {}: {why}", path.display()));
+    let mut reader = image::ImageReader::open(path)
+        .map_err(|e| fail(e.to_string()))?
+        .with_guessed_format()
+        .map_err(|e| fail(e.to_string()))?;
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_FACE * 4);
+    limits.max_image_height = Some(MAX_FACE * 3);
+    limits.max_alloc = Some(512 * 1024 * 1024);
+    reader.limits(limits);
+    Ok(reader
+        .decode()
+        .map_err(|e| fail(e.to_string()))?
+        .into_rgb8())
+}

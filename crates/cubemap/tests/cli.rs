@@ -1,0 +1,92 @@
+//! The binary as a student runs it, with cube maps that are missing,
+//! mismatched or broken.
+
+use scenes::check::{assert_refuses, assert_writes_raw_panel, scratch};
+use std::path::Path;
+
+const BIN: &str = env!("CARGO_BIN_EXE_cubemap");
+
+fn write_faces(dir: &Path, size: impl Fn(usize) -> (u32, u32)) {
+    std::fs::create_dir_all(dir).unwrap();
+    for (k, name) in ["px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png"]
+        .iter()
+        .enumerate()
+    {
+        let (w, h) = size(k);
+        image::RgbImage::from_pixel(w, h, image::Rgb([40 * k as u8, 100, 200]))
+            .save(dir.join(name))
+            .unwrap();
+    }
+}
+
+#[test]
+fn bad_input_is_one_line_exit_2_and_no_file() {
+    let dir = scratch("cubemap-bad");
+    let (uneven, oblong, partial) = (dir.join("uneven"), dir.join("oblong"), dir.join("partial"));
+    write_faces(&uneven, |k| if k == 3 { (8, 8) } else { (16, 16) });
+    write_faces(&oblong, |k| if k == 0 { (16, 12) } else { (16, 16) });
+    write_faces(&partial, |_| (16, 16));
+    std::fs::remove_file(partial.join("nz.png")).unwrap();
+    let corrupt = dir.join("corrupt");
+    write_faces(&corrupt, |_| (16, 16));
+    std::fs::write(corrupt.join("py.png"), b"\x89PNG\r\n\x1a\nnot really").unwrap();
+    let s = |p: &Path| p.to_str().unwrap().to_string();
+    let (a, b, c, d, missing) = (
+        s(&uneven),
+        s(&oblong),
+        s(&partial),
+        s(&corrupt),
+        s(&dir.join("nothing")),
+    );
+    let cases: Vec<Vec<&str>> = vec![
+        vec!["--cubemap", &a],
+        vec!["--cubemap", &b],
+        vec!["--cubemap", &c],
+        vec!["--cubemap", &d],
+        vec!["--cubemap", &missing],
+        vec!["--fov", "180"],
+        vec!["--pitch", "91"],
+        vec!["--yaw", "nan"],
+        vec!["--tilt", "10"],
+        vec!["--shade", "uv"],
+        vec!["--width", "0"],
+    ];
+    let cases: Vec<&[&str]> = cases.iter().map(|c| c.as_slice()).collect();
+    assert_refuses(Path::new(BIN), &cases);
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn raw_panels_and_users_cube_maps() {
+    let dir = scratch("cubemap-user");
+    write_faces(&dir.join("faces"), |_| (16, 16));
+    let cross = dir.join("cross.png");
+    cubemap::CubeMap::procedural(16)
+        .to_cross([0, 0, 0])
+        .save(&cross)
+        .unwrap();
+    assert_writes_raw_panel(Path::new(BIN), &["--panel", "correct"], false);
+    assert_writes_raw_panel(
+        Path::new(BIN),
+        &[
+            "--panel",
+            "affine",
+            "--cubemap",
+            dir.join("faces").to_str().unwrap(),
+        ],
+        false,
+    );
+    assert_writes_raw_panel(
+        Path::new(BIN),
+        &[
+            "--panel",
+            "correct",
+            "--cubemap",
+            cross.to_str().unwrap(),
+            "--yaw",
+            "-30",
+        ],
+        false,
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}

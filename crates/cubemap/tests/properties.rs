@@ -1,0 +1,126 @@
+//! Slides 37-39 as properties. A test's name says which exercise it judges.
+
+use cubemap::{CubeMap, Face, direction, face, face_coordinates};
+use glam::DVec3;
+use proptest::prelude::*;
+
+fn config() -> ProptestConfig {
+    ProptestConfig {
+        cases: 256,
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    }
+}
+
+fn nonzero() -> impl Strategy<Value = DVec3> {
+    (-10.0..10.0f64, -10.0..10.0f64, -10.0..10.0f64)
+        .prop_map(|(x, y, z)| DVec3::new(x, y, z))
+        .prop_filter("non-zero", |v| v.length() > 1e-6)
+}
+
+/// The major axis written out independently: the face whose axis has the
+/// largest dot product with `r`, ties to z then y.
+fn major(r: DVec3) -> Face {
+    let candidates = [
+        (r.z, Face::PosZ),
+        (-r.z, Face::NegZ),
+        (r.y, Face::PosY),
+        (-r.y, Face::NegY),
+        (r.x, Face::PosX),
+        (-r.x, Face::NegX),
+    ];
+    let best = candidates.iter().map(|c| c.0).fold(f64::MIN, f64::max);
+    candidates.iter().find(|c| c.0 == best).unwrap().1
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// Every non-zero direction has exactly one face: the major axis.
+    #[test]
+    fn exercise_1_every_direction_has_one_face(r in nonzero()) {
+        prop_assert_eq!(face(r), Some(major(r)));
+    }
+
+    /// Ties: z wins over x and y, y over x.
+    #[test]
+    fn exercise_1_ties_prefer_z_then_y(a in 0.1..5.0f64, sx in any::<bool>(), sy in any::<bool>(), sz in any::<bool>()) {
+        let sign = |b: bool| if b { 1.0 } else { -1.0 };
+        let (x, y, z) = (sign(sx) * a, sign(sy) * a, sign(sz) * a);
+        prop_assert_eq!(face(DVec3::new(x, y, z)), Some(if sz { Face::PosZ } else { Face::NegZ }));
+        prop_assert_eq!(face(DVec3::new(x, y, 0.5 * z)), Some(if sy { Face::PosY } else { Face::NegY }));
+    }
+
+    /// `(s, t)` lies in `[0, 1]²`, and going back gives the same ray.
+    #[test]
+    fn exercise_2_round_trip_gives_the_same_ray(r in nonzero()) {
+        let f = major(r);
+        let (s, t) = face_coordinates(f, r);
+        prop_assert!((0.0..=1.0).contains(&s) && (0.0..=1.0).contains(&t), "({s}, {t})");
+        let back = direction(f, s, t);
+        prop_assert!((back.normalize() - r.normalize()).length() < 1e-12);
+        prop_assert_eq!(major(back), f);
+    }
+
+    /// Scaling a direction changes nothing.
+    #[test]
+    fn exercise_2_scaling_changes_nothing(r in nonzero(), k in 1e-3..1e3f64) {
+        let f = major(r);
+        let ((s, t), (s2, t2)) = (face_coordinates(f, r), face_coordinates(f, k * r));
+        prop_assert!((s - s2).abs() < 1e-12 && (t - t2).abs() < 1e-12);
+    }
+
+    /// A face's centre is its axis.
+    #[test]
+    fn exercise_2_a_face_centre_is_its_axis(k in 0usize..6) {
+        let f = Face::ALL[k];
+        let axis = direction(f, 0.5, 0.5);
+        prop_assert_eq!(face_coordinates(f, axis), (0.5, 0.5));
+        prop_assert_eq!(major(axis), f);
+        prop_assert_eq!(axis.abs().max_element(), 1.0);
+    }
+}
+
+#[test]
+fn exercise_1_the_zero_vector_has_no_face() {
+    assert_eq!(face(DVec3::ZERO), None);
+    assert_eq!(face(DVec3::new(f64::NAN, 1.0, 0.0)), None);
+    assert_eq!(face(DVec3::new(f64::INFINITY, 1.0, 0.0)), None);
+}
+
+/// Bilinear filtering shows no seam: across every face edge, a smooth
+/// environment (colour a smooth function of direction) sampled just either
+/// side of the edge gives nearly the same colour.
+#[test]
+fn bilinear_filtering_is_seamless() {
+    let smooth = |d: DVec3| {
+        [
+            ((d.x + 1.0) * 127.5) as u8,
+            ((d.y + 1.0) * 127.5) as u8,
+            ((d.z + 1.0) * 127.5) as u8,
+        ]
+    };
+    let map = CubeMap::from_directions(16, smooth);
+    let mut worst = 0;
+    for f in Face::ALL {
+        for k in 0..=20 {
+            let along = k as f64 / 20.0;
+            for (s, t) in [(along, 0.0), (along, 1.0), (0.0, along), (1.0, along)] {
+                let edge = direction(f, s, t);
+                let step = 1e-6 * (direction(f, 0.5, 0.5) - edge);
+                let (a, b) = (
+                    map.sample_bilinear(edge + step).unwrap(),
+                    map.sample_bilinear(edge - step).unwrap(),
+                );
+                worst = worst.max(
+                    (0..3)
+                        .map(|c| (a[c] as i32 - b[c] as i32).abs())
+                        .max()
+                        .unwrap(),
+                );
+            }
+        }
+    }
+    // A texel of this map is 2/16 of a face: 16 levels of colour; a seam would jump by that much.
+    assert!(worst <= 3, "largest jump across a face edge: {worst}");
+}

@@ -1,0 +1,88 @@
+//! The skybox's correct panel is the lookup with the ray through each
+//! pixel centre; a horizontal cross loads into the same faces.
+
+use canvas::BACKGROUND;
+use cubemap::demo::{Mode, render};
+use cubemap::{CubeMap, Face};
+use glam::{DMat3, DVec3};
+use scenes::Skybox;
+
+/// The ray through pixel `(i, j)`, in world space: eye ray `(x_n tan a, y_n
+/// tan, -1)`, turned by `V⁻¹`.
+fn ray(sky: &Skybox, i: u32, j: u32) -> DVec3 {
+    let (w, h) = (sky.width as f64, sky.height as f64);
+    let t = ((sky.fov_deg as f64).to_radians() / 2.0).tan();
+    let eye = DVec3::new(
+        (2.0 * (i as f64 + 0.5) / w - 1.0) * t * w / h,
+        (2.0 * (j as f64 + 0.5) / h - 1.0) * t,
+        -1.0,
+    );
+    let v = DMat3::from_mat4(sky.view().as_dmat4());
+    v.transpose() * eye
+}
+
+#[test]
+fn the_correct_panel_is_the_ray_lookup() {
+    let map = CubeMap::procedural(64);
+    for sky in [
+        Skybox::default(),
+        Skybox {
+            width: 333,
+            height: 217,
+            fov_deg: 120.0,
+            yaw_deg: -75.0,
+            pitch_deg: -40.0,
+        },
+        Skybox {
+            width: 200,
+            height: 300,
+            fov_deg: 40.0,
+            yaw_deg: 200.0,
+            pitch_deg: 85.0,
+        },
+    ] {
+        let panel = render(&sky, &map, Mode::Correct);
+        let (mut differ, mut total) = (0, 0);
+        for j in 0..sky.height {
+            for i in 0..sky.width {
+                total += 1;
+                let got = panel.get(i, j);
+                assert_ne!(
+                    got, BACKGROUND,
+                    "{sky:?}: ({i}, {j}) shows nothing: the cube surrounds the eye"
+                );
+                if got != map.sample_nearest(ray(&sky, i, j)).unwrap() {
+                    differ += 1;
+                }
+            }
+        }
+        // Only where a ray grazes a texel boundary (f32 against f64 rounding).
+        assert!(
+            differ * 1000 <= total,
+            "{sky:?}: {differ} of {total} pixels differ from the ray lookup"
+        );
+        let affine = render(&sky, &map, Mode::Affine);
+        let bent = panel
+            .pixels()
+            .iter()
+            .zip(affine.pixels())
+            .filter(|(a, b)| a != b)
+            .count();
+        assert!(
+            bent * 100 > total,
+            "{sky:?}: noperspective should bend the cube ({bent} pixels differ)"
+        );
+    }
+}
+
+#[test]
+fn a_horizontal_cross_gives_the_same_faces() {
+    let map = CubeMap::procedural(32);
+    let cross = map.to_cross([0, 0, 0]);
+    assert_eq!((cross.width(), cross.height()), (128, 96));
+    let back = CubeMap::from_cross(&cross).unwrap();
+    for f in Face::ALL {
+        assert_eq!(back.face_image(f), map.face_image(f), "{f:?}");
+    }
+    assert!(CubeMap::from_cross(&image::RgbImage::new(100, 96)).is_err());
+}
