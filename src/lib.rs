@@ -19,6 +19,7 @@
 //! | [`pipeline`] | 24-30 | the stages assembled: shaders, clipping, divide, viewport, rasterizer, interpolation, depth test |
 //! | [`normals`] | 32-33 | normal maps: `n = 2 rgb - 1`, tangent frames, the two conventions |
 //! | [`cubemap`] | 37-39 | cube maps looked up with a direction, `textureCube` |
+//! | [`reflection`] | 34-43 | the mirror bounce `B(w) = 2 (w · n) n - w`, refraction, light probes |
 //!
 //! Run the lecture with `cargo run --release -p ch15`; run the exercises
 //! with `cargo test -p <crate> --features exercise`.
@@ -47,4 +48,5 @@ pub use cubemap;
 pub use normals;
 pub use pipeline;
 pub use rational;
+pub use reflection;
 pub use scenes;

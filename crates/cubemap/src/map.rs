@@ -129,7 +129,7 @@ impl CubeMap {
     }
 
     /// The procedural cube map: each face tinted its own colour, checkered
-    /// 4 x 4, and labelled `+X` ... `-Z` upright, so orientation shows.
+    /// 8 x 8, and labelled `+X` ... `-Z` upright, so orientation shows.
     pub fn procedural(size: u32) -> Self {
         let tints: [[u8; 3]; 6] = [
             [220, 90, 80],
@@ -142,7 +142,7 @@ impl CubeMap {
         let faces = Face::ALL.map(|f| {
             let tint = tints[f.index()];
             let mut img = RgbImage::from_fn(size, size, |i, j| {
-                let k = (i * 4 / size.max(1)) + (j * 4 / size.max(1));
+                let k = (i * 8 / size.max(1)) + (j * 8 / size.max(1));
                 let shade = if k.is_multiple_of(2) { 1.0 } else { 0.7 };
                 image::Rgb(tint.map(|c| (c as f64 * shade) as u8))
             });

@@ -1,0 +1,203 @@
+//! The `mirror` scene: the tilted quad as a mirror or as glass in a cube
+//! map's environment, through the pipeline, with the fragment shader of
+//! slide 41; and a sphere, for the lecture's figures.
+
+use crate::{bounce, refract};
+use canvas::{BACKGROUND, Picture, Raster};
+use clipping::ClipVertex;
+use cubemap::CubeMap;
+use glam::{DMat3, DMat4, DVec3, Mat4, Vec3};
+use pipeline::{Framebuffer, draw};
+use scenes::cli::{Material, Panel, Request, SceneRequest};
+pub use scenes::comparison::Mode;
+use scenes::{NeedsClipping, Quad, Viewport, perspective};
+use std::fmt;
+
+/// The direction the fragment shader looks the environment up in, in eye
+/// space, for the unit direction `w` from the surface to the eye and the
+/// unit normal `n`: the bounce `B(w)` for a mirror; for glass, GLSL's
+/// `refract(-w, n, eta)`, or `B(w)` where refraction is impossible.
+pub fn environment_direction(w: DVec3, n: DVec3, material: Material, eta: f64) -> DVec3 {
+    match material {
+        Material::Mirror => bounce(w, n),
+        Material::Glass => refract(-w, n, eta).unwrap_or_else(|| bounce(w, n)),
+    }
+}
+
+/// Slide 42's frame change: shaders compute in eye coordinates, the cube
+/// map is indexed in world coordinates, so a direction goes through the
+/// inverse of the view rotation, `V⁻¹ d`. (In the `mirror` scene eye space
+/// *is* world space, `V = I`, but the step stays in the code.)
+pub fn world_from_eye(view: DMat3, d: DVec3) -> DVec3 {
+    view.transpose() * d
+}
+
+/// The slide-41 fragment shader, whole: `textureCube(env, V⁻¹ d)` with
+/// `d` from [`environment_direction`] at the eye-space position `q`.
+pub fn shade(
+    env: &CubeMap,
+    view: DMat3,
+    q: DVec3,
+    n: DVec3,
+    material: Material,
+    eta: f64,
+) -> Option<[u8; 3]> {
+    let w = (-q).try_normalize()?;
+    env.sample_nearest(world_from_eye(
+        view,
+        environment_direction(w, n.try_normalize()?, material, eta),
+    ))
+}
+
+/// The `mirror` scene: the quad's eye-space position `q` as the varying,
+/// interpolated as `mode` says; the constant normal `n = R (0, 0, 1)`.
+pub fn render(
+    quad: &Quad,
+    env: &CubeMap,
+    material: Material,
+    eta: f64,
+    mode: Mode,
+) -> Result<Raster<[u8; 3]>, NeedsClipping> {
+    let scene = quad.scene();
+    for &tri in &scene.triangles {
+        scene.project_unclipped(tri)?; // the scene is defined only in front of the near plane
+    }
+    let m = scene.model_view.as_dmat4();
+    let pm = scene.clip_from_object().as_dmat4();
+    let n = Mat4::from_rotation_x(-quad.tilt_deg.to_radians())
+        .transform_vector3(Vec3::Z)
+        .as_dvec3();
+    let mut fb = Framebuffer::new(scene.viewport, BACKGROUND);
+    draw(
+        &mut fb,
+        rational::demo::interpolation(mode),
+        &scene.positions,
+        &scene.triangles,
+        |p| {
+            let p = p.as_dvec3().extend(1.0);
+            ClipVertex {
+                clip: pm * p,
+                varyings: (m * p).truncate().to_array(),
+            }
+        },
+        |q| {
+            shade(
+                env,
+                DMat3::IDENTITY,
+                DVec3::from_array(q.map(f64::from)),
+                n,
+                material,
+                eta,
+            )
+        },
+    );
+    Ok(fb.color)
+}
+
+/// A sphere of radius 1 at distance 3, its eye-space position and smooth
+/// per-vertex normal as varyings (6 of them), as mirror or glass.
+pub fn sphere(
+    env: &CubeMap,
+    material: Material,
+    eta: f64,
+    width: u32,
+    height: u32,
+) -> Raster<[u8; 3]> {
+    let (rings, segments) = (32usize, 64usize);
+    let mut vertices = Vec::new();
+    for r in 0..=rings {
+        let theta = std::f64::consts::PI * r as f64 / rings as f64;
+        for s in 0..=segments {
+            let phi = std::f64::consts::TAU * s as f64 / segments as f64;
+            vertices.push(DVec3::new(
+                theta.sin() * phi.cos(),
+                theta.cos(),
+                theta.sin() * phi.sin(),
+            ));
+        }
+    }
+    let mut triangles = Vec::new();
+    let at = |r: usize, s: usize| r * (segments + 1) + s;
+    for r in 0..rings {
+        for s in 0..segments {
+            triangles.push([at(r, s), at(r + 1, s), at(r + 1, s + 1)]);
+            triangles.push([at(r, s), at(r + 1, s + 1), at(r, s + 1)]);
+        }
+    }
+    let vp = Viewport { width, height };
+    let model = DMat4::from_translation(DVec3::new(0.0, 0.0, -3.0));
+    let pm = perspective(40.0, vp.aspect()).as_dmat4() * model;
+    let mut fb = Framebuffer::new(vp, BACKGROUND);
+    draw(
+        &mut fb,
+        rational::Interpolation::Smooth,
+        &vertices,
+        &triangles,
+        |&p| {
+            let q = model.transform_point3(p);
+            ClipVertex {
+                clip: pm * p.extend(1.0),
+                varyings: [q.x, q.y, q.z, p.x, p.y, p.z],
+            }
+        },
+        |v| {
+            let v = v.map(f64::from);
+            shade(
+                env,
+                DMat3::IDENTITY,
+                DVec3::new(v[0], v[1], v[2]),
+                DVec3::new(v[3], v[4], v[5]),
+                material,
+                eta,
+            )
+        },
+    );
+    fb.color
+}
+
+/// Why the mirror scene could not be drawn.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MirrorError(pub String);
+
+impl fmt::Display for MirrorError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for MirrorError {}
+
+/// The picture a request asks for: a raw panel, or the labelled figure.
+pub fn comparison(request: &Request) -> Result<Picture, MirrorError> {
+    let SceneRequest::Mirror(quad, material, eta, path) = &request.scene else {
+        return Err(MirrorError(
+            "this binary draws only the mirror scene".into(),
+        ));
+    };
+    let env = cubemap::demo::map_for(path.as_deref()).map_err(|e| MirrorError(e.to_string()))?;
+    let panel = |mode| {
+        render(quad, &env, *material, *eta as f64, mode).map_err(|e| MirrorError(e.to_string()))
+    };
+    Ok(match request.panel {
+        Panel::Affine => Picture::from(&panel(Mode::Affine)?),
+        Panel::Correct => Picture::from(&panel(Mode::Correct)?),
+        Panel::Both => {
+            let what = match material {
+                Material::Mirror => "a mirror".to_string(),
+                Material::Glass => format!("glass, eta {eta}"),
+            };
+            let title = format!(
+                "the quad as {what}: tilt {} deg, fov {} deg",
+                quad.tilt_deg, quad.fov_deg
+            );
+            let (a, c) = (panel(Mode::Affine)?, panel(Mode::Correct)?);
+            Picture::Rgb8(canvas::figure(
+                &title,
+                &[
+                    ("position noperspective (wrong)", &a),
+                    ("position smooth (correct)", &c),
+                ],
+            ))
+        }
+    })
+}

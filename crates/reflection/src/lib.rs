@@ -1,0 +1,83 @@
+//! # reflection: mirrors, glass and light probes (slides 34-43)
+//!
+//! ## The bounce
+//!
+//! A perfect mirror shows, at each point, what lies in one direction: the
+//! direction to the eye, bounced about the normal. With `w` the unit
+//! vector from the surface towards the eye and `n` the unit normal,
+//!
+//! ```text
+//! B(w) = 2 (w · n) n - w
+//! ```
+//!
+//! ([`bounce`]): the part of `w` along `n` is kept, the part across it
+//! flipped, so `|B(w)| = |w|`, `n · B(w) = n · w` (angle in equals angle
+//! out), and `B(B(w)) = w`. GLSL's built-in `reflect(I, N) = I - 2 (N · I) N`
+//! takes the *incident* direction instead, `I = -w`: `B(w) = reflect(-w, n)`
+//! ([`reflect`]). Glass bends the ray instead, by Snell's law
+//! `sin θ_t = η sin θ_i`; GLSL's `refract(I, N, η)` ([`refract`]) returns
+//! nothing (here `None`) when `η sin θ_i > 1`, total internal reflection.
+//! [`schlick`] is the usual estimate of how much a glass surface reflects.
+//!
+//! ## Environment maps (slides 37-43)
+//!
+//! Looking the bounced direction up in a cube map of the distant
+//! surroundings makes a surface look like a mirror (slide 41's fragment
+//! shader, [`demo::shade`]). The shader works in eye coordinates and the
+//! cube map is indexed in world coordinates, so the direction is turned
+//! back by the view's rotation first (slide 42, [`demo::world_from_eye`]).
+//!
+#![doc = include_str!("../doc/figure.md")]
+//!
+//! ## Light probes (slides 34-36)
+//!
+//! Such an environment can be photographed: a mirrored ball seen from far
+//! away shows the whole sphere of directions on one disk ([`probe`]). The
+//! ball's point with normal `n = (u, v, √(1 - u² - v²))` shows the
+//! direction `B((0, 0, 1))`, so the direction `d` is seen at
+//! `(d_x, d_y) / √(2 (1 + d_z))`. Slide 35 asks how to remove the camera,
+//! which every probe shows at its centre: photograph a second probe from
+//! 90° away and take the directions near each camera (and near each rim)
+//! from the other probe ([`probe::combine`]).
+//!
+//! ## The figure
+//!
+//! `cargo run -p reflection` draws the `mirror` scene ([`demo`]): the quad
+//! of `quad` as a mirror (or `--material glass --eta E`) in the procedural
+//! cube map (or `--cubemap DIR`), its eye-space position interpolated
+//! `noperspective` (wrong) and `smooth` (correct).
+//!
+//! ## Exercises
+//!
+//! In `src/exercise.rs`, each with its task and a hint:
+//!
+//! 1. [`bounce`]: `B(w) = 2 (w · n) n - w`.
+//! 2. [`refract`]: Snell's law, GLSL's way.
+//!
+//! ```text
+//! cargo test -p reflection --features exercise
+//! cargo run  -p reflection --features exercise
+//! ```
+
+#[cfg_attr(feature = "exercise", path = "exercise.rs")]
+mod bounce;
+pub mod demo;
+pub mod probe;
+
+pub use bounce::{bounce, refract};
+
+use glam::DVec3;
+
+/// GLSL's `reflect(I, N) = I - 2 (N · I) N`, for the incident direction
+/// `I`: the same as [`bounce`] of `-I`.
+pub fn reflect(i: DVec3, n: DVec3) -> DVec3 {
+    i - 2.0 * n.dot(i) * n
+}
+
+/// Schlick's approximation of the Fresnel reflectance at the angle with
+/// cosine `cos_theta`: `R0 + (1 - R0) (1 - cos θ)⁵`, with
+/// `R0 = ((1 - η) / (1 + η))²`.
+pub fn schlick(cos_theta: f64, eta: f64) -> f64 {
+    let r0 = ((1.0 - eta) / (1.0 + eta)).powi(2);
+    r0 + (1.0 - r0) * (1.0 - cos_theta).powi(5)
+}

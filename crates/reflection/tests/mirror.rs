@@ -1,0 +1,175 @@
+//! The `mirror` scene's correct panel held against a ray traced here:
+//! the ray through each pixel centre meets the quad at `q`, and the
+//! environment is looked up in the direction SCENES.md names.
+
+use canvas::BACKGROUND;
+use cubemap::CubeMap;
+use glam::DVec3;
+use reflection::demo::{Mode, render};
+use scenes::Quad;
+use scenes::cli::Material;
+
+fn traced(
+    quad: &Quad,
+    env: &CubeMap,
+    material: Material,
+    eta: f64,
+    i: u32,
+    j: u32,
+) -> Option<[u8; 3]> {
+    let (w, h) = (quad.width as f64, quad.height as f64);
+    let t = ((quad.fov_deg as f64).to_radians() / 2.0).tan();
+    let d = DVec3::new(
+        (2.0 * (i as f64 + 0.5) / w - 1.0) * t * w / h,
+        (2.0 * (j as f64 + 0.5) / h - 1.0) * t,
+        -1.0,
+    );
+    let (s, c) = (quad.tilt_deg as f64).to_radians().sin_cos();
+    let (centre, n) = (
+        DVec3::new(0.0, 0.0, -(quad.distance as f64)),
+        DVec3::new(0.0, s, c),
+    );
+    let k = n.dot(centre) / n.dot(d);
+    let q = k * d;
+    let local = q - centre;
+    let (x, y) = (local.x, local.dot(DVec3::new(0.0, c, -s)));
+    if k <= 0.0 || x.abs() > 1.0 || y.abs() > 1.0 {
+        return None;
+    }
+    let w = (-q).normalize();
+    let b = 2.0 * w.dot(n) * n - w;
+    let dir = match material {
+        Material::Mirror => b,
+        Material::Glass => {
+            let i = -w;
+            let cos = n.dot(i);
+            let kk = 1.0 - eta * eta * (1.0 - cos * cos);
+            if kk < 0.0 {
+                b
+            } else {
+                eta * i - (eta * cos + kk.sqrt()) * n
+            }
+        }
+    };
+    env.sample_nearest(dir)
+}
+
+#[test]
+fn the_correct_panel_is_the_traced_ray() {
+    let env = CubeMap::procedural(64);
+    for (quad, material, eta) in [
+        (Quad::default(), Material::Mirror, 0.6667),
+        (
+            Quad {
+                width: 333,
+                height: 217,
+                tilt_deg: -35.0,
+                fov_deg: 75.0,
+                ..Quad::default()
+            },
+            Material::Glass,
+            0.6667,
+        ),
+        (
+            Quad {
+                width: 200,
+                height: 300,
+                tilt_deg: 70.0,
+                fov_deg: 40.0,
+                distance: 2.5,
+                checks: 8,
+            },
+            Material::Glass,
+            1.5,
+        ),
+        (
+            Quad {
+                width: 256,
+                height: 256,
+                tilt_deg: 20.0,
+                ..Quad::default()
+            },
+            Material::Mirror,
+            1.0,
+        ),
+    ] {
+        let panel = render(&quad, &env, material, eta, Mode::Correct).unwrap();
+        let (mut differ, mut covered) = (0, 0);
+        for j in 0..quad.height {
+            for i in 0..quad.width {
+                let got = panel.get(i, j);
+                match traced(&quad, &env, material, eta, i, j) {
+                    Some(want) => {
+                        covered += 1;
+                        if got != want {
+                            differ += 1;
+                        }
+                    }
+                    None if got == BACKGROUND => {}
+                    None => differ += 1,
+                }
+            }
+        }
+        assert!(covered > 1000, "{quad:?}");
+        // Only where a ray grazes a texel boundary or the quad's outline.
+        assert!(
+            differ * 200 <= covered,
+            "{quad:?} {material:?}: {differ} of {covered} pixels differ from the traced ray"
+        );
+    }
+}
+
+/// The affine panel is canonical too: `q` blended with the window
+/// barycentric weights of whichever triangle covers the pixel.
+#[test]
+fn the_affine_panel_blends_q_in_window_coordinates() {
+    let env = CubeMap::procedural(64);
+    let quad = Quad {
+        width: 300,
+        height: 240,
+        tilt_deg: 50.0,
+        fov_deg: 70.0,
+        ..Quad::default()
+    };
+    let scene = quad.scene();
+    let m = scene.model_view.as_dmat4();
+    let (s, c) = (quad.tilt_deg as f64).to_radians().sin_cos();
+    let n = DVec3::new(0.0, s, c);
+    let panel = render(&quad, &env, Material::Mirror, 1.0, Mode::Affine).unwrap();
+    let (mut differ, mut covered) = (0, 0);
+    for j in 0..quad.height {
+        for i in 0..quad.width {
+            let p = glam::DVec2::new(i as f64 + 0.5, j as f64 + 0.5);
+            let mut want = None;
+            for &tri in &scene.triangles {
+                let window = scene
+                    .project_unclipped(tri)
+                    .unwrap()
+                    .map(|v| v.window.truncate());
+                let l = barycentric::barycentric_2d(window, p).unwrap();
+                if l.iter().all(|&x| x >= 0.0) {
+                    let q: DVec3 = (0..3)
+                        .map(|k| l[k] * m.transform_point3(scene.positions[tri[k]].as_dvec3()))
+                        .sum();
+                    let w = (-q).normalize();
+                    want = env.sample_nearest(2.0 * w.dot(n) * n - w);
+                }
+            }
+            match want {
+                Some(want) => {
+                    covered += 1;
+                    if panel.get(i, j) != want {
+                        differ += 1;
+                    }
+                }
+                None if panel.get(i, j) == BACKGROUND => {}
+                None => differ += 1,
+            }
+        }
+    }
+    assert!(covered > 1000);
+    assert!(
+        differ * 200 <= covered,
+        "{differ} of {covered} pixels differ"
+    );
+}
