@@ -54,6 +54,61 @@ fn traced(
     env.sample_nearest(dir)
 }
 
+/// A cube map this crate did not draw: six 37 x 37 faces of scrambled texels.
+fn scrambled() -> CubeMap {
+    let face = |f: u32| {
+        image::RgbImage::from_fn(37, 37, |i, j| {
+            let h = (i.wrapping_mul(2654435761) ^ j.wrapping_mul(40503) ^ f.wrapping_mul(97))
+                .rotate_left(11);
+            image::Rgb([h as u8, (h >> 8) as u8, (h >> 16) as u8])
+        })
+    };
+    CubeMap::new([face(0), face(1), face(2), face(3), face(4), face(5)]).unwrap()
+}
+
+#[test]
+fn the_correct_panel_is_the_traced_ray_in_a_map_not_made_here() {
+    let env = scrambled();
+    for (quad, material, eta) in [
+        (
+            Quad {
+                width: 300,
+                height: 200,
+                tilt_deg: 40.0,
+                ..Quad::default()
+            },
+            Material::Mirror,
+            1.0,
+        ),
+        (
+            Quad {
+                width: 200,
+                height: 300,
+                tilt_deg: -60.0,
+                fov_deg: 90.0,
+                ..Quad::default()
+            },
+            Material::Glass,
+            0.8,
+        ),
+    ] {
+        let panel = render(&quad, &env, material, eta, Mode::Correct).unwrap();
+        let (mut differ, mut covered) = (0, 0);
+        for j in 0..quad.height {
+            for i in 0..quad.width {
+                if let Some(want) = traced(&quad, &env, material, eta, i, j) {
+                    covered += 1;
+                    differ += usize::from(panel.get(i, j) != want);
+                }
+            }
+        }
+        assert!(
+            covered > 1000 && differ * 200 <= covered,
+            "{quad:?}: {differ} of {covered} differ"
+        );
+    }
+}
+
 #[test]
 fn the_correct_panel_is_the_traced_ray() {
     let env = CubeMap::procedural(64);

@@ -80,6 +80,57 @@ pub const FIGURES: &[Figure] = &[
         caption: "The normal-mapped quad lit by one light: noperspective (wrong) and smooth (correct) texture coordinates, and the two mistakes: decoding without 2 rgb - 1, and the green channel read in the wrong convention, which turns bumps into dents.",
         draw: || compare_bumps(&[]),
     },
+    Figure {
+        file: "12-slides-34-36-a-light-probe.png",
+        caption: "A light probe: a mirrored ball photographed from afar shows every direction on one disk, the camera at its centre and what lies behind the ball squeezed into the rim. The cube map made from one probe shows the camera; made from two probes 90 degrees apart, it does not.",
+        draw: plots::light_probe,
+    },
+    Figure {
+        file: "13-slides-37-39-a-cube-map-unfolded.png",
+        caption: "A cube map unfolded as a horizontal cross, each face labelled: -X +Z +X -Z across the middle, +Y above +Z, -Y below.",
+        draw: plots::cube_cross,
+    },
+    Figure {
+        file: "14-slides-37-39-the-skybox.png",
+        caption: "Looking around inside the cube map: the direction varying interpolated noperspective bends the cube's edges; smooth shows each pixel its own ray. (OpenGL's cube-map table is left-handed, so from inside a right-handed scene the labels read mirrored.)",
+        draw: || {
+            draw_with(
+                "cubemap",
+                &[SceneName::Skybox],
+                cubemap::demo::comparison,
+                &[],
+            )
+        },
+    },
+    Figure {
+        file: "15-slides-40-42-the-mirror.png",
+        caption: "The quad as a mirror: each fragment looks the cube map up in the bounced direction B(w) = 2 (w . n) n - w, turned from eye to world coordinates.",
+        draw: || {
+            draw_with(
+                "reflection",
+                &[SceneName::Mirror],
+                reflection::demo::comparison,
+                &[],
+            )
+        },
+    },
+    Figure {
+        file: "16-slide-43-glass.png",
+        caption: "The quad as glass: the direction is refract(-w, n, eta), bent by Snell's law, or B(w) where total internal reflection leaves no refracted ray.",
+        draw: || {
+            draw_with(
+                "reflection",
+                &[SceneName::Mirror],
+                reflection::demo::comparison,
+                &["--material", "glass"],
+            )
+        },
+    },
+    Figure {
+        file: "17-slides-40-43-a-sphere-as-mirror-and-glass.png",
+        caption: "A sphere with smooth per-vertex normals, as a mirror (B(w)) and as glass (eta = 0.6667): the whole environment in one ball, the light probe of slide 34 again.",
+        draw: plots::spheres,
+    },
 ];
 
 /// Writes every figure under `dir`, printing each path as it is written.
@@ -151,7 +202,18 @@ pub fn write_doc_figures(root: &Path) -> Result<(), String> {
     inline(&stages, alt, &root.join("crates/pipeline/doc/figure.md"))?;
     let bumps = compare_bumps(&["--width", "200", "--height", "200"])?;
     let alt = "The normal-mapped quad, lit: noperspective, smooth, and the two mistakes";
-    inline(&bumps, alt, &root.join("crates/normals/doc/figure.md"))
+    inline(&bumps, alt, &root.join("crates/normals/doc/figure.md"))?;
+    let sky = draw_with(
+        "cubemap",
+        &[SceneName::Skybox],
+        cubemap::demo::comparison,
+        &small,
+    )?;
+    let alt = "Looking around inside a cube map: noperspective (left) and smooth (right)";
+    inline(&sky, alt, &root.join("crates/cubemap/doc/figure.md"))?;
+    let mirror = plots::spheres_sized(200)?;
+    let alt = "A sphere as a mirror and as glass in the procedural cube map";
+    inline(&mirror, alt, &root.join("crates/reflection/doc/figure.md"))
 }
 
 fn inline(picture: &Picture, alt: &str, path: &Path) -> Result<(), String> {

@@ -154,3 +154,67 @@ pub fn normal_map() -> Result<Picture, String> {
         ],
     )))
 }
+
+/// Slides 34-36: a probe photographed from the procedural environment
+/// (with the camera showing at its centre), the cube map made from it,
+/// and the cube map made from two probes 90° apart.
+pub fn light_probe() -> Result<Picture, String> {
+    use glam::DMat3;
+    use reflection::probe::{as_raster, combine, cube_from_probe, photograph};
+    let env = cubemap::CubeMap::procedural(128);
+    let (front, side) = (
+        DMat3::IDENTITY,
+        DMat3::from_rotation_y(std::f64::consts::FRAC_PI_2),
+    );
+    let a = photograph(&env, front, 384, 10.0);
+    let b = photograph(&env, side, 384, 10.0);
+    let single = cube_from_probe(&a, front, 96).to_cross([255; 3]);
+    let both = combine((&a, front), (&b, side), 96).to_cross([255; 3]);
+    let raster = |img: &image::RgbImage| as_raster(img);
+    Ok(Picture::Rgb8(figure(
+        "slides 34-36: a light probe, and removing the camera from it",
+        &[
+            (
+                "the probe: a mirrored ball seen from afar (the camera, black, at its centre)",
+                &raster(&a),
+            ),
+            (
+                "the cube map from this probe: the camera shows on +Z",
+                &raster(&single),
+            ),
+            ("from two probes 90 deg apart: no camera", &raster(&both)),
+        ],
+    )))
+}
+
+/// Slides 37-39: the procedural cube map, unfolded.
+pub fn cube_cross() -> Result<Picture, String> {
+    let cross = cubemap::CubeMap::procedural(128).to_cross([255; 3]);
+    Ok(Picture::Rgb8(figure(
+        "slides 37-39: six square faces, one per direction of the axes",
+        &[(
+            "the procedural cube map as a horizontal cross",
+            &reflection::probe::as_raster(&cross),
+        )],
+    )))
+}
+
+/// Slides 40-43: a sphere as mirror and as glass.
+pub fn spheres() -> Result<Picture, String> {
+    spheres_sized(384)
+}
+
+/// [`spheres`] with panels of `size` pixels.
+pub fn spheres_sized(size: u32) -> Result<Picture, String> {
+    use scenes::cli::Material;
+    let env = cubemap::CubeMap::procedural(256);
+    let mirror = reflection::demo::sphere(&env, Material::Mirror, 1.0, size, size);
+    let glass = reflection::demo::sphere(&env, Material::Glass, 0.6667, size, size);
+    Ok(Picture::Rgb8(figure(
+        "slides 40-43: a sphere in the cube map",
+        &[
+            ("mirror: B(w) = 2 (w . n) n - w", &mirror),
+            ("glass: refract(-w, n, 0.6667)", &glass),
+        ],
+    )))
+}
