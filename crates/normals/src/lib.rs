@@ -33,10 +33,11 @@
 //!
 //! ## Precision, beyond the slides
 //!
-//! Rounding each channel to a code moves it by at most half a step, so
-//! `decode(encode(n))` lies within `2 · √3 / (2 · max) · 2 = 2√3 / max` of
-//! `n` (half a step `1/max` per channel in `n`'s units, `√3` of them,
-//! at most doubled by renormalizing): 0.0136 at 8 bits, 5.3e-5 at 16.
+//! Rounding a channel to the nearest code moves it by at most half a
+//! code, which is `1/max` in `n`'s units (a code spans `2/max` of
+//! `[-1, 1]`); three channels together move `n` by at most `√3/max`, and
+//! renormalizing at most doubles that. So `decode(encode(n))` lies within
+//! `2√3 / max` of `n`: 0.0136 at 8 bits, 5.3e-5 at 16.
 //! Octahedral encoding ([`encode_octahedral`], Cigolle et al. 2014) stores
 //! the same direction in two channels, far more precisely for the same
 //! bits. Measured over 10⁶ directions spread evenly over the sphere
