@@ -3,8 +3,10 @@
 //! ```text
 //! cargo run --release -p ch15                  # all figures, under out/ch15/
 //! cargo run --release -p ch15 -- doc-figures   # the figures the README and the docs embed
+//! cargo run -p ch15 -- exercises                # every exercise, its status, and the next one
 //! ```
 
+mod exercises;
 mod figures;
 mod plots;
 mod scanline;
@@ -29,7 +31,12 @@ enum Command {
     Figures,
     /// Rewrite the small figures committed for the README and the crate docs
     DocFigures,
+    /// List every exercise with its status (runs each crate's tests on your files)
+    Exercises,
 }
+
+/// The workspace's root, where the crates' student files are.
+const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
 
 fn main() -> ExitCode {
     let args = match Args::try_parse() {
@@ -52,9 +59,12 @@ fn main() -> ExitCode {
     };
     let result = match args.command.unwrap_or(Command::Figures) {
         Command::Figures => figures::write_all(Path::new("out/ch15")),
-        Command::DocFigures => {
-            figures::write_doc_figures(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../.."))
-        }
+        Command::DocFigures => figures::write_doc_figures(Path::new(ROOT)),
+        Command::Exercises => match exercises::run(Path::new(ROOT)) {
+            Ok(true) => Ok(()),
+            Ok(false) => return ExitCode::from(1), // like a failing test run
+            Err(e) => Err(e),
+        },
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
