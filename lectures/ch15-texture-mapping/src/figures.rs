@@ -13,6 +13,8 @@ pub struct Figure {
     pub file: &'static str,
     /// What a student should see in it.
     pub caption: &'static str,
+    /// The command that makes this figure alone.
+    pub command: &'static str,
     /// Draws it.
     pub draw: fn() -> Result<Picture, String>,
 }
@@ -21,46 +23,55 @@ pub struct Figure {
 pub const FIGURES: &[Figure] = &[
     Figure {
         file: "01-slides-07-09-wrong-and-right.png",
+        command: "cargo run -p affine",
         caption: "The tilted checkerboard with u, v affine in window coordinates (bent) and affine in object coordinates (foreshortened).",
         draw: || compare("affine", affine::demo::comparison, &[]),
     },
     Figure {
         file: "02-slides-07-09-the-varyings-as-colour.png",
+        command: "cargo run -p affine -- --shade uv",
         caption: "The same two panels coloured by (u, v) itself: red grows with u, green with v.",
         draw: || compare("affine", affine::demo::comparison, &["--shade", "uv"]),
     },
     Figure {
         file: "03-slides-11-13-an-affine-function.png",
+        command: "cargo run --release -p ch15 -- figure 03",
         caption: "v = a x + b y + c fixed by its values at three points, over the whole plane; and the three edge functions whose signs say which pixels the triangle covers.",
         draw: plots::affine_function,
     },
     Figure {
         file: "04-slides-12-17-through-the-rasterizer.png",
+        command: "cargo run -p barycentric",
         caption: "The same comparison through the rasterizer: blending with the window barycentric weights (wrong), or with the 3D barycentric coordinates of the point seen through each pixel (correct).",
         draw: || compare("barycentric", barycentric::demo::comparison, &[]),
     },
     Figure {
         file: "05-slide-22-along-one-column.png",
+        command: "cargo run --release -p ch15 -- figure 05",
         caption: "Along the centre column of pixels: v interpolated affinely is a straight line, the correct v a rational curve; v/w and 1/w, the quantities OpenGL interpolates, are straight lines.",
         draw: scanline::along_a_column,
     },
     Figure {
         file: "06-slides-24-30-noperspective-and-smooth.png",
+        command: "cargo run -p rational",
         caption: "As OpenGL draws it: the texture coordinates declared noperspective (wrong) or smooth, v = (v/w) / (1/w) (correct).",
         draw: || compare("rational", rational::demo::comparison, &[]),
     },
     Figure {
         file: "07-slides-24-30-error-of-the-affine-mode.png",
+        command: "cargo run --release -p ch15 -- figure 07",
         caption: "How wrong the affine mode is, pixel by pixel: zero along the top and bottom edges, where the vertices sit, and largest midway up the quad.",
         draw: scanline::error_heat_map,
     },
     Figure {
         file: "08-slide-24-the-floor-clipped-before-the-divide.png",
+        command: "cargo run -p clipping",
         caption: "The floor runs behind the eye. Divided before clipping, its near corners land mirrored and the floor is lost; clipped in clip space first, it reaches the horizon, wrong with noperspective and right with smooth.",
         draw: || compare_floor("clipping", clipping::demo::comparison, &[]),
     },
     Figure {
         file: "09-slides-24-30-the-pipeline-stage-by-stage.png",
+        command: "cargo run -p pipeline -- --scene floor",
         caption: "The floor through the whole pipeline: eye space from above with the view volume and what clipping keeps, the clipped pieces in NDC, the pixels each piece covers, and the final panels.",
         draw: || {
             compare_floor(
@@ -72,26 +83,31 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         file: "10-slides-32-33-a-normal-map.png",
+        command: "cargo run --release -p ch15 -- figure 10",
         caption: "A normal map is a texture whose texels are directions: rgb = n / 2 + 0.5, so the flat tops of these bevelled tiles are lilac (128, 128, 255) and each bevel takes the colour of its slope. Beside it, the eye-space normal of the tilted quad, --shade normal.",
         draw: plots::normal_map,
     },
     Figure {
         file: "11-slides-32-33-the-lit-relief-and-two-mistakes.png",
+        command: "cargo run -p normals",
         caption: "The normal-mapped quad lit by one light: noperspective (wrong) and smooth (correct) texture coordinates, and the two mistakes: decoding without 2 rgb - 1, and the green channel read in the wrong convention, which turns bumps into dents.",
         draw: || compare_bumps(&[]),
     },
     Figure {
         file: "12-slides-34-36-a-light-probe.png",
+        command: "cargo run --release -p ch15 -- figure 12",
         caption: "A light probe: a mirrored ball photographed from afar shows every direction on one disk, the camera at its centre and what lies behind the ball squeezed into the rim. The cube map made from one probe shows the camera; made from two probes 90 degrees apart, it does not.",
         draw: plots::light_probe,
     },
     Figure {
         file: "13-slides-37-39-a-cube-map-unfolded.png",
+        command: "cargo run --release -p ch15 -- figure 13",
         caption: "A cube map unfolded as a horizontal cross, each face labelled: -X +Z +X -Z across the middle, +Y above +Z, -Y below.",
         draw: plots::cube_cross,
     },
     Figure {
         file: "14-slides-37-39-the-skybox.png",
+        command: "cargo run -p cubemap",
         caption: "Looking around inside the cube map: the direction varying interpolated noperspective bends the cube's edges; smooth shows each pixel its own ray. (OpenGL's cube-map table is left-handed, so from inside a right-handed scene the labels read mirrored.)",
         draw: || {
             draw_with(
@@ -104,6 +120,7 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         file: "15-slides-40-42-the-mirror.png",
+        command: "cargo run -p reflection",
         caption: "The quad as a mirror: each fragment looks the cube map up in the bounced direction B(w) = 2 (w . n) n - w, turned from eye to world coordinates.",
         draw: || {
             draw_with(
@@ -116,6 +133,7 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         file: "16-slide-43-glass.png",
+        command: "cargo run -p reflection -- --material glass",
         caption: "The quad as glass: the direction is refract(-w, n, eta), bent by Snell's law, or B(w) where total internal reflection leaves no refracted ray.",
         draw: || {
             draw_with(
@@ -128,6 +146,7 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         file: "17-slides-40-43-a-sphere-as-mirror-and-glass.png",
+        command: "cargo run --release -p ch15 -- figure 17",
         caption: "A sphere with smooth per-vertex normals, as a mirror (B(w)) and as glass (eta = 0.6667): the whole environment in one ball, the light probe of slide 34 again.",
         draw: plots::spheres,
     },
@@ -148,6 +167,44 @@ pub fn write_all(dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
+/// `05-slide-22-along-one-column.png` as `5. Slide 22: along one column`,
+/// `01-slides-07-09-...` as `1. Slides 7-9: ...`.
+fn title(file: &str) -> String {
+    let words: Vec<&str> = file.trim_end_matches(".png").split('-').collect();
+    let number = words[0].trim_start_matches('0');
+    let kind = if words.get(1) == Some(&"slide") {
+        "Slide"
+    } else {
+        "Slides"
+    };
+    let slides: Vec<&str> = words[2..]
+        .iter()
+        .take_while(|w| w.parse::<u32>().is_ok())
+        .map(|w| w.trim_start_matches('0'))
+        .collect();
+    let what = words[2 + slides.len()..].join(" ");
+    format!("{number}. {kind} {}: {what}", slides.join("-"))
+}
+
+/// Writes the figure whose file name starts with `number` (`03`, `3`).
+pub fn write_one(dir: &Path, number: &str) -> Result<(), String> {
+    let wanted = format!("{:0>2}-", number);
+    let figure = FIGURES
+        .iter()
+        .find(|f| f.file.starts_with(&wanted))
+        .ok_or_else(|| {
+            format!(
+                "no figure {number}; they run from 01 to {:02}",
+                FIGURES.len()
+            )
+        })?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let path = dir.join(figure.file);
+    (figure.draw)()?.save(&path).map_err(|e| e.to_string())?;
+    println!("{}", path.display());
+    Ok(())
+}
+
 /// A page that shows the figures in order, each under its caption.
 fn index_html() -> String {
     let mut html = String::from(
@@ -157,9 +214,10 @@ fn index_html() -> String {
     );
     for f in FIGURES {
         html += &format!(
-            "<h2>{}</h2>\n<p>{}</p>\n<img src=\"{}\" alt=\"{}\">\n",
-            f.file.trim_end_matches(".png"),
+            "<h2>{}</h2>\n<p>{}</p>\n<p><code>{}</code></p>\n<img src=\"{}\" alt=\"{}\">\n",
+            title(f.file),
             f.caption,
+            f.command,
             f.file,
             f.caption
         );

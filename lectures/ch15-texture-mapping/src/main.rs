@@ -33,6 +33,11 @@ enum Command {
     DocFigures,
     /// List every exercise with its status (runs each crate's tests on your files)
     Exercises,
+    /// Write one figure, by its number (e.g. `figure 03`)
+    Figure {
+        /// The figure's number, as in out/ch15/NN-....png
+        number: String,
+    },
 }
 
 /// The workspace's root, where the crates' student files are.
@@ -59,6 +64,7 @@ fn main() -> ExitCode {
     };
     let result = match args.command.unwrap_or(Command::Figures) {
         Command::Figures => figures::write_all(Path::new("out/ch15")),
+        Command::Figure { number } => figures::write_one(Path::new("out/ch15"), &number),
         Command::DocFigures => figures::write_doc_figures(Path::new(ROOT)),
         Command::Exercises => match exercises::run(Path::new(ROOT)) {
             Ok(true) => Ok(()),
