@@ -268,7 +268,8 @@ pub fn write<E: fmt::Display>(
     });
     match saved {
         Ok(()) => {
-            println!("{}", request.out.display());
+            use std::io::Write;
+            let _ = writeln!(std::io::stdout(), "{}", request.out.display()); // no panic on a closed pipe
             ExitCode::SUCCESS
         }
         Err(e) => fail(offer.binary, e),

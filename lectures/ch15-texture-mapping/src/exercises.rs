@@ -100,7 +100,7 @@ pub fn status(n: u32, output: &str) -> Status {
 /// whether every exercise passes.
 pub fn run(root: &Path) -> Result<bool, String> {
     let mut next: Option<(String, Exercise)> = None;
-    println!("{:<12} {:<3} {:<24} status", "crate", "#", "function");
+    say!("{:<12} {:<3} {:<24} status", "crate", "#", "function");
     for name in CRATES {
         let student = root.join("crates").join(name).join("src/exercise.rs");
         let text = std::fs::read_to_string(&student)
@@ -137,7 +137,7 @@ pub fn run(root: &Path) -> Result<bool, String> {
                 (Status::Failing, _) => "FAILING",
                 (Status::Passing, _) => "passing",
             };
-            println!("{name:<12} {:<3} {:<24} {shown}", ex.number, ex.function);
+            say!("{name:<12} {:<3} {:<24} {shown}", ex.number, ex.function);
             if st != Status::Passing && next.is_none() {
                 next = Some((name.to_string(), ex));
             }
@@ -145,21 +145,22 @@ pub fn run(root: &Path) -> Result<bool, String> {
     }
     match next {
         Some((name, ex)) => {
-            println!();
-            println!(
+            say!();
+            say!(
                 "next: exercise {} of {name}, `{}` in crates/{name}/src/exercise.rs",
-                ex.number, ex.function
+                ex.number,
+                ex.function
             );
-            println!("      its task and a hint are in its doc comment; check it with");
-            println!(
+            say!("      its task and a hint are in its doc comment; check it with");
+            say!(
                 "      cargo test -p {name} --features exercise exercise_{}",
                 ex.number
             );
             Ok(false)
         }
         None => {
-            println!();
-            println!("every exercise passes: well done");
+            say!();
+            say!("every exercise passes: well done");
             Ok(true)
         }
     }

@@ -9,12 +9,13 @@ use std::path::Path;
 
 /// One figure of the lecture.
 pub struct Figure {
-    /// File name under `out/ch15/`: number, slides, what it shows.
-    pub file: &'static str,
+    /// File name under `out/ch15/`, after its number: slides, what it shows.
+    pub name: &'static str,
     /// What a student should see in it.
     pub caption: &'static str,
-    /// The command that makes this figure alone.
-    pub command: &'static str,
+    /// The comparison binary's command that makes this figure alone, if one
+    /// does (else `ch15 figure NN` does).
+    pub command: Option<&'static str>,
     /// Draws it.
     pub draw: fn() -> Result<Picture, String>,
 }
@@ -22,56 +23,56 @@ pub struct Figure {
 /// Every figure, in slide order.
 pub const FIGURES: &[Figure] = &[
     Figure {
-        file: "01-slides-07-09-wrong-and-right.png",
-        command: "cargo run -p affine",
+        name: "slides-07-09-wrong-and-right.png",
+        command: Some("cargo run -p affine"),
         caption: "The tilted checkerboard with u, v affine in window coordinates (bent) and affine in object coordinates (foreshortened).",
         draw: || compare("affine", affine::demo::comparison, &[]),
     },
     Figure {
-        file: "02-slides-07-09-the-varyings-as-colour.png",
-        command: "cargo run -p affine -- --shade uv",
+        name: "slides-07-09-the-varyings-as-colour.png",
+        command: Some("cargo run -p affine -- --shade uv"),
         caption: "The same two panels coloured by (u, v) itself: red grows with u, green with v.",
         draw: || compare("affine", affine::demo::comparison, &["--shade", "uv"]),
     },
     Figure {
-        file: "03-slides-11-13-an-affine-function.png",
-        command: "cargo run --release -p ch15 -- figure 03",
+        name: "slides-11-13-an-affine-function.png",
+        command: None,
         caption: "v = a x + b y + c fixed by its values at three points, over the whole plane; and the three edge functions whose signs say which pixels the triangle covers.",
         draw: plots::affine_function,
     },
     Figure {
-        file: "04-slides-12-17-through-the-rasterizer.png",
-        command: "cargo run -p barycentric",
+        name: "slides-12-17-through-the-rasterizer.png",
+        command: Some("cargo run -p barycentric"),
         caption: "The same comparison through the rasterizer: blending with the window barycentric weights (wrong), or with the 3D barycentric coordinates of the point seen through each pixel (correct).",
         draw: || compare("barycentric", barycentric::demo::comparison, &[]),
     },
     Figure {
-        file: "05-slide-22-along-one-column.png",
-        command: "cargo run --release -p ch15 -- figure 05",
+        name: "slide-22-along-one-column.png",
+        command: None,
         caption: "Along the centre column of pixels: v interpolated affinely is a straight line, the correct v a rational curve; v/w and 1/w, the quantities OpenGL interpolates, are straight lines.",
         draw: scanline::along_a_column,
     },
     Figure {
-        file: "06-slides-24-30-noperspective-and-smooth.png",
-        command: "cargo run -p rational",
+        name: "slides-24-30-noperspective-and-smooth.png",
+        command: Some("cargo run -p rational"),
         caption: "As OpenGL draws it: the texture coordinates declared noperspective (wrong) or smooth, v = (v/w) / (1/w) (correct).",
         draw: || compare("rational", rational::demo::comparison, &[]),
     },
     Figure {
-        file: "07-slides-24-30-error-of-the-affine-mode.png",
-        command: "cargo run --release -p ch15 -- figure 07",
+        name: "slides-24-30-error-of-the-affine-mode.png",
+        command: None,
         caption: "How wrong the affine mode is, pixel by pixel: zero along the top and bottom edges, where the vertices sit, and largest midway up the quad.",
         draw: scanline::error_heat_map,
     },
     Figure {
-        file: "08-slide-24-the-floor-clipped-before-the-divide.png",
-        command: "cargo run -p clipping",
+        name: "slide-24-the-floor-clipped-before-the-divide.png",
+        command: Some("cargo run -p clipping"),
         caption: "The floor runs behind the eye. Divided before clipping, its near corners land mirrored and the floor is lost; clipped in clip space first, it reaches the horizon, wrong with noperspective and right with smooth.",
         draw: || compare_floor("clipping", clipping::demo::comparison, &[]),
     },
     Figure {
-        file: "09-slides-24-30-the-pipeline-stage-by-stage.png",
-        command: "cargo run -p pipeline -- --scene floor",
+        name: "slides-24-30-the-pipeline-stage-by-stage.png",
+        command: Some("cargo run -p pipeline -- --scene floor"),
         caption: "The floor through the whole pipeline: eye space from above with the view volume and what clipping keeps, the clipped pieces in NDC, the pixels each piece covers, and the final panels.",
         draw: || {
             compare_floor(
@@ -82,32 +83,32 @@ pub const FIGURES: &[Figure] = &[
         },
     },
     Figure {
-        file: "10-slides-32-33-a-normal-map.png",
-        command: "cargo run --release -p ch15 -- figure 10",
+        name: "slides-32-33-a-normal-map.png",
+        command: None,
         caption: "A normal map is a texture whose texels are directions: rgb = n / 2 + 0.5, so the flat tops of these bevelled tiles are lilac (128, 128, 255) and each bevel takes the colour of its slope. Beside it, the eye-space normal of the tilted quad, --shade normal.",
         draw: plots::normal_map,
     },
     Figure {
-        file: "11-slides-32-33-the-lit-relief-and-two-mistakes.png",
-        command: "cargo run -p normals",
+        name: "slides-32-33-the-lit-relief-and-two-mistakes.png",
+        command: Some("cargo run -p normals"),
         caption: "The normal-mapped quad lit by one light: noperspective (wrong) and smooth (correct) texture coordinates, and the two mistakes: decoding without 2 rgb - 1, and the green channel read in the wrong convention, which turns bumps into dents.",
         draw: || compare_bumps(&[]),
     },
     Figure {
-        file: "12-slides-34-36-a-light-probe.png",
-        command: "cargo run --release -p ch15 -- figure 12",
+        name: "slides-34-36-a-light-probe.png",
+        command: None,
         caption: "A light probe: a mirrored ball photographed from afar shows every direction on one disk, the camera at its centre and what lies behind the ball squeezed into the rim. The cube map made from one probe shows the camera; made from two probes 90 degrees apart, it does not.",
         draw: plots::light_probe,
     },
     Figure {
-        file: "13-slides-37-39-a-cube-map-unfolded.png",
-        command: "cargo run --release -p ch15 -- figure 13",
+        name: "slides-37-39-a-cube-map-unfolded.png",
+        command: None,
         caption: "A cube map unfolded as a horizontal cross, each face labelled: -X +Z +X -Z across the middle, +Y above +Z, -Y below.",
         draw: plots::cube_cross,
     },
     Figure {
-        file: "14-slides-37-39-the-skybox.png",
-        command: "cargo run -p cubemap",
+        name: "slides-37-39-the-skybox.png",
+        command: Some("cargo run -p cubemap"),
         caption: "Looking around inside the cube map: the direction varying interpolated noperspective bends the cube's edges; smooth shows each pixel its own ray. (OpenGL's cube-map table is left-handed, so from inside a right-handed scene the labels read mirrored.)",
         draw: || {
             draw_with(
@@ -119,8 +120,8 @@ pub const FIGURES: &[Figure] = &[
         },
     },
     Figure {
-        file: "15-slides-40-42-the-mirror.png",
-        command: "cargo run -p reflection",
+        name: "slides-40-42-the-mirror.png",
+        command: Some("cargo run -p reflection"),
         caption: "The quad as a mirror: each fragment looks the cube map up in the bounced direction B(w) = 2 (w . n) n - w, turned from eye to world coordinates.",
         draw: || {
             draw_with(
@@ -132,8 +133,8 @@ pub const FIGURES: &[Figure] = &[
         },
     },
     Figure {
-        file: "16-slide-43-glass.png",
-        command: "cargo run -p reflection -- --material glass",
+        name: "slide-43-glass.png",
+        command: Some("cargo run -p reflection -- --material glass"),
         caption: "The quad as glass: the direction is refract(-w, n, eta), bent by Snell's law, or B(w) where total internal reflection leaves no refracted ray.",
         draw: || {
             draw_with(
@@ -145,25 +146,40 @@ pub const FIGURES: &[Figure] = &[
         },
     },
     Figure {
-        file: "17-slides-40-43-a-sphere-as-mirror-and-glass.png",
-        command: "cargo run --release -p ch15 -- figure 17",
+        name: "slides-40-43-a-sphere-as-mirror-and-glass.png",
+        command: None,
         caption: "A sphere with smooth per-vertex normals, as a mirror (B(w)) and as glass (eta = 0.6667): the whole environment in one ball, the light probe of slide 34 again.",
         draw: plots::spheres,
     },
 ];
 
+impl Figure {
+    /// `NN-name`: its number in slide order, then its name.
+    pub fn file(&self, number: usize) -> String {
+        format!("{number:02}-{}", self.name)
+    }
+
+    /// The command that makes it alone.
+    pub fn command_line(&self, number: usize) -> String {
+        match self.command {
+            Some(c) => c.to_string(),
+            None => format!("cargo run --release -p ch15 -- figure {number:02}"),
+        }
+    }
+}
+
 /// Writes every figure under `dir`, printing each path as it is written.
 pub fn write_all(dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    for figure in FIGURES {
-        let path = dir.join(figure.file);
+    for (k, figure) in FIGURES.iter().enumerate() {
+        let path = dir.join(figure.file(k + 1));
         (figure.draw)()?.save(&path).map_err(|e| e.to_string())?;
-        println!("{}", path.display());
+        say!("{}", path.display());
     }
     let index = dir.join("index.html");
     std::fs::write(&index, index_html())
         .map_err(|e| format!("cannot write {}: {e}", index.display()))?;
-    println!("{}", index.display());
+    say!("{}", index.display());
     Ok(())
 }
 
@@ -186,22 +202,23 @@ fn title(file: &str) -> String {
     format!("{number}. {kind} {}: {what}", slides.join("-"))
 }
 
-/// Writes the figure whose file name starts with `number` (`03`, `3`).
+/// Writes figure number `number` (`03` or `3`).
 pub fn write_one(dir: &Path, number: &str) -> Result<(), String> {
-    let wanted = format!("{:0>2}-", number);
-    let figure = FIGURES
-        .iter()
-        .find(|f| f.file.starts_with(&wanted))
+    let k: usize = number
+        .parse()
+        .ok()
+        .filter(|k| (1..=FIGURES.len()).contains(k))
         .ok_or_else(|| {
             format!(
                 "no figure {number}; they run from 01 to {:02}",
                 FIGURES.len()
             )
         })?;
+    let figure = &FIGURES[k - 1];
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let path = dir.join(figure.file);
+    let path = dir.join(figure.file(k));
     (figure.draw)()?.save(&path).map_err(|e| e.to_string())?;
-    println!("{}", path.display());
+    say!("{}", path.display());
     Ok(())
 }
 
@@ -212,13 +229,14 @@ fn index_html() -> String {
          <style>body{font-family:sans-serif;max-width:60em;margin:2em auto}img{max-width:100%}</style>\n\
          <h1>Chapter 15: texture mapping</h1>\n",
     );
-    for f in FIGURES {
+    for (k, f) in FIGURES.iter().enumerate() {
+        let (file, command) = (f.file(k + 1), f.command_line(k + 1));
         html += &format!(
             "<h2>{}</h2>\n<p>{}</p>\n<p><code>{}</code></p>\n<img src=\"{}\" alt=\"{}\">\n",
-            title(f.file),
+            title(&file),
             f.caption,
-            f.command,
-            f.file,
+            command,
+            file,
             f.caption
         );
     }
@@ -235,7 +253,7 @@ pub fn write_doc_figures(root: &Path) -> Result<(), String> {
     std::fs::create_dir_all(&docs).map_err(|e| e.to_string())?;
     let readme_png = docs.join("affine.png");
     comparison.save(&readme_png).map_err(|e| e.to_string())?;
-    println!("{}", readme_png.display());
+    say!("{}", readme_png.display());
     let alt = "The tilted checkerboard: affine in window coordinates (left, bent) and in object coordinates (right)";
     inline(&comparison, alt, &root.join("crates/affine/doc/figure.md"))?;
     let through = compare("barycentric", barycentric::demo::comparison, &small)?;
@@ -284,7 +302,7 @@ fn inline(picture: &Picture, alt: &str, path: &Path) -> Result<(), String> {
         "<!-- written by `cargo run --release -p ch15 -- doc-figures` -->\n<img alt=\"{alt}\" src=\"data:image/png;base64,{data}\">\n"
     );
     std::fs::write(path, md).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    println!("{}", path.display());
+    say!("{}", path.display());
     Ok(())
 }
 

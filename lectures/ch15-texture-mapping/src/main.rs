@@ -6,6 +6,14 @@
 //! cargo run -p ch15 -- exercises                # every exercise, its status, and the next one
 //! ```
 
+/// `println!` that does not panic when the reader has gone (`... | head`).
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
 mod exercises;
 mod figures;
 mod plots;
