@@ -1,6 +1,6 @@
 //! The lecture's figures, in slide order.
 
-use crate::{plots, scanline};
+use crate::{plots, scanline, slides};
 use base64::Engine;
 use canvas::Picture;
 use scenes::cli::{Offer, Request, SceneName, parse};
@@ -22,6 +22,12 @@ pub struct Figure {
 
 /// Every figure, in slide order.
 pub const FIGURES: &[Figure] = &[
+    Figure {
+        name: "slides-04-06-a-texture-glued-to-a-quad.png",
+        caption: "Texture coordinates at the vertices glue the image to the triangles; the fetched texel can go straight to the frame buffer, or be the diffuse colour that lighting then shades.",
+        command: None,
+        draw: slides::texture_as_colour,
+    },
     Figure {
         name: "slides-07-09-wrong-and-right.png",
         command: Some("cargo run -p affine"),
@@ -45,6 +51,18 @@ pub const FIGURES: &[Figure] = &[
         command: Some("cargo run -p barycentric"),
         caption: "The same comparison through the rasterizer: blending with the window barycentric weights (wrong), or with the 3D barycentric coordinates of the point seen through each pixel (correct).",
         draw: || compare("barycentric", barycentric::demo::comparison, &[]),
+    },
+    Figure {
+        name: "slides-14-15-affine-functions-in-3d.png",
+        caption: "Three values at a triangle's corners fix an affine function of (x, y, z) only on the triangle's plane: here three different ones, which part off the plane and meet on it.",
+        command: None,
+        draw: slides::affine_in_3d,
+    },
+    Figure {
+        name: "slides-19-23-v-over-w-and-1-over-w-are-planes.png",
+        caption: "Over the tilted quad, the level lines of v crowd towards the far edge, while those of v/w and 1/w are straight, parallel and evenly spaced: these two are affine in window coordinates, so the rasterizer may interpolate them.",
+        command: None,
+        draw: slides::planes_in_window_space,
     },
     Figure {
         name: "slide-22-along-one-column.png",

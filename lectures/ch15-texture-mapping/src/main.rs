@@ -18,6 +18,7 @@ mod exercises;
 mod figures;
 mod plots;
 mod scanline;
+mod slides;
 
 use clap::{Parser, Subcommand};
 use std::path::Path;

@@ -1,0 +1,175 @@
+//! Figures for slides that have no crate of their own: gluing a texture
+//! (4-6), affine functions in 3D (14-15), and `v/w`, `1/w` as affine
+//! functions of window coordinates (19-23).
+
+use crate::plots::{line, mix};
+use canvas::tiny_skia::{Color, Pixmap};
+use canvas::{BACKGROUND, Picture, Raster, draw_text, figure, from_pixmap};
+use glam::{DVec2, DVec3};
+use scenes::Quad;
+use scenes::cli::Convention;
+use scenes::comparison::Mode;
+
+/// Slides 4-6: the texture fetched straight into the frame buffer, and the
+/// same texture as the diffuse colour of a lit surface.
+pub fn texture_as_colour() -> Result<Picture, String> {
+    let quad = Quad::default();
+    let flat = Raster::new(1, 1, [128u8, 128, 255]); // no relief: the quad's own normal
+    let panel = normals::demo::render(
+        &quad,
+        &flat,
+        Convention::Gl,
+        normals::demo::Decoding::Right,
+        Mode::Correct,
+    )
+    .map_err(|e| e.to_string())?;
+    let fetched = panel.map(|p| p.map_or(BACKGROUND, |(_, uv)| canvas::checker(uv, quad.checks)));
+    let lit = panel.map(|p| {
+        p.map_or(BACKGROUND, |(n, uv)| {
+            normals::demo::lit_colour(n, uv, quad.checks)
+        })
+    });
+    Ok(Picture::Rgb8(figure(
+        "slides 4-6: a texture glued to two triangles by their texture coordinates",
+        &[
+            ("the texel straight to the frame buffer", &fetched),
+            ("the texel as diffuse colour, then lit", &lit),
+        ],
+    )))
+}
+
+/// Slides 14-15: three values at a triangle's corners, and three of the
+/// many affine functions of `(x, y, z)` that take them, plotted along the
+/// line through the triangle's centroid along its normal: they differ off
+/// the plane and agree on it.
+pub fn affine_in_3d() -> Result<Picture, String> {
+    let t = [
+        DVec3::new(0.0, 0.0, 0.0),
+        DVec3::new(2.0, 0.3, 0.1),
+        DVec3::new(0.4, 1.8, -0.2),
+    ];
+    let values = [0.2, 0.9, 0.5];
+    let n = (t[1] - t[0]).cross(t[2] - t[0]).normalize();
+    let centroid = (t[0] + t[1] + t[2]) / 3.0;
+    let functions: Vec<affine::AffineFunction3> = [-0.6, 0.0, 0.45]
+        .iter()
+        .map(|&off| {
+            let apex = centroid + n;
+            let at_apex = values.iter().sum::<f64>() / 3.0 + off;
+            affine::interpolant_3d(
+                [t[0], t[1], t[2], apex],
+                [values[0], values[1], values[2], at_apex],
+            )
+            .ok_or("flat")
+        })
+        .collect::<Result<_, _>>()?;
+    let (w, h) = (560u32, 340u32);
+    let mut plot = Pixmap::new(w, h).ok_or("plot")?;
+    plot.fill(Color::WHITE);
+    let (x0, x1, y0, y1) = (40.0, w as f64 - 20.0, 30.0, h as f64 - 40.0);
+    let to = |s: f64, v: f64| {
+        DVec2::new(
+            x0 + (s + 1.5) / 3.0 * (x1 - x0),
+            h as f64 - (y1 - (v + 0.5) / 2.0 * (y1 - y0)),
+        )
+    };
+    line(&mut plot, to(0.0, -0.5), to(0.0, 1.5), [160; 3], 1.0);
+    draw_text(
+        &mut plot,
+        to(0.0, 1.45).x as u32 + 6,
+        34,
+        1,
+        "the triangle's plane",
+        [90; 3],
+    );
+    let colours = [[200, 60, 60], [40, 120, 40], [60, 90, 200]];
+    for (f, c) in functions.iter().zip(colours) {
+        let at = |s: f64| f.eval(centroid + s * n);
+        line(&mut plot, to(-1.5, at(-1.5)), to(1.5, at(1.5)), c, 2.0);
+    }
+    draw_text(
+        &mut plot,
+        50,
+        h - 30,
+        1,
+        "distance from the plane along its normal ->",
+        [0; 3],
+    );
+    draw_text(
+        &mut plot,
+        50,
+        50,
+        1,
+        "three affine v(x, y, z) with the same corner values",
+        [0; 3],
+    );
+    Ok(Picture::Rgb8(figure(
+        "slides 14-15: off the plane they differ, on it they agree",
+        &[(
+            "v along the normal through the triangle's centroid",
+            &from_pixmap(&plot),
+        )],
+    )))
+}
+
+/// Slides 19-23: over the tilted quad, the texture coordinate `v` (correct)
+/// has level lines that crowd towards the horizon, while `v/w` and `1/w`
+/// have level lines that are straight, parallel and evenly spaced: they
+/// are affine in window coordinates.
+pub fn planes_in_window_space() -> Result<Picture, String> {
+    let quad = Quad::default();
+    let scene = quad.scene();
+    let uv = rational::demo::render(&scene, Mode::Correct).map_err(|e| e.to_string())?;
+    let pm = scene.clip_from_object().as_dmat4();
+    let object_from_ndc = pm.inverse();
+    let object = [0, 1, 2].map(|k| scene.positions[k].as_dvec3());
+    // (v, 1/w) at every covered pixel.
+    let field = Raster::new(quad.width, quad.height, None::<(f64, f64)>);
+    let mut field = field;
+    for j in 0..quad.height {
+        for i in 0..quad.width {
+            if let Some(t) = uv.get(i, j) {
+                let c = DVec2::new(i as f64 + 0.5, j as f64 + 0.5);
+                if let Some(p) =
+                    affine::seen_through(object_from_ndc, object, scene.viewport.ndc(c))
+                {
+                    field.set(i, j, Some((t.y as f64, 1.0 / (pm * p.extend(1.0)).w)));
+                }
+            }
+        }
+    }
+    let max_inv_w = field
+        .pixels()
+        .iter()
+        .flatten()
+        .map(|p| p.1)
+        .fold(0.0, f64::max);
+    let shade = |value: &dyn Fn((f64, f64)) -> f64| -> Raster<[u8; 3]> {
+        let level = |p: Option<(f64, f64)>| p.map(|p| (value(p) * 10.0).floor());
+        let mut out = Raster::new(quad.width, quad.height, BACKGROUND);
+        for j in 0..quad.height {
+            for i in 0..quad.width {
+                let Some(p) = field.get(i, j) else { continue };
+                let here = level(Some(p));
+                let edge = (i + 1 < quad.width
+                    && level(field.get(i + 1, j)).is_some_and(|l| Some(l) != here))
+                    || (j + 1 < quad.height
+                        && level(field.get(i, j + 1)).is_some_and(|l| Some(l) != here));
+                let c = mix([40, 70, 170], [250, 210, 60], value(p).clamp(0.0, 1.0));
+                out.set(i, j, if edge { [20, 20, 20] } else { c });
+            }
+        }
+        out
+    };
+    let v = shade(&|(v, _)| v);
+    let v_over_w = shade(&|(v, inv_w)| v * inv_w / max_inv_w);
+    let inv_w = shade(&|(_, inv_w)| inv_w / max_inv_w);
+    Ok(Picture::Rgb8(figure(
+        "slides 19-23: what is affine in window coordinates (level lines every 0.1)",
+        &[
+            ("v: not affine, its levels crowd", &v),
+            ("v / w: affine", &v_over_w),
+            ("1 / w: affine", &inv_w),
+        ],
+    )))
+}
