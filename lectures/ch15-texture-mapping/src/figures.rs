@@ -1,6 +1,6 @@
 //! The lecture's figures, in slide order.
 
-use crate::{plots, scanline, slides};
+use crate::{history, plots, scanline, slides};
 use base64::Engine;
 use canvas::Picture;
 use scenes::cli::{Offer, Request, SceneName, parse};
@@ -81,6 +81,12 @@ pub const FIGURES: &[Figure] = &[
         command: None,
         caption: "How wrong the affine mode is, pixel by pixel: zero along the top and bottom edges, where the vertices sit, and largest midway up the quad.",
         draw: scanline::error_heat_map,
+    },
+    Figure {
+        name: "slides-24-30-beyond-the-slides-subdivision-and-spans.png",
+        caption: "Before a divide per pixel was cheap: cutting the quad into k x k pieces (error falls as 1/k^2, triangles grow as 2 k^2), or dividing exactly every L pixels along a row and stepping affinely between (one divide per L pixels). The largest errors are printed under each plot.",
+        command: None,
+        draw: history::historical_fixes,
     },
     Figure {
         name: "slide-24-the-floor-clipped-before-the-divide.png",

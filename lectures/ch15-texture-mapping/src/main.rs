@@ -16,6 +16,7 @@ macro_rules! say {
 
 mod exercises;
 mod figures;
+mod history;
 mod plots;
 mod scanline;
 mod slides;
