@@ -1,6 +1,6 @@
 //! The lecture's figures, in slide order.
 
-use crate::{history, plots, scanline, slides};
+use crate::{filtering, history, plots, scanline, slides};
 use base64::Engine;
 use canvas::Picture;
 use scenes::cli::{Offer, Request, SceneName, parse};
@@ -93,6 +93,12 @@ pub const FIGURES: &[Figure] = &[
         command: Some("cargo run -p clipping"),
         caption: "The floor runs behind the eye. Divided before clipping, its near corners land mirrored and the floor is lost; clipped in clip space first, it reaches the horizon, wrong with noperspective and right with smooth.",
         draw: || compare_floor("clipping", clipping::demo::comparison, &[]),
+    },
+    Figure {
+        name: "slide-24-beyond-the-slides-filtering-at-grazing-angles.png",
+        caption: "Far down the floor one pixel covers many texels. Nearest and bilinear sampling read one or four of them and alias into moire; a mipmap, with the level chosen from the screen-space derivatives of (u, v), averages them (trilinear filtering, the next lecture's subject).",
+        command: None,
+        draw: filtering::grazing_angles,
     },
     Figure {
         name: "slides-24-30-the-pipeline-stage-by-stage.png",
@@ -200,6 +206,13 @@ pub fn write_all(dir: &Path) -> Result<(), String> {
         (figure.draw)()?.save(&path).map_err(|e| e.to_string())?;
         say!("{}", path.display());
     }
+    let gif = dir.join(format!(
+        "{:02}-{}",
+        FIGURES.len() + 1,
+        crate::animation::NAME
+    ));
+    crate::animation::write(&gif)?;
+    say!("{}", gif.display());
     let index = dir.join("index.html");
     std::fs::write(&index, index_html())
         .map_err(|e| format!("cannot write {}: {e}", index.display()))?;
@@ -264,6 +277,11 @@ fn index_html() -> String {
             f.caption
         );
     }
+    let k = FIGURES.len() + 1;
+    let gif = format!("{k:02}-{}", crate::animation::NAME);
+    html += &format!(
+        "<h2>{k}. Slides 7-9, beyond the slides: the quad tilting</h2>\n<p>The quad tilting from 0 to 80 degrees: at 0 the two panels agree; the further it tilts, the more the affine panel bends.</p>\n<p><code>cargo run --release -p ch15</code></p>\n<img src=\"{gif}\" alt=\"the quad tilting\">\n"
+    );
     html
 }
 

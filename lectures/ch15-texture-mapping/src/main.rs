@@ -14,8 +14,10 @@ macro_rules! say {
     }};
 }
 
+mod animation;
 mod exercises;
 mod figures;
+mod filtering;
 mod history;
 mod plots;
 mod scanline;
