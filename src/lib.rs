@@ -5,21 +5,22 @@
 //! functions that are affine in object coordinates, which OpenGL does by
 //! interpolating `v/w` and `1/w` in window coordinates and dividing.
 //!
-//! This umbrella crate re-exports every crate of the workspace, in the order
-//! the lecture teaches them:
+//! This umbrella crate re-exports every crate of the workspace. Read it
+//! as the table of contents: slides, the crate that teaches them, and the
+//! figures of `cargo run --release -p ch15` (under `out/ch15/`, shown in
+//! order by `out/ch15/index.html`).
 //!
-//! | crate | slides | what it teaches |
-//! | --- | --- | --- |
-//! | [`canvas`] | | support: images in window coordinates, the checkerboard, figures, PNG |
-//! | [`scenes`] | 7-9 | support: the canonical scenes and the shared command line |
-//! | [`affine`] | 10-17 | affine functions `v = a x + b y + c`, interpolants, incremental evaluation |
-//! | [`barycentric`] | 12-17 | barycentric coordinates, edge functions, the watertight rasterizer |
-//! | [`rational`] | 18-30 | rational-linear interpolation, `v = (v/w) / (1/w)` |
-//! | [`clipping`] | 24 | clipping in clip space before the divide, varyings carried linearly |
-//! | [`pipeline`] | 24-30 | the stages assembled: shaders, clipping, divide, viewport, rasterizer, interpolation, depth test |
-//! | [`normals`] | 32-33 | normal maps: `n = 2 rgb - 1`, tangent frames, the two conventions |
-//! | [`cubemap`] | 37-39 | cube maps looked up with a direction, `textureCube` |
-//! | [`reflection`] | 34-43 | the mirror bounce `B(w) = 2 (w · n) n - w`, refraction, light probes |
+//! | slides | crate | what it teaches | figures |
+//! | --- | --- | --- | --- |
+//! | 4-9 | [`scenes`], [`canvas`] | the scenes, texture coordinates, the wrong and the right picture | 01-03 |
+//! | 10-17 | [`affine`] | affine functions `v = a x + b y + c`, interpolants, incremental evaluation, 3D | 04, 06 |
+//! | 12-17 | [`barycentric`] | barycentric coordinates, edge functions, the watertight rasterizer | 05 |
+//! | 18-30 | [`rational`] | `v/w` and `1/w` are affine in window coordinates: `v = (v/w) / (1/w)` | 07-11, 23 |
+//! | 24 | [`clipping`] | clipping in clip space before the divide, varyings carried linearly | 12-13 |
+//! | 24-30 | [`pipeline`] | the stages assembled: shaders, clipping, divide, viewport, rasterizer, interpolation, depth test | 14 |
+//! | 32-33 | [`normals`] | normal maps: `n = 2 rgb - 1`, tangent frames, the two conventions | 15-16 |
+//! | 34-36, 40-43 | [`reflection`] | the mirror bounce `B(w) = 2 (w · n) n - w`, refraction, light probes | 17, 20-22 |
+//! | 37-39 | [`cubemap`] | cube maps looked up with a direction, `textureCube` | 18-19 |
 //!
 //! Run the lecture with `cargo run --release -p ch15`; run the exercises
 //! with `cargo test -p <crate> --features exercise`.

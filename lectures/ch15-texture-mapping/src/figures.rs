@@ -201,6 +201,7 @@ impl Figure {
 /// Writes every figure under `dir`, printing each path as it is written.
 pub fn write_all(dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    remove_stale(dir);
     for (k, figure) in FIGURES.iter().enumerate() {
         let path = dir.join(figure.file(k + 1));
         (figure.draw)()?.save(&path).map_err(|e| e.to_string())?;
@@ -257,6 +258,22 @@ pub fn write_one(dir: &Path, number: &str) -> Result<(), String> {
     (figure.draw)()?.save(&path).map_err(|e| e.to_string())?;
     say!("{}", path.display());
     Ok(())
+}
+
+/// Removes numbered figures (`NN-...png`, `NN-...gif`) left by an older
+/// version of the lecture, so `out/ch15/` holds exactly this one's.
+fn remove_stale(dir: &Path) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name().to_string_lossy().to_string();
+        let numbered =
+            name.len() > 3 && name[..2].chars().all(|c| c.is_ascii_digit()) && &name[2..3] == "-";
+        if numbered && (name.ends_with(".png") || name.ends_with(".gif")) {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
 }
 
 /// A page that shows the figures in order, each under its caption.

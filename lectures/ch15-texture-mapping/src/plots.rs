@@ -66,6 +66,53 @@ pub fn affine_function() -> Result<Picture, String> {
         };
         draw_text(&mut a, x, y, 1, label, [0, 0, 0]);
     }
+    // Incremental evaluation along one row (slide 12): plug in once at the
+    // row's first covered centre, then add a per pixel; a dot every 12 steps.
+    let row_y = 160.5;
+    let first = (0..SIZE)
+        .map(|i| i as f64 + 0.5)
+        .find(|&x| inside(DVec2::new(x, row_y)))
+        .unwrap_or(0.5);
+    let last = (0..SIZE)
+        .rev()
+        .map(|i| i as f64 + 0.5)
+        .find(|&x| inside(DVec2::new(x, row_y)))
+        .unwrap_or(first);
+    let mut row = vec![0.0; (last - first) as usize + 1];
+    affine::eval_row(&v, DVec2::new(first, row_y), &mut row);
+    line(
+        &mut a,
+        DVec2::new(first, row_y),
+        DVec2::new(last, row_y),
+        [255, 255, 255],
+        1.0,
+    );
+    for (k, value) in row.iter().enumerate().step_by(48) {
+        let dot = DVec2::new(first + k as f64, row_y);
+        line(
+            &mut a,
+            dot - DVec2::new(0.0, 3.0),
+            dot + DVec2::new(0.0, 3.0),
+            [255, 255, 255],
+            3.0,
+        );
+        draw_text(
+            &mut a,
+            dot.x as u32,
+            SIZE - row_y as u32 + 6,
+            1,
+            &format!("{value:.2}"),
+            [255, 255, 255],
+        );
+    }
+    draw_text(
+        &mut a,
+        8,
+        8,
+        1,
+        &format!("white row: v(x+1, y) = v(x, y) + a, a = {:.4}", v.a),
+        [0, 0, 0],
+    );
     let mut b = to_pixmap(&right).ok_or("empty panel")?;
     for (k, &(p, q)) in [(0, 1), (1, 2), (2, 0)].iter().enumerate() {
         let (p, q) = (TRIANGLE[p], TRIANGLE[q]);
