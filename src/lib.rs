@@ -33,10 +33,11 @@
 //! use texture_mapping::affine::demo::{Mode, render};
 //! use texture_mapping::scenes::Quad;
 //!
-//! let flat = Quad { width: 64, height: 64, tilt_deg: 0.0, ..Quad::default() }.scene();
+//! let small = Quad { width: 64, height: 64, ..Quad::default() };
+//! let flat = Quad { tilt_deg: 0.0, ..small }.scene();
 //! assert_eq!(render(&flat, Mode::Affine)?, render(&flat, Mode::Correct)?);
 //!
-//! let tilted = Quad { width: 64, height: 64, ..Quad::default() }.scene();
+//! let tilted = small.scene(); // 60 degrees
 //! assert_ne!(render(&tilted, Mode::Affine)?, render(&tilted, Mode::Correct)?);
 //! # Ok::<(), texture_mapping::scenes::NeedsClipping>(())
 //! ```
