@@ -79,8 +79,11 @@ fn distance_to_segment(x: DVec4, a: DVec4, b: DVec4) -> f64 {
     (x - (a + t * (b - a))).length()
 }
 
-fn inside_all(v: &ClipVertex<2>, eps: f64) -> bool {
-    let scale = v.clip.abs().max_element().max(1e-30);
+/// Inside all six planes, within `eps` of `scale`, the size of the input
+/// triangle's coordinates. (Relative to the new vertex's own size the error
+/// can be far larger: a vertex made near the eye from far-away ends keeps
+/// their rounding; the fuzz target found one.)
+fn inside_all(v: &ClipVertex<2>, eps: f64, scale: f64) -> bool {
     Plane::ALL
         .iter()
         .all(|&p| signed_distance(p, v.clip) >= -eps * scale)
@@ -147,14 +150,16 @@ proptest! {
     }
 
     /// Clipping the six planes: at most 3 + 6 vertices, all inside the view
-    /// volume (within 1e-9 of |w|), varyings right, w never negative, no NaN.
+    /// volume (within 1e-9 of the input's size), varyings right, w never
+    /// negative, no NaN.
     #[test]
     fn clipped_triangles_lie_in_the_view_volume(s in setup()) {
+        let scale = s.triangle().iter().map(|v| v.clip.abs().max_element()).fold(0.0, f64::max);
         let out = clip_triangle(s.triangle());
         prop_assert!(out.len() <= 9);
         prop_assert!(out.is_empty() || out.len() >= 3);
         for v in out.vertices() {
-            prop_assert!(inside_all(v, 1e-9), "{v:?} is outside");
+            prop_assert!(inside_all(v, 1e-9, scale), "{v:?} is outside");
             prop_assert!(v.clip.w >= 0.0 && v.clip.is_finite() && v.varyings.iter().all(|x| x.is_finite()));
             let h = s.pm.inverse() * v.clip;
             let want = s.varying(h.truncate() / h.w);

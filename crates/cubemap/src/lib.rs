@@ -53,4 +53,4 @@ mod map;
 
 pub use face::Face;
 pub use lookup::{face, face_coordinates};
-pub use map::{CubeMap, CubeMapError, MAX_FACE, direction, read_image};
+pub use map::{CubeMap, CubeMapError, MAX_FACE, decode_image, direction, read_image};

@@ -251,9 +251,18 @@ impl CubeMap {
 /// An 8-bit image from a file, refused before decoding when its header
 /// claims more than [`MAX_FACE`] pixels a side.
 pub fn read_image(path: &Path) -> Result<RgbImage, CubeMapError> {
-    let fail = |why: String| CubeMapError(format!("cannot read {}: {why}", path.display()));
-    let mut reader = image::ImageReader::open(path)
-        .map_err(|e| fail(e.to_string()))?
+    let file = std::fs::File::open(path)
+        .map_err(|e| CubeMapError(format!("cannot read {}: {e}", path.display())))?;
+    decode_image(std::io::BufReader::new(file), &path.display().to_string())
+}
+
+/// [`read_image`] from any reader (`name` is for messages).
+pub fn decode_image<R: std::io::BufRead + std::io::Seek>(
+    source: R,
+    name: &str,
+) -> Result<RgbImage, CubeMapError> {
+    let fail = |why: String| CubeMapError(format!("cannot read {name}: {why}"));
+    let mut reader = image::ImageReader::new(source)
         .with_guessed_format()
         .map_err(|e| fail(e.to_string()))?;
     let mut limits = image::Limits::default();

@@ -79,7 +79,8 @@ mod octahedral;
 pub use encoding::{decode, encode, tangent_frame};
 pub use frame::{TangentFrame, flip_green};
 pub use maps::{
-    MAX_SIDE, MapError, bevelled_tiles, normal_map_from_heights, read_normal_map, sample_nearest,
+    MAX_SIDE, MapError, bevelled_tiles, decode_normal_map, normal_map_from_heights,
+    read_normal_map, sample_nearest,
 };
 pub use octahedral::{
     decode_octahedral, encode_octahedral, octahedral_direction, octahedral_point,

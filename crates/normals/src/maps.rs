@@ -71,9 +71,18 @@ impl std::error::Error for MapError {}
 /// upload it. Refused before anything large is allocated when the header
 /// claims more than [`MAX_SIDE`] pixels a side.
 pub fn read_normal_map(path: &Path) -> Result<Raster<[u8; 3]>, MapError> {
-    let fail = |why: String| MapError(format!("cannot read normal map {}: {why}", path.display()));
-    let mut reader = image::ImageReader::open(path)
-        .map_err(|e| fail(e.to_string()))?
+    let file = std::fs::File::open(path)
+        .map_err(|e| MapError(format!("cannot read normal map {}: {e}", path.display())))?;
+    decode_normal_map(std::io::BufReader::new(file), &path.display().to_string())
+}
+
+/// [`read_normal_map`] from any reader (`name` is for messages).
+pub fn decode_normal_map<R: std::io::BufRead + std::io::Seek>(
+    source: R,
+    name: &str,
+) -> Result<Raster<[u8; 3]>, MapError> {
+    let fail = |why: String| MapError(format!("cannot read normal map {name}: {why}"));
+    let mut reader = image::ImageReader::new(source)
         .with_guessed_format()
         .map_err(|e| fail(e.to_string()))?;
     let mut limits = image::Limits::default();
