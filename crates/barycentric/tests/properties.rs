@@ -19,6 +19,17 @@ fn config() -> ProptestConfig {
     }
 }
 
+/// The watertight properties' cases: 256, or 10⁴ meshes each when the
+/// environment variable `TEXTURE_MAPPING_SOAK` is set (the soak run).
+fn soak_config() -> ProptestConfig {
+    let cases = if std::env::var_os("TEXTURE_MAPPING_SOAK").is_some() {
+        10_000
+    } else {
+        256
+    };
+    ProptestConfig { cases, ..config() }
+}
+
 fn point2(range: f64) -> impl Strategy<Value = DVec2> {
     (-range..range, -range..range).prop_map(|(x, y)| DVec2::new(x, y))
 }
@@ -165,6 +176,31 @@ proptest! {
         }
     }
 
+    /// No panic and no visit outside the viewport, whatever the input.
+    #[test]
+    fn hostile_input_never_panics_or_escapes(
+        raw in prop::collection::vec(prop_oneof![
+            -1e4..1e4f64, Just(f64::NAN), Just(f64::INFINITY), Just(-f64::INFINITY),
+            Just(1e30), Just(-1e30), Just(0.0), Just(2f64.powi(40)), Just(-3e12),
+        ], 9),
+        size in (1u32..40, 1u32..40),
+    ) {
+        let t = [0, 1, 2].map(|k| DVec3::new(raw[3 * k], raw[3 * k + 1], raw[3 * k + 2]));
+        let vp = Viewport { width: size.0, height: size.1 };
+        let mut seen = 0usize;
+        rasterize(t, vp, |f: Fragment| {
+            assert!(f.i < vp.width && f.j < vp.height, "visit outside the viewport: {f:?}");
+            seen += 1;
+        });
+        prop_assert!(seen <= (vp.width * vp.height) as usize);
+        let degenerate = [DVec3::new(raw[0], raw[1], 0.0); 3];
+        rasterize(degenerate, vp, |f: Fragment| panic!("a point covers {f:?}"));
+    }
+}
+
+proptest! {
+    #![proptest_config(soak_config())]
+
     /// Watertight: a fan of triangles around a point inside a star-shaped
     /// polygon visits every centre inside the polygon exactly once, and
     /// none outside. Vertices on a half-pixel grid make many spokes pass
@@ -229,27 +265,6 @@ proptest! {
             let d = (p - lo).min(hi - p).min_element();
             if d > SNAP_SLACK { Some(true) } else if d < -SNAP_SLACK { Some(false) } else { None }
         })?;
-    }
-
-    /// No panic and no visit outside the viewport, whatever the input.
-    #[test]
-    fn hostile_input_never_panics_or_escapes(
-        raw in prop::collection::vec(prop_oneof![
-            -1e4..1e4f64, Just(f64::NAN), Just(f64::INFINITY), Just(-f64::INFINITY),
-            Just(1e30), Just(-1e30), Just(0.0), Just(2f64.powi(40)), Just(-3e12),
-        ], 9),
-        size in (1u32..40, 1u32..40),
-    ) {
-        let t = [0, 1, 2].map(|k| DVec3::new(raw[3 * k], raw[3 * k + 1], raw[3 * k + 2]));
-        let vp = Viewport { width: size.0, height: size.1 };
-        let mut seen = 0usize;
-        rasterize(t, vp, |f: Fragment| {
-            assert!(f.i < vp.width && f.j < vp.height, "visit outside the viewport: {f:?}");
-            seen += 1;
-        });
-        prop_assert!(seen <= (vp.width * vp.height) as usize);
-        let degenerate = [DVec3::new(raw[0], raw[1], 0.0); 3];
-        rasterize(degenerate, vp, |f: Fragment| panic!("a point covers {f:?}"));
     }
 }
 

@@ -19,6 +19,35 @@ fn write_faces(dir: &Path, size: impl Fn(usize) -> (u32, u32)) {
     }
 }
 
+/// CRC-32 (the PNG chunk checksum), bit by bit.
+fn crc32(bytes: &[u8]) -> u32 {
+    let mut crc = 0xffff_ffffu32;
+    for &b in bytes {
+        crc ^= b as u32;
+        for _ in 0..8 {
+            crc = if crc & 1 == 1 {
+                (crc >> 1) ^ 0xedb8_8320
+            } else {
+                crc >> 1
+            };
+        }
+    }
+    !crc
+}
+
+/// A PNG whose header claims `width × height` pixels (and holds none).
+fn claimed_png(width: u32, height: u32) -> Vec<u8> {
+    let mut ihdr = b"IHDR".to_vec();
+    ihdr.extend(width.to_be_bytes());
+    ihdr.extend(height.to_be_bytes());
+    ihdr.extend([8, 2, 0, 0, 0]);
+    let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
+    png.extend(13u32.to_be_bytes());
+    png.extend(&ihdr);
+    png.extend(crc32(&ihdr).to_be_bytes());
+    png
+}
+
 #[test]
 fn bad_input_is_one_line_exit_2_and_no_file() {
     let dir = scratch("cubemap-bad");
@@ -27,6 +56,9 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
     write_faces(&oblong, |k| if k == 0 { (16, 12) } else { (16, 16) });
     write_faces(&partial, |_| (16, 16));
     std::fs::remove_file(partial.join("nz.png")).unwrap();
+    let huge = dir.join("huge");
+    write_faces(&huge, |_| (16, 16));
+    std::fs::write(huge.join("pz.png"), claimed_png(100_000, 100_000)).unwrap();
     let corrupt = dir.join("corrupt");
     write_faces(&corrupt, |_| (16, 16));
     std::fs::write(corrupt.join("py.png"), b"\x89PNG\r\n\x1a\nnot really").unwrap();
@@ -38,11 +70,13 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
         s(&corrupt),
         s(&dir.join("nothing")),
     );
+    let e = s(&huge);
     let cases: Vec<Vec<&str>> = vec![
         vec!["--cubemap", &a],
         vec!["--cubemap", &b],
         vec!["--cubemap", &c],
         vec!["--cubemap", &d],
+        vec!["--cubemap", &e],
         vec!["--cubemap", &missing],
         vec!["--fov", "180"],
         vec!["--pitch", "91"],

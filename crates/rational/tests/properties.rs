@@ -16,6 +16,17 @@ fn config() -> ProptestConfig {
     }
 }
 
+/// The central claim's cases: 256, or 10⁵ when the environment variable
+/// `TEXTURE_MAPPING_SOAK` is set (the soak run).
+fn soak_config() -> ProptestConfig {
+    let cases = if std::env::var_os("TEXTURE_MAPPING_SOAK").is_some() {
+        100_000
+    } else {
+        256
+    };
+    ProptestConfig { cases, ..config() }
+}
+
 /// A random camera and a random triangle wholly in front of the eye:
 /// `P` of any field of view in 20-120° and aspect in 0.5-2, `M` a
 /// rotation and a push down the `-z` axis.
@@ -118,7 +129,7 @@ fn weights() -> impl Strategy<Value = [f64; 3]> {
 }
 
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(soak_config())]
 
     /// Slides 18-30, the central claim: at every pixel inside the
     /// projected triangle, `(Σ λ v/w) / (Σ λ / w)` equals the interpolant
@@ -136,6 +147,10 @@ proptest! {
         let size = s.values.iter().fold(1f32, |m, v| m.max(v.abs())) as f64;
         prop_assert!((got - want).abs() <= 2e-6 * size, "smooth {got} vs seen {want}");
     }
+}
+
+proptest! {
+    #![proptest_config(config())]
 
     /// Slide 22: `v/w` and `1/w` are affine in window coordinates, so their
     /// values at three pixels predict, through `affine`'s interpolant,

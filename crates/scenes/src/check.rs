@@ -42,9 +42,10 @@ pub fn run(binary: &Path, dir: &Path, args: &[&str]) -> Output {
 }
 
 /// Asserts that `binary` refuses each command line of `cases` (plus an
-/// `--out` into a folder that does not exist): exit status 2, exactly one
-/// line on standard error, an existing `--out` file left untouched, and no
-/// other file written.
+/// `--out` into a folder that does not exist, an `--out` that is a folder,
+/// and one under a file): exit status 2, exactly one line on standard
+/// error, an existing `--out` file left untouched, and no other file
+/// written.
 pub fn assert_refuses(binary: &Path, cases: &[&[&str]]) {
     let dir = scratch(&format!(
         "bad-{}",
@@ -55,11 +56,18 @@ pub fn assert_refuses(binary: &Path, cases: &[&[&str]]) {
     let out_arg = out.to_str().expect("utf-8 path").to_string();
     let missing = dir.join("no/such/folder/x.png");
     let missing_arg = missing.to_str().expect("utf-8 path").to_string();
+    // An --out that is a folder, and one whose folder is a file.
+    let folder = dir.join("a-folder");
+    std::fs::create_dir_all(&folder).expect("folder");
+    let folder_arg = folder.to_str().expect("utf-8 path").to_string();
+    let under_file_arg = out.join("x.png").to_str().expect("utf-8 path").to_string();
     let mut all: Vec<Vec<&str>> = cases
         .iter()
         .map(|c| c.iter().copied().chain(["--out", &out_arg]).collect())
         .collect();
-    all.push(vec!["--width", "8", "--height", "8", "--out", &missing_arg]);
+    for bad_out in [&missing_arg, &folder_arg, &under_file_arg] {
+        all.push(vec!["--width", "8", "--height", "8", "--out", bad_out]);
+    }
     for args in &all {
         let r = run(binary, &dir, args);
         let stderr = String::from_utf8_lossy(&r.stderr);
@@ -80,7 +88,14 @@ pub fn assert_refuses(binary: &Path, cases: &[&[&str]]) {
         .expect("read dir")
         .map(|e| e.expect("entry").file_name())
         .collect();
-    assert_eq!(names, ["x.png"], "stray files were left");
+    let mut names = names;
+    names.sort();
+    assert_eq!(names, ["a-folder", "x.png"], "stray files were left");
+    assert_eq!(
+        std::fs::read_dir(&folder).expect("folder").count(),
+        0,
+        "a file was left in the --out folder"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
