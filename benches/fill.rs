@@ -10,6 +10,12 @@
 //! shader, clipping, divide, rasterizer, interpolation, fragment shader,
 //! depth test): `pipeline_floor_smooth`, `pipeline_floor_noperspective`.
 //!
+//! Every scene of SCENES.md at 1024x1024 in both modes, through the
+//! crates' own render functions (the pipeline underneath):
+//! `scene_<scene>_<mode>`; and one frame of each scene at 1024x768 in the
+//! correct mode, `frame_1024x768_<scene>` (an interactive window needs
+//! 16 ms).
+//!
 //! Throughput is in covered pixels per second.
 
 #[allow(dead_code)] // the bench uses the fills, not the finished panel
@@ -121,6 +127,51 @@ fn pipeline_floor_smooth(bencher: Bencher) {
 #[divan::bench]
 fn pipeline_floor_noperspective(bencher: Bencher) {
     floor(bencher, Mode::Affine);
+}
+
+/// The pixels of `raster` that are not the background.
+fn drawn(raster: &canvas::Raster<[u8; 3]>) -> usize {
+    raster.pixels().iter().filter(|&&p| p != BACKGROUND).count()
+}
+
+fn scene_bench(bencher: Bencher, scene: &str, mode: Mode, width: u32, height: u32) {
+    let quad = Quad { width, height, ..Quad::default() };
+    let env = cubemap::CubeMap::procedural(256);
+    let map = normals::bevelled_tiles(quad.checks, normals::demo::TILE_TEXELS);
+    let sky = scenes::Skybox { width, height, ..scenes::Skybox::default() };
+    let floor = Floor { width, height, ..Floor::default() };
+    let draw = || -> usize {
+        match scene {
+            "quad" => rational::demo::render(&quad.scene(), mode).unwrap().pixels().iter().filter(|p| p.is_some()).count(),
+            "floor" => pipeline::demo::render(&floor.scene(), mode).unwrap().pixels().iter().filter(|p| p.is_some()).count(),
+            "skybox" => drawn(&cubemap::demo::render(&sky, &env, mode)),
+            "mirror" => drawn(&reflection::demo::render(&quad, &env, scenes::cli::Material::Mirror, 1.0, mode).unwrap()),
+            "glass" => drawn(&reflection::demo::render(&quad, &env, scenes::cli::Material::Glass, 0.6667, mode).unwrap()),
+            _ => {
+                let n = normals::demo::render(&quad, &map, scenes::cli::Convention::Gl, normals::demo::Decoding::Right, mode).unwrap();
+                n.pixels().iter().filter(|p| p.is_some()).count()
+            }
+        }
+    };
+    let covered = draw();
+    bencher.counter(ItemsCount::new(covered)).bench_local(|| black_box(draw()));
+}
+
+const SCENES: [&str; 6] = ["quad", "floor", "skybox", "mirror", "glass", "bumps"];
+
+#[divan::bench(args = SCENES)]
+fn scene_smooth_1024x1024(bencher: Bencher, scene: &str) {
+    scene_bench(bencher, scene, Mode::Correct, SIZE, SIZE);
+}
+
+#[divan::bench(args = SCENES)]
+fn scene_noperspective_1024x1024(bencher: Bencher, scene: &str) {
+    scene_bench(bencher, scene, Mode::Affine, SIZE, SIZE);
+}
+
+#[divan::bench(args = SCENES)]
+fn frame_1024x768(bencher: Bencher, scene: &str) {
+    scene_bench(bencher, scene, Mode::Correct, 1024, 768);
 }
 
 fn main() {
