@@ -135,26 +135,63 @@ fn drawn(raster: &canvas::Raster<[u8; 3]>) -> usize {
 }
 
 fn scene_bench(bencher: Bencher, scene: &str, mode: Mode, width: u32, height: u32) {
-    let quad = Quad { width, height, ..Quad::default() };
+    let quad = Quad {
+        width,
+        height,
+        ..Quad::default()
+    };
     let env = cubemap::CubeMap::procedural(256);
     let map = normals::bevelled_tiles(quad.checks, normals::demo::TILE_TEXELS);
-    let sky = scenes::Skybox { width, height, ..scenes::Skybox::default() };
-    let floor = Floor { width, height, ..Floor::default() };
+    let sky = scenes::Skybox {
+        width,
+        height,
+        ..scenes::Skybox::default()
+    };
+    let floor = Floor {
+        width,
+        height,
+        ..Floor::default()
+    };
     let draw = || -> usize {
         match scene {
-            "quad" => rational::demo::render(&quad.scene(), mode).unwrap().pixels().iter().filter(|p| p.is_some()).count(),
-            "floor" => pipeline::demo::render(&floor.scene(), mode).unwrap().pixels().iter().filter(|p| p.is_some()).count(),
+            "quad" => rational::demo::render(&quad.scene(), mode)
+                .unwrap()
+                .pixels()
+                .iter()
+                .filter(|p| p.is_some())
+                .count(),
+            "floor" => pipeline::demo::render(&floor.scene(), mode)
+                .unwrap()
+                .pixels()
+                .iter()
+                .filter(|p| p.is_some())
+                .count(),
             "skybox" => drawn(&cubemap::demo::render(&sky, &env, mode)),
-            "mirror" => drawn(&reflection::demo::render(&quad, &env, scenes::cli::Material::Mirror, 1.0, mode).unwrap()),
-            "glass" => drawn(&reflection::demo::render(&quad, &env, scenes::cli::Material::Glass, 0.6667, mode).unwrap()),
+            "mirror" => drawn(
+                &reflection::demo::render(&quad, &env, scenes::cli::Material::Mirror, 1.0, mode)
+                    .unwrap(),
+            ),
+            "glass" => drawn(
+                &reflection::demo::render(&quad, &env, scenes::cli::Material::Glass, 0.6667, mode)
+                    .unwrap(),
+            ),
             _ => {
-                let n = normals::demo::render(&quad, &map, scenes::cli::Convention::Gl, normals::demo::Decoding::Right, mode).unwrap();
+                let n = normals::demo::render(
+                    &quad,
+                    &map,
+                    scenes::cli::Convention::Gl,
+                    normals::demo::Decoding::Right,
+                    mode,
+                )
+                .unwrap();
                 n.pixels().iter().filter(|p| p.is_some()).count()
             }
         }
     };
     let covered = draw();
-    bencher.counter(ItemsCount::new(covered)).bench_local(|| black_box(draw()));
+    bencher
+        .counter(ItemsCount::new(covered))
+        .bench_local(|| black_box(draw()));
 }
 
 const SCENES: [&str; 6] = ["quad", "floor", "skybox", "mirror", "glass", "bumps"];

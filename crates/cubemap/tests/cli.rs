@@ -1,7 +1,7 @@
 //! The binary as a student runs it, with cube maps that are missing,
 //! mismatched or broken.
 
-use scenes::check::{assert_refuses, assert_writes_raw_panel, scratch};
+use scenes::check::{assert_refuses, assert_writes_raw_panel, claimed_png, scratch};
 use std::path::Path;
 
 const BIN: &str = env!("CARGO_BIN_EXE_cubemap");
@@ -17,35 +17,6 @@ fn write_faces(dir: &Path, size: impl Fn(usize) -> (u32, u32)) {
             .save(dir.join(name))
             .unwrap();
     }
-}
-
-/// CRC-32 (the PNG chunk checksum), bit by bit.
-fn crc32(bytes: &[u8]) -> u32 {
-    let mut crc = 0xffff_ffffu32;
-    for &b in bytes {
-        crc ^= b as u32;
-        for _ in 0..8 {
-            crc = if crc & 1 == 1 {
-                (crc >> 1) ^ 0xedb8_8320
-            } else {
-                crc >> 1
-            };
-        }
-    }
-    !crc
-}
-
-/// A PNG whose header claims `width × height` pixels (and holds none).
-fn claimed_png(width: u32, height: u32) -> Vec<u8> {
-    let mut ihdr = b"IHDR".to_vec();
-    ihdr.extend(width.to_be_bytes());
-    ihdr.extend(height.to_be_bytes());
-    ihdr.extend([8, 2, 0, 0, 0]);
-    let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
-    png.extend(13u32.to_be_bytes());
-    png.extend(&ihdr);
-    png.extend(crc32(&ihdr).to_be_bytes());
-    png
 }
 
 #[test]
