@@ -9,6 +9,7 @@ use glam::DVec3;
 /// its largest coordinate in magnitude (the *major axis*), on that
 /// coordinate's side. Where two magnitudes tie, `z` wins, then `y`.
 /// `None` for the zero vector or a direction that is not finite.
+#[inline]
 pub fn face(r: DVec3) -> Option<Face> {
     if !r.is_finite() || r == DVec3::ZERO {
         return None;
@@ -37,6 +38,7 @@ pub fn face(r: DVec3) -> Option<Face> {
 /// | `-y` | `+r_x` | `-r_z` | `r_y` |
 /// | `+z` | `+r_x` | `-r_y` | `r_z` |
 /// | `-z` | `-r_x` | `-r_y` | `r_z` |
+#[inline]
 pub fn face_coordinates(face: Face, r: DVec3) -> (f64, f64) {
     let (sc, tc, ma) = match face {
         Face::PosX => (-r.z, -r.y, r.x),

@@ -78,6 +78,7 @@ impl CubeMap {
     }
 
     /// The texel `(i, j)` of a face (`j` from the top), clamped to the face.
+    #[inline]
     pub fn texel(&self, f: Face, i: i64, j: i64) -> [u8; 3] {
         let clamp = |k: i64| k.clamp(0, self.size as i64 - 1) as u32;
         self.faces[f.index()].get_pixel(clamp(i), clamp(j)).0
@@ -86,11 +87,13 @@ impl CubeMap {
     /// `textureCube` with nearest sampling (`SCENES.md`): the face of `r`,
     /// its `(s, t)`, texel `i = floor(s size)`, `j = floor(t size)`,
     /// clamped. `None` for a zero or non-finite direction.
+    #[inline]
     pub fn sample_nearest(&self, r: DVec3) -> Option<[u8; 3]> {
         let f = face(r)?;
         let (s, t) = face_coordinates(f, r);
         let n = self.size as f64;
-        Some(self.texel(f, (s * n).floor() as i64, (t * n).floor() as i64))
+        // s, t >= 0, so truncating is flooring (and avoids a call into libm per pixel).
+        Some(self.texel(f, (s * n) as i64, (t * n) as i64))
     }
 
     /// `textureCube` with bilinear filtering, seamless across face edges

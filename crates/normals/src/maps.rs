@@ -106,6 +106,8 @@ pub fn decode_normal_map<R: std::io::BufRead + std::io::Seek>(
 /// `i = floor(u W)`, `j = floor(v H)`, each clamped to the image, row 0 at
 /// the bottom.
 pub fn sample_nearest(map: &Raster<[u8; 3]>, uv: Vec2) -> [u8; 3] {
-    let texel = |t: f32, n: u32| ((t * n as f32).floor().max(0.0) as u32).min(n - 1);
+    // `as u32` truncates, which floors every t >= 0 and sends t < 0 (and NaN)
+    // to 0, the clamp: floor and clamp without a call into libm per pixel.
+    let texel = |t: f32, n: u32| ((t * n as f32) as u32).min(n - 1);
     map.get(texel(uv.x, map.width()), texel(uv.y, map.height()))
 }
