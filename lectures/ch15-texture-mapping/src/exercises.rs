@@ -29,7 +29,7 @@ pub struct Exercise {
 /// How an exercise stands after its crate's tests ran in exercise mode.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Status {
-    /// Still `todo!()`.
+    /// Still the student file's stub (its `todo` macro fires).
     NotWritten,
     /// Written, but a test that judges it fails.
     Failing,
@@ -204,7 +204,7 @@ pub fn eval_row<const N: usize>(f: &AffineFunction2) {
         assert_eq!(status(1, out), Status::Failing);
         assert_eq!(status(3, out), Status::Failing);
         assert_eq!(status(4, out), Status::Passing);
-        // A test of 1 and 2 failing while 2 is still todo!() does not blame 1.
+        // A test of 1 and 2 failing while 2 is still unwritten does not blame 1.
         let out = "not yet implemented: exercise 2: x\nfailures:\n    exercise_1_and_2_both\n";
         assert_eq!(status(1, out), Status::Passing);
     }
