@@ -35,13 +35,15 @@
 //!   a *top* or *left* edge ([`is_top_left`]): two triangles that share the
 //!   edge walk it in opposite directions, so exactly one of them gets it.
 //! - The edge functions are evaluated in integers on vertices snapped to
-//!   `2⁻¹⁶` pixel ([`SUBPIXEL_BITS`]): plugged in at the start of each row,
-//!   then stepped one pixel at a time by adding `a` (slide 12's incremental
-//!   evaluation). In integers the steps are exact, so the rule above holds
-//!   exactly and a mesh is drawn **watertight**: no pixel twice, none
-//!   missed. Hardware rasterizers do the same, with fewer bits.
+//!   `2⁻¹⁶` pixel ([`SUBPIXEL_BITS`]). Along a row each is an affine
+//!   function of the column, `E(i) = α i + β`, so the covered columns form
+//!   one span whose ends are found exactly by solving `E(i) >= 0` for the
+//!   three edges. In integers that is exact, so the rule above holds exactly
+//!   and a mesh is drawn **watertight**: no pixel twice, none missed.
+//!   Hardware rasterizers work in fixed point too, with fewer bits.
 //! - The weights are `f64` affine functions of the unsnapped vertices,
-//!   stepped the same way.
+//!   plugged in at the start of each span and then stepped one pixel at a
+//!   time by adding their `a` (slide 12's incremental evaluation).
 //!
 //! ## The figure
 //!
