@@ -12,8 +12,9 @@
 //!   `z_w = (z_n + 1) / 2`, window `y` growing upward;
 //! - pixel `(i, j)` is sampled at its centre `(i + 0.5, j + 0.5)`.
 //!
-//! The scenes: [`Quad`], the tilted checkerboard of slides 7-9, and
-//! [`Floor`], the ground plane that runs behind the eye (it needs clipping).
+//! The scenes: [`Quad`], the tilted checkerboard of slides 7-9 (also the
+//! geometry of `mirror` and `bumps`), [`Floor`], the ground plane that runs
+//! behind the eye (it needs clipping), and the camera of [`Skybox`].
 //! Each parameter struct builds a [`Scene`]: object-space positions with
 //! their texture coordinates, the triangles, the model-view matrix, `P`
 //! and the viewport.
