@@ -4,8 +4,10 @@
 //! Their panels must agree, pixel for pixel, over a sweep of flags.
 
 use canvas::{UvBuffer, uv_rgb16};
-use scenes::Quad;
 use scenes::comparison::{Mode, Render};
+
+#[path = "reference/sweep.rs"]
+mod sweep;
 
 const CRATES: [(&str, Render); 3] = [
     ("affine", affine::demo::render),
@@ -36,44 +38,7 @@ fn compare(a: &UvBuffer, b: &UvBuffer) -> (i32, usize) {
 
 #[test]
 fn the_three_crates_draw_the_same_panels() {
-    let sweep = [
-        Quad::default(),
-        Quad {
-            tilt_deg: 0.0,
-            ..Quad::default()
-        },
-        Quad {
-            width: 333,
-            height: 217,
-            tilt_deg: 35.0,
-            fov_deg: 75.0,
-            ..Quad::default()
-        },
-        Quad {
-            width: 200,
-            height: 300,
-            tilt_deg: -70.0,
-            fov_deg: 30.0,
-            distance: 4.0,
-            checks: 5,
-        },
-        Quad {
-            width: 257,
-            height: 129,
-            tilt_deg: 85.0,
-            fov_deg: 120.0,
-            distance: 1.5,
-            ..Quad::default()
-        },
-        Quad {
-            width: 101,
-            height: 640,
-            tilt_deg: 45.0,
-            fov_deg: 100.0,
-            distance: 2.0,
-            checks: 3,
-        },
-    ];
+    let sweep = sweep::quads();
     for q in sweep {
         let scene = q.scene();
         for mode in [Mode::Affine, Mode::Correct] {

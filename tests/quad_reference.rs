@@ -7,6 +7,9 @@ use canvas::uv_rgb16;
 use glam::Vec2;
 use scenes::Quad;
 
+#[path = "reference/sweep.rs"]
+mod sweep;
+
 /// What SCENES.md says pixel `(i, j)` of the quad's correct panel shows:
 /// `Some(uv)` where the ray through its centre meets the quad.
 fn ray_plane(q: &Quad, i: u32, j: u32) -> Option<(f64, f64)> {
@@ -41,32 +44,7 @@ fn ray_plane(q: &Quad, i: u32, j: u32) -> Option<(f64, f64)> {
 
 #[test]
 fn the_correct_panel_is_the_ray_plane_intersection() {
-    let sweep = [
-        Quad::default(),
-        Quad {
-            width: 333,
-            height: 217,
-            tilt_deg: 35.0,
-            fov_deg: 75.0,
-            ..Quad::default()
-        },
-        Quad {
-            width: 200,
-            height: 300,
-            tilt_deg: -70.0,
-            fov_deg: 30.0,
-            distance: 4.0,
-            checks: 5,
-        },
-        Quad {
-            width: 257,
-            height: 129,
-            tilt_deg: 85.0,
-            fov_deg: 120.0,
-            distance: 1.5,
-            ..Quad::default()
-        },
-    ];
+    let sweep = sweep::quads();
     for q in sweep {
         let uv = render(&q.scene(), Mode::Correct).unwrap();
         let (mut max_units, mut coverage_mismatch, mut covered) = (0i32, 0, 0);

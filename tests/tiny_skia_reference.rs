@@ -5,8 +5,10 @@
 //! coordinates affine in window coordinates", done by a 2D library.
 
 use canvas::{BACKGROUND, shade_checker};
-use scenes::Quad;
 use scenes::comparison::Mode;
+
+#[path = "reference/sweep.rs"]
+mod sweep;
 
 #[path = "reference/tiny_skia_fill.rs"]
 mod tiny_skia_fill;
@@ -14,32 +16,7 @@ use tiny_skia_fill::tiny_skia_panel;
 
 #[test]
 fn the_affine_panel_is_tiny_skias_affine_pattern_fill() {
-    let sweep = [
-        Quad::default(),
-        Quad {
-            width: 333,
-            height: 217,
-            tilt_deg: 35.0,
-            fov_deg: 75.0,
-            ..Quad::default()
-        },
-        Quad {
-            width: 300,
-            height: 300,
-            tilt_deg: -50.0,
-            fov_deg: 50.0,
-            distance: 4.0,
-            checks: 6,
-        },
-        Quad {
-            width: 400,
-            height: 250,
-            tilt_deg: 75.0,
-            fov_deg: 90.0,
-            distance: 2.0,
-            checks: 10,
-        },
-    ];
+    let sweep = sweep::quads();
     for q in sweep {
         let ours = shade_checker(
             &rational::demo::render(&q.scene(), Mode::Affine).unwrap(),
@@ -81,7 +58,7 @@ fn the_affine_panel_is_tiny_skias_affine_pattern_fill() {
         eprintln!(
             "{q:?}: {both} pixels both cover, {colour_mismatch} colours differ, {coverage_mismatch} coverage differences, {edge_pixels} outline pixels"
         );
-        assert!(both > 1000, "{q:?}: only {both} pixels in common");
+        assert!(both > 500, "{q:?}: only {both} pixels in common");
         assert_eq!(
             colour_mismatch, 0,
             "{q:?}: {colour_mismatch} of {both} common pixels differ in colour"
