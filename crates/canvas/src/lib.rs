@@ -19,11 +19,13 @@
 //! [`Raster`] flips its rows when it becomes an image.
 
 mod figure;
+mod mipmap;
 mod png;
 mod raster;
 mod texture;
 
 pub use figure::{draw_text, figure, from_pixmap, text_width, to_pixmap};
+pub use mipmap::{Mipmap, lod};
 pub use png::{Picture, SaveError};
 pub use raster::Raster;
 pub use texture::{

@@ -1,0 +1,109 @@
+//! Mipmapped checkerboard textures, for sampling at grazing angles: a
+//! mipmap keeps the texture at every halved size, and trilinear filtering
+//! reads the level whose texels are about a pixel big, chosen from the
+//! screen-space differences of `(u, v)`.
+
+use crate::{Raster, UvBuffer};
+use glam::Vec2;
+
+/// A square texture and its mipmap: level 0 is the texture, each next
+/// level the one before with every 2 x 2 block averaged, down to 1 x 1.
+pub struct Mipmap {
+    levels: Vec<Raster<[f32; 3]>>,
+}
+
+impl Mipmap {
+    /// The checkerboard of `checks` squares a side as a `size` x `size`
+    /// texture (`size` a power of two), with its mipmap.
+    pub fn checkerboard(size: u32, checks: u32) -> Self {
+        let mut level = Raster::new(size, size, [0f32; 3]);
+        for j in 0..size {
+            for i in 0..size {
+                let uv = Vec2::new(
+                    (i as f32 + 0.5) / size as f32,
+                    (j as f32 + 0.5) / size as f32,
+                );
+                level.set(i, j, crate::checker(uv, checks).map(f32::from));
+            }
+        }
+        let mut levels = vec![level];
+        while levels.last().expect("level 0").width() > 1 {
+            let prev = levels.last().expect("a level");
+            let n = prev.width() / 2;
+            let mut next = Raster::new(n, n, [0f32; 3]);
+            for j in 0..n {
+                for i in 0..n {
+                    let at = |a, b| prev.get(2 * i + a, 2 * j + b);
+                    let (p, q, r, s) = (at(0, 0), at(1, 0), at(0, 1), at(1, 1));
+                    next.set(i, j, [0, 1, 2].map(|c| (p[c] + q[c] + r[c] + s[c]) / 4.0));
+                }
+            }
+            levels.push(next);
+        }
+        Mipmap { levels }
+    }
+
+    /// Level 0's nearest texel.
+    pub fn nearest(&self, uv: Vec2) -> [f32; 3] {
+        let t = &self.levels[0];
+        let texel = |x: f32, n: u32| ((x * n as f32).floor().max(0.0) as u32).min(n - 1);
+        t.get(texel(uv.x, t.width()), texel(uv.y, t.height()))
+    }
+
+    /// The four texel centres around `uv` on `level`, blended by distance.
+    pub fn bilinear(&self, level: usize, uv: Vec2) -> [f32; 3] {
+        let t = &self.levels[level.min(self.levels.len() - 1)];
+        let n = t.width() as f32;
+        let (x, y) = (uv.x * n - 0.5, uv.y * n - 0.5);
+        let (i, j) = (x.floor(), y.floor());
+        let (fx, fy) = (x - i, y - j);
+        let at = |a: f32, b: f32| {
+            t.get(
+                (a.max(0.0) as u32).min(t.width() - 1),
+                (b.max(0.0) as u32).min(t.height() - 1),
+            )
+        };
+        let (p, q, r, s) = (
+            at(i, j),
+            at(i + 1.0, j),
+            at(i, j + 1.0),
+            at(i + 1.0, j + 1.0),
+        );
+        [0, 1, 2].map(|c| {
+            let low = p[c] + fx * (q[c] - p[c]);
+            let high = r[c] + fx * (s[c] - r[c]);
+            low + fy * (high - low)
+        })
+    }
+
+    /// Trilinear: bilinear on the two levels around `lod`, blended.
+    pub fn trilinear(&self, lod: f32, uv: Vec2) -> [f32; 3] {
+        let lod = lod.clamp(0.0, (self.levels.len() - 1) as f32);
+        let (l0, f) = (lod.floor() as usize, lod.fract());
+        let (a, b) = (self.bilinear(l0, uv), self.bilinear(l0 + 1, uv));
+        [0, 1, 2].map(|c| a[c] + f * (b[c] - a[c]))
+    }
+
+    /// The texture's side at level 0.
+    pub fn size(&self) -> u32 {
+        self.levels[0].width()
+    }
+}
+
+/// The level of detail at pixel `(i, j)`: `log2` of how many texels one
+/// pixel step covers, from the differences of `uv` to the neighbouring
+/// pixels (a GPU takes them over 2 x 2 pixel quads).
+pub fn lod(uv: &UvBuffer, i: u32, j: u32, size: u32) -> Option<f32> {
+    let here = uv.get(i, j)?;
+    let step = |di: i32, dj: i32| -> Option<Vec2> {
+        let (a, b) = (i as i32 + di, j as i32 + dj);
+        if a < 0 || b < 0 || a >= uv.width() as i32 || b >= uv.height() as i32 {
+            return None;
+        }
+        uv.get(a as u32, b as u32).map(|t| t - here) // forward or backward: only its length counts
+    };
+    let dx = step(1, 0).or_else(|| step(-1, 0)).unwrap_or(Vec2::ZERO);
+    let dy = step(0, 1).or_else(|| step(0, -1)).unwrap_or(Vec2::ZERO);
+    let rho = dx.length().max(dy.length()) * size as f32;
+    Some(rho.max(1e-6).log2().max(0.0))
+}
