@@ -51,6 +51,17 @@ pub fn clip_from_world(sky: &Skybox) -> DMat4 {
 /// pipeline, `p` interpolated as `mode` says, `textureCube(map, p)` per
 /// fragment (nearest); background where nothing is drawn.
 pub fn render(sky: &Skybox, map: &CubeMap, mode: Mode) -> Raster<[u8; 3]> {
+    render_with(sky, map, mode, CubeMap::sample_nearest)
+}
+
+/// [`render`] with the cube map read by `sample`: [`CubeMap::sample_nearest`]
+/// (`SCENES.md`) or [`CubeMap::sample_bilinear`].
+pub fn render_with(
+    sky: &Skybox,
+    map: &CubeMap,
+    mode: Mode,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]>,
+) -> Raster<[u8; 3]> {
     let (corners, triangles) = cube();
     let pv = clip_from_world(sky);
     let mut fb = Framebuffer::new(
@@ -69,7 +80,7 @@ pub fn render(sky: &Skybox, map: &CubeMap, mode: Mode) -> Raster<[u8; 3]> {
             clip: pv * p.extend(1.0),
             varyings: p.to_array(),
         },
-        |p| map.sample_nearest(DVec3::from_array(p.map(f64::from))),
+        |p| sample(map, DVec3::from_array(p.map(f64::from))),
     );
     fb.color
 }

@@ -42,11 +42,28 @@ pub fn shade(
     material: Material,
     eta: f64,
 ) -> Option<[u8; 3]> {
+    shade_with(env, CubeMap::sample_nearest, view, q, n, material, eta)
+}
+
+/// [`shade`] with the cube map read by `sample`: [`CubeMap::sample_nearest`]
+/// (`SCENES.md`) or [`CubeMap::sample_bilinear`].
+pub fn shade_with(
+    env: &CubeMap,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]>,
+    view: DMat3,
+    q: DVec3,
+    n: DVec3,
+    material: Material,
+    eta: f64,
+) -> Option<[u8; 3]> {
     let w = (-q).try_normalize()?;
-    env.sample_nearest(world_from_eye(
-        view,
-        environment_direction(w, n.try_normalize()?, material, eta),
-    ))
+    sample(
+        env,
+        world_from_eye(
+            view,
+            environment_direction(w, n.try_normalize()?, material, eta),
+        ),
+    )
 }
 
 /// The `mirror` scene: the quad's eye-space position `q` as the varying,
@@ -57,6 +74,18 @@ pub fn render(
     material: Material,
     eta: f64,
     mode: Mode,
+) -> Result<Raster<[u8; 3]>, NeedsClipping> {
+    render_with(quad, env, material, eta, mode, CubeMap::sample_nearest)
+}
+
+/// [`render`] with the cube map read by `sample`.
+pub fn render_with(
+    quad: &Quad,
+    env: &CubeMap,
+    material: Material,
+    eta: f64,
+    mode: Mode,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]> + Copy,
 ) -> Result<Raster<[u8; 3]>, NeedsClipping> {
     let scene = quad.scene();
     for &tri in &scene.triangles {
@@ -81,8 +110,9 @@ pub fn render(
             }
         },
         |q| {
-            shade(
+            shade_with(
                 env,
+                sample,
                 DMat3::IDENTITY,
                 DVec3::from_array(q.map(f64::from)),
                 n,
