@@ -55,20 +55,12 @@ impl Mipmap {
         let t = &self.levels[level.min(self.levels.len() - 1)];
         let n = t.width() as f32;
         let (x, y) = (uv.x * n - 0.5, uv.y * n - 0.5);
-        let (i, j) = (x.floor(), y.floor());
-        let (fx, fy) = (x - i, y - j);
-        let at = |a: f32, b: f32| {
-            t.get(
-                (a.max(0.0) as u32).min(t.width() - 1),
-                (b.max(0.0) as u32).min(t.height() - 1),
-            )
-        };
-        let (p, q, r, s) = (
-            at(i, j),
-            at(i + 1.0, j),
-            at(i, j + 1.0),
-            at(i + 1.0, j + 1.0),
-        );
+        let (i, j) = (floor(x), floor(y));
+        let (fx, fy) = (x - i as f32, y - j as f32);
+        let (w, h) = (t.width() as i32, t.height() as i32);
+        let texels = t.pixels();
+        let at = |a: i32, b: i32| texels[(b.clamp(0, h - 1) * w + a.clamp(0, w - 1)) as usize];
+        let (p, q, r, s) = (at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1));
         [0, 1, 2].map(|c| {
             let low = p[c] + fx * (q[c] - p[c]);
             let high = r[c] + fx * (s[c] - r[c]);
@@ -79,7 +71,8 @@ impl Mipmap {
     /// Trilinear: bilinear on the two levels around `lod`, blended.
     pub fn trilinear(&self, lod: f32, uv: Vec2) -> [f32; 3] {
         let lod = lod.clamp(0.0, (self.levels.len() - 1) as f32);
-        let (l0, f) = (lod.floor() as usize, lod.fract());
+        let l0 = lod as usize; // lod >= 0: truncating is flooring
+        let f = lod - l0 as f32;
         let (a, b) = (self.bilinear(l0, uv), self.bilinear(l0 + 1, uv));
         [0, 1, 2].map(|c| a[c] + f * (b[c] - a[c]))
     }
@@ -88,6 +81,13 @@ impl Mipmap {
     pub fn size(&self) -> u32 {
         self.levels[0].width()
     }
+}
+
+/// `floor(x)` as an integer, without a call into libm per texel (`x`
+/// within `i32`'s range; NaN gives 0).
+fn floor(x: f32) -> i32 {
+    let t = x as i32;
+    t - (x < t as f32) as i32
 }
 
 /// The level of detail at pixel `(i, j)`: `log2` of how many texels one

@@ -105,7 +105,8 @@ impl CubeMap {
         let (s, t) = face_coordinates(f, r);
         let n = self.size as f64;
         let (x, y) = (s * n - 0.5, t * n - 0.5);
-        let (i0, j0) = (x.floor(), y.floor());
+        // x, y >= -0.5: flooring is truncating x + 1, less one (no libm call per pixel).
+        let (i0, j0) = (((x + 1.0) as i64 - 1) as f64, ((y + 1.0) as i64 - 1) as f64);
         let (fx, fy) = (x - i0, y - j0);
         let fetch = |i: f64, j: f64| -> [f64; 3] {
             let inside = (0.0..n).contains(&i) && (0.0..n).contains(&j);
@@ -127,7 +128,7 @@ impl CubeMap {
         Some([0, 1, 2].map(|k| {
             let top = a[k] + fx * (b[k] - a[k]);
             let bottom = c[k] + fx * (d[k] - c[k]);
-            (top + fy * (bottom - top)).round() as u8
+            (top + fy * (bottom - top) + 0.5) as u8 // >= 0: truncating rounds (no libm call)
         }))
     }
 
