@@ -1,0 +1,107 @@
+//! `cargo bench -p viewer`: one frame of every scene, panel and filter at
+//! 1024 x 768, on one core, as the viewer draws it (overlay and packing
+//! into the window's buffer included). 60 fps needs a frame under 16.7 ms.
+
+use scenes::cli::{SceneName, Shade};
+use viewer::frame::{self, Assets};
+use viewer::{Filter, Panel, State, overlay};
+
+fn main() {
+    divan::main();
+}
+
+fn frame(state: &State, assets: &Assets, buffer: &mut [u32]) {
+    let (w, h) = state.size();
+    let picture = frame::render(state, assets).expect("drawn");
+    overlay::present(&picture, buffer, w, h);
+    let status = overlay::status(state, Some(1.0), None);
+    overlay::draw(buffer, w, h, state, &status);
+}
+
+fn bench(bencher: divan::Bencher, scene: SceneName, panel: Panel, filter: Filter, shade: Shade) {
+    let state = State {
+        scene,
+        panel,
+        filter,
+        shade,
+        ..State::default()
+    };
+    let assets = Assets::load(&state).expect("procedural textures");
+    let (w, h) = state.size();
+    let mut buffer = vec![0u32; (w * h) as usize];
+    bencher.bench_local(|| frame(&state, &assets, &mut buffer));
+}
+
+const SCENES: [SceneName; 5] = [
+    SceneName::Quad,
+    SceneName::Floor,
+    SceneName::Skybox,
+    SceneName::Mirror,
+    SceneName::Bumps,
+];
+
+#[divan::bench(args = SCENES)]
+fn correct(bencher: divan::Bencher, scene: SceneName) {
+    bench(
+        bencher,
+        scene,
+        Panel::Correct,
+        Filter::Nearest,
+        Shade::Checker,
+    );
+}
+
+#[divan::bench(args = SCENES)]
+fn affine(bencher: divan::Bencher, scene: SceneName) {
+    bench(
+        bencher,
+        scene,
+        Panel::Affine,
+        Filter::Nearest,
+        Shade::Checker,
+    );
+}
+
+#[divan::bench(args = SCENES)]
+fn split(bencher: divan::Bencher, scene: SceneName) {
+    bench(
+        bencher,
+        scene,
+        Panel::Split,
+        Filter::Nearest,
+        Shade::Checker,
+    );
+}
+
+#[divan::bench(args = SCENES)]
+fn difference(bencher: divan::Bencher, scene: SceneName) {
+    bench(
+        bencher,
+        scene,
+        Panel::Difference,
+        Filter::Nearest,
+        Shade::Checker,
+    );
+}
+
+#[divan::bench(args = [SceneName::Quad, SceneName::Floor, SceneName::Skybox, SceneName::Mirror])]
+fn bilinear(bencher: divan::Bencher, scene: SceneName) {
+    bench(
+        bencher,
+        scene,
+        Panel::Correct,
+        Filter::Bilinear,
+        Shade::Checker,
+    );
+}
+
+#[divan::bench(args = [SceneName::Quad, SceneName::Floor])]
+fn mipmapped(bencher: divan::Bencher, scene: SceneName) {
+    bench(
+        bencher,
+        scene,
+        Panel::Correct,
+        Filter::Mipmapped,
+        Shade::Checker,
+    );
+}

@@ -1,0 +1,176 @@
+//! The viewer's command line: the flags of `SCENES.md` (read by the same
+//! parser as every comparison binary) for the first view, plus the
+//! viewer's own `--panel` values and `--filter`.
+
+use crate::state::{DEFAULT_SIZE, Filter, Panel, State};
+use scenes::cli::{self, CliError, Offer, SceneName, SceneRequest};
+
+/// What the viewer offers to the shared parser: every scene.
+pub const OFFER: Offer = Offer {
+    binary: "viewer",
+    about: "The lecture's scenes live in a window",
+    scenes: &[
+        SceneName::Quad,
+        SceneName::Floor,
+        SceneName::Skybox,
+        SceneName::Mirror,
+        SceneName::Bumps,
+    ],
+};
+
+/// The viewer's own part of `--help`.
+pub const HELP: &str = "\
+viewer: the lecture's scenes live in a window, drawn through the workspace's pipeline
+
+Usage: viewer [FLAGS]
+
+The viewer's own flags:
+      --panel <PANEL>    affine, correct, split or difference [default: correct]
+      --filter <FILTER>  nearest, bilinear or mipmapped [default: nearest]
+
+Every flag of SCENES.md sets the first view (--scene, --tilt, --fov, ...);
+--width and --height set the window [default: 1024 x 768]. In the window,
+H shows the keys.
+
+The flags of SCENES.md:
+";
+
+/// Reads the viewer's arguments (without the program name) into its first state.
+pub fn parse<S: AsRef<str>>(args: &[S]) -> Result<State, CliError> {
+    let mut panel = None;
+    let mut filter = None;
+    let mut rest: Vec<String> = Vec::new();
+    let mut sized = false;
+    let mut args = args.iter().map(AsRef::as_ref);
+    while let Some(arg) = args.next() {
+        let (name, inline) = match arg.split_once('=') {
+            Some((n, v)) => (n, Some(v.to_string())),
+            None => (arg, None),
+        };
+        if matches!(name, "--panel" | "--filter") {
+            let value = match inline {
+                Some(v) => v,
+                None => args
+                    .next()
+                    .map(str::to_string)
+                    .ok_or_else(|| invalid(format!("{name} needs a value")))?,
+            };
+            if name == "--panel" {
+                panel = Some(panel_named(&value)?);
+            } else {
+                filter = Some(filter_named(&value)?);
+            }
+            continue;
+        }
+        match name {
+            "--help" | "-h" => return Err(help()),
+            "--out" => {
+                return Err(invalid(
+                    "--out: the viewer saves with the S key, under out/viewer/".into(),
+                ));
+            }
+            "--width" | "--height" => sized = true,
+            _ => {}
+        }
+        rest.push(arg.to_string());
+    }
+    if !sized {
+        let (w, h) = DEFAULT_SIZE;
+        rest.extend(["--width".into(), w.to_string()]);
+        rest.extend(["--height".into(), h.to_string()]);
+    }
+    let request = cli::parse(&OFFER, rest)?;
+    let mut state = State {
+        panel: panel.unwrap_or(Panel::Correct),
+        filter: filter.unwrap_or(Filter::Nearest),
+        ..State::default()
+    };
+    let shade = request.shade;
+    let size = match &request.scene {
+        SceneRequest::Floor(f) => (f.width, f.height),
+        SceneRequest::Skybox(s, _) => (s.width, s.height),
+        SceneRequest::Quad(q) | SceneRequest::Mirror(q, ..) | SceneRequest::Bumps(q, ..) => {
+            (q.width, q.height)
+        }
+    };
+    match request.scene {
+        SceneRequest::Quad(q) => {
+            state.quad = q;
+            state.shade = shade;
+        }
+        SceneRequest::Floor(f) => {
+            state.scene = SceneName::Floor;
+            state.floor = f;
+            state.shade = shade;
+        }
+        SceneRequest::Skybox(s, path) => {
+            state.scene = SceneName::Skybox;
+            state.skybox = s;
+            state.cubemap = path;
+        }
+        SceneRequest::Mirror(q, material, eta, path) => {
+            state.scene = SceneName::Mirror;
+            state.quad = q;
+            (state.material, state.eta, state.cubemap) = (material, eta, path);
+        }
+        SceneRequest::Bumps(q, path, convention) => {
+            state.scene = SceneName::Bumps;
+            state.quad = q;
+            (state.normal_map, state.convention) = (path, convention);
+            state.bumps_shade = shade;
+        }
+    }
+    state.resize(size.0, size.1);
+    if !state.filters().contains(&state.filter) {
+        return Err(invalid(format!(
+            "--filter {}: the {} scene offers {}",
+            crate::state::name_of_filter(state.filter),
+            crate::state::name_of_scene(state.scene),
+            state
+                .filters()
+                .iter()
+                .map(|f| crate::state::name_of_filter(*f))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
+    Ok(state)
+}
+
+fn invalid(message: String) -> CliError {
+    CliError::Invalid(format!("viewer: {message}"))
+}
+
+fn help() -> CliError {
+    let shared = match cli::parse(&OFFER, ["--help"]) {
+        Err(CliError::Help(text)) => text,
+        _ => String::new(),
+    };
+    let options = shared
+        .split_once("Options:")
+        .map_or(shared.as_str(), |(_, o)| o);
+    CliError::Help(format!("{HELP}{options}"))
+}
+
+fn panel_named(value: &str) -> Result<Panel, CliError> {
+    match value {
+        "affine" => Ok(Panel::Affine),
+        "correct" => Ok(Panel::Correct),
+        "split" | "both" => Ok(Panel::Split),
+        "difference" => Ok(Panel::Difference),
+        _ => Err(invalid(format!(
+            "--panel {value}: expected affine, correct, split or difference"
+        ))),
+    }
+}
+
+fn filter_named(value: &str) -> Result<Filter, CliError> {
+    match value {
+        "nearest" => Ok(Filter::Nearest),
+        "bilinear" => Ok(Filter::Bilinear),
+        "mipmapped" => Ok(Filter::Mipmapped),
+        _ => Err(invalid(format!(
+            "--filter {value}: expected nearest, bilinear or mipmapped"
+        ))),
+    }
+}

@@ -1,0 +1,267 @@
+//! The picture: a pure function of the [`State`] and the textures. Each
+//! scene is drawn by its crate's own render function, through the
+//! workspace's pipeline, so a state shows exactly what the matching
+//! comparison binary writes.
+
+use crate::state::{Filter, Panel, State};
+use canvas::{BACKGROUND, Mipmap, Picture, Raster, UvBuffer, lod};
+use cubemap::CubeMap;
+use glam::{DVec3, Vec2};
+use normals::demo::Decoding;
+use scenes::cli::{SceneName, Shade};
+use scenes::comparison::{Mode, display, raw};
+
+/// The textures the scenes read, loaded once.
+pub struct Assets {
+    /// `skybox`'s and `mirror`'s environment.
+    pub cube: CubeMap,
+    /// `bumps`' tangent-space normal map.
+    pub normal_map: Raster<[u8; 3]>,
+    /// The checkerboard of `quad` (and `bumps`) as a mipmapped texture.
+    pub quad_checker: Mipmap,
+    /// The checkerboard of `floor` as a mipmapped texture.
+    pub floor_checker: Mipmap,
+}
+
+/// Texels a checker square in the mipmapped checkerboards (at most).
+pub const TEXELS_PER_CHECK: u32 = 8;
+/// The largest side of a mipmapped checkerboard.
+pub const MAX_CHECKER_TEXTURE: u32 = 2048;
+
+impl Assets {
+    /// The textures `state` names: its cube map and normal map files, or
+    /// the procedural ones; a one-line error if a file cannot be read.
+    pub fn load(state: &State) -> Result<Assets, String> {
+        let cube = cubemap::demo::map_for(state.cubemap.as_deref()).map_err(|e| e.to_string())?;
+        let normal_map = normals::demo::map_for(&state.quad, state.normal_map.as_deref())
+            .map_err(|e| e.to_string())?;
+        Ok(Assets {
+            cube,
+            normal_map,
+            quad_checker: checker_texture(state.quad.checks),
+            floor_checker: checker_texture(state.floor.checks),
+        })
+    }
+}
+
+/// The checkerboard of `checks` squares as a square power-of-two texture
+/// of about [`TEXELS_PER_CHECK`] texels a square, with its mipmap.
+pub fn checker_texture(checks: u32) -> Mipmap {
+    let size = (checks.saturating_mul(TEXELS_PER_CHECK))
+        .next_power_of_two()
+        .clamp(64, MAX_CHECKER_TEXTURE);
+    Mipmap::checkerboard(size, checks)
+}
+
+/// The difference that shows white in the heat map: half a check apart
+/// (for the cube-map scenes, colours 128 levels apart in some channel).
+pub const HEAT_FULL_SCALE_CHECKS: f32 = 0.5;
+/// A pixel covered in one panel and not in the other.
+pub const ONE_PANEL_ONLY: [u8; 3] = [220, 0, 220];
+
+/// The picture for `state`, in window coordinates (row 0 at the bottom).
+pub fn render(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
+    match state.panel {
+        Panel::Affine => colour(state, assets, Mode::Affine),
+        Panel::Correct => colour(state, assets, Mode::Correct),
+        Panel::Split => {
+            let mut left = colour(state, assets, Mode::Affine)?;
+            let right = colour(state, assets, Mode::Correct)?;
+            let half = left.width() / 2;
+            for j in 0..left.height() {
+                let cut = half as usize;
+                left.row_mut(j)[cut..].copy_from_slice(&right.row(j)[cut..]);
+            }
+            Ok(left)
+        }
+        Panel::Difference => difference(state, assets),
+    }
+}
+
+/// The picture as the PNG the S key saves: the 16-bit uv image of
+/// `SCENES.md` for a raw uv panel (as the binaries write it), else the
+/// picture on screen.
+pub fn picture(state: &State, assets: &Assets) -> Result<Picture, String> {
+    let mode = match state.panel {
+        Panel::Affine => Some(Mode::Affine),
+        Panel::Correct => Some(Mode::Correct),
+        _ => None,
+    };
+    match (mode, state.shade()) {
+        (Some(mode), Some(Shade::Uv)) => Ok(raw(&uv(state, assets, mode)?, Shade::Uv, 0)),
+        _ => Ok(Picture::from(&render(state, assets)?)),
+    }
+}
+
+/// One panel in colour: the scene in `mode`, shaded and filtered as `state` says.
+pub fn colour(state: &State, assets: &Assets, mode: Mode) -> Result<Raster<[u8; 3]>, String> {
+    let bilinear = state.filter() == Filter::Bilinear;
+    match state.scene {
+        SceneName::Quad | SceneName::Floor => {
+            let (checks, texture) = checker(state, assets);
+            Ok(shade(
+                &uv(state, assets, mode)?,
+                state.shade,
+                state.filter(),
+                checks,
+                texture,
+            ))
+        }
+        SceneName::Skybox => Ok(if bilinear {
+            cubemap::demo::render_with(&state.skybox, &assets.cube, mode, CubeMap::sample_bilinear)
+        } else {
+            cubemap::demo::render(&state.skybox, &assets.cube, mode)
+        }),
+        SceneName::Mirror => {
+            let (q, env, m, eta) = (&state.quad, &assets.cube, state.material, state.eta as f64);
+            if bilinear {
+                reflection::demo::render_with(q, env, m, eta, mode, CubeMap::sample_bilinear)
+            } else {
+                reflection::demo::render(q, env, m, eta, mode)
+            }
+            .map_err(|e| e.to_string())
+        }
+        SceneName::Bumps => {
+            let normals = bumps(state, assets, mode)?;
+            let checks = state.quad.checks;
+            Ok(normals.map(|p| match p {
+                None => BACKGROUND,
+                Some((n, uv)) => match state.bumps_shade {
+                    Shade::Normal => normals::demo::normal_colour(n),
+                    Shade::Checker => canvas::checker(uv, checks),
+                    Shade::Uv => canvas::uv_rgb16(uv).map(|c| (c >> 8) as u8),
+                    Shade::Lit => normals::demo::lit_colour(n, uv, checks),
+                },
+            }))
+        }
+    }
+}
+
+/// The texture coordinates at every pixel (`quad`, `floor`, `bumps`),
+/// through the pipeline; the cube-map scenes have none.
+pub fn uv(state: &State, assets: &Assets, mode: Mode) -> Result<UvBuffer, String> {
+    match state.scene {
+        SceneName::Quad => Ok(pipeline::demo::render(&state.quad.scene(), mode).map_err(s)?),
+        SceneName::Floor => Ok(pipeline::demo::render(&state.floor.scene(), mode).map_err(s)?),
+        SceneName::Bumps => Ok(bumps(state, assets, mode)?.map(|p| p.map(|(_, uv)| uv))),
+        SceneName::Skybox | SceneName::Mirror => {
+            Err("this scene has no texture coordinates".into())
+        }
+    }
+}
+
+fn s(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+fn bumps(
+    state: &State,
+    assets: &Assets,
+    mode: Mode,
+) -> Result<Raster<Option<(DVec3, Vec2)>>, String> {
+    normals::demo::render(
+        &state.quad,
+        &assets.normal_map,
+        state.convention,
+        Decoding::Right,
+        mode,
+    )
+    .map_err(s)
+}
+
+fn checker<'a>(state: &State, assets: &'a Assets) -> (u32, &'a Mipmap) {
+    match state.scene {
+        SceneName::Floor => (state.floor.checks, &assets.floor_checker),
+        _ => (state.quad.checks, &assets.quad_checker),
+    }
+}
+
+/// The texture coordinates shaded: the checkerboard read through
+/// `filter` (nearest is `SCENES.md`'s `floor(u checks) + floor(v checks)`),
+/// or the uv image reduced to 8 bits.
+pub fn shade(
+    uv: &UvBuffer,
+    shade: Shade,
+    filter: Filter,
+    checks: u32,
+    texture: &Mipmap,
+) -> Raster<[u8; 3]> {
+    // Rounded by adding a half and truncating: the channels are >= 0 (no libm call per pixel).
+    let texel = |[r, g, b]: [f32; 3]| [r, g, b].map(|x| (x.clamp(0.0, 255.0) + 0.5) as u8);
+    match (shade, filter) {
+        (Shade::Checker, Filter::Bilinear) => uv.map(|t| match t {
+            Some(t) => texel(texture.bilinear(0, t)),
+            None => BACKGROUND,
+        }),
+        (Shade::Checker, Filter::Mipmapped) => {
+            let mut out = Raster::new(uv.width(), uv.height(), BACKGROUND);
+            for j in 0..uv.height() {
+                for i in 0..uv.width() {
+                    if let (Some(t), Some(level)) = (uv.get(i, j), lod(uv, i, j, texture.size())) {
+                        out.set(i, j, texel(texture.trilinear(level, t)));
+                    }
+                }
+            }
+            out
+        }
+        _ => display(uv, shade, checks),
+    }
+}
+
+/// The heat map: how far apart the affine and the correct panel look
+/// their texture up at each pixel: `|uv_affine - uv_correct|` in checks
+/// (white at [`HEAT_FULL_SCALE_CHECKS`]), or for the cube-map scenes the
+/// largest channel difference of the colours (white at 128).
+pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
+    let mut out = Raster::new(state.size().0, state.size().1, BACKGROUND);
+    match state.scene {
+        SceneName::Skybox | SceneName::Mirror => {
+            let a = colour(state, assets, Mode::Affine)?;
+            let c = colour(state, assets, Mode::Correct)?;
+            for j in 0..out.height() {
+                for i in 0..out.width() {
+                    let (p, q) = (a.get(i, j), c.get(i, j));
+                    let d = (0..3).map(|k| p[k].abs_diff(q[k])).max().unwrap_or(0);
+                    let t = d as f32 / 128.0;
+                    let both_background = p == BACKGROUND && q == BACKGROUND;
+                    if !both_background {
+                        out.set(i, j, heat(t));
+                    }
+                }
+            }
+        }
+        _ => {
+            let checks = checker(state, assets).0 as f32;
+            let a = uv(state, assets, Mode::Affine)?;
+            let c = uv(state, assets, Mode::Correct)?;
+            for j in 0..out.height() {
+                for i in 0..out.width() {
+                    let colour = match (a.get(i, j), c.get(i, j)) {
+                        (Some(p), Some(q)) => {
+                            heat((p - q).length() * checks / HEAT_FULL_SCALE_CHECKS)
+                        }
+                        (None, None) => BACKGROUND,
+                        _ => ONE_PANEL_ONLY,
+                    };
+                    out.set(i, j, colour);
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The heat map's colour for `t` (0: black, then red, yellow, and white from 1 up).
+pub fn heat(t: f32) -> [u8; 3] {
+    const STOPS: [[f32; 3]; 4] = [
+        [0.0, 0.0, 0.0],
+        [190.0, 20.0, 30.0],
+        [255.0, 200.0, 0.0],
+        [255.0, 255.0, 255.0],
+    ];
+    let x = t.clamp(0.0, 1.0) * 3.0;
+    let k = (x as usize).min(2);
+    let f = x - k as f32;
+    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    [0, 1, 2].map(|c| (a[c] + f * (b[c] - a[c])).round() as u8)
+}

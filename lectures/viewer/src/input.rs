@@ -1,0 +1,334 @@
+//! Input: the window's events as [`Input`]s, and what each does to the
+//! [`State`]. Nothing here needs a window, so all of it is tested.
+
+use crate::state::{Panel, State};
+use scenes::cli::{Convention, Material, SceneName, Shade};
+use winit::event::MouseScrollDelta;
+use winit::keyboard::{Key as WinitKey, NamedKey};
+
+/// One thing the student did.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Input {
+    /// The pointer moved by `(dx, dy)` window pixels (y down) with the button held.
+    Drag {
+        /// Pixels to the right.
+        dx: f64,
+        /// Pixels down.
+        dy: f64,
+    },
+    /// The wheel turned by `lines` (positive: away from the student).
+    Scroll {
+        /// Lines (a touchpad's pixels are counted 40 to a line).
+        lines: f64,
+    },
+    /// A key went down.
+    Key(Key),
+    /// The window's drawable area is now `width x height` pixels.
+    Resize {
+        /// Pixels across.
+        width: u32,
+        /// Pixels down.
+        height: u32,
+    },
+}
+
+/// The keys the viewer knows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Key {
+    /// A printable key, lower case.
+    Char(char),
+    /// The space bar.
+    Space,
+    /// An arrow key.
+    Left,
+    /// An arrow key.
+    Right,
+    /// An arrow key.
+    Up,
+    /// An arrow key.
+    Down,
+    /// Escape.
+    Escape,
+    /// F1.
+    F1,
+}
+
+/// What the program around the state must do after an input.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    /// Nothing changed.
+    Nothing,
+    /// The state changed: draw a new frame.
+    Redraw,
+    /// Save the current picture as PNG and print its command lines.
+    Save,
+    /// Close the window.
+    Quit,
+}
+
+/// The keys and what they do, as the help overlay lists them.
+pub const KEYS: &[(&str, &str)] = &[
+    ("drag", "tilt the quad; look around (floor, skybox)"),
+    ("wheel + -", "field of view"),
+    ("arrows", "tilt or look, a degree a press"),
+    ("1 2 3 4 5", "quad, floor, skybox, mirror, bumps"),
+    ("space", "flip affine / correct"),
+    ("a c b d", "affine, correct, both (split), difference"),
+    ("t", "shading: checker, uv (bumps: lit, normal)"),
+    ("f", "filter: nearest, bilinear, mipmapped"),
+    ("m", "mirror: mirror or glass"),
+    ("g", "bumps: green up (OpenGL) or down (DirectX)"),
+    ("r", "reset the camera"),
+    ("s", "save PNG, print its command lines"),
+    ("h F1", "this help"),
+    ("q esc", "quit"),
+];
+
+/// Degrees of field of view a line of the wheel changes.
+pub const FOV_PER_LINE: f32 = 2.5;
+/// Smallest and largest field of view the wheel reaches, in degrees.
+pub const FOV_RANGE: (f32, f32) = (5.0, 150.0);
+/// Largest tilt reached by dragging, in degrees (`SCENES.md`: below 90).
+pub const MAX_TILT: f32 = 89.0;
+
+/// What `input` does to `state`.
+pub fn apply(state: &mut State, input: Input) -> Action {
+    let before = state.clone();
+    let action = match input {
+        Input::Drag { dx, dy } => {
+            drag(state, dx as f32, dy as f32);
+            Action::Redraw
+        }
+        Input::Scroll { lines } => {
+            let (lo, hi) = FOV_RANGE;
+            let fov = (state.fov_deg() - lines as f32 * FOV_PER_LINE).clamp(lo, hi);
+            state.set_fov_deg(fov);
+            Action::Redraw
+        }
+        Input::Resize { width, height } => {
+            let max = scenes::cli::MAX_SIZE;
+            if width == 0 || height == 0 {
+                return Action::Nothing; // minimised: nothing to draw
+            }
+            state.resize(width.min(max), height.min(max));
+            Action::Redraw
+        }
+        Input::Key(key) => press(state, key),
+    };
+    match action {
+        Action::Redraw if *state == before => Action::Nothing,
+        a => a,
+    }
+}
+
+/// A drag of `(dx, dy)` pixels: the quad tips with the hand (a drag
+/// across the window's height is 180 degrees); the floor and the sky
+/// follow the hand (a pixel is a pixel's worth of the field of view).
+fn drag(state: &mut State, dx: f32, dy: f32) {
+    let height = state.size().1.max(1) as f32;
+    match state.scene {
+        SceneName::Quad | SceneName::Mirror | SceneName::Bumps => {
+            state.quad.tilt_deg = tilt(state.quad.tilt_deg + dy * 180.0 / height);
+        }
+        SceneName::Floor => {
+            let per_pixel = state.floor.fov_deg / height;
+            state.floor.pitch_deg = pitch(state.floor.pitch_deg - dy * per_pixel);
+        }
+        SceneName::Skybox => {
+            let per_pixel = state.skybox.fov_deg / height;
+            state.skybox.yaw_deg = yaw(state.skybox.yaw_deg - dx * per_pixel);
+            state.skybox.pitch_deg = pitch(state.skybox.pitch_deg - dy * per_pixel);
+        }
+    }
+}
+
+fn tilt(deg: f32) -> f32 {
+    deg.clamp(-MAX_TILT, MAX_TILT)
+}
+
+fn pitch(deg: f32) -> f32 {
+    deg.clamp(-90.0, 90.0)
+}
+
+/// Degrees wrapped into `(-180, 180]`.
+fn yaw(deg: f32) -> f32 {
+    let wrapped = (deg + 180.0).rem_euclid(360.0) - 180.0;
+    if wrapped == -180.0 { 180.0 } else { wrapped }
+}
+
+fn press(state: &mut State, key: Key) -> Action {
+    use Key::*;
+    match key {
+        Char('q') | Escape => return Action::Quit,
+        Char('s') => return Action::Save,
+        Char('h') | F1 => state.help = !state.help,
+        Char(c @ '1'..='5') => {
+            state.scene = [
+                SceneName::Quad,
+                SceneName::Floor,
+                SceneName::Skybox,
+                SceneName::Mirror,
+                SceneName::Bumps,
+            ][c as usize - '1' as usize];
+        }
+        Space => {
+            state.panel = match state.panel {
+                Panel::Affine => Panel::Correct,
+                _ => Panel::Affine,
+            }
+        }
+        Char('a') => state.panel = Panel::Affine,
+        Char('c') => state.panel = Panel::Correct,
+        Char('b') => state.panel = Panel::Split,
+        Char('d') => state.panel = Panel::Difference,
+        Char('t') => match state.scene {
+            SceneName::Quad | SceneName::Floor => {
+                state.shade = match state.shade {
+                    Shade::Checker => Shade::Uv,
+                    _ => Shade::Checker,
+                }
+            }
+            SceneName::Bumps => {
+                state.bumps_shade = match state.bumps_shade {
+                    Shade::Lit => Shade::Normal,
+                    Shade::Normal => Shade::Checker,
+                    Shade::Checker => Shade::Uv,
+                    Shade::Uv => Shade::Lit,
+                }
+            }
+            SceneName::Skybox | SceneName::Mirror => {}
+        },
+        Char('f') => {
+            let filters = state.filters();
+            let at = filters.iter().position(|&f| f == state.filter());
+            state.filter = filters[at.map_or(0, |k| (k + 1) % filters.len())];
+        }
+        Char('m') if state.scene == SceneName::Mirror => {
+            state.material = match state.material {
+                Material::Mirror => Material::Glass,
+                Material::Glass => Material::Mirror,
+            }
+        }
+        Char('g') if state.scene == SceneName::Bumps => {
+            state.convention = match state.convention {
+                Convention::Gl => Convention::Dx,
+                Convention::Dx => Convention::Gl,
+            }
+        }
+        Char('r') => reset(state),
+        Char('+') | Char('=') => state.set_fov_deg((state.fov_deg() - 5.0).max(FOV_RANGE.0)),
+        Char('-') => state.set_fov_deg((state.fov_deg() + 5.0).min(FOV_RANGE.1)),
+        Up => drag_degrees(state, 0.0, -1.0),
+        Down => drag_degrees(state, 0.0, 1.0),
+        Left => drag_degrees(state, -1.0, 0.0),
+        Right => drag_degrees(state, 1.0, 0.0),
+        Char(_) => return Action::Nothing,
+    }
+    Action::Redraw
+}
+
+/// The arrows: a degree of tilt, pitch or yaw, in the drag's directions.
+fn drag_degrees(state: &mut State, right: f32, down: f32) {
+    match state.scene {
+        SceneName::Quad | SceneName::Mirror | SceneName::Bumps => {
+            state.quad.tilt_deg = tilt(state.quad.tilt_deg + down)
+        }
+        SceneName::Floor => state.floor.pitch_deg = pitch(state.floor.pitch_deg - down),
+        SceneName::Skybox => {
+            state.skybox.yaw_deg = yaw(state.skybox.yaw_deg - right);
+            state.skybox.pitch_deg = pitch(state.skybox.pitch_deg - down);
+        }
+    }
+}
+
+/// The scene's camera (and the quad's tilt) back to `SCENES.md`'s defaults.
+fn reset(state: &mut State) {
+    let (width, height) = state.size();
+    match state.scene {
+        SceneName::Quad | SceneName::Mirror | SceneName::Bumps => {
+            let d = scenes::Quad::default();
+            (state.quad.tilt_deg, state.quad.fov_deg) = (d.tilt_deg, d.fov_deg);
+        }
+        SceneName::Floor => {
+            let d = scenes::Floor::default();
+            (state.floor.pitch_deg, state.floor.fov_deg) = (d.pitch_deg, d.fov_deg);
+        }
+        SceneName::Skybox => {
+            let d = scenes::Skybox::default();
+            state.skybox.yaw_deg = d.yaw_deg;
+            state.skybox.pitch_deg = d.pitch_deg;
+            state.skybox.fov_deg = d.fov_deg;
+        }
+    }
+    state.resize(width, height);
+}
+
+/// The key a window's key event names, if the viewer knows it.
+pub fn key_from_winit(key: &WinitKey) -> Option<Key> {
+    match key {
+        WinitKey::Named(NamedKey::Space) => Some(Key::Space),
+        WinitKey::Named(NamedKey::ArrowLeft) => Some(Key::Left),
+        WinitKey::Named(NamedKey::ArrowRight) => Some(Key::Right),
+        WinitKey::Named(NamedKey::ArrowUp) => Some(Key::Up),
+        WinitKey::Named(NamedKey::ArrowDown) => Some(Key::Down),
+        WinitKey::Named(NamedKey::Escape) => Some(Key::Escape),
+        WinitKey::Named(NamedKey::F1) => Some(Key::F1),
+        WinitKey::Character(text) => {
+            let mut chars = text.chars();
+            match (chars.next(), chars.next()) {
+                (Some(' '), None) => Some(Key::Space),
+                (Some(c), None) => Some(Key::Char(c.to_ascii_lowercase())),
+                _ => None,
+            }
+        }
+        _ => None,
+    }
+}
+
+/// Whether holding `key` down repeats it (the arrows and the field of view do; toggles do not).
+pub fn repeats(key: Key) -> bool {
+    matches!(
+        key,
+        Key::Left | Key::Right | Key::Up | Key::Down | Key::Char('+' | '=' | '-')
+    )
+}
+
+/// The wheel's turn in lines.
+pub fn scroll_lines(delta: MouseScrollDelta) -> f64 {
+    match delta {
+        MouseScrollDelta::LineDelta(_, y) => y as f64,
+        MouseScrollDelta::PixelDelta(p) => p.y / 40.0,
+    }
+}
+
+/// The left button and the pointer's last position: turns motion into drags.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Pointer {
+    held: bool,
+    last: Option<(f64, f64)>,
+}
+
+impl Pointer {
+    /// The left button went down (`true`) or up.
+    pub fn button(&mut self, pressed: bool) {
+        self.held = pressed;
+    }
+
+    /// The pointer is at `(x, y)`: a drag by the motion since the last
+    /// position, if the button is held.
+    pub fn moved(&mut self, x: f64, y: f64) -> Option<Input> {
+        let last = self.last.replace((x, y));
+        match (self.held, last) {
+            (true, Some((x0, y0))) if (x, y) != (x0, y0) => Some(Input::Drag {
+                dx: x - x0,
+                dy: y - y0,
+            }),
+            _ => None,
+        }
+    }
+
+    /// The pointer left the window: the next motion starts afresh.
+    pub fn left(&mut self) {
+        self.last = None;
+    }
+}

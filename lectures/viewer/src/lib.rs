@@ -1,0 +1,83 @@
+//! # The viewer: the lecture's scenes under your hands
+//!
+//! ```text
+//! cargo run --release -p viewer                      # the tilted quad, correct
+//! cargo run --release -p viewer -- --scene floor --panel split
+//! ```
+//!
+//! Every figure of the lecture is a still; this is the same pictures
+//! moving. Drag the tilted checkerboard and watch the affine panel (`a`)
+//! bend at the diagonal while the correct one (`c`) foreshortens; the
+//! space bar flips between them at the same tilt, `b` shows both halves
+//! at once, `d` the heat map of how far apart the two look their texture
+//! up. At tilt 0 every vertex has the same `w` and the heat map goes
+//! black: the two interpolations differ only where `w` varies across the
+//! triangle (slides 18-23).
+//!
+//! ## What is drawn
+//!
+//! Each frame is drawn on the CPU by the same function the scene's
+//! comparison binary uses (`pipeline`, `cubemap`, `reflection`,
+//! `normals`), through the workspace's pipeline: vertex shader, clipping
+//! in clip space, the divide, the rasterizer, `smooth` or
+//! `noperspective` varyings, the fragment shader, the depth test. winit
+//! opens the window and softbuffer hands it the finished frame buffer; no
+//! GPU is involved, so what you see is exactly the code you read.
+//!
+//! The frame is a pure function of a [`State`] (and the textures,
+//! [`Assets`]): [`frame::render`]. Input only changes the state
+//! ([`input::apply`]). Both are tested without a window: a state
+//! with a nearest filter and one panel gives the same pixels as the
+//! command line [`State::binary_args`] prints for it.
+//!
+//! ## Keys
+//!
+//! | key | what it does |
+//! | --- | --- |
+//! | drag | tilt the quad (`quad`, `mirror`, `bumps`); look around (`floor`: pitch, `skybox`: yaw and pitch) |
+//! | wheel, `+` `-` | field of view |
+//! | arrows | tilt or look, one degree a press |
+//! | `1`-`5` | scene: `quad`, `floor`, `skybox`, `mirror`, `bumps` |
+//! | space | flip between affine and correct |
+//! | `a` `c` `b` `d` | affine, correct, both halves split, difference heat map |
+//! | `t` | shading: checker, uv (`bumps`: lit, normal, checker, uv) |
+//! | `f` | filter: nearest, bilinear, mipmapped (trilinear) |
+//! | `m` | `mirror`: mirror or glass |
+//! | `g` | `bumps`: the normal map's green, OpenGL or DirectX |
+//! | `r` | reset the scene's camera |
+//! | `s` | save the picture under `out/viewer/`, print the command lines that draw it again |
+//! | `h`, F1 | the keys, over the picture |
+//! | `q`, esc | quit |
+//!
+//! `s` prints two lines: the viewer's own command line that opens the
+//! same view, and, where one exists (one panel, nearest filter), the
+//! comparison binary's command whose raw panel is the saved PNG, byte for
+//! byte.
+//!
+//! ## What the filters show
+//!
+//! Nearest is `SCENES.md`'s checkerboard, `floor(u checks) + floor(v checks)`.
+//! Bilinear reads a texture of the checkerboard (8 texels a square) and
+//! blends four texels: edges soften up close, and far away it aliases as
+//! badly as nearest. Mipmapped reads the level whose texels are about a
+//! pixel big, chosen from the uv differences to the neighbouring pixels:
+//! the far floor fades to grey instead of shimmering. The cube-map scenes
+//! offer nearest and seamless bilinear.
+//!
+//! ## Speed
+//!
+//! The overlay shows each frame's time and says when 60 frames per second
+//! are not kept. One core draws the frame; `cargo bench --bench viewer`
+//! measures every scene and panel at 1024 x 768 (`BENCHMARKS.md`).
+//! Without a display the viewer says so in one line and exits with
+//! status 2.
+
+pub mod cli;
+pub mod frame;
+pub mod input;
+pub mod overlay;
+pub mod state;
+
+pub use frame::Assets;
+pub use input::{Action, Input, Key, Pointer, apply};
+pub use state::{Filter, Panel, State};

@@ -1,0 +1,289 @@
+//! `cargo run --release -p viewer`: the window. Everything it shows comes
+//! from the library (`viewer::frame`); this file only connects winit's
+//! events to `viewer::apply` and the frame to softbuffer.
+
+use scenes::cli::CliError;
+use std::num::NonZeroU32;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::rc::Rc;
+use std::time::Instant;
+use viewer::input::{key_from_winit, repeats, scroll_lines};
+use viewer::state::shell_line;
+use viewer::{Action, Assets, Input, Pointer, State, apply, frame, overlay};
+use winit::application::ApplicationHandler;
+use winit::dpi::PhysicalSize;
+use winit::event::{ElementState, MouseButton, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, EventLoop};
+use winit::window::{Window, WindowId};
+
+/// `println!` that does not panic when the reader has gone.
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
+type Surface = softbuffer::Surface<Rc<Window>, Rc<Window>>;
+
+struct App {
+    state: State,
+    assets: Assets,
+    window: Option<(Rc<Window>, Surface)>,
+    pointer: Pointer,
+    frame_ms: Option<f64>,
+    message: Option<String>,
+    error: Option<String>,
+}
+
+impl App {
+    fn open(&mut self, event_loop: &ActiveEventLoop) -> Result<(), String> {
+        let (width, height) = self.state.size();
+        let attributes = Window::default_attributes()
+            .with_title("texture mapping: the viewer")
+            .with_inner_size(PhysicalSize::new(width, height));
+        let window = Rc::new(
+            event_loop
+                .create_window(attributes)
+                .map_err(|e| format!("cannot open a window: {e}"))?,
+        );
+        let context = softbuffer::Context::new(window.clone())
+            .map_err(|e| format!("cannot reach the display: {e}"))?;
+        let surface = Surface::new(&context, window.clone())
+            .map_err(|e| format!("cannot draw into the window: {e}"))?;
+        self.window = Some((window, surface));
+        Ok(())
+    }
+
+    fn redraw(&mut self) -> Result<(), String> {
+        let Some((window, surface)) = &mut self.window else {
+            return Ok(());
+        };
+        let size = window.inner_size();
+        let (Some(w), Some(h)) = (NonZeroU32::new(size.width), NonZeroU32::new(size.height)) else {
+            return Ok(()); // minimised
+        };
+        let start = Instant::now();
+        let picture = frame::render(&self.state, &self.assets);
+        surface
+            .resize(w, h)
+            .map_err(|e| format!("cannot resize the frame buffer: {e}"))?;
+        let mut buffer = surface
+            .buffer_mut()
+            .map_err(|e| format!("cannot draw into the window: {e}"))?;
+        let (width, height) = (w.get(), h.get());
+        let message = match &picture {
+            Ok(p) => {
+                overlay::present(p, &mut buffer, width, height);
+                self.message.clone()
+            }
+            Err(e) => {
+                buffer.fill(overlay::pack(canvas::BACKGROUND));
+                Some(e.clone())
+            }
+        };
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        let status = overlay::status(&self.state, self.frame_ms.or(Some(ms)), message.as_deref());
+        overlay::draw(&mut buffer, width, height, &self.state, &status);
+        buffer
+            .present()
+            .map_err(|e| format!("cannot show the frame: {e}"))?;
+        self.frame_ms = Some(ms);
+        Ok(())
+    }
+
+    fn input(&mut self, event_loop: &ActiveEventLoop, input: Input) {
+        match apply(&mut self.state, input) {
+            Action::Nothing => return,
+            Action::Redraw => self.message = None,
+            Action::Quit => return event_loop.exit(),
+            Action::Save => self.message = Some(save(&self.state, &self.assets)),
+        }
+        if let Some((window, _)) = &self.window {
+            window.request_redraw();
+        }
+    }
+}
+
+impl ApplicationHandler for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.window.is_none()
+            && let Err(e) = self.open(event_loop)
+        {
+            self.error = Some(e);
+            event_loop.exit();
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
+        match event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::RedrawRequested => {
+                if let Err(e) = self.redraw() {
+                    self.error = Some(e);
+                    event_loop.exit();
+                }
+            }
+            WindowEvent::Resized(size) => self.input(
+                event_loop,
+                Input::Resize {
+                    width: size.width,
+                    height: size.height,
+                },
+            ),
+            WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
+                if let Some(key) = key_from_winit(&event.logical_key)
+                    && (!event.repeat || repeats(key))
+                {
+                    self.input(event_loop, Input::Key(key));
+                }
+            }
+            WindowEvent::MouseInput {
+                state,
+                button: MouseButton::Left,
+                ..
+            } => self.pointer.button(state == ElementState::Pressed),
+            WindowEvent::CursorMoved { position, .. } => {
+                if let Some(drag) = self.pointer.moved(position.x, position.y) {
+                    self.input(event_loop, drag);
+                }
+            }
+            WindowEvent::CursorLeft { .. } => self.pointer.left(),
+            WindowEvent::MouseWheel { delta, .. } => self.input(
+                event_loop,
+                Input::Scroll {
+                    lines: scroll_lines(delta),
+                },
+            ),
+            _ => {}
+        }
+    }
+}
+
+/// Saves the picture under `out/viewer/` and prints the command lines that
+/// draw it again; returns the line for the overlay.
+fn save(state: &State, assets: &Assets) -> String {
+    let saved = frame::picture(state, assets).and_then(|picture| {
+        let path = free_path(Path::new("out/viewer"))?;
+        picture.save(&path).map_err(|e| e.to_string())?;
+        Ok(path)
+    });
+    match saved {
+        Ok(path) => {
+            say!("saved {}", path.display());
+            let viewer = shell_line("cargo run --release -p viewer --", &state.viewer_args());
+            say!("  this view:   {viewer}");
+            match state.binary_args() {
+                Some((binary, args)) => {
+                    let command = format!("cargo run -p {binary} --");
+                    say!("  same pixels: {}", shell_line(&command, &args));
+                }
+                None => say!(
+                    "  (no comparison binary draws this panel or filter: only the viewer's line above)"
+                ),
+            }
+            format!("saved {} (commands in the terminal)", path.display())
+        }
+        Err(e) => {
+            eprintln!("viewer: {e}");
+            format!("not saved: {e}")
+        }
+    }
+}
+
+/// The first `view-NNN.png` under `dir` that does not exist yet (made if missing).
+fn free_path(dir: &Path) -> Result<PathBuf, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    (1..10_000)
+        .map(|n| dir.join(format!("view-{n:03}.png")))
+        .find(|p| !p.exists())
+        .ok_or_else(|| format!("{} is full", dir.display()))
+}
+
+fn main() -> ExitCode {
+    // A window system library that fails by panicking still ends the
+    // viewer with one line and status 2.
+    std::panic::set_hook(Box::new(|info| {
+        let what = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown failure".into());
+        eprintln!(
+            "viewer: the window system failed: {}",
+            what.lines().next().unwrap_or("")
+        );
+        std::process::exit(2);
+    }));
+    let args: Vec<String> = match std::env::args_os()
+        .skip(1)
+        .map(|a| a.into_string())
+        .collect::<Result<_, _>>()
+    {
+        Ok(a) => a,
+        Err(_) => return fail("an argument is not valid UTF-8"),
+    };
+    let state = match viewer::cli::parse(&args) {
+        Ok(s) => s,
+        Err(CliError::Help(text)) => {
+            print!("{text}");
+            return ExitCode::SUCCESS;
+        }
+        Err(CliError::Invalid(line)) => {
+            eprintln!("{line}");
+            return ExitCode::from(2);
+        }
+    };
+    let assets = match Assets::load(&state) {
+        Ok(a) => a,
+        Err(e) => return fail(e),
+    };
+    let event_loop = match EventLoop::new() {
+        Ok(l) => l,
+        Err(e) => {
+            return fail(format!(
+                "no display to open a window on (is DISPLAY or WAYLAND_DISPLAY set?): {}",
+                without_source_location(&e.to_string())
+            ));
+        }
+    };
+    let (width, height) = state.size();
+    say!("viewer: a {width} x {height} window; drag to tilt, H for the keys, S to save");
+    let mut app = App {
+        state,
+        assets,
+        window: None,
+        pointer: Pointer::default(),
+        frame_ms: None,
+        message: None,
+        error: None,
+    };
+    if let Err(e) = event_loop.run_app(&mut app) {
+        return fail(format!("the window's event loop failed: {e}"));
+    }
+    match app.error {
+        Some(e) => fail(e),
+        None => ExitCode::SUCCESS,
+    }
+}
+
+/// winit's message without the `os error at FILE:LINE: ` it starts with.
+fn without_source_location(message: &str) -> String {
+    match message.strip_prefix("os error at ") {
+        Some(rest) => rest
+            .splitn(3, ':')
+            .nth(2)
+            .unwrap_or(rest)
+            .trim()
+            .to_string(),
+        None => message.to_string(),
+    }
+}
+
+/// Prints `viewer: message` on standard error and gives exit status 2.
+fn fail(message: impl std::fmt::Display) -> ExitCode {
+    eprintln!("viewer: {message}");
+    ExitCode::from(2)
+}

@@ -1,0 +1,222 @@
+//! What goes on the screen: the picture packed into the window's frame
+//! buffer, and the small text overlays over it (not part of the picture,
+//! never saved).
+
+use crate::input::KEYS;
+use crate::state::{Panel, State, name_of_filter, name_of_shade};
+use canvas::Raster;
+use scenes::cli::{Convention, Material, SceneName};
+
+/// The frame time above which the overlay says 60 fps is not kept, in ms.
+pub const FRAME_BUDGET_MS: f64 = 1000.0 / 60.0;
+
+/// `0RGB`, the pixel format the window's frame buffer takes.
+pub fn pack([r, g, b]: [u8; 3]) -> u32 {
+    (r as u32) << 16 | (g as u32) << 8 | b as u32
+}
+
+/// The picture into a `width x height` frame buffer whose first row is the
+/// window's top (window coordinates put row 0 at the bottom); what does
+/// not fit is cut, what the picture does not cover is black.
+pub fn present(picture: &Raster<[u8; 3]>, buffer: &mut [u32], width: u32, height: u32) {
+    let (w, h) = (width as usize, height as usize);
+    for (y, row) in buffer.chunks_exact_mut(w).take(h).enumerate() {
+        let j = h - 1 - y;
+        if j < picture.height() as usize {
+            let src = picture.row(j as u32);
+            let n = src.len().min(w);
+            for (dst, &p) in row[..n].iter_mut().zip(&src[..n]) {
+                *dst = pack(p);
+            }
+            row[n..].fill(0);
+        } else {
+            row.fill(0);
+        }
+    }
+}
+
+/// A number of degrees for the overlay: to a tenth, without a trailing `.0`.
+pub fn deg(x: f32) -> String {
+    let tenth = format!("{x:.1}");
+    tenth.strip_suffix(".0").unwrap_or(&tenth).to_string()
+}
+
+/// The status lines: the scene and its numbers, the panel, the shading
+/// and filter, the frame time (and whether 60 fps is kept), a message.
+pub fn status(state: &State, frame_ms: Option<f64>, message: Option<&str>) -> Vec<String> {
+    let q = &state.quad;
+    let scene = match state.scene {
+        SceneName::Quad => format!(
+            "quad: tilt {} deg, fov {} deg",
+            deg(q.tilt_deg),
+            deg(q.fov_deg)
+        ),
+        SceneName::Floor => format!(
+            "floor: pitch {} deg, fov {} deg",
+            deg(state.floor.pitch_deg),
+            deg(state.floor.fov_deg)
+        ),
+        SceneName::Skybox => format!(
+            "skybox: yaw {} deg, pitch {} deg, fov {} deg",
+            deg(state.skybox.yaw_deg),
+            deg(state.skybox.pitch_deg),
+            deg(state.skybox.fov_deg)
+        ),
+        SceneName::Mirror => format!(
+            "mirror: {}, tilt {} deg, fov {} deg",
+            match state.material {
+                Material::Mirror => "a mirror".to_string(),
+                Material::Glass => format!("glass, eta {}", state.eta),
+            },
+            deg(q.tilt_deg),
+            deg(q.fov_deg)
+        ),
+        SceneName::Bumps => format!(
+            "bumps: {} map, tilt {} deg, fov {} deg",
+            match state.convention {
+                Convention::Gl => "OpenGL",
+                Convention::Dx => "DirectX",
+            },
+            deg(q.tilt_deg),
+            deg(q.fov_deg)
+        ),
+    };
+    let varying = match state.scene {
+        SceneName::Skybox => "direction",
+        SceneName::Mirror => "position",
+        _ => "uv",
+    };
+    let panel = match state.panel {
+        Panel::Affine => format!("affine: {varying} noperspective (wrong)"),
+        Panel::Correct => format!("correct: {varying} smooth, (v/w) / (1/w)"),
+        Panel::Split => "split: affine (left) | correct (right)".to_string(),
+        Panel::Difference => match state.scene {
+            SceneName::Skybox | SceneName::Mirror => {
+                "difference of the colours: white at 128 levels".to_string()
+            }
+            _ => "difference |uv_affine - uv_correct|: white at 1/2 check, magenta: one only"
+                .to_string(),
+        },
+    };
+    let texture = match (state.shade(), state.filter()) {
+        (Some(shade), filter) if state.filters().len() > 1 => {
+            format!(
+                "shade {}, filter {}",
+                name_of_shade(shade),
+                name_of_filter(filter)
+            )
+        }
+        (Some(shade), _) => format!("shade {}", name_of_shade(shade)),
+        (None, filter) => format!("cube map, filter {}", name_of_filter(filter)),
+    };
+    let time = match frame_ms {
+        None => "frame: -".to_string(),
+        Some(ms) if ms > FRAME_BUDGET_MS => {
+            format!("frame {ms:.1} ms: below 60 fps ({:.0} fps)", 1000.0 / ms)
+        }
+        Some(ms) => format!("frame {ms:.1} ms (60 fps kept)"),
+    };
+    let mut lines = vec![scene, panel, texture, time];
+    if let Some(m) = message {
+        lines.push(m.to_string());
+    }
+    if !state.help {
+        lines.push("H: the keys".to_string());
+    }
+    lines
+}
+
+/// The help overlay's lines: every key and what it does.
+pub fn help_lines() -> Vec<String> {
+    let width = KEYS.iter().map(|(k, _)| k.len()).max().unwrap_or(0);
+    KEYS.iter()
+        .map(|(k, what)| format!("{k:width$}  {what}"))
+        .collect()
+}
+
+/// The glyphs' size for a box of `cols` characters at `x`: 8 x 8 font
+/// pixels, doubled where the doubled box fits the window's width.
+pub fn text_scale(width: u32, x: u32, cols: u32) -> u32 {
+    if x + cols * 16 + 16 <= width { 2 } else { 1 }
+}
+
+/// Draws `lines` in a darkened box with its top-left corner at `(x, y)`
+/// (buffer pixels, y down); what falls outside the buffer is cut. Returns
+/// the box's height.
+pub fn draw_box(
+    buffer: &mut [u32],
+    width: u32,
+    height: u32,
+    x: u32,
+    y: u32,
+    lines: &[String],
+) -> u32 {
+    let cols = lines.iter().map(|l| l.chars().count()).max().unwrap_or(0) as u32;
+    let scale = text_scale(width, x, cols);
+    let (glyph, pad) = (8 * scale, 4 * scale);
+    let line_h = glyph + 2 * scale;
+    let (box_w, box_h) = (
+        cols * glyph + 2 * pad,
+        lines.len() as u32 * line_h + 2 * pad,
+    );
+    let (w, h) = (width as usize, height as usize);
+    if x >= width || buffer.len() < w * h {
+        return box_h;
+    }
+    let x1 = ((x + box_w) as usize).min(w);
+    let y1 = ((y + box_h) as usize).min(h);
+    for row in (y as usize).min(h)..y1 {
+        for p in &mut buffer[row * w + x as usize..row * w + x1] {
+            *p = (*p >> 2) & 0x003f_3f3f; // a quarter of each channel
+        }
+    }
+    for (n, line) in lines.iter().enumerate() {
+        let top = y + pad + n as u32 * line_h;
+        for (k, c) in line.chars().enumerate() {
+            let bits = font8x8::legacy::BASIC_LEGACY
+                .get(c as usize)
+                .copied()
+                .unwrap_or([0; 8]);
+            let left = x + pad + k as u32 * glyph;
+            for (gy, row_bits) in bits.iter().enumerate() {
+                for gx in 0..8u32 {
+                    if row_bits >> gx & 1 == 0 {
+                        continue;
+                    }
+                    for sy in 0..scale {
+                        let py = (top + gy as u32 * scale + sy) as usize;
+                        let px = (left + gx * scale) as usize;
+                        if py < h && px < w {
+                            let end = (px + scale as usize).min(w);
+                            buffer[py * w + px..py * w + end].fill(0x00f0_f0f0);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    box_h
+}
+
+/// Everything over the picture: the status box at the top left, the help
+/// box under it when asked for, the split's dividing line.
+pub fn draw(buffer: &mut [u32], width: u32, height: u32, state: &State, status: &[String]) {
+    if state.panel == Panel::Split && width > 2 {
+        let x = (width / 2) as usize;
+        for row in buffer.chunks_exact_mut(width as usize) {
+            row[x - 1] = 0x00ff_ffff;
+        }
+    }
+    let margin = 8;
+    let used = draw_box(buffer, width, height, margin, margin, status);
+    if state.help {
+        draw_box(
+            buffer,
+            width,
+            height,
+            margin,
+            2 * margin + used,
+            &help_lines(),
+        );
+    }
+}

@@ -1,0 +1,228 @@
+//! The frame is a pure function of the state: a state with one panel and
+//! the nearest filter gives the same PNG, byte for byte, as the comparison
+//! binary given the command line the viewer prints for it.
+
+use canvas::Picture;
+use scenes::cli::{self, Convention, Material, Offer, SceneName, Shade};
+use viewer::frame::{self, Assets};
+use viewer::{Filter, Input, Key, Panel, State, apply};
+
+/// The binary's picture for the arguments the state prints: parsed by the
+/// binary's own parser, drawn by the function its `main` calls.
+fn binary_picture(state: &State) -> Picture {
+    let (binary, args) = state
+        .binary_args()
+        .expect("one panel, nearest: a binary draws it");
+    let scenes: &'static [SceneName] = match binary {
+        "pipeline" => &[SceneName::Quad, SceneName::Floor],
+        "cubemap" => &[SceneName::Skybox],
+        "reflection" => &[SceneName::Mirror],
+        "normals" => &[SceneName::Bumps],
+        other => panic!("unknown binary {other}"),
+    };
+    let offer = Offer {
+        binary,
+        about: "",
+        scenes,
+    };
+    let request = cli::parse(&offer, &args).unwrap_or_else(|e| panic!("{binary} {args:?}: {e}"));
+    match binary {
+        "pipeline" => pipeline::demo::comparison(&request).map_err(|e| e.to_string()),
+        "cubemap" => cubemap::demo::comparison(&request).map_err(|e| e.to_string()),
+        "reflection" => reflection::demo::comparison(&request).map_err(|e| e.to_string()),
+        _ => normals::demo::comparison(&request).map_err(|e| e.to_string()),
+    }
+    .expect("the binary draws it")
+}
+
+fn small(scene: SceneName) -> State {
+    let mut state = State {
+        scene,
+        ..State::default()
+    };
+    state.resize(150, 110);
+    state
+}
+
+fn assert_same_as_binary(state: &State) {
+    let assets = Assets::load(state).expect("procedural textures");
+    for panel in [Panel::Affine, Panel::Correct] {
+        let state = State {
+            panel,
+            ..state.clone()
+        };
+        let viewer = frame::picture(&state, &assets).expect("the viewer draws it");
+        let binary = binary_picture(&state);
+        assert_eq!(
+            viewer.dimensions(),
+            binary.dimensions(),
+            "{:?}",
+            state.viewer_args()
+        );
+        assert!(
+            viewer == binary,
+            "the viewer and `{:?}` differ",
+            state.binary_args()
+        );
+    }
+}
+
+#[test]
+fn quad_after_a_drag_is_the_pipeline_binarys_picture() {
+    let mut state = small(SceneName::Quad);
+    apply(&mut state, Input::Drag { dx: 3.0, dy: -17.0 });
+    apply(&mut state, Input::Scroll { lines: 1.5 });
+    assert_ne!(state.quad.tilt_deg, 60.0);
+    assert_same_as_binary(&state);
+    state.shade = Shade::Uv; // the 16-bit uv image, as the binary writes it
+    assert_same_as_binary(&state);
+}
+
+#[test]
+fn floor_looked_down_is_the_pipeline_binarys_picture() {
+    let mut state = small(SceneName::Floor);
+    apply(&mut state, Input::Drag { dx: 0.0, dy: -9.0 });
+    assert_same_as_binary(&state);
+}
+
+#[test]
+fn skybox_looked_around_is_the_cubemap_binarys_picture() {
+    let mut state = small(SceneName::Skybox);
+    apply(&mut state, Input::Drag { dx: 41.0, dy: 12.0 });
+    assert_same_as_binary(&state);
+}
+
+#[test]
+fn glass_is_the_reflection_binarys_picture() {
+    let mut state = small(SceneName::Mirror);
+    apply(&mut state, Input::Key(Key::Char('m')));
+    assert_eq!(state.material, Material::Glass);
+    assert_same_as_binary(&state);
+}
+
+#[test]
+fn bumps_in_every_shading_is_the_normals_binarys_picture() {
+    let mut state = small(SceneName::Bumps);
+    apply(&mut state, Input::Key(Key::Char('g')));
+    assert_eq!(state.convention, Convention::Dx);
+    for shade in [Shade::Lit, Shade::Normal, Shade::Checker, Shade::Uv] {
+        state.bumps_shade = shade;
+        assert_same_as_binary(&state);
+    }
+}
+
+#[test]
+fn the_viewers_own_line_opens_the_same_view() {
+    let mut state = small(SceneName::Quad);
+    let inputs = [
+        Input::Drag { dx: 0.0, dy: 7.3 },
+        Input::Key(Key::Char('2')),
+        Input::Key(Key::Char('f')),
+        Input::Key(Key::Char('b')),
+        Input::Scroll { lines: -2.0 },
+        Input::Key(Key::Char('3')),
+        Input::Drag { dx: -30.5, dy: 4.0 },
+        Input::Key(Key::Char('d')),
+        Input::Key(Key::Char('5')),
+        Input::Key(Key::Char('t')),
+    ];
+    for input in inputs {
+        apply(&mut state, input);
+        let args = state.viewer_args();
+        let mut again = viewer::cli::parse(&args).expect("the printed line parses");
+        // Only the scene shown is on the line: compare that scene's numbers.
+        let (a, b) = (state.fov_deg(), again.fov_deg());
+        assert_eq!(a, b, "{args:?}");
+        assert_eq!(again.scene, state.scene);
+        assert_eq!(again.panel, state.panel);
+        assert_eq!(again.filter(), state.filter());
+        assert_eq!(again.shade(), state.shade());
+        again.help = state.help;
+        let assets = Assets::load(&state).expect("procedural textures");
+        assert!(
+            frame::render(&again, &assets) == frame::render(&state, &assets),
+            "{args:?} draws another picture"
+        );
+    }
+}
+
+#[test]
+fn split_is_affine_on_the_left_and_correct_on_the_right() {
+    let mut state = small(SceneName::Quad);
+    state.panel = Panel::Split;
+    let assets = Assets::load(&state).expect("procedural textures");
+    let split = frame::render(&state, &assets).expect("drawn");
+    let affine = frame::colour(&state, &assets, scenes::comparison::Mode::Affine).expect("drawn");
+    let correct = frame::colour(&state, &assets, scenes::comparison::Mode::Correct).expect("drawn");
+    let half = split.width() / 2;
+    for j in 0..split.height() {
+        for i in 0..split.width() {
+            let want = if i < half { &affine } else { &correct };
+            assert_eq!(split.get(i, j), want.get(i, j), "pixel ({i}, {j})");
+        }
+    }
+}
+
+#[test]
+fn the_heat_map_is_black_at_tilt_0_and_bright_where_the_quad_bends() {
+    let mut state = small(SceneName::Quad);
+    state.panel = Panel::Difference;
+    let assets = Assets::load(&state).expect("procedural textures");
+    state.quad.tilt_deg = 0.0;
+    let flat = frame::render(&state, &assets).expect("drawn");
+    let covered: Vec<[u8; 3]> = flat
+        .pixels()
+        .iter()
+        .copied()
+        .filter(|&p| p != canvas::BACKGROUND)
+        .collect();
+    assert!(covered.len() > 1000, "the quad covers pixels");
+    assert!(
+        covered.iter().all(|&p| p == [0, 0, 0]),
+        "tilt 0: no difference"
+    );
+    state.quad.tilt_deg = 70.0;
+    let tilted = frame::render(&state, &assets).expect("drawn");
+    let brightest = tilted
+        .pixels()
+        .iter()
+        .filter(|&&p| p != canvas::BACKGROUND && p != frame::ONE_PANEL_ONLY)
+        .map(|p| p.iter().map(|&c| c as u32).sum::<u32>())
+        .max()
+        .unwrap_or(0);
+    assert!(
+        brightest > 300,
+        "tilt 70: the panels part (brightest {brightest})"
+    );
+}
+
+#[test]
+fn mipmapping_greys_the_far_floor_and_nearest_does_not() {
+    let mut state = small(SceneName::Floor);
+    state.resize(200, 200);
+    state.floor.pitch_deg = 5.0;
+    let assets = Assets::load(&state).expect("procedural textures");
+    // Rows just below the horizon, where a pixel spans many checks.
+    let far_rows = |state: &State| -> Vec<[u8; 3]> {
+        let picture = frame::render(state, &assets).expect("drawn");
+        let horizon = (0..picture.height())
+            .rev()
+            .find(|&j| picture.row(j).iter().all(|&p| p != canvas::BACKGROUND))
+            .expect("the floor reaches up");
+        (horizon.saturating_sub(6)..=horizon)
+            .flat_map(|j| picture.row(j).to_vec())
+            .collect()
+    };
+    let grey = |p: &[u8; 3]| (60..=220).contains(&p[0]);
+    state.filter = Filter::Nearest;
+    let nearest = far_rows(&state);
+    state.filter = Filter::Mipmapped;
+    let mipmapped = far_rows(&state);
+    let share = |v: &[[u8; 3]]| v.iter().filter(|p| grey(p)).count() as f64 / v.len() as f64;
+    assert_eq!(
+        share(&nearest),
+        0.0,
+        "nearest shows only the two check colours"
+    );
+    assert!(share(&mipmapped) > 0.9, "mipmapped: {}", share(&mipmapped));
+}

@@ -1,0 +1,258 @@
+//! The real window, under Xvfb: the viewer opens, draws, takes a drag and
+//! keys from xdotool, saves what it shows, and what it saved is what the
+//! screen shows and what the printed command line draws.
+//!
+//! Needs Xvfb, xdotool and xwd (Debian: `xvfb xdotool x11-apps`), so it is
+//! ignored by the default `cargo test`; `.ci/xvfb-smoke` installs them and
+//! runs it with `--ignored`.
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::mpsc::{Receiver, channel};
+use std::time::{Duration, Instant};
+
+/// Kills the child when dropped, so a failed assertion leaves no process.
+struct Killed(Child);
+
+impl Drop for Killed {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn free_display() -> u32 {
+    (90..400)
+        .find(|n| {
+            !Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
+                && !Path::new(&format!("/tmp/.X{n}-lock")).exists()
+        })
+        .expect("a free X display number")
+}
+
+fn wait_for(what: &str, timeout: Duration, mut ready: impl FnMut() -> bool) {
+    let start = Instant::now();
+    while !ready() {
+        assert!(start.elapsed() < timeout, "timed out waiting for {what}");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+fn xdotool(display: &str, args: &[&str]) -> String {
+    let out = Command::new("xdotool")
+        .args(args)
+        .env("DISPLAY", display)
+        .output()
+        .expect("xdotool runs (Debian package xdotool)");
+    assert!(
+        out.status.success(),
+        "xdotool {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).trim().to_string()
+}
+
+fn line(lines: &Receiver<String>, starting: &str) -> String {
+    let deadline = Instant::now() + Duration::from_secs(30);
+    loop {
+        let left = deadline.saturating_duration_since(Instant::now());
+        let l = lines
+            .recv_timeout(left)
+            .unwrap_or_else(|_| panic!("the viewer did not print a line starting {starting:?}"));
+        if l.trim_start().starts_with(starting) {
+            return l;
+        }
+    }
+}
+
+/// An xwd dump (32 bits a pixel, masks 0xff0000, 0xff00, 0xff) as RGB rows, top down.
+fn read_xwd(bytes: &[u8]) -> (u32, u32, Vec<[u8; 3]>) {
+    let field = |k: usize| u32::from_be_bytes(bytes[4 * k..4 * k + 4].try_into().expect("4 bytes"));
+    let (header, width, height) = (field(0) as usize, field(4), field(5));
+    let (byte_order, bits, stride, colours) = (field(7), field(11), field(12) as usize, field(19));
+    assert_eq!(bits, 32, "32 bits a pixel");
+    assert_eq!((field(14), field(15), field(16)), (0xff0000, 0xff00, 0xff));
+    let start = header + 12 * colours as usize;
+    let mut pixels = Vec::new();
+    for y in 0..height as usize {
+        for x in 0..width as usize {
+            let at = start + y * stride + 4 * x;
+            let p: [u8; 4] = bytes[at..at + 4].try_into().expect("4 bytes");
+            let v = if byte_order == 0 {
+                u32::from_le_bytes(p)
+            } else {
+                u32::from_be_bytes(p)
+            };
+            pixels.push([(v >> 16) as u8, (v >> 8) as u8, v as u8]);
+        }
+    }
+    (width, height, pixels)
+}
+
+#[test]
+#[ignore = "opens a real window: needs Xvfb, xdotool, xwd (.ci/xvfb-smoke)"]
+fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
+    let n = free_display();
+    let display = format!(":{n}");
+    let _xvfb = Killed(
+        Command::new("Xvfb")
+            .args([
+                display.as_str(),
+                "-screen",
+                "0",
+                "1280x1024x24",
+                "-nolisten",
+                "tcp",
+            ])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("Xvfb runs (Debian package xvfb)"),
+    );
+    let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
+    wait_for("Xvfb", Duration::from_secs(20), || socket.exists());
+
+    let dir = std::env::temp_dir().join(format!("viewer-xvfb-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("a scratch folder");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_viewer"))
+        .args(["--scene", "quad", "--tilt", "40"])
+        .current_dir(&dir)
+        .env("DISPLAY", &display)
+        .env_remove("WAYLAND_DISPLAY")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::inherit())
+        .spawn()
+        .expect("the viewer starts");
+    let stdout = child.stdout.take().expect("piped");
+    let mut viewer = Killed(child);
+    let (send, lines) = channel();
+    std::thread::spawn(move || {
+        for l in BufReader::new(stdout).lines().map_while(Result::ok) {
+            if send.send(l).is_err() {
+                break;
+            }
+        }
+    });
+    line(&lines, "viewer: a 1024 x 768 window");
+    let window = xdotool(
+        &display,
+        &["search", "--sync", "--name", "texture mapping: the viewer"],
+    );
+    let window = window.lines().next().expect("one window").to_string();
+    std::thread::sleep(Duration::from_millis(500)); // the first frame
+    xdotool(&display, &["windowfocus", "--sync", &window]);
+
+    // Drag 128 pixels up: 128 * 180 / 768 = 30 degrees less tilt.
+    xdotool(
+        &display,
+        &[
+            "mousemove",
+            "--window",
+            &window,
+            "512",
+            "500",
+            "mousedown",
+            "1",
+        ],
+    );
+    for y in (372..500).rev().step_by(16) {
+        xdotool(
+            &display,
+            &["mousemove", "--window", &window, "512", &y.to_string()],
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    xdotool(
+        &display,
+        &[
+            "mousemove",
+            "--window",
+            &window,
+            "512",
+            "372",
+            "mouseup",
+            "1",
+        ],
+    );
+    xdotool(&display, &["key", "space"]); // correct -> affine
+    std::thread::sleep(Duration::from_millis(300));
+    xdotool(&display, &["key", "s"]);
+    let saved = line(&lines, "saved ");
+    let this_view = line(&lines, "this view:");
+    let same = line(&lines, "same pixels:");
+    assert!(
+        this_view.contains("--tilt 10 ") && this_view.contains("--panel affine"),
+        "{this_view}"
+    );
+    std::thread::sleep(Duration::from_millis(300)); // the frame with the "saved" line
+
+    let path = dir.join(saved.trim_start_matches("saved ").trim());
+    let png = image::open(&path).expect("the saved PNG reads").to_rgb8();
+    assert_eq!(png.dimensions(), (1024, 768));
+
+    // What the printed command line draws is the saved PNG.
+    let args: Vec<String> = same
+        .split_once(" -- ")
+        .expect("a cargo run line")
+        .1
+        .split_whitespace()
+        .map(str::to_string)
+        .collect();
+    assert!(same.contains("-p pipeline"), "{same}");
+    let offer = scenes::cli::Offer {
+        binary: "pipeline",
+        about: "",
+        scenes: &[scenes::cli::SceneName::Quad, scenes::cli::SceneName::Floor],
+    };
+    let request = scenes::cli::parse(&offer, &args).expect("the printed flags parse");
+    let drawn = pipeline::demo::comparison(&request).expect("drawn");
+    assert!(
+        drawn == canvas::Picture::Rgb8(png.clone()),
+        "{same} draws another picture"
+    );
+
+    // What the screen shows is the saved PNG, below the overlay.
+    let dump = Command::new("xwd")
+        .args(["-id", &window, "-silent"])
+        .env("DISPLAY", &display)
+        .output()
+        .expect("xwd runs (Debian package x11-apps)");
+    assert!(dump.status.success());
+    let (w, h, screen) = read_xwd(&dump.stdout);
+    assert_eq!((w, h), (1024, 768));
+    let below_overlay = 200;
+    let mut differ = 0;
+    for y in below_overlay..h {
+        for x in 0..w {
+            if screen[(y * w + x) as usize] != png.get_pixel(x, y).0 {
+                differ += 1;
+            }
+        }
+    }
+    assert_eq!(differ, 0, "pixels on screen that differ from the saved PNG");
+    let checks = png
+        .pixels()
+        .filter(|p| p.0 == canvas::LIGHT || p.0 == canvas::DARK)
+        .count();
+    assert!(
+        checks > 50_000,
+        "the checkerboard is on screen ({checks} pixels)"
+    );
+
+    xdotool(&display, &["key", "q"]);
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = viewer.0.try_wait().expect("waits") {
+            break s;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "q closes the window"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert!(status.success(), "{status}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
