@@ -23,7 +23,11 @@
 //! | 37-39 | [`cubemap`] | cube maps looked up with a direction, `textureCube` | 18-19 |
 //!
 //! Run the lecture with `cargo run --release -p ch15`; run the exercises
-//! with `cargo test -p <crate> --features exercise`.
+//! with `cargo test -p <crate> --features exercise`; tilt the quad
+//! yourself, in a window, with `cargo run --release -p viewer` (the
+//! `viewer` package in `lectures/viewer`: every scene above, live, through
+//! the same render functions; not re-exported here, so that this crate
+//! builds without a window system).
 //!
 //! The lecture's first claim in a few lines: at tilt 0 every vertex of the
 //! quad has the same `w`, and interpolating in window coordinates is then

@@ -5,6 +5,8 @@
 //! cargo run --release -p viewer -- --scene floor --panel split
 //! ```
 //!
+#![doc = include_str!("../doc/figure.md")]
+//!
 //! Every figure of the lecture is a still; this is the same pictures
 //! moving. Drag the tilted checkerboard and watch the affine panel (`a`)
 //! bend at the diagonal while the correct one (`c`) foreshortens; the
@@ -67,7 +69,7 @@
 //! ## Speed
 //!
 //! The overlay shows each frame's time and says when 60 frames per second
-//! are not kept. One core draws the frame; `cargo bench --bench viewer`
+//! are not kept. One core draws the frame; `cargo bench -p viewer`
 //! measures every scene and panel at 1024 x 768 (`BENCHMARKS.md`).
 //! Without a display the viewer says so in one line and exits with
 //! status 2.
