@@ -32,7 +32,6 @@ struct App {
     assets: Assets,
     window: Option<(Rc<Window>, Surface)>,
     pointer: Pointer,
-    frame_ms: Option<f64>,
     message: Option<String>,
     error: Option<String>,
 }
@@ -84,12 +83,11 @@ impl App {
             }
         };
         let ms = start.elapsed().as_secs_f64() * 1e3;
-        let status = overlay::status(&self.state, self.frame_ms.or(Some(ms)), message.as_deref());
+        let status = overlay::status(&self.state, Some(ms), message.as_deref());
         overlay::draw(&mut buffer, width, height, &self.state, &status);
         buffer
             .present()
             .map_err(|e| format!("cannot show the frame: {e}"))?;
-        self.frame_ms = Some(ms);
         Ok(())
     }
 
@@ -256,7 +254,6 @@ fn main() -> ExitCode {
         assets,
         window: None,
         pointer: Pointer::default(),
-        frame_ms: None,
         message: None,
         error: None,
     };
