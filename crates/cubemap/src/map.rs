@@ -117,7 +117,7 @@ impl CubeMap {
                 let d = direction(f, (i + 0.5) / n, (j + 0.5) / n);
                 self.sample_nearest(d).unwrap_or([0; 3])
             };
-            texel.map(f64::from)
+            [texel[0] as f64, texel[1] as f64, texel[2] as f64]
         };
         let (a, b, c, d) = (
             fetch(i0, j0),
@@ -125,11 +125,12 @@ impl CubeMap {
             fetch(i0, j0 + 1.0),
             fetch(i0 + 1.0, j0 + 1.0),
         );
-        Some([0, 1, 2].map(|k| {
+        let blend = |k: usize| {
             let top = a[k] + fx * (b[k] - a[k]);
             let bottom = c[k] + fx * (d[k] - c[k]);
             (top + fy * (bottom - top) + 0.5) as u8 // >= 0: truncating rounds (no libm call)
-        }))
+        };
+        Some([blend(0), blend(1), blend(2)])
     }
 
     /// The procedural cube map: each face tinted its own colour, checkered

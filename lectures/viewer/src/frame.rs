@@ -213,20 +213,16 @@ pub fn shade(
 /// (white at [`HEAT_FULL_SCALE_CHECKS`]), or for the cube-map scenes the
 /// largest channel difference of the colours (white at 128).
 pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
-    let mut out = Raster::new(state.size().0, state.size().1, BACKGROUND);
+    let (width, height) = state.size();
+    let mut out = Raster::new(width, height, BACKGROUND);
     match state.scene {
         SceneName::Skybox | SceneName::Mirror => {
             let a = colour(state, assets, Mode::Affine)?;
             let c = colour(state, assets, Mode::Correct)?;
-            for j in 0..out.height() {
-                for i in 0..out.width() {
-                    let (p, q) = (a.get(i, j), c.get(i, j));
+            for (k, (p, q)) in a.pixels().iter().zip(c.pixels()).enumerate() {
+                if *p != BACKGROUND || *q != BACKGROUND {
                     let d = (0..3).map(|k| p[k].abs_diff(q[k])).max().unwrap_or(0);
-                    let t = d as f32 / 128.0;
-                    let both_background = p == BACKGROUND && q == BACKGROUND;
-                    if !both_background {
-                        out.set(i, j, heat(t));
-                    }
+                    set(&mut out, k, heat(d as f32 / 128.0));
                 }
             }
         }
@@ -234,21 +230,25 @@ pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, Str
             let checks = checker(state, assets).0 as f32;
             let a = uv(state, assets, Mode::Affine)?;
             let c = uv(state, assets, Mode::Correct)?;
-            for j in 0..out.height() {
-                for i in 0..out.width() {
-                    let colour = match (a.get(i, j), c.get(i, j)) {
-                        (Some(p), Some(q)) => {
-                            heat((p - q).length() * checks / HEAT_FULL_SCALE_CHECKS)
-                        }
-                        (None, None) => BACKGROUND,
-                        _ => ONE_PANEL_ONLY,
-                    };
-                    out.set(i, j, colour);
-                }
+            for (k, (p, q)) in a.pixels().iter().zip(c.pixels()).enumerate() {
+                let colour = match (p, q) {
+                    (Some(p), Some(q)) => {
+                        heat((*p - *q).length() * checks / HEAT_FULL_SCALE_CHECKS)
+                    }
+                    (None, None) => continue,
+                    _ => ONE_PANEL_ONLY,
+                };
+                set(&mut out, k, colour);
             }
         }
     }
     Ok(out)
+}
+
+/// Pixel number `k` (row by row from the bottom, as [`Raster::pixels`] lists them).
+fn set(out: &mut Raster<[u8; 3]>, k: usize, colour: [u8; 3]) {
+    let w = out.width() as usize;
+    out.row_mut((k / w) as u32)[k % w] = colour;
 }
 
 /// The heat map's colour for `t` (0: black, then red, yellow, and white from 1 up).
