@@ -20,10 +20,22 @@ fn main() -> ExitCode {
     state.quad.fov_deg = 40.0;
     state.resize(800, 560);
     let (w, h) = state.size();
-    let assets = Assets::load(&state);
-    let start = std::time::Instant::now(); // the frame time the overlay states is this one's
-    let figure = assets.and_then(|assets| frame::render(&state, &assets));
-    let picture = match figure {
+    let assets = match Assets::load(&state) {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("doc_figure: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    // The overlay states the frame time; the figure's is the fifth frame's
+    // (the first ones pay for cold caches and fresh pages).
+    let mut drawn = Err(String::new());
+    let mut start = std::time::Instant::now();
+    for _ in 0..5 {
+        start = std::time::Instant::now();
+        drawn = frame::render(&state, &assets);
+    }
+    let picture = match drawn {
         Ok(p) => p,
         Err(e) => {
             eprintln!("doc_figure: {e}");
