@@ -242,7 +242,7 @@ fn main() -> ExitCode {
         Ok(l) => l,
         Err(e) => {
             return fail(format!(
-                "no display to open a window on (is DISPLAY or WAYLAND_DISPLAY set?): {}",
+                "no display to open a window on (is DISPLAY set? Wayland desktops provide it through XWayland): {}",
                 without_source_location(&e.to_string())
             ));
         }
