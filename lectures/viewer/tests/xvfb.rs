@@ -241,6 +241,78 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
         "the checkerboard is on screen ({checks} pixels)"
     );
 
+    // Another scene and panel: the viewer's own printed line draws the saved PNG.
+    xdotool(&display, &["key", "3"]); // skybox
+    xdotool(
+        &display,
+        &[
+            "mousemove",
+            "--window",
+            &window,
+            "300",
+            "300",
+            "mousedown",
+            "1",
+        ],
+    );
+    xdotool(
+        &display,
+        &[
+            "mousemove",
+            "--window",
+            &window,
+            "360",
+            "330",
+            "mouseup",
+            "1",
+        ],
+    );
+    xdotool(&display, &["key", "d"]); // the heat map
+    std::thread::sleep(Duration::from_millis(300));
+    xdotool(&display, &["key", "s"]);
+    let saved = line(&lines, "saved ");
+    let this_view = line(&lines, "this view:");
+    line(&lines, "(no comparison binary draws this panel");
+    assert!(this_view.contains("--scene skybox") && this_view.contains("--panel difference"));
+    assert!(
+        !this_view.contains("--yaw 30 "),
+        "the drag turned the sky: {this_view}"
+    );
+    let args: Vec<String> = this_view
+        .split_once(" -- ")
+        .expect("a cargo run line")
+        .1
+        .split_whitespace()
+        .map(str::to_string)
+        .collect();
+    let state = viewer::cli::parse(&args).expect("the printed line parses");
+    let assets = viewer::Assets::load(&state).expect("procedural textures");
+    let again = viewer::frame::picture(&state, &assets).expect("drawn");
+    let path = dir.join(saved.trim_start_matches("saved ").trim());
+    let png = image::open(&path).expect("the saved PNG reads").to_rgb8();
+    assert!(
+        again == canvas::Picture::Rgb8(png),
+        "{this_view} draws another picture"
+    );
+
+    // The help overlay: the keys' lines in light ink over a darkened box.
+    xdotool(&display, &["key", "h"]);
+    std::thread::sleep(Duration::from_millis(300));
+    let dump = Command::new("xwd")
+        .args(["-id", &window, "-silent"])
+        .env("DISPLAY", &display)
+        .output()
+        .expect("xwd runs");
+    let (w, _, screen) = read_xwd(&dump.stdout);
+    let ink = (200..420u32)
+        .flat_map(|y| (0..600u32).map(move |x| (x, y)))
+        .filter(|&(x, y)| screen[(y * w + x) as usize] == [0xf0, 0xf0, 0xf0])
+        .count();
+    assert!(
+        ink > 3000,
+        "the help's text is on screen ({ink} ink pixels)"
+    );
+
     xdotool(&display, &["key", "q"]);
     let start = Instant::now();
     let status = loop {
