@@ -61,11 +61,12 @@ impl Mipmap {
         let texels = t.pixels();
         let at = |a: i32, b: i32| texels[(b.clamp(0, h - 1) * w + a.clamp(0, w - 1)) as usize];
         let (p, q, r, s) = (at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1));
-        [0, 1, 2].map(|c| {
+        let blend = |c: usize| {
             let low = p[c] + fx * (q[c] - p[c]);
             let high = r[c] + fx * (s[c] - r[c]);
             low + fy * (high - low)
-        })
+        };
+        [blend(0), blend(1), blend(2)]
     }
 
     /// Trilinear: bilinear on the two levels around `lod`, blended.
@@ -74,7 +75,8 @@ impl Mipmap {
         let l0 = lod as usize; // lod >= 0: truncating is flooring
         let f = lod - l0 as f32;
         let (a, b) = (self.bilinear(l0, uv), self.bilinear(l0 + 1, uv));
-        [0, 1, 2].map(|c| a[c] + f * (b[c] - a[c]))
+        let blend = |c: usize| a[c] + f * (b[c] - a[c]);
+        [blend(0), blend(1), blend(2)]
     }
 
     /// The texture's side at level 0.
