@@ -25,7 +25,7 @@ viewer: the lecture's scenes live in a window, drawn through the workspace's pip
 Usage: viewer [FLAGS]
 
 The viewer's own flags:
-      --panel <PANEL>    affine, correct, split or difference [default: correct]
+      --panel <PANEL>    affine, correct, split (or both) or difference [default: correct]
       --filter <FILTER>  nearest, bilinear or mipmapped [default: nearest]
 
 Every flag of SCENES.md sets the first view (--scene, --tilt, --fov, ...);

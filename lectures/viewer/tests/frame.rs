@@ -226,3 +226,20 @@ fn mipmapping_greys_the_far_floor_and_nearest_does_not() {
     );
     assert!(share(&mipmapped) > 0.9, "mipmapped: {}", share(&mipmapped));
 }
+
+#[test]
+fn a_quad_through_the_near_plane_is_an_error_not_a_panic() {
+    // mirror and bumps are defined only in front of the near plane (SCENES.md).
+    for scene in [SceneName::Mirror, SceneName::Bumps] {
+        let mut state = small(scene);
+        state.quad.distance = 0.5;
+        state.quad.tilt_deg = 80.0;
+        let assets = Assets::load(&state).expect("procedural textures");
+        for panel in [Panel::Affine, Panel::Correct, Panel::Split, Panel::Difference] {
+            state.panel = panel;
+            let drawn = frame::render(&state, &assets);
+            assert!(drawn.is_err(), "{scene:?} {panel:?}");
+            assert!(frame::picture(&state, &assets).is_err());
+        }
+    }
+}
