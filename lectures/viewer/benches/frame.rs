@@ -14,7 +14,7 @@ fn frame(state: &State, assets: &Assets, buffer: &mut [u32]) {
     let (w, h) = state.size();
     let picture = frame::render(state, assets).expect("drawn");
     overlay::present(&picture, buffer, w, h);
-    let status = overlay::status(state, Some(1.0), None);
+    let status = overlay::status(state, None, None);
     overlay::draw(buffer, w, h, state, &status);
 }
 

@@ -45,7 +45,11 @@ fn main() -> ExitCode {
     let mut buffer = vec![0u32; (w * h) as usize];
     overlay::present(&picture, &mut buffer, w, h);
     let ms = start.elapsed().as_secs_f64() * 1e3;
-    let status = overlay::status(&state, Some(ms), None);
+    let time = overlay::FrameTime {
+        draw_ms: ms,
+        show_ms: 0.0, // no window: nothing shown
+    };
+    let status = overlay::status(&state, Some(time), None);
     overlay::draw(&mut buffer, w, h, &state, &status);
     let rgb: Vec<u8> = buffer
         .iter()

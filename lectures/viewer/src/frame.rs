@@ -53,9 +53,10 @@ pub fn checker_texture(checks: u32) -> Mipmap {
     Mipmap::checkerboard(size, checks)
 }
 
-/// The difference that shows white in the heat map: half a check apart
-/// (for the cube-map scenes, colours 128 levels apart in some channel).
-pub const HEAT_FULL_SCALE_CHECKS: f32 = 0.5;
+/// The heat map's scale for texture coordinates, in checks, one decade a
+/// colour: black up to 1/100 of a check apart, red at 1/10, yellow at 1,
+/// white from 10 up (the quad parts by about a check, the floor by tens).
+pub const HEAT_DECADES: [f32; 4] = [0.01, 0.1, 1.0, 10.0];
 /// A pixel covered in one panel and not in the other.
 pub const ONE_PANEL_ONLY: [u8; 3] = [220, 0, 220];
 
@@ -210,8 +211,8 @@ pub fn shade(
 
 /// The heat map: how far apart the affine and the correct panel look
 /// their texture up at each pixel: `|uv_affine - uv_correct|` in checks
-/// (white at [`HEAT_FULL_SCALE_CHECKS`]), or for the cube-map scenes the
-/// largest channel difference of the colours (white at 128).
+/// on the decades of [`HEAT_DECADES`], or for the cube-map scenes the
+/// largest channel difference of the colours (white at 128 levels).
 pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
     let (width, height) = state.size();
     let mut out = Raster::new(width, height, BACKGROUND);
@@ -232,9 +233,7 @@ pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, Str
             let c = uv(state, assets, Mode::Correct)?;
             for (k, (p, q)) in a.pixels().iter().zip(c.pixels()).enumerate() {
                 let colour = match (p, q) {
-                    (Some(p), Some(q)) => {
-                        heat((*p - *q).length() * checks / HEAT_FULL_SCALE_CHECKS)
-                    }
+                    (Some(p), Some(q)) => heat(decades((*p - *q).length() * checks)),
                     (None, None) => continue,
                     _ => ONE_PANEL_ONLY,
                 };
@@ -249,6 +248,12 @@ pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, Str
 fn set(out: &mut Raster<[u8; 3]>, k: usize, colour: [u8; 3]) {
     let w = out.width() as usize;
     out.row_mut((k / w) as u32)[k % w] = colour;
+}
+
+/// Where `checks` falls on the heat map's scale: 0 at the first of
+/// [`HEAT_DECADES`], 1 at the last, a third a decade.
+pub fn decades(checks: f32) -> f32 {
+    (checks / HEAT_DECADES[0]).log10() / 3.0
 }
 
 /// The heat map's colour for `t` (0: black, then red, yellow, and white from 1 up).

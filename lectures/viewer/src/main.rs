@@ -9,6 +9,7 @@ use std::process::ExitCode;
 use std::rc::Rc;
 use std::time::Instant;
 use viewer::input::{key_from_winit, repeats, scroll_lines};
+use viewer::overlay::FrameTime;
 use viewer::state::shell_line;
 use viewer::{Action, Assets, Input, Pointer, State, apply, frame, overlay};
 use winit::application::ApplicationHandler;
@@ -32,6 +33,8 @@ struct App {
     assets: Assets,
     window: Option<(Rc<Window>, Surface)>,
     pointer: Pointer,
+    /// How long handing the last frame to the window system took.
+    last_present_ms: f64,
     message: Option<String>,
     error: Option<String>,
 }
@@ -65,12 +68,16 @@ impl App {
         };
         let start = Instant::now();
         let picture = frame::render(&self.state, &self.assets);
+        let drawn = start.elapsed();
+        let showing = Instant::now();
         surface
             .resize(w, h)
             .map_err(|e| format!("cannot resize the frame buffer: {e}"))?;
         let mut buffer = surface
             .buffer_mut()
             .map_err(|e| format!("cannot draw into the window: {e}"))?;
+        let waited = showing.elapsed();
+        let packing = Instant::now();
         let (width, height) = (w.get(), h.get());
         let message = match &picture {
             Ok(p) => {
@@ -82,12 +89,17 @@ impl App {
                 Some(e.clone())
             }
         };
-        let ms = start.elapsed().as_secs_f64() * 1e3;
-        let status = overlay::status(&self.state, Some(ms), message.as_deref());
+        let time = FrameTime {
+            draw_ms: (drawn + packing.elapsed()).as_secs_f64() * 1e3,
+            show_ms: (waited.as_secs_f64() * 1e3) + self.last_present_ms,
+        };
+        let status = overlay::status(&self.state, Some(time), message.as_deref());
         overlay::draw(&mut buffer, width, height, &self.state, &status);
+        let presenting = Instant::now();
         buffer
             .present()
             .map_err(|e| format!("cannot show the frame: {e}"))?;
+        self.last_present_ms = presenting.elapsed().as_secs_f64() * 1e3;
         Ok(())
     }
 
@@ -199,7 +211,27 @@ fn free_path(dir: &Path) -> Result<PathBuf, String> {
         .ok_or_else(|| format!("{} is full", dir.display()))
 }
 
+/// Each frame allocates tens of megabytes of frame buffers and frees them.
+/// glibc hands blocks that big back to the kernel at once (by `munmap`, or
+/// by trimming the heap), so every frame faulted its pages in afresh and
+/// zeroed them (perf: a third of the time in the kernel's page faults). The
+/// quad's heat-map frame took 16.8 ms in the window; keeping freed memory
+/// for reuse makes it 6.8 ms.
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+fn keep_freed_memory() {
+    // SAFETY: mallopt only sets two of glibc's malloc tunables (32 MiB is the
+    // largest mmap threshold it accepts); no other thread runs yet.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
+        libc::mallopt(libc::M_TRIM_THRESHOLD, 512 << 20);
+    }
+}
+
+#[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+fn keep_freed_memory() {}
+
 fn main() -> ExitCode {
+    keep_freed_memory();
     // A window system library that fails by panicking still ends the
     // viewer with one line and status 2.
     std::panic::set_hook(Box::new(|info| {
@@ -254,6 +286,7 @@ fn main() -> ExitCode {
         assets,
         window: None,
         pointer: Pointer::default(),
+        last_present_ms: 0.0,
         message: None,
         error: None,
     };

@@ -41,9 +41,26 @@ pub fn deg(x: f32) -> String {
     tenth.strip_suffix(".0").unwrap_or(&tenth).to_string()
 }
 
+/// How long a frame took, in milliseconds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameTime {
+    /// Drawing the picture and packing it into the window's buffer.
+    pub draw_ms: f64,
+    /// Handing the buffer to the window system and waiting for it (the
+    /// frame before's, since the overlay is drawn before it is shown).
+    pub show_ms: f64,
+}
+
+impl FrameTime {
+    /// The whole frame.
+    pub fn total_ms(&self) -> f64 {
+        self.draw_ms + self.show_ms
+    }
+}
+
 /// The status lines: the scene and its numbers, the panel, the shading
 /// and filter, the frame time (and whether 60 fps is kept), a message.
-pub fn status(state: &State, frame_ms: Option<f64>, message: Option<&str>) -> Vec<String> {
+pub fn status(state: &State, time: Option<FrameTime>, message: Option<&str>) -> Vec<String> {
     let q = &state.quad;
     let scene = match state.scene {
         SceneName::Quad => format!(
@@ -94,8 +111,7 @@ pub fn status(state: &State, frame_ms: Option<f64>, message: Option<&str>) -> Ve
             SceneName::Skybox | SceneName::Mirror => {
                 "difference of the colours: white at 128 levels".to_string()
             }
-            _ => "difference |uv_affine - uv_correct|: white at 1/2 check, magenta: one only"
-                .to_string(),
+            _ => "|uv_affine - uv_correct|: red 1/10, yellow 1, white 10 checks".to_string(),
         },
     };
     let texture = match (state.shade(), state.filter()) {
@@ -109,14 +125,27 @@ pub fn status(state: &State, frame_ms: Option<f64>, message: Option<&str>) -> Ve
         (Some(shade), _) => format!("shade {}", name_of_shade(shade)),
         (None, filter) => format!("cube map, filter {}", name_of_filter(filter)),
     };
-    let time = match frame_ms {
+    let time = match time {
         None => "frame: -".to_string(),
-        Some(ms) if ms > FRAME_BUDGET_MS => {
-            format!("frame {ms:.1} ms: below 60 fps ({:.0} fps)", 1000.0 / ms)
+        Some(t) => {
+            let ms = t.total_ms();
+            let parts = format!("draw {:.1} + show {:.1}", t.draw_ms, t.show_ms);
+            if ms > FRAME_BUDGET_MS {
+                format!(
+                    "frame {ms:.1} ms ({parts}): below 60 fps, {:.0}",
+                    1000.0 / ms
+                )
+            } else {
+                format!("frame {ms:.1} ms ({parts}): 60 fps kept")
+            }
         }
-        Some(ms) => format!("frame {ms:.1} ms (60 fps kept)"),
     };
-    let mut lines = vec![scene, panel, texture, time];
+    let mut lines = vec![scene, panel];
+    let uv_heat_map = !matches!(state.scene, SceneName::Skybox | SceneName::Mirror);
+    if state.panel == Panel::Difference && uv_heat_map {
+        lines.push("magenta: covered in one panel only".to_string());
+    }
+    lines.extend([texture, time]);
     if let Some(m) = message {
         lines.push(m.to_string());
     }

@@ -235,7 +235,12 @@ fn a_quad_through_the_near_plane_is_an_error_not_a_panic() {
         state.quad.distance = 0.5;
         state.quad.tilt_deg = 80.0;
         let assets = Assets::load(&state).expect("procedural textures");
-        for panel in [Panel::Affine, Panel::Correct, Panel::Split, Panel::Difference] {
+        for panel in [
+            Panel::Affine,
+            Panel::Correct,
+            Panel::Split,
+            Panel::Difference,
+        ] {
             state.panel = panel;
             let drawn = frame::render(&state, &assets);
             assert!(drawn.is_err(), "{scene:?} {panel:?}");
