@@ -73,7 +73,7 @@ pub mod demo;
 mod raster;
 
 pub use coordinates::{barycentric_3d, barycentric_functions, is_top_left};
-pub use raster::{Fragment, GUARD_BAND, SUBPIXEL_BITS, rasterize};
+pub use raster::{Fragment, GUARD_BAND, SUBPIXEL_BITS, Scissor, rasterize, rasterize_scissored};
 
 /// The barycentric coordinates `[λ0, λ1, λ2]` of the point `p` with
 /// respect to a triangle in the plane: [`barycentric_functions`]

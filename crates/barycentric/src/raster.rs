@@ -46,7 +46,48 @@ pub struct Fragment {
 /// and then stepped one pixel at a time: `λ(x + 1) = λ(x) + a` (slide 12).
 /// A triangle that is degenerate, not finite or outside the guard band
 /// visits nothing; no visit ever lies outside the viewport.
-pub fn rasterize(window: [DVec3; 3], viewport: Viewport, mut visit: impl FnMut(Fragment)) {
+pub fn rasterize(window: [DVec3; 3], viewport: Viewport, visit: impl FnMut(Fragment)) {
+    rasterize_scissored(window, viewport, Scissor::all(viewport), visit);
+}
+
+/// A rectangle of the viewport, as OpenGL's `glScissor(x, y, width,
+/// height)`: columns `x .. x + width`, rows `y .. y + height` (from the
+/// bottom).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Scissor {
+    /// The first column.
+    pub x: u32,
+    /// The first row, from the bottom.
+    pub y: u32,
+    /// Columns.
+    pub width: u32,
+    /// Rows.
+    pub height: u32,
+}
+
+impl Scissor {
+    /// The whole viewport: the scissor test passes everywhere.
+    pub fn all(viewport: Viewport) -> Self {
+        Scissor {
+            x: 0,
+            y: 0,
+            width: viewport.width,
+            height: viewport.height,
+        }
+    }
+}
+
+/// [`rasterize`] with OpenGL's scissor test: only the pixels inside
+/// `scissor` are visited, each with the very weights and depth
+/// [`rasterize`] gives it (a span cut by the scissor is still plugged in
+/// at its own start and stepped across the cut), so pictures drawn in
+/// pieces are bit for bit the picture drawn whole.
+pub fn rasterize_scissored(
+    window: [DVec3; 3],
+    viewport: Viewport,
+    scissor: Scissor,
+    mut visit: impl FnMut(Fragment),
+) {
     let Some(snapped) = snap(window) else { return };
     let xy = window.map(|p| p.truncate());
     let Some(lambda) = barycentric_functions(xy) else {
@@ -63,15 +104,26 @@ pub fn rasterize(window: [DVec3; 3], viewport: Viewport, mut visit: impl FnMut(F
     let step = [lambda[1].a, lambda[2].a];
     let z_step = lambda[1].a * (z[1] - z[0]) + lambda[2].a * (z[2] - z[0]);
 
-    for j in j0..j1 {
+    let (x0, x1) = (scissor.x, scissor.x.saturating_add(scissor.width));
+    let (y0, y1) = (scissor.y, scissor.y.saturating_add(scissor.height));
+    for j in j0.max(y0)..j1.min(y1) {
         let y = j as i64 * ONE + HALF;
         let Some((first, end)) = edges.span(y, i0, i1) else {
             continue;
         };
+        let (cut, end) = (first.max(x0), end.min(x1));
+        if cut >= end {
+            continue;
+        }
         let start = DVec2::new(first as f64 + 0.5, j as f64 + 0.5);
         let mut l = [lambda[1].eval(start), lambda[2].eval(start)];
         let mut z_w = z[0] + l[0] * (z[1] - z[0]) + l[1] * (z[2] - z[0]);
-        for i in first..end {
+        for _ in first..cut {
+            l[0] += step[0];
+            l[1] += step[1];
+            z_w += z_step;
+        }
+        for i in cut..end {
             let weights = [1.0 - l[0] - l[1], l[0], l[1]];
             visit(Fragment { i, j, weights, z_w });
             l[0] += step[0];

@@ -4,7 +4,8 @@
 
 use affine::interpolant_2d;
 use barycentric::{
-    Fragment, barycentric_2d, barycentric_3d, barycentric_functions, is_top_left, rasterize,
+    Fragment, Scissor, barycentric_2d, barycentric_3d, barycentric_functions, is_top_left,
+    rasterize, rasterize_scissored,
 };
 use canvas::Raster;
 use glam::{DVec2, DVec3};
@@ -157,6 +158,28 @@ proptest! {
                 if surely_out { prop_assert_eq!(n, 0, "({}, {}) outside but visited", i, j); }
             }
         }
+    }
+
+    /// The scissor test (`glScissor`) keeps exactly the fragments inside
+    /// its rectangle, bit for bit as the whole triangle gives them: a
+    /// picture drawn in pieces is the picture drawn whole.
+    #[test]
+    fn scissored_fragments_are_the_whole_triangles_bit_for_bit(
+        t in triangle2(60.0),
+        (x, y, width, height) in (0u32..100, 0u32..100, 0u32..100, 0u32..100),
+    ) {
+        let t = t.map(|p| (p + DVec2::splat(48.0)).extend(p.x * 0.003 + 0.5));
+        let vp = Viewport { width: 96, height: 96 };
+        let mut whole = Vec::new();
+        rasterize(t, vp, |f: Fragment| whole.push(f));
+        let scissor = Scissor { x, y, width, height };
+        let inside = |f: &Fragment| {
+            (x..x.saturating_add(width)).contains(&f.i) && (y..y.saturating_add(height)).contains(&f.j)
+        };
+        let want: Vec<Fragment> = whole.into_iter().filter(inside).collect();
+        let mut got = Vec::new();
+        rasterize_scissored(t, vp, scissor, |f: Fragment| got.push(f));
+        prop_assert_eq!(got, want);
     }
 
     /// On a coarse grid the edge functions are exact, centres fall on
