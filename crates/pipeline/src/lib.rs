@@ -40,4 +40,5 @@ pub mod demo;
 mod stages;
 mod stages_figure;
 
+pub use barycentric::Scissor;
 pub use stages::{Framebuffer, divide, draw};

@@ -1,6 +1,6 @@
 //! The stages of slides 24-30, in the order OpenGL runs them.
 
-use barycentric::{Fragment, rasterize};
+use barycentric::{Fragment, Scissor, rasterize_scissored};
 use canvas::Raster;
 use clipping::{ClipVertex, clip_triangle};
 use glam::{DVec3, DVec4};
@@ -14,6 +14,9 @@ pub struct Framebuffer<P> {
     pub color: Raster<P>,
     /// The z-buffer of window depths `z_w`, cleared to 1 (the far plane).
     pub depth: Raster<f64>,
+    /// `glScissor`: [`draw`] writes only the pixels inside it (at first
+    /// the whole frame buffer).
+    pub scissor: Scissor,
 }
 
 impl<P: Copy> Framebuffer<P> {
@@ -22,6 +25,7 @@ impl<P: Copy> Framebuffer<P> {
         Framebuffer {
             color: Raster::new(viewport.width, viewport.height, clear),
             depth: Raster::new(viewport.width, viewport.height, 1.0),
+            scissor: Scissor::all(viewport),
         }
     }
 
@@ -48,8 +52,9 @@ pub fn divide(clip: DVec4) -> Option<DVec3> {
 /// 3. each piece (the fan of the clipped polygon) gets its internal
 ///    variables `v/w` and `1/w` ([`TriangleVaryings`]);
 /// 4. the divide ([`divide`]) and the viewport give window coordinates;
-/// 5. the rasterizer visits each covered pixel with its window weights
-///    and `z_w` ([`rasterize`]);
+/// 5. the rasterizer visits each covered pixel inside the frame buffer's
+///    scissor rectangle with its window weights and `z_w`
+///    ([`rasterize_scissored`]);
 /// 6. the depth test: the pixel is drawn only if `z_w` (clamped to the
 ///    depth range `[0, 1]`) is less than the z-buffer's value;
 /// 7. the varyings are interpolated (`smooth` or `noperspective`) and the
@@ -90,7 +95,7 @@ pub fn draw<V, P: Copy, const N: usize>(
                 continue;
             };
             let window = [n0, n1, n2].map(|n| viewport.window(n));
-            rasterize(window, viewport, |f: Fragment| {
+            rasterize_scissored(window, viewport, framebuffer.scissor, |f: Fragment| {
                 // Window depth is clamped to the depth range [0, 1], as in OpenGL.
                 let z_w = f.z_w.clamp(0.0, 1.0);
                 if z_w >= framebuffer.depth.get(f.i, f.j) {
