@@ -62,17 +62,27 @@ pub fn render_with(
     mode: Mode,
     sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]>,
 ) -> Raster<[u8; 3]> {
+    let viewport = Viewport {
+        width: sky.width,
+        height: sky.height,
+    };
+    let mut fb = Framebuffer::new(viewport, BACKGROUND);
+    draw_with(&mut fb, sky, map, mode, sample);
+    fb.color
+}
+
+/// [`render_with`] into `fb` (its scissor rectangle, its depth test).
+pub fn draw_with(
+    fb: &mut Framebuffer<[u8; 3]>,
+    sky: &Skybox,
+    map: &CubeMap,
+    mode: Mode,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]>,
+) {
     let (corners, triangles) = cube();
     let pv = clip_from_world(sky);
-    let mut fb = Framebuffer::new(
-        Viewport {
-            width: sky.width,
-            height: sky.height,
-        },
-        BACKGROUND,
-    );
     draw(
-        &mut fb,
+        fb,
         rational::demo::interpolation(mode),
         &corners,
         &triangles,
@@ -82,7 +92,6 @@ pub fn render_with(
         },
         |p| sample(map, DVec3::from_array(p.map(f64::from))),
     );
-    fb.color
 }
 
 /// Why the skybox could not be drawn.

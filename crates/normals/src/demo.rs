@@ -95,6 +95,20 @@ pub fn render(
     decoding: Decoding,
     mode: Mode,
 ) -> Result<Raster<Option<(DVec3, Vec2)>>, NeedsClipping> {
+    let mut fb = Framebuffer::new(quad.scene().viewport, None);
+    draw_normals(&mut fb, quad, map, convention, decoding, mode)?;
+    Ok(fb.color)
+}
+
+/// [`render`] into `fb` (its scissor rectangle, its depth test).
+pub fn draw_normals(
+    fb: &mut Framebuffer<Option<(DVec3, Vec2)>>,
+    quad: &Quad,
+    map: &Raster<[u8; 3]>,
+    convention: Convention,
+    decoding: Decoding,
+    mode: Mode,
+) -> Result<(), NeedsClipping> {
     let scene = quad.scene();
     for &tri in &scene.triangles {
         scene.project_unclipped(tri)?; // the scene is defined only in front of the near plane
@@ -107,9 +121,8 @@ pub fn render(
         .copied()
         .zip(scene.tex_coords.iter().copied())
         .collect();
-    let mut fb = Framebuffer::new(scene.viewport, None);
     draw(
-        &mut fb,
+        fb,
         rational::demo::interpolation(mode),
         &vertices,
         &scene.triangles,
@@ -122,7 +135,7 @@ pub fn render(
             Some(Some((normal_at(map, &frame, uv, convention, decoding), uv)))
         },
     );
-    Ok(fb.color)
+    Ok(())
 }
 
 /// `round((n / 2 + 0.5) 255)` per channel (`--shade normal`).

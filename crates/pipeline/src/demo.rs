@@ -14,6 +14,13 @@ use scenes::{NeedsClipping, Scene};
 
 /// The texture coordinates seen at every pixel, through the pipeline.
 pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, NeedsClipping> {
+    let mut framebuffer = Framebuffer::new(scene.viewport, None);
+    draw_uv(&mut framebuffer, scene, mode);
+    Ok(framebuffer.color)
+}
+
+/// [`render`] into `framebuffer` (its scissor rectangle, its depth test).
+pub fn draw_uv(framebuffer: &mut Framebuffer<Option<Vec2>>, scene: &Scene, mode: Mode) {
     let pm = scene.clip_from_object().as_dmat4();
     let vertices: Vec<(glam::Vec3, Vec2)> = scene
         .positions
@@ -26,17 +33,15 @@ pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, NeedsClipping> {
         varyings: uv.as_dvec2().to_array(),         // varying_uv = uv
     };
     let fragment_shader = |varying_uv: [f32; 2]| Some(Some(Vec2::from_array(varying_uv)));
-    let mut framebuffer = Framebuffer::new(scene.viewport, None);
     let interpolation = rational::demo::interpolation(mode);
     draw(
-        &mut framebuffer,
+        framebuffer,
         interpolation,
         &vertices,
         &scene.triangles,
         vertex_shader,
         fragment_shader,
     );
-    Ok(framebuffer.color)
 }
 
 /// The picture a request asks for: one raw panel, or the figure that walks

@@ -87,6 +87,21 @@ pub fn render_with(
     mode: Mode,
     sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]> + Copy,
 ) -> Result<Raster<[u8; 3]>, NeedsClipping> {
+    let mut fb = Framebuffer::new(quad.scene().viewport, BACKGROUND);
+    draw_with(&mut fb, quad, env, material, eta, mode, sample)?;
+    Ok(fb.color)
+}
+
+/// [`render_with`] into `fb` (its scissor rectangle, its depth test).
+pub fn draw_with(
+    fb: &mut Framebuffer<[u8; 3]>,
+    quad: &Quad,
+    env: &CubeMap,
+    material: Material,
+    eta: f64,
+    mode: Mode,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]> + Copy,
+) -> Result<(), NeedsClipping> {
     let scene = quad.scene();
     for &tri in &scene.triangles {
         scene.project_unclipped(tri)?; // the scene is defined only in front of the near plane
@@ -96,9 +111,8 @@ pub fn render_with(
     let n = Mat4::from_rotation_x(-quad.tilt_deg.to_radians())
         .transform_vector3(Vec3::Z)
         .as_dvec3();
-    let mut fb = Framebuffer::new(scene.viewport, BACKGROUND);
     draw(
-        &mut fb,
+        fb,
         rational::demo::interpolation(mode),
         &scene.positions,
         &scene.triangles,
@@ -121,7 +135,7 @@ pub fn render_with(
             )
         },
     );
-    Ok(fb.color)
+    Ok(())
 }
 
 /// A sphere of radius 1 at distance 3, its eye-space position and smooth
