@@ -8,6 +8,8 @@ use canvas::{BACKGROUND, Mipmap, Picture, Raster, UvBuffer, lod};
 use cubemap::CubeMap;
 use glam::{DVec3, Vec2};
 use normals::demo::Decoding;
+use pipeline::{Framebuffer, Scissor};
+use scenes::Viewport;
 use scenes::cli::{SceneName, Shade};
 use scenes::comparison::{Mode, display, raw};
 
@@ -65,16 +67,7 @@ pub fn render(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String>
     match state.panel {
         Panel::Affine => colour(state, assets, Mode::Affine),
         Panel::Correct => colour(state, assets, Mode::Correct),
-        Panel::Split => {
-            let mut left = colour(state, assets, Mode::Affine)?;
-            let right = colour(state, assets, Mode::Correct)?;
-            let half = left.width() / 2;
-            for j in 0..left.height() {
-                let cut = half as usize;
-                left.row_mut(j)[cut..].copy_from_slice(&right.row(j)[cut..]);
-            }
-            Ok(left)
-        }
+        Panel::Split => split(state, assets),
         Panel::Difference => difference(state, assets),
     }
 }
@@ -122,20 +115,137 @@ pub fn colour(state: &State, assets: &Assets, mode: Mode) -> Result<Raster<[u8; 
             }
             .map_err(|e| e.to_string())
         }
+        SceneName::Bumps => Ok(bumps_colour(state, &bumps(state, assets, mode)?)),
+    }
+}
+
+/// The split view, drawn as OpenGL draws two passes into one frame
+/// buffer: the scissor on the left half for the affine pass, on the right
+/// half for the correct one. Each pixel is the one its own panel has (the
+/// scissored rasterizer steps across the cut, bit for bit); only the
+/// mipmapped filter's level of detail, taken from neighbouring pixels,
+/// mixes the two along the seam.
+pub fn split(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
+    let (width, height) = state.size();
+    let viewport = Viewport { width, height };
+    let half = width / 2;
+    let passes = [
+        (
+            Scissor {
+                x: 0,
+                y: 0,
+                width: half,
+                height,
+            },
+            Mode::Affine,
+        ),
+        (
+            Scissor {
+                x: half,
+                y: 0,
+                width: width - half,
+                height,
+            },
+            Mode::Correct,
+        ),
+    ];
+    let bilinear = state.filter() == Filter::Bilinear;
+    match state.scene {
+        SceneName::Quad | SceneName::Floor => {
+            let scene = match state.scene {
+                SceneName::Floor => state.floor.scene(),
+                _ => state.quad.scene(),
+            };
+            let mut fb = Framebuffer::new(viewport, None);
+            for (scissor, mode) in passes {
+                fb.scissor = scissor;
+                pipeline::demo::draw_uv(&mut fb, &scene, mode);
+            }
+            let (checks, texture) = checker(state, assets);
+            Ok(shade(
+                &fb.color,
+                state.shade,
+                state.filter(),
+                checks,
+                texture,
+            ))
+        }
+        SceneName::Skybox => {
+            let mut fb = Framebuffer::new(viewport, BACKGROUND);
+            for (scissor, mode) in passes {
+                fb.scissor = scissor;
+                let (sky, map) = (&state.skybox, &assets.cube);
+                if bilinear {
+                    cubemap::demo::draw_with(&mut fb, sky, map, mode, CubeMap::sample_bilinear);
+                } else {
+                    cubemap::demo::draw_with(&mut fb, sky, map, mode, CubeMap::sample_nearest);
+                }
+            }
+            Ok(fb.color)
+        }
+        SceneName::Mirror => {
+            let mut fb = Framebuffer::new(viewport, BACKGROUND);
+            let (q, env, m, eta) = (&state.quad, &assets.cube, state.material, state.eta as f64);
+            for (scissor, mode) in passes {
+                fb.scissor = scissor;
+                if bilinear {
+                    reflection::demo::draw_with(
+                        &mut fb,
+                        q,
+                        env,
+                        m,
+                        eta,
+                        mode,
+                        CubeMap::sample_bilinear,
+                    )
+                } else {
+                    reflection::demo::draw_with(
+                        &mut fb,
+                        q,
+                        env,
+                        m,
+                        eta,
+                        mode,
+                        CubeMap::sample_nearest,
+                    )
+                }
+                .map_err(s)?;
+            }
+            Ok(fb.color)
+        }
         SceneName::Bumps => {
-            let normals = bumps(state, assets, mode)?;
-            let checks = state.quad.checks;
-            Ok(normals.map(|p| match p {
-                None => BACKGROUND,
-                Some((n, uv)) => match state.bumps_shade {
-                    Shade::Normal => normals::demo::normal_colour(n),
-                    Shade::Checker => canvas::checker(uv, checks),
-                    Shade::Uv => canvas::uv_rgb16(uv).map(|c| (c >> 8) as u8),
-                    Shade::Lit => normals::demo::lit_colour(n, uv, checks),
-                },
-            }))
+            let mut fb = Framebuffer::new(viewport, None);
+            for (scissor, mode) in passes {
+                fb.scissor = scissor;
+                let (map, convention) = (&assets.normal_map, state.convention);
+                normals::demo::draw_normals(
+                    &mut fb,
+                    &state.quad,
+                    map,
+                    convention,
+                    Decoding::Right,
+                    mode,
+                )
+                .map_err(s)?;
+            }
+            Ok(bumps_colour(state, &fb.color))
         }
     }
+}
+
+/// `bumps`' normals and texture coordinates coloured as `state` says:
+/// lit, the normal image, the checkerboard or the uv image.
+fn bumps_colour(state: &State, normals: &Raster<Option<(DVec3, Vec2)>>) -> Raster<[u8; 3]> {
+    let checks = state.quad.checks;
+    normals.map(|p| match p {
+        None => BACKGROUND,
+        Some((n, uv)) => match state.bumps_shade {
+            Shade::Normal => normals::demo::normal_colour(n),
+            Shade::Checker => canvas::checker(uv, checks),
+            Shade::Uv => canvas::uv_rgb16(uv).map(|c| (c >> 8) as u8),
+            Shade::Lit => normals::demo::lit_colour(n, uv, checks),
+        },
+    })
 }
 
 /// The texture coordinates at every pixel (`quad`, `floor`, `bumps`),

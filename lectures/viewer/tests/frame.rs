@@ -147,18 +147,40 @@ fn the_viewers_own_line_opens_the_same_view() {
 }
 
 #[test]
-fn split_is_affine_on_the_left_and_correct_on_the_right() {
-    let mut state = small(SceneName::Quad);
-    state.panel = Panel::Split;
-    let assets = Assets::load(&state).expect("procedural textures");
-    let split = frame::render(&state, &assets).expect("drawn");
-    let affine = frame::colour(&state, &assets, scenes::comparison::Mode::Affine).expect("drawn");
-    let correct = frame::colour(&state, &assets, scenes::comparison::Mode::Correct).expect("drawn");
-    let half = split.width() / 2;
-    for j in 0..split.height() {
-        for i in 0..split.width() {
-            let want = if i < half { &affine } else { &correct };
-            assert_eq!(split.get(i, j), want.get(i, j), "pixel ({i}, {j})");
+fn split_is_affine_on_the_left_and_correct_on_the_right_in_every_scene() {
+    // Drawn as two scissored passes into one frame buffer: each half must
+    // be its own panel, bit for bit.
+    let cases = [
+        (SceneName::Quad, Filter::Nearest),
+        (SceneName::Quad, Filter::Bilinear),
+        (SceneName::Floor, Filter::Nearest),
+        (SceneName::Skybox, Filter::Nearest),
+        (SceneName::Skybox, Filter::Bilinear),
+        (SceneName::Mirror, Filter::Bilinear),
+        (SceneName::Bumps, Filter::Nearest),
+    ];
+    for (scene, filter) in cases {
+        let mut state = small(scene);
+        state.resize(151, 110); // an odd width: the right half is the wider
+        state.panel = Panel::Split;
+        state.filter = filter;
+        let assets = Assets::load(&state).expect("procedural textures");
+        let split = frame::render(&state, &assets).expect("drawn");
+        let affine =
+            frame::colour(&state, &assets, scenes::comparison::Mode::Affine).expect("drawn");
+        let correct =
+            frame::colour(&state, &assets, scenes::comparison::Mode::Correct).expect("drawn");
+        let half = split.width() / 2;
+        assert_ne!(affine, correct, "{scene:?}: the two panels differ");
+        for j in 0..split.height() {
+            for i in 0..split.width() {
+                let want = if i < half { &affine } else { &correct };
+                assert_eq!(
+                    split.get(i, j),
+                    want.get(i, j),
+                    "{scene:?} {filter:?} pixel ({i}, {j})"
+                );
+            }
         }
     }
 }
