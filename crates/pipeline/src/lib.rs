@@ -11,6 +11,7 @@
 //! | the divide, `x_n = x_c / w_c` | 26 | [`divide`] |
 //! | the viewport: window coordinates place the triangle | 27 | [`scenes::Viewport::window`] |
 //! | per pixel, `z_w`, `v/w` and `1/w` interpolated linearly | 28 | [`barycentric::rasterize`] |
+//! | the scissor test (`glScissor`): only pixels in a rectangle | | [`Framebuffer::scissor`], [`barycentric::rasterize_scissored`] |
 //! | the z-buffer test on `z_w` ("less", cleared to 1) | 28 | [`Framebuffer`] |
 //! | `v = (v/w) / (1/w)` | 29 | [`rational::smooth`] |
 //! | the fragment shader: varyings to a colour, or discard | 30 | a closure you pass |
@@ -19,7 +20,10 @@
 //! allocated per pixel; and because every fragment passes the depth test
 //! only when it is nearer than what is already there, the picture does not
 //! depend on the order the triangles are drawn in (when their depths
-//! differ).
+//! differ). The scissor rectangle lets passes share a frame buffer: the
+//! viewer (`lectures/viewer`) draws its split view as an affine pass on
+//! the left half and a correct pass on the right, bit for bit the two
+//! panels.
 //!
 #![doc = include_str!("../doc/figure.md")]
 //!
