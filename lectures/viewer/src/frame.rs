@@ -330,10 +330,16 @@ pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, Str
         SceneName::Skybox | SceneName::Mirror => {
             let a = colour(state, assets, Mode::Affine)?;
             let c = colour(state, assets, Mode::Correct)?;
-            for (k, (p, q)) in a.pixels().iter().zip(c.pixels()).enumerate() {
-                if *p != BACKGROUND || *q != BACKGROUND {
-                    let d = (0..3).map(|k| p[k].abs_diff(q[k])).max().unwrap_or(0);
-                    set(&mut out, k, heat(d as f32 / 128.0));
+            for j in 0..height {
+                let row = a.row(j).iter().zip(c.row(j));
+                for (pixel, (p, q)) in out.row_mut(j).iter_mut().zip(row) {
+                    if *p != BACKGROUND || *q != BACKGROUND {
+                        let d = p[0]
+                            .abs_diff(q[0])
+                            .max(p[1].abs_diff(q[1]))
+                            .max(p[2].abs_diff(q[2]));
+                        *pixel = heat(d as f32 / 128.0);
+                    }
                 }
             }
         }
@@ -341,29 +347,32 @@ pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, Str
             let checks = checker(state, assets).0 as f32;
             let a = uv(state, assets, Mode::Affine)?;
             let c = uv(state, assets, Mode::Correct)?;
-            for (k, (p, q)) in a.pixels().iter().zip(c.pixels()).enumerate() {
-                let colour = match (p, q) {
-                    (Some(p), Some(q)) => heat(decades((*p - *q).length() * checks)),
-                    (None, None) => continue,
-                    _ => ONE_PANEL_ONLY,
-                };
-                set(&mut out, k, colour);
+            for j in 0..height {
+                let row = a.row(j).iter().zip(c.row(j));
+                for (pixel, (p, q)) in out.row_mut(j).iter_mut().zip(row) {
+                    *pixel = match (p, q) {
+                        (Some(p), Some(q)) => heat(decades((*p - *q).length() * checks)),
+                        (None, None) => continue,
+                        _ => ONE_PANEL_ONLY,
+                    };
+                }
             }
         }
     }
     Ok(out)
 }
 
-/// Pixel number `k` (row by row from the bottom, as [`Raster::pixels`] lists them).
-fn set(out: &mut Raster<[u8; 3]>, k: usize, colour: [u8; 3]) {
-    let w = out.width() as usize;
-    out.row_mut((k / w) as u32)[k % w] = colour;
-}
-
-/// Where `checks` falls on the heat map's scale: 0 at the first of
-/// [`HEAT_DECADES`], 1 at the last, a third a decade.
+/// Where `checks` falls on the heat map's scale: 0 up to the first of
+/// [`HEAT_DECADES`], 1 from the last on, a third a decade, linear within
+/// each (no logarithm per pixel).
 pub fn decades(checks: f32) -> f32 {
-    (checks / HEAT_DECADES[0]).log10() / 3.0
+    for k in 0..3 {
+        let (lo, hi) = (HEAT_DECADES[k], HEAT_DECADES[k + 1]);
+        if checks < hi {
+            return (k as f32 + ((checks - lo) / (hi - lo)).max(0.0)) / 3.0;
+        }
+    }
+    1.0
 }
 
 /// The heat map's colour for `t` (0: black, then red, yellow, and white from 1 up).
