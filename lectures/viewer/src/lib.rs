@@ -26,6 +26,11 @@
 //! opens the window and softbuffer hands it the finished frame buffer; no
 //! GPU is involved, so what you see is exactly the code you read.
 //!
+//! The split view is drawn as OpenGL would draw it: one frame buffer,
+//! two passes, the scissor rectangle (`glScissor`,
+//! [`pipeline::Framebuffer::scissor`]) on the left half for the affine
+//! pass and on the right half for the correct one ([`frame::split`]).
+//!
 //! The frame is a pure function of a [`State`] (and the textures,
 //! [`Assets`]): [`frame::render`]. Input only changes the state
 //! ([`input::apply`]). Both are tested without a window: a state
@@ -68,9 +73,12 @@
 //!
 //! ## Speed
 //!
-//! The overlay shows each frame's time and says when 60 frames per second
-//! are not kept. One core draws the frame; `cargo bench -p viewer`
-//! measures every scene and panel at 1024 x 768 (`BENCHMARKS.md`).
+//! The overlay shows each frame's time (drawing it, and handing it to the
+//! window system) and says when 60 frames per second are not kept. One
+//! core draws the frame; `cargo bench -p viewer` measures every scene,
+//! panel and filter at 1024 x 768 (`BENCHMARKS.md`): the affine, correct
+//! and split panels keep 60 fps in every scene, the heat map (the scene
+//! drawn twice) and the costlier filters do not everywhere.
 //! Without a display the viewer says so in one line and exits with
 //! status 2.
 
