@@ -66,6 +66,45 @@ fn line(lines: &Receiver<String>, starting: &str) -> String {
     }
 }
 
+/// A left-button drag from `from` to `to` (window pixels), in `steps` moves.
+fn drag(display: &str, window: &str, from: (u32, u32), to: (u32, u32), steps: u32) {
+    let at = |(x, y): (u32, u32)| [x.to_string(), y.to_string()];
+    let [x, y] = at(from);
+    xdotool(
+        display,
+        &["mousemove", "--window", window, &x, &y, "mousedown", "1"],
+    );
+    for k in 1..=steps {
+        let f =
+            |a: u32, b: u32| (a as i64 + (b as i64 - a as i64) * k as i64 / steps as i64) as u32;
+        let [x, y] = at((f(from.0, to.0), f(from.1, to.1)));
+        xdotool(display, &["mousemove", "--window", window, &x, &y]);
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    xdotool(display, &["mouseup", "1"]);
+}
+
+/// The window's pixels as the X server shows them.
+fn screenshot(display: &str, window: &str) -> (u32, u32, Vec<[u8; 3]>) {
+    let dump = Command::new("xwd")
+        .args(["-id", window, "-silent"])
+        .env("DISPLAY", display)
+        .output()
+        .expect("xwd runs (Debian package x11-apps)");
+    assert!(
+        dump.status.success(),
+        "xwd: {}",
+        String::from_utf8_lossy(&dump.stderr)
+    );
+    read_xwd(&dump.stdout)
+}
+
+/// The arguments of a printed `cargo run ... -- ARGS` line.
+fn args_of(line: &str) -> Vec<String> {
+    let (_, args) = line.split_once(" -- ").expect("a cargo run line");
+    args.split_whitespace().map(str::to_string).collect()
+}
+
 /// An xwd dump (32 bits a pixel, masks 0xff0000, 0xff00, 0xff) as RGB rows, top down.
 fn read_xwd(bytes: &[u8]) -> (u32, u32, Vec<[u8; 3]>) {
     let field = |k: usize| u32::from_be_bytes(bytes[4 * k..4 * k + 4].try_into().expect("4 bytes"));
@@ -145,37 +184,7 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
     xdotool(&display, &["windowfocus", "--sync", &window]);
 
     // Drag 128 pixels up: 128 * 180 / 768 = 30 degrees less tilt.
-    xdotool(
-        &display,
-        &[
-            "mousemove",
-            "--window",
-            &window,
-            "512",
-            "500",
-            "mousedown",
-            "1",
-        ],
-    );
-    for y in (372..500).rev().step_by(16) {
-        xdotool(
-            &display,
-            &["mousemove", "--window", &window, "512", &y.to_string()],
-        );
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    xdotool(
-        &display,
-        &[
-            "mousemove",
-            "--window",
-            &window,
-            "512",
-            "372",
-            "mouseup",
-            "1",
-        ],
-    );
+    drag(&display, &window, (512, 500), (512, 372), 8);
     xdotool(&display, &["key", "space"]); // correct -> affine
     std::thread::sleep(Duration::from_millis(300));
     xdotool(&display, &["key", "s"]);
@@ -193,13 +202,7 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
     assert_eq!(png.dimensions(), (1024, 768));
 
     // What the printed command line draws is the saved PNG.
-    let args: Vec<String> = same
-        .split_once(" -- ")
-        .expect("a cargo run line")
-        .1
-        .split_whitespace()
-        .map(str::to_string)
-        .collect();
+    let args = args_of(&same);
     assert!(same.contains("-p pipeline"), "{same}");
     let offer = scenes::cli::Offer {
         binary: "pipeline",
@@ -214,13 +217,7 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
     );
 
     // What the screen shows is the saved PNG, below the overlay.
-    let dump = Command::new("xwd")
-        .args(["-id", &window, "-silent"])
-        .env("DISPLAY", &display)
-        .output()
-        .expect("xwd runs (Debian package x11-apps)");
-    assert!(dump.status.success());
-    let (w, h, screen) = read_xwd(&dump.stdout);
+    let (w, h, screen) = screenshot(&display, &window);
     assert_eq!((w, h), (1024, 768));
     let below_overlay = 200;
     let mut differ = 0;
@@ -243,30 +240,7 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
 
     // Another scene and panel: the viewer's own printed line draws the saved PNG.
     xdotool(&display, &["key", "3"]); // skybox
-    xdotool(
-        &display,
-        &[
-            "mousemove",
-            "--window",
-            &window,
-            "300",
-            "300",
-            "mousedown",
-            "1",
-        ],
-    );
-    xdotool(
-        &display,
-        &[
-            "mousemove",
-            "--window",
-            &window,
-            "360",
-            "330",
-            "mouseup",
-            "1",
-        ],
-    );
+    drag(&display, &window, (300, 300), (360, 330), 3);
     xdotool(&display, &["key", "d"]); // the heat map
     std::thread::sleep(Duration::from_millis(300));
     xdotool(&display, &["key", "s"]);
@@ -278,14 +252,7 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
         !this_view.contains("--yaw 30 "),
         "the drag turned the sky: {this_view}"
     );
-    let args: Vec<String> = this_view
-        .split_once(" -- ")
-        .expect("a cargo run line")
-        .1
-        .split_whitespace()
-        .map(str::to_string)
-        .collect();
-    let state = viewer::cli::parse(&args).expect("the printed line parses");
+    let state = viewer::cli::parse(&args_of(&this_view)).expect("the printed line parses");
     let assets = viewer::Assets::load(&state).expect("procedural textures");
     let again = viewer::frame::picture(&state, &assets).expect("drawn");
     let path = dir.join(saved.trim_start_matches("saved ").trim());
@@ -298,12 +265,7 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
     // The help overlay: the keys' lines in light ink over a darkened box.
     xdotool(&display, &["key", "h"]);
     std::thread::sleep(Duration::from_millis(300));
-    let dump = Command::new("xwd")
-        .args(["-id", &window, "-silent"])
-        .env("DISPLAY", &display)
-        .output()
-        .expect("xwd runs");
-    let (w, _, screen) = read_xwd(&dump.stdout);
+    let (w, _, screen) = screenshot(&display, &window);
     let ink = (200..420u32)
         .flat_map(|y| (0..600u32).map(move |x| (x, y)))
         .filter(|&(x, y)| screen[(y * w + x) as usize] == [0xf0, 0xf0, 0xf0])
