@@ -61,6 +61,16 @@
 //! comparison binary's command whose raw panel is the saved PNG, byte for
 //! byte.
 //!
+//! ## On your own functions
+//!
+//! `cargo run --release -p viewer --features rational/exercise` draws
+//! every frame with your `crates/rational/src/exercise.rs` instead of the
+//! reference solution (likewise `barycentric/exercise`,
+//! `clipping/exercise`, `normals/exercise`, `cubemap/exercise`,
+//! `reflection/exercise`): tilt the quad and see whether your
+//! interpolation bends. An exercise still `todo!()` stops the viewer with
+//! one line naming it.
+//!
 //! ## What the filters show
 //!
 //! Nearest is `SCENES.md`'s checkerboard, `floor(u checks) + floor(v checks)`.

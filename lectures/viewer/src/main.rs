@@ -232,8 +232,9 @@ fn keep_freed_memory() {}
 
 fn main() -> ExitCode {
     keep_freed_memory();
-    // A window system library that fails by panicking still ends the
-    // viewer with one line and status 2.
+    // A window system library that fails by panicking, or an exercise not
+    // written yet (`--features rational/exercise`: its `todo!`), still ends
+    // the viewer with one line and status 2.
     std::panic::set_hook(Box::new(|info| {
         let what = info
             .payload()
@@ -241,10 +242,12 @@ fn main() -> ExitCode {
             .map(|s| s.to_string())
             .or_else(|| info.payload().downcast_ref::<String>().cloned())
             .unwrap_or_else(|| "unknown failure".into());
-        eprintln!(
-            "viewer: the window system failed: {}",
-            what.lines().next().unwrap_or("")
-        );
+        let place = info
+            .location()
+            .map(|l| format!(" (at {}:{})", l.file(), l.line()))
+            .unwrap_or_default();
+        let first = what.lines().next().unwrap_or("");
+        eprintln!("viewer: stopped: {first}{place}");
         std::process::exit(2);
     }));
     let args: Vec<String> = match std::env::args_os()
