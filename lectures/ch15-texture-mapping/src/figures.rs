@@ -281,7 +281,9 @@ fn index_html() -> String {
     let mut html = String::from(
         "<!doctype html>\n<meta charset=\"utf-8\">\n<title>Chapter 15: texture mapping</title>\n\
          <style>body{font-family:sans-serif;max-width:60em;margin:2em auto}img{max-width:100%}</style>\n\
-         <h1>Chapter 15: texture mapping</h1>\n",
+         <h1>Chapter 15: texture mapping</h1>\n\
+         <p>Every figure below is a still; <code>cargo run --release -p viewer</code> opens the same scenes \
+         in a window, to tilt with the mouse and flip between affine and correct with the space bar.</p>\n",
     );
     for (k, f) in FIGURES.iter().enumerate() {
         let (file, command) = (f.file(k + 1), f.command_line(k + 1));
