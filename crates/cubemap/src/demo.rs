@@ -72,12 +72,15 @@ pub fn render_with(
 }
 
 /// [`render_with`] into `fb` (its scissor rectangle, its depth test).
-pub fn draw_with(
-    fb: &mut Framebuffer<[u8; 3]>,
+/// `sample` is the fragment shader's texture read, and makes the pixel:
+/// a colour, or anything else of the direction (the viewer keeps the
+/// direction itself, to compare two panels' lookups).
+pub fn draw_with<P: Copy>(
+    fb: &mut Framebuffer<P>,
     sky: &Skybox,
     map: &CubeMap,
     mode: Mode,
-    sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]>,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
 ) {
     let (corners, triangles) = cube();
     let pv = clip_from_world(sky);

@@ -47,15 +47,15 @@ pub fn shade(
 
 /// [`shade`] with the cube map read by `sample`: [`CubeMap::sample_nearest`]
 /// (`SCENES.md`) or [`CubeMap::sample_bilinear`].
-pub fn shade_with(
+pub fn shade_with<P>(
     env: &CubeMap,
-    sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]>,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
     view: DMat3,
     q: DVec3,
     n: DVec3,
     material: Material,
     eta: f64,
-) -> Option<[u8; 3]> {
+) -> Option<P> {
     let w = (-q).try_normalize()?;
     sample(
         env,
@@ -93,14 +93,17 @@ pub fn render_with(
 }
 
 /// [`render_with`] into `fb` (its scissor rectangle, its depth test).
-pub fn draw_with(
-    fb: &mut Framebuffer<[u8; 3]>,
+/// `sample` is the texture read in world coordinates, and makes the
+/// pixel: a colour, or anything else of the direction (the viewer keeps
+/// the direction itself, to compare two panels' lookups).
+pub fn draw_with<P: Copy>(
+    fb: &mut Framebuffer<P>,
     quad: &Quad,
     env: &CubeMap,
     material: Material,
     eta: f64,
     mode: Mode,
-    sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]> + Copy,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
 ) -> Result<(), NeedsClipping> {
     let scene = quad.scene();
     for &tri in &scene.triangles {

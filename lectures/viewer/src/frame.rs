@@ -6,7 +6,7 @@
 use crate::state::{Filter, Panel, State};
 use canvas::{BACKGROUND, Mipmap, Picture, Raster, UvBuffer, lod};
 use cubemap::CubeMap;
-use glam::{DVec3, Vec2};
+use glam::{DVec3, Vec2, Vec3};
 use normals::demo::Decoding;
 use pipeline::{Framebuffer, Scissor};
 use scenes::Viewport;
@@ -55,9 +55,11 @@ pub fn checker_texture(checks: u32) -> Mipmap {
     Mipmap::checkerboard(size, checks)
 }
 
-/// The heat map's scale for texture coordinates, in checks, one decade a
-/// colour: black up to 1/100 of a check apart, red at 1/10, yellow at 1,
-/// white from 10 up (the quad parts by about a check, the floor by tens).
+/// The heat map's scale, one decade a colour: black up to 1/100 apart, red
+/// at 1/10, yellow at 1, white from 10 up; in checks for texture
+/// coordinates (the quad parts by about a check, the floor by tens), in
+/// degrees for directions (a texel of the procedural cube map is about a
+/// third of a degree).
 pub const HEAT_DECADES: [f32; 4] = [0.01, 0.1, 1.0, 10.0];
 /// A pixel covered in one panel and not in the other.
 pub const ONE_PANEL_ONLY: [u8; 3] = [220, 0, 220];
@@ -320,26 +322,26 @@ pub fn shade(
 }
 
 /// The heat map: how far apart the affine and the correct panel look
-/// their texture up at each pixel: `|uv_affine - uv_correct|` in checks
-/// on the decades of [`HEAT_DECADES`], or for the cube-map scenes the
-/// largest channel difference of the colours (white at 128 levels).
+/// their texture up at each pixel, on the decades of [`HEAT_DECADES`]:
+/// `|uv_affine - uv_correct|` in checks, or for the cube-map scenes the
+/// angle between the two directions, in degrees (as the chord
+/// `|d_affine - d_correct|` of unit directions, within 1% of the angle
+/// below 20 degrees).
 pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
     let (width, height) = state.size();
     let mut out = Raster::new(width, height, BACKGROUND);
     match state.scene {
         SceneName::Skybox | SceneName::Mirror => {
-            let a = colour(state, assets, Mode::Affine)?;
-            let c = colour(state, assets, Mode::Correct)?;
+            let a = directions(state, assets, Mode::Affine)?;
+            let c = directions(state, assets, Mode::Correct)?;
             for j in 0..height {
                 let row = a.row(j).iter().zip(c.row(j));
                 for (pixel, (p, q)) in out.row_mut(j).iter_mut().zip(row) {
-                    if *p != BACKGROUND || *q != BACKGROUND {
-                        let d = p[0]
-                            .abs_diff(q[0])
-                            .max(p[1].abs_diff(q[1]))
-                            .max(p[2].abs_diff(q[2]));
-                        *pixel = heat(d as f32 / 128.0);
-                    }
+                    *pixel = match (p, q) {
+                        (Some(p), Some(q)) => heat(decades((*p - *q).length().to_degrees())),
+                        (None, None) => continue,
+                        _ => ONE_PANEL_ONLY,
+                    };
                 }
             }
         }
@@ -362,14 +364,39 @@ pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, Str
     Ok(out)
 }
 
-/// Where `checks` falls on the heat map's scale: 0 up to the first of
+/// The unit direction each pixel of a cube-map scene looks the cube map
+/// up in (world coordinates), in `mode`: the fragment shader's texture
+/// read kept instead of the texel.
+pub fn directions(
+    state: &State,
+    assets: &Assets,
+    mode: Mode,
+) -> Result<Raster<Option<Vec3>>, String> {
+    let (width, height) = state.size();
+    let mut fb = Framebuffer::new(Viewport { width, height }, None);
+    // A zero direction reads nothing; f32 keeps the angle to 1e-5 degrees.
+    let keep = |_: &CubeMap, d: DVec3| d.try_normalize().map(|d| Some(d.as_vec3()));
+    match state.scene {
+        SceneName::Skybox => {
+            cubemap::demo::draw_with(&mut fb, &state.skybox, &assets.cube, mode, keep)
+        }
+        SceneName::Mirror => {
+            let (q, env, m, eta) = (&state.quad, &assets.cube, state.material, state.eta as f64);
+            reflection::demo::draw_with(&mut fb, q, env, m, eta, mode, keep).map_err(s)?
+        }
+        _ => return Err("this scene reads no cube map".into()),
+    }
+    Ok(fb.color)
+}
+
+/// Where `x` falls on the heat map's scale: 0 up to the first of
 /// [`HEAT_DECADES`], 1 from the last on, a third a decade, linear within
 /// each (no logarithm per pixel).
-pub fn decades(checks: f32) -> f32 {
+pub fn decades(x: f32) -> f32 {
     for k in 0..3 {
         let (lo, hi) = (HEAT_DECADES[k], HEAT_DECADES[k + 1]);
-        if checks < hi {
-            return (k as f32 + ((checks - lo) / (hi - lo)).max(0.0)) / 3.0;
+        if x < hi {
+            return (k as f32 + ((x - lo) / (hi - lo)).max(0.0)) / 3.0;
         }
     }
     1.0

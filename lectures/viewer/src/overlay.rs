@@ -109,7 +109,7 @@ pub fn status(state: &State, time: Option<FrameTime>, message: Option<&str>) -> 
         Panel::Split => "split: affine (left) | correct (right)".to_string(),
         Panel::Difference => match state.scene {
             SceneName::Skybox | SceneName::Mirror => {
-                "difference of the colours: white at 128 levels".to_string()
+                "angle between lookups: red 1/10, yellow 1, white 10 deg".to_string()
             }
             _ => "|uv_affine - uv_correct|: red 1/10, yellow 1, white 10 checks".to_string(),
         },
@@ -141,8 +141,7 @@ pub fn status(state: &State, time: Option<FrameTime>, message: Option<&str>) -> 
         }
     };
     let mut lines = vec![scene, panel];
-    let uv_heat_map = !matches!(state.scene, SceneName::Skybox | SceneName::Mirror);
-    if state.panel == Panel::Difference && uv_heat_map {
+    if state.panel == Panel::Difference {
         lines.push("magenta: covered in one panel only".to_string());
     }
     lines.extend([texture, time]);

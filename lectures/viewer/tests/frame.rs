@@ -270,3 +270,36 @@ fn a_quad_through_the_near_plane_is_an_error_not_a_panic() {
         }
     }
 }
+
+#[test]
+fn the_mirrors_heat_map_is_black_facing_the_eye_and_bright_tilted() {
+    // At tilt 0 every vertex has the same w: both panels look up the same directions.
+    let mut state = small(SceneName::Mirror);
+    state.panel = Panel::Difference;
+    let assets = Assets::load(&state).expect("procedural textures");
+    state.quad.tilt_deg = 0.0;
+    let flat = frame::render(&state, &assets).expect("drawn");
+    let covered: Vec<[u8; 3]> = flat
+        .pixels()
+        .iter()
+        .copied()
+        .filter(|&p| p != canvas::BACKGROUND)
+        .collect();
+    assert!(covered.len() > 1000, "the mirror covers pixels");
+    assert!(
+        covered.iter().all(|&p| p == [0, 0, 0]),
+        "tilt 0: no difference"
+    );
+    state.quad.tilt_deg = 70.0;
+    let tilted = frame::render(&state, &assets).expect("drawn");
+    let bright = tilted
+        .pixels()
+        .iter()
+        .filter(|&&p| p != canvas::BACKGROUND && p != frame::ONE_PANEL_ONLY)
+        .filter(|p| p.iter().map(|&c| c as u32).sum::<u32>() > 300)
+        .count();
+    assert!(
+        bright > 100,
+        "tilt 70: the lookups part by degrees ({bright} bright pixels)"
+    );
+}
