@@ -68,8 +68,8 @@
 //! reference solution (likewise `barycentric/exercise`,
 //! `clipping/exercise`, `normals/exercise`, `cubemap/exercise`,
 //! `reflection/exercise`): tilt the quad and see whether your
-//! interpolation bends. An exercise still `todo!()` stops the viewer with
-//! one line naming it.
+//! interpolation bends. An exercise not written yet (its `todo!` still in
+//! place) stops the viewer with one line naming it.
 //!
 //! ## What the filters show
 //!

@@ -185,9 +185,11 @@ fn split_is_affine_on_the_left_and_correct_on_the_right_in_every_scene() {
     }
 }
 
-#[test]
-fn the_heat_map_is_black_at_tilt_0_and_bright_where_the_quad_bends() {
-    let mut state = small(SceneName::Quad);
+/// The heat map of `scene`'s quad: black on every covered pixel at tilt 0
+/// (every vertex has the same `w`, so both panels look up the same
+/// texels), and more than 100 bright pixels at tilt 70.
+fn assert_heat_map_black_flat_and_bright_tilted(scene: SceneName) {
+    let mut state = small(scene);
     state.panel = Panel::Difference;
     let assets = Assets::load(&state).expect("procedural textures");
     state.quad.tilt_deg = 0.0;
@@ -198,24 +200,29 @@ fn the_heat_map_is_black_at_tilt_0_and_bright_where_the_quad_bends() {
         .copied()
         .filter(|&p| p != canvas::BACKGROUND)
         .collect();
-    assert!(covered.len() > 1000, "the quad covers pixels");
+    assert!(covered.len() > 1000, "{scene:?}: the quad covers pixels");
     assert!(
         covered.iter().all(|&p| p == [0, 0, 0]),
-        "tilt 0: no difference"
+        "{scene:?}, tilt 0: no difference"
     );
     state.quad.tilt_deg = 70.0;
     let tilted = frame::render(&state, &assets).expect("drawn");
-    let brightest = tilted
+    let bright = tilted
         .pixels()
         .iter()
         .filter(|&&p| p != canvas::BACKGROUND && p != frame::ONE_PANEL_ONLY)
-        .map(|p| p.iter().map(|&c| c as u32).sum::<u32>())
-        .max()
-        .unwrap_or(0);
+        .filter(|p| p.iter().map(|&c| c as u32).sum::<u32>() > 300)
+        .count();
     assert!(
-        brightest > 300,
-        "tilt 70: the panels part (brightest {brightest})"
+        bright > 100,
+        "{scene:?}, tilt 70: the panels part ({bright} bright pixels)"
     );
+}
+
+#[test]
+fn the_heat_map_is_black_at_tilt_0_and_bright_where_the_quad_bends() {
+    assert_heat_map_black_flat_and_bright_tilted(SceneName::Quad); // uv apart, in checks
+    assert_heat_map_black_flat_and_bright_tilted(SceneName::Mirror); // directions apart, in degrees
 }
 
 #[test]
@@ -269,37 +276,4 @@ fn a_quad_through_the_near_plane_is_an_error_not_a_panic() {
             assert!(frame::picture(&state, &assets).is_err());
         }
     }
-}
-
-#[test]
-fn the_mirrors_heat_map_is_black_facing_the_eye_and_bright_tilted() {
-    // At tilt 0 every vertex has the same w: both panels look up the same directions.
-    let mut state = small(SceneName::Mirror);
-    state.panel = Panel::Difference;
-    let assets = Assets::load(&state).expect("procedural textures");
-    state.quad.tilt_deg = 0.0;
-    let flat = frame::render(&state, &assets).expect("drawn");
-    let covered: Vec<[u8; 3]> = flat
-        .pixels()
-        .iter()
-        .copied()
-        .filter(|&p| p != canvas::BACKGROUND)
-        .collect();
-    assert!(covered.len() > 1000, "the mirror covers pixels");
-    assert!(
-        covered.iter().all(|&p| p == [0, 0, 0]),
-        "tilt 0: no difference"
-    );
-    state.quad.tilt_deg = 70.0;
-    let tilted = frame::render(&state, &assets).expect("drawn");
-    let bright = tilted
-        .pixels()
-        .iter()
-        .filter(|&&p| p != canvas::BACKGROUND && p != frame::ONE_PANEL_ONLY)
-        .filter(|p| p.iter().map(|&c| c as u32).sum::<u32>() > 300)
-        .count();
-    assert!(
-        bright > 100,
-        "tilt 70: the lookups part by degrees ({bright} bright pixels)"
-    );
 }
