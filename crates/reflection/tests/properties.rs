@@ -37,7 +37,9 @@ proptest! {
     }
 
     /// Snell's law for the refracted ray, total internal reflection exactly
-    /// when `η sin θ_i > 1`, and `η = 1` leaves the ray alone.
+    /// when `η sin θ_i > 1`, and `η = 1` leaves the ray alone: to rounding,
+    /// which at a grazing ray is large, since `k = 1 - (1 - cos²)` is off by
+    /// `δ` (a few ulps of 1) and `√k` then by `min(δ / |cos|, √δ)`.
     #[test]
     fn exercise_2_refraction_obeys_snell(i in unit(), n in unit(), eta in 0.2..3.0f64) {
         let i = if i.dot(n) > 0.0 { -i } else { i }; // travelling towards the surface
@@ -48,11 +50,14 @@ proptest! {
                 prop_assert!((t.length() - 1.0).abs() < 1e-9);
                 let sin_t = t.cross(n).length();
                 prop_assert!((sin_t - eta * sin_i).abs() < 1e-9, "sin θ_t {sin_t} vs η sin θ_i {}", eta * sin_i);
-                prop_assert!(t.dot(n) <= 0.0, "the refracted ray crosses the surface");
+                prop_assert!(t.dot(n) <= 1e-12, "the refracted ray does not cross the surface");
             }
             None => prop_assert!(eta * sin_i > 1.0 - 1e-12, "total internal reflection although η sin θ = {}", eta * sin_i),
         }
-        prop_assert!((refract(i, n, 1.0).unwrap() - i).length() < 1e-12);
+        let delta = 4.0 * f64::EPSILON;
+        let grazing = (delta / i.dot(n).abs()).min(delta.sqrt());
+        let straight = (refract(i, n, 1.0).unwrap() - i).length();
+        prop_assert!(straight < 1e-12 + grazing, "η = 1 turned the ray by {straight} at cos θ = {}", i.dot(n));
     }
 
     /// Every point of the ball shows a direction, and each direction (but
