@@ -1,4 +1,5 @@
-//! The clipper fed arbitrary triangles: no panic, at most 3 + 6 vertices,
+//! The clipper fed arbitrary triangles: no panic, at most 3 + 6 vertices
+//! (never out of room),
 //! every vertex finite and inside the view volume, within 1e-9 of the
 //! input's size. (Not of the new vertex's own size: a vertex made near the
 //! eye, `w ≈ 0`, from far-away ends carries their rounding error, which is
@@ -30,7 +31,7 @@ fuzz_target!(|data: &[u8]| {
     });
     let size = t.iter().map(|v| v.clip.abs().max_element()).fold(0.0, f64::max);
     let out = clip_triangle(t);
-    assert!(out.len() <= 9);
+    assert!(out.len() <= 9 && !out.overflowed());
     for v in out.vertices() {
         assert!(v.clip.is_finite() && v.varyings.iter().all(|x| x.is_finite()), "{v:?}");
         for p in Plane::ALL {

@@ -40,9 +40,11 @@ pub fn intersect<const N: usize>(
 
 /// Exercise 3: one pass of Sutherland-Hodgman. Walk around `polygon`; for
 /// each edge from `a` to `b`, keep `a` if it is inside (`d >= 0`), and add
-/// the crossing point if the edge crosses the plane. The crossing is
-/// always computed from the inside end, so two triangles that share the
-/// edge (and walk it in opposite directions) make the very same vertex.
+/// the crossing point if the ends lie strictly on opposite sides
+/// (`da > 0 > db` or `da < 0 < db`); an end *on* the plane (`d = 0`) is
+/// its own crossing and is kept, not doubled. The crossing is always
+/// computed from the inside end, so two triangles that share the edge
+/// (and walk it in opposite directions) make the very same vertex.
 pub fn clip_against<const N: usize>(polygon: &Polygon<N>, plane: Plane) -> Polygon<N> {
     let mut out = Polygon::empty();
     let v = polygon.vertices();
@@ -55,9 +57,9 @@ pub fn clip_against<const N: usize>(polygon: &Polygon<N>, plane: Plane) -> Polyg
         if da >= 0.0 {
             out.push(*a);
         }
-        if da >= 0.0 && db < 0.0 {
+        if da > 0.0 && db < 0.0 {
             out.push(intersect(a, b, da, db));
-        } else if da < 0.0 && db >= 0.0 {
+        } else if da < 0.0 && db > 0.0 {
             out.push(intersect(b, a, db, da));
         }
     }

@@ -50,12 +50,13 @@ pub fn intersect<const N: usize>(
 /// Task: return the part of the convex `polygon` on the inside of `plane`.
 ///
 /// Hint: walk the edges `(v[k], v[k + 1])`, wrapping around. Keep the
-/// first end when it is inside (`d >= 0`); when the two ends are on
-/// opposite sides, add the crossing point (exercise 2), computed from the
-/// inside end to the outside one whichever way you walk: then two
-/// triangles that share the edge make the very same vertex, and no crack
-/// opens between them. `Polygon::empty` and `Polygon::push` build the
-/// result.
+/// first end when it is inside (`d >= 0`). When the two ends lie strictly
+/// on opposite sides (one `d > 0`, the other `d < 0`; an end with `d = 0`
+/// is its own crossing, already kept), add the crossing point
+/// (exercise 2), computed from the inside end to the outside one whichever
+/// way you walk: then two triangles that share the edge make the very
+/// same vertex, and no crack opens between them. `Polygon::empty` and
+/// `Polygon::push` build the result.
 pub fn clip_against<const N: usize>(polygon: &Polygon<N>, plane: Plane) -> Polygon<N> {
     todo!("exercise 3: clipping::clip_against in crates/clipping/src/exercise.rs")
 }

@@ -64,7 +64,11 @@ pub use clip::{clip_against, intersect, signed_distance};
 pub use polygon::{ClipVertex, MAX_VERTICES, Plane, Polygon};
 
 /// The part of `polygon` inside the view volume: [`clip_against`] each of
-/// the six planes in turn. Empty if any coordinate is not finite.
+/// the six planes in turn. Empty if any coordinate is not finite, and
+/// empty (and marked [`overflowed`](Polygon::overflowed)) if a pass ran
+/// out of room: such a polygon lies along a plane of the volume, so it
+/// covers no area on the screen, and nothing is better than a polygon
+/// with a corner missing.
 pub fn clip_polygon<const N: usize>(polygon: &Polygon<N>) -> Polygon<N> {
     let finite = polygon
         .vertices()
@@ -76,6 +80,9 @@ pub fn clip_polygon<const N: usize>(polygon: &Polygon<N>) -> Polygon<N> {
     let mut p = *polygon;
     for plane in Plane::ALL {
         p = clip_against(&p, plane);
+        if p.overflowed() {
+            return Polygon::overflowed_empty();
+        }
         if p.is_empty() {
             break;
         }

@@ -44,9 +44,12 @@ impl Plane {
     ];
 }
 
-/// The most vertices a clipped triangle can have: each of the six planes
-/// adds at most one, `3 + 6`.
-pub const MAX_VERTICES: usize = 9;
+/// Room for the vertices of a clipped polygon. Each of the six planes
+/// adds at most one vertex to a convex polygon, so a triangle clipped once
+/// has at most `3 + 6 = 9`. Clipped again it can gain up to six more,
+/// `9 + 6`: a vertex put on one plane may sit a rounding error outside
+/// another, and cutting it off replaces it by two points beside it.
+pub const MAX_VERTICES: usize = 15;
 
 /// A convex polygon of at most [`MAX_VERTICES`] clip-space vertices, kept
 /// in a fixed array so that clipping never allocates.
@@ -54,6 +57,7 @@ pub const MAX_VERTICES: usize = 9;
 pub struct Polygon<const N: usize> {
     vertices: [ClipVertex<N>; MAX_VERTICES],
     len: usize,
+    overflowed: bool,
 }
 
 impl<const N: usize> Polygon<N> {
@@ -66,9 +70,17 @@ impl<const N: usize> Polygon<N> {
         Polygon {
             vertices: [zero; MAX_VERTICES],
             len: 0,
+            overflowed: false,
         }
     }
 
+    /// The polygon with no vertices, marked [`overflowed`](Self::overflowed).
+    pub(crate) fn overflowed_empty() -> Self {
+        Polygon {
+            overflowed: true,
+            ..Self::empty()
+        }
+    }
     /// A triangle.
     pub fn triangle(t: [ClipVertex<N>; 3]) -> Self {
         let mut p = Self::empty();
@@ -78,16 +90,23 @@ impl<const N: usize> Polygon<N> {
         p
     }
 
-    /// Appends a vertex; beyond [`MAX_VERTICES`] it is dropped (a convex
-    /// polygon clipped by one plane gains at most one vertex, so a
-    /// triangle never gets there).
+    /// Appends a vertex. Beyond [`MAX_VERTICES`] it is not stored and the
+    /// polygon is marked [`overflowed`](Self::overflowed): only a polygon
+    /// that lies along a plane to within rounding (and so looks
+    /// non-convex to it) can get there.
     pub fn push(&mut self, v: ClipVertex<N>) {
         if self.len < MAX_VERTICES {
             self.vertices[self.len] = v;
             self.len += 1;
+        } else {
+            self.overflowed = true;
         }
     }
-
+    /// Whether a [`push`](Self::push) found the polygon full and dropped
+    /// its vertex.
+    pub fn overflowed(&self) -> bool {
+        self.overflowed
+    }
     /// The vertices, in order around the polygon.
     pub fn vertices(&self) -> &[ClipVertex<N>] {
         &self.vertices[..self.len]

@@ -156,7 +156,7 @@ proptest! {
     fn clipped_triangles_lie_in_the_view_volume(s in setup()) {
         let scale = s.triangle().iter().map(|v| v.clip.abs().max_element()).fold(0.0, f64::max);
         let out = clip_triangle(s.triangle());
-        prop_assert!(out.len() <= 9);
+        prop_assert!(out.len() <= 9 && !out.overflowed());
         prop_assert!(out.is_empty() || out.len() >= 3);
         for v in out.vertices() {
             prop_assert!(inside_all(v, 1e-9, scale), "{v:?} is outside");
@@ -187,11 +187,13 @@ proptest! {
 
     /// Clipping again changes nothing: the polygon is already inside, so a
     /// second pass keeps the same region (up to rounding, it may only add
-    /// points on the edges it already has, never move a corner).
+    /// points on the edges it already has, never move a corner, and it
+    /// never runs out of room).
     #[test]
     fn clipping_twice_changes_nothing(s in setup()) {
         let once = clip_triangle(s.triangle());
         let twice = clipping::clip_polygon(&once);
+        prop_assert!(!twice.overflowed(), "{} vertices clipped again ran out of room", once.len());
         let scale = once.vertices().iter().map(|v| v.clip.abs().max_element()).fold(1.0, f64::max);
         let on_outline = |p: &Polygon<2>, x: DVec4| {
             let v = p.vertices();
@@ -212,4 +214,23 @@ proptest! {
         t[k].clip[axis] = bad;
         prop_assert!(clip_triangle(t).is_empty());
     }
+}
+
+/// A vertex exactly on the plane is its own crossing: kept once, not
+/// doubled by a crossing point at `t = 0` (doubled vertices use up the
+/// polygon's room and give the rasterizer empty triangles).
+#[test]
+fn exercise_3_a_vertex_on_the_plane_is_kept_once() {
+    let v = |x: f64, y: f64| ClipVertex {
+        clip: DVec4::new(x, y, 0.0, 1.0),
+        varyings: [x, y],
+    };
+    let triangle = Polygon::triangle([v(-1.0, 0.0), v(-3.0, 0.0), v(0.0, 1.0)]);
+    let out = clip_against(&triangle, Plane::Left);
+    let clips: Vec<DVec4> = out.vertices().iter().map(|u| u.clip).collect();
+    let crossing = DVec4::new(-1.0, 2.0 / 3.0, 0.0, 1.0);
+    assert_eq!(clips.len(), 3, "{clips:?}");
+    assert_eq!(clips[0], DVec4::new(-1.0, 0.0, 0.0, 1.0));
+    assert!((clips[1] - crossing).length() < 1e-15, "{clips:?}");
+    assert_eq!(clips[2], DVec4::new(0.0, 1.0, 0.0, 1.0));
 }
