@@ -99,6 +99,23 @@ fn screenshot(display: &str, window: &str) -> (u32, u32, Vec<[u8; 3]>) {
     read_xwd(&dump.stdout)
 }
 
+/// Screenshots until `shown` holds of one (the window draws when it gets to
+/// it, later on a loaded machine), or 20 s have passed; the last one.
+fn screen_when(
+    display: &str,
+    window: &str,
+    shown: impl Fn(u32, u32, &[[u8; 3]]) -> bool,
+) -> (u32, u32, Vec<[u8; 3]>) {
+    let start = Instant::now();
+    loop {
+        let (w, h, screen) = screenshot(display, window);
+        if shown(w, h, &screen) || start.elapsed() > Duration::from_secs(20) {
+            return (w, h, screen);
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+}
+
 /// The arguments of a printed `cargo run ... -- ARGS` line.
 fn args_of(line: &str) -> Vec<String> {
     let (_, args) = line.split_once(" -- ").expect("a cargo run line");
@@ -195,7 +212,6 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
         this_view.contains("--tilt 10 ") && this_view.contains("--panel affine"),
         "{this_view}"
     );
-    std::thread::sleep(Duration::from_millis(300)); // the frame with the "saved" line
 
     let path = dir.join(saved.trim_start_matches("saved ").trim());
     let png = image::open(&path).expect("the saved PNG reads").to_rgb8();
@@ -217,18 +233,20 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
     );
 
     // What the screen shows is the saved PNG, below the overlay.
-    let (w, h, screen) = screenshot(&display, &window);
-    assert_eq!((w, h), (1024, 768));
     let below_overlay = 200;
-    let mut differ = 0;
-    for y in below_overlay..h {
-        for x in 0..w {
-            if screen[(y * w + x) as usize] != png.get_pixel(x, y).0 {
-                differ += 1;
-            }
-        }
-    }
-    assert_eq!(differ, 0, "pixels on screen that differ from the saved PNG");
+    let differ = |w: u32, h: u32, screen: &[[u8; 3]]| {
+        (below_overlay..h.min(768))
+            .flat_map(|y| (0..w.min(1024)).map(move |x| (x, y)))
+            .filter(|&(x, y)| screen[(y * w + x) as usize] != png.get_pixel(x, y).0)
+            .count()
+    };
+    let (w, h, screen) = screen_when(&display, &window, |w, h, s| differ(w, h, s) == 0);
+    assert_eq!((w, h), (1024, 768));
+    assert_eq!(
+        differ(w, h, &screen),
+        0,
+        "pixels on screen that differ from the saved PNG"
+    );
     let checks = png
         .pixels()
         .filter(|p| p.0 == canvas::LIGHT || p.0 == canvas::DARK)
@@ -264,12 +282,14 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
 
     // The help overlay: the keys' lines in light ink over a darkened box.
     xdotool(&display, &["key", "h"]);
-    std::thread::sleep(Duration::from_millis(300));
-    let (w, _, screen) = screenshot(&display, &window);
-    let ink = (200..420u32)
-        .flat_map(|y| (0..600u32).map(move |x| (x, y)))
-        .filter(|&(x, y)| screen[(y * w + x) as usize] == [0xf0, 0xf0, 0xf0])
-        .count();
+    let ink = |w: u32, screen: &[[u8; 3]]| {
+        (200..420u32)
+            .flat_map(|y| (0..600u32).map(move |x| (x, y)))
+            .filter(|&(x, y)| screen[(y * w + x) as usize] == [0xf0, 0xf0, 0xf0])
+            .count()
+    };
+    let (w, _, screen) = screen_when(&display, &window, |w, _, s| ink(w, s) > 3000);
+    let ink = ink(w, &screen);
     assert!(
         ink > 3000,
         "the help's text is on screen ({ink} ink pixels)"
