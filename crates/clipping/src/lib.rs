@@ -66,9 +66,8 @@ pub use polygon::{ClipVertex, MAX_VERTICES, Plane, Polygon};
 /// The part of `polygon` inside the view volume: [`clip_against`] each of
 /// the six planes in turn. Empty if any coordinate is not finite, and
 /// empty (and marked [`overflowed`](Polygon::overflowed)) if a pass ran
-/// out of room: such a polygon lies along a plane of the volume, so it
-/// covers no area on the screen, and nothing is better than a polygon
-/// with a corner missing.
+/// out of room (the tests find no triangle that does, clipped once or
+/// twice): no picture is better than a polygon with a corner missing.
 pub fn clip_polygon<const N: usize>(polygon: &Polygon<N>) -> Polygon<N> {
     let finite = polygon
         .vertices()

@@ -81,6 +81,7 @@ impl<const N: usize> Polygon<N> {
             ..Self::empty()
         }
     }
+
     /// A triangle.
     pub fn triangle(t: [ClipVertex<N>; 3]) -> Self {
         let mut p = Self::empty();
@@ -91,9 +92,10 @@ impl<const N: usize> Polygon<N> {
     }
 
     /// Appends a vertex. Beyond [`MAX_VERTICES`] it is not stored and the
-    /// polygon is marked [`overflowed`](Self::overflowed): only a polygon
-    /// that lies along a plane to within rounding (and so looks
-    /// non-convex to it) can get there.
+    /// polygon is marked [`overflowed`](Self::overflowed). The property
+    /// tests and the fuzz target find no triangle that gets there, clipped
+    /// once or twice; a polygon clipped more often, or one lying along a
+    /// plane to within rounding (which then looks non-convex to it), can.
     pub fn push(&mut self, v: ClipVertex<N>) {
         if self.len < MAX_VERTICES {
             self.vertices[self.len] = v;
@@ -102,6 +104,7 @@ impl<const N: usize> Polygon<N> {
             self.overflowed = true;
         }
     }
+
     /// Whether a [`push`](Self::push) found the polygon full and dropped
     /// its vertex.
     pub fn overflowed(&self) -> bool {
