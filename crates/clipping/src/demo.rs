@@ -2,13 +2,13 @@
 //!
 //! Each triangle's vertices go through `P V` to clip coordinates with their
 //! texture coordinates as varyings, are clipped against the view volume
-//! ([`clip_triangle`]), and each clipped polygon is drawn as the fan of
+//! ([`clip_triangle_for`]), and each clipped polygon is drawn as the fan of
 //! triangles from its first vertex, interpolated `noperspective` (wrong)
 //! or `smooth` (correct). The third panel of the figure skips clipping and
 //! divides every vertex by its `w`, negative or not, to show why the order
 //! matters.
 
-use crate::{ClipVertex, clip_triangle};
+use crate::{ClipVertex, clip_triangle_for};
 use barycentric::{Fragment, rasterize};
 use canvas::{Picture, UvBuffer};
 use glam::{DVec3, DVec4, Vec2};
@@ -41,7 +41,7 @@ pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, NeedsClipping> {
     let how = rational::demo::interpolation(mode);
     let mut buffer = UvBuffer::new(vp.width, vp.height, None);
     for triangle in clip_triangles(scene) {
-        for fan in clip_triangle(triangle).fan() {
+        for fan in clip_triangle_for(triangle, how).fan() {
             let Some(varyings) =
                 TriangleVaryings::new(fan.map(|v| v.varyings), fan.map(|v| v.clip.w))
             else {

@@ -12,7 +12,11 @@
 //! -w <= x <= w,    -w <= y <= w,    -w <= z <= w.
 //! ```
 //!
-//! The near plane `z = -w` alone already removes everything with `w <= 0`.
+//! With `gluPerspective`'s `P`, the near plane `z = -w` alone removes
+//! everything with `w <= 0`: there `w_c = -z_e`, and `z_c >= -w_c` works
+//! out to `z_e <= -near`, so `w_c >= near > 0`. That is a fact of this
+//! `P`, not of clipping: for another `P` only the six planes together
+//! keep `w >= 0`.
 //!
 #![doc = include_str!("../doc/figure.md")]
 //!
@@ -33,6 +37,21 @@
 //! are a linear function of object coordinates (`P M`), so the point at
 //! parameter `t` along the clip-space edge is the point at the same `t`
 //! along the object-space edge, where every varying is affine.
+//!
+//! ### Why `noperspective` varyings are clipped differently
+//!
+//! That argument holds for a varying that is affine in object
+//! coordinates, GLSL's `smooth`. A `noperspective` varying is linear in
+//! *window* coordinates instead, and clip-space `t` is not the window
+//! parameter along the edge: the new vertex lands in the window at `s = t
+//! w_b / ((1 - t) w_a + t w_b)`. OpenGL therefore gives it `v_a + s (v_b -
+//! v_a)` (GL 4.6, section 13.7.1), which is clipping `v w` linearly and
+//! dividing by the new `w` ([`clip_triangle_for`]). So clipping never bends
+//! a `noperspective` picture of a triangle in front of the eye; it only
+//! cuts it at the edges of the view volume. (Interpolated with the
+//! clip-space `t`, the wrong panel of a quad that crosses the sides of
+//! the window would grow bends of its own that the lecture's mistake does
+//! not make.)
 //!
 //! ## The figure
 //!
@@ -62,6 +81,7 @@ mod polygon;
 
 pub use clip::{clip_against, intersect, signed_distance};
 pub use polygon::{ClipVertex, MAX_VERTICES, Plane, Polygon};
+use rational::Interpolation;
 
 /// The part of `polygon` inside the view volume: [`clip_against`] each of
 /// the six planes in turn. Empty if any coordinate is not finite, and
@@ -94,4 +114,44 @@ pub fn clip_polygon<const N: usize>(polygon: &Polygon<N>) -> Polygon<N> {
 /// when it lies wholly inside).
 pub fn clip_triangle<const N: usize>(t: [ClipVertex<N>; 3]) -> Polygon<N> {
     clip_polygon(&Polygon::triangle(t))
+}
+
+/// [`clip_triangle`] for varyings interpolated with `interpolation`.
+///
+/// `smooth` varyings are affine in clip coordinates, so a new vertex at
+/// `t` along the edge from `a` to `b` gets `v_a + t (v_b - v_a)` (slide 24).
+/// A `noperspective` varying is linear in *window* coordinates instead,
+/// and OpenGL keeps it so (GL 4.6, section 13.7.1): the new vertex gets
+/// `v_a + s (v_b - v_a)` with the window parameter
+/// `s = t w_b / ((1 - t) w_a + t w_b)`. That is what clipping `v w`
+/// linearly and dividing the result by the new vertex's `w` gives, which
+/// is how it is done here. Kept vertices keep their varyings exactly.
+/// So where every vertex lies in front of the eye, clipping does not
+/// change a `noperspective` picture: it only cuts it at the view volume.
+pub fn clip_triangle_for<const N: usize>(
+    t: [ClipVertex<N>; 3],
+    interpolation: Interpolation,
+) -> Polygon<N> {
+    if interpolation == Interpolation::Smooth {
+        return clip_triangle(t);
+    }
+    let times_w = |v: ClipVertex<N>| ClipVertex {
+        clip: v.clip,
+        varyings: v.varyings.map(|x| x * v.clip.w),
+    };
+    let clipped = clip_triangle(t.map(times_w));
+    if clipped.overflowed() {
+        return clipped;
+    }
+    let mut out = Polygon::empty();
+    for v in clipped.vertices() {
+        out.push(match t.iter().find(|kept| kept.clip == v.clip) {
+            Some(kept) => *kept,
+            None => ClipVertex {
+                clip: v.clip,
+                varyings: v.varyings.map(|x| x / v.clip.w),
+            },
+        });
+    }
+    out
 }

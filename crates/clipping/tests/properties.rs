@@ -207,6 +207,41 @@ proptest! {
         }
     }
 
+    /// `noperspective` varyings stay linear in window coordinates through
+    /// clipping (OpenGL 4.6, 13.7.1): for a triangle wholly in front of the
+    /// eye, every vertex of the clipped polygon carries the value that the
+    /// triangle's window-linear interpolant has at its window position.
+    #[test]
+    fn noperspective_varyings_stay_linear_in_window_coordinates(
+        corners in prop::array::uniform3((-30.0..30.0f64, -30.0..30.0f64, 0.5..20.0f64)),
+        values in prop::array::uniform3((-1.0..1.0f64, -1.0..1.0f64)),
+    ) {
+        // Clip coordinates of points in front of the eye (w > 0), often
+        // outside the sides of the view volume.
+        let t: [ClipVertex<2>; 3] = std::array::from_fn(|k| {
+            let (x, y, w) = corners[k];
+            ClipVertex { clip: DVec4::new(x, y, 0.0, w), varyings: [values[k].0, values[k].1] }
+        });
+        let ndc = t.map(|v| v.clip.truncate().truncate() / v.clip.w);
+        let area = (ndc[1] - ndc[0]).perp_dot(ndc[2] - ndc[0]);
+        prop_assume!(area.abs() > 1e-3);
+        let out = clipping::clip_triangle_for(t, rational::Interpolation::NoPerspective);
+        for v in out.vertices() {
+            let p = v.clip.truncate().truncate() / v.clip.w;
+            let l = [
+                (ndc[2] - ndc[1]).perp_dot(p - ndc[1]) / area,
+                (ndc[0] - ndc[2]).perp_dot(p - ndc[2]) / area,
+                (ndc[1] - ndc[0]).perp_dot(p - ndc[0]) / area,
+            ];
+            for j in 0..2 {
+                let want = l[0] * t[0].varyings[j] + l[1] * t[1].varyings[j] + l[2] * t[2].varyings[j];
+                let size = t.iter().map(|u| u.varyings[j].abs()).fold(1.0, f64::max);
+                prop_assert!((v.varyings[j] - want).abs() <= 1e-7 * size, "{v:?}: varying {j} is {} , window-linear {want}", v.varyings[j]);
+            }
+        }
+        prop_assert_eq!(out.len(), clip_triangle(t).len());
+    }
+
     /// Input that is not finite gives nothing, never NaN.
     #[test]
     fn non_finite_input_gives_nothing(s in setup(), bad in prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY)], k in 0usize..3, axis in 0usize..4) {

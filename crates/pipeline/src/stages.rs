@@ -2,7 +2,7 @@
 
 use barycentric::{Fragment, Scissor, rasterize_scissored};
 use canvas::Raster;
-use clipping::{ClipVertex, clip_triangle};
+use clipping::{ClipVertex, clip_triangle_for};
 use glam::{DVec3, DVec4};
 use rational::{Interpolation, TriangleVaryings};
 use scenes::Viewport;
@@ -47,8 +47,9 @@ pub fn divide(clip: DVec4) -> Option<DVec3> {
 ///
 /// 1. `vertex_shader` gives each vertex its clip coordinates and `N`
 ///    varyings (once per vertex, shared by the triangles that use it);
-/// 2. each triangle is clipped in clip space ([`clip_triangle`]); a new
-///    vertex gets its varyings by linear interpolation there;
+/// 2. each triangle is clipped in clip space ([`clip_triangle_for`]); a
+///    new vertex gets `smooth` varyings by linear interpolation there, and
+///    `noperspective` ones linear in window coordinates, as OpenGL does;
 /// 3. each piece (the fan of the clipped polygon) gets its internal
 ///    variables `v/w` and `1/w` ([`TriangleVaryings`]);
 /// 4. the divide ([`divide`]) and the viewport give window coordinates;
@@ -81,7 +82,7 @@ pub fn draw<V, P: Copy, const N: usize>(
         else {
             continue; // an index past the end names no vertex
         };
-        for piece in clip_triangle([a, b, c]).fan() {
+        for piece in clip_triangle_for([a, b, c], interpolation).fan() {
             let (Some(n0), Some(n1), Some(n2)) = (
                 divide(piece[0].clip),
                 divide(piece[1].clip),

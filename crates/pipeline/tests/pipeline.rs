@@ -51,11 +51,13 @@ fn the_quad_through_the_pipeline_is_rationals_quad_bit_for_bit() {
     }
 }
 
-/// A quad that leaves the screen is clipped at its sides: the correct panel
-/// does not notice (smooth interpolation is exact), the affine one does,
-/// since the new vertices get their varyings linearly in clip space
-/// (slide 24), which is not linear in window space. The pipeline then
-/// agrees bit for bit with `clipping`'s hand-assembled renderer.
+/// A quad that leaves the screen is clipped at its sides: neither panel
+/// notices. The correct one because smooth interpolation is exact in clip
+/// space (slide 24); the affine one because a new vertex gets its
+/// `noperspective` varyings linearly in *window* space, as OpenGL does,
+/// so the wrong panel is the unclipped one's to rounding (at most 1/65535
+/// of the uv encoding). The pipeline agrees bit for bit with `clipping`'s
+/// hand-assembled renderer.
 #[test]
 fn a_quad_leaving_the_screen_is_clipped_like_the_floor() {
     let q = Quad {
@@ -82,14 +84,22 @@ fn a_quad_leaving_the_screen_is_clipped_like_the_floor() {
         );
         assert_eq!(n, 0, "{mode:?}: {n} pixels differ from clipping's");
     }
-    let affine_moved = differ(
-        &pipeline::demo::render(&scene, Mode::Affine).unwrap(),
-        &rational::demo::render(&scene, Mode::Affine).unwrap(),
-    );
-    assert!(
-        affine_moved > 0,
-        "side clipping should change the noperspective panel"
-    );
+    let piped = pipeline::demo::render(&scene, Mode::Affine).unwrap();
+    let unclipped = rational::demo::render(&scene, Mode::Affine).unwrap();
+    let mut covered = 0;
+    for (a, b) in piped.pixels().iter().zip(unclipped.pixels()) {
+        let (Some(a), Some(b)) = (a, b) else {
+            assert_eq!(a, b, "side clipping changed which pixels are covered");
+            continue;
+        };
+        covered += 1;
+        let (a, b) = (canvas::uv_rgb16(*a), canvas::uv_rgb16(*b));
+        assert!(
+            (0..2).all(|k| a[k].abs_diff(b[k]) <= 1),
+            "side clipping moved the noperspective uv: {a:?} unclipped {b:?}"
+        );
+    }
+    assert!(covered > 1000);
 }
 
 #[test]
