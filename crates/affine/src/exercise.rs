@@ -6,11 +6,13 @@
 //! cargo test -p affine --features exercise
 //! ```
 //!
-//! Each failing test names the exercise it checks. When they all pass,
+//! Each exercise is judged alone, so you can pass them in any order; a
+//! wrong answer is shown with its case and, where it is a classic
+//! mistake, its name. `cargo run -p ch15 -- hint affine N` gives hints. When they all pass,
 //! `cargo run -p affine --features exercise` draws the comparison with
 //! your functions. The reference solution is `interpolate.rs`: try not to
 //! read it first.
-#![allow(unused_variables)]
+#![allow(unused_variables, unused_imports)]
 
 use crate::{AffineFunction2, AffineFunction3, FLAT};
 use glam::{DVec2, DVec3};
@@ -22,11 +24,8 @@ use glam::{DVec2, DVec3};
 /// Task: return the coefficients, or `None` when the points are collinear
 /// or any input is not finite (never NaN, never a panic).
 ///
-/// Hint: write `v = v0 + g · (p - p0)` with the gradient `g = (a, b)`. The
-/// vertices `p1` and `p2` give two equations `(p_k - p0) · g = v_k - v0`;
-/// solve them (glam's `DMat2` has `determinant` and `inverse`), then
-/// `c = v0 - g · p0`. The points are collinear when the determinant is
-/// tiny compared with `|p1 - p0| |p2 - p0|` (use `FLAT`).
+/// Stuck? `cargo run -p ch15 -- hint affine 1` gives a hint, one
+/// level more each time you ask.
 pub fn interpolant_2d(points: [DVec2; 3], values: [f64; 3]) -> Option<AffineFunction2> {
     todo!("exercise 1: affine::interpolant_2d in crates/affine/src/exercise.rs")
 }
@@ -35,9 +34,8 @@ pub fn interpolant_2d(points: [DVec2; 3], values: [f64; 3]) -> Option<AffineFunc
 ///
 /// Task: write `out[k] = v(start.x + k, start.y)` for every `k`.
 ///
-/// Hint: plug in once, at `start` (`f.eval(start)`), then move one pixel
-/// to the right at a time: `v(x + 1, y) = v(x, y) + a`. One addition a
-/// pixel is why rasterizers love affine functions.
+/// Stuck? `cargo run -p ch15 -- hint affine 2` gives a hint, one
+/// level more each time you ask.
 pub fn eval_row(f: &AffineFunction2, start: DVec2, out: &mut [f64]) {
     todo!("exercise 2: affine::eval_row in crates/affine/src/exercise.rs")
 }
@@ -48,10 +46,8 @@ pub fn eval_row(f: &AffineFunction2, start: DVec2, out: &mut [f64]) {
 /// Task: return the coefficients, or `None` when the four points are
 /// coplanar or any input is not finite.
 ///
-/// Hint: exactly exercise 1 one dimension up: three equations
-/// `(p_k - p0) · g = v_k - v0` for `k = 1, 2, 3` (glam's `DMat3`), then
-/// `d = v0 - g · p0`. Coplanar means a tiny determinant compared with
-/// the product of the three edge lengths.
+/// Stuck? `cargo run -p ch15 -- hint affine 3` gives a hint, one
+/// level more each time you ask.
 pub fn interpolant_3d(points: [DVec3; 4], values: [f64; 4]) -> Option<AffineFunction3> {
     todo!("exercise 3: affine::interpolant_3d in crates/affine/src/exercise.rs")
 }

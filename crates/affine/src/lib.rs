@@ -85,10 +85,24 @@
 
 pub mod demo;
 mod function;
-#[cfg_attr(feature = "exercise", path = "exercise.rs")]
+// The reference solution. Exercise mode keeps it compiled: while one
+// exercise is judged, the others are the reference's (`judge::yours`).
+// Only `cargo test --doc` leaves it out there, so that its examples do
+// not run against the student file.
+#[cfg(not(all(feature = "exercise", doctest)))]
 mod interpolate;
+#[cfg(not(feature = "exercise"))]
+pub use interpolate::{eval_row, interpolant_2d, interpolant_3d};
+
+#[cfg(feature = "exercise")]
+mod exercise;
+#[cfg(all(feature = "exercise", doctest))]
+pub use exercise::{eval_row, interpolant_2d, interpolant_3d};
+#[cfg(all(feature = "exercise", not(doctest)))]
+mod judged;
+#[cfg(all(feature = "exercise", not(doctest)))]
+pub use judged::{eval_row, interpolant_2d, interpolant_3d};
 mod seen;
 
 pub use function::{AffineFunction2, AffineFunction3, FLAT, interpolant_on_triangle};
-pub use interpolate::{eval_row, interpolant_2d, interpolant_3d};
 pub use seen::seen_through;

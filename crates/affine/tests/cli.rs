@@ -1,5 +1,8 @@
 //! The binary as a student runs it: flags in, one PNG (or one line) out.
 
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
+
 use scenes::check::scratch;
 use std::path::Path;
 

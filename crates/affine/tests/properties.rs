@@ -1,6 +1,8 @@
-//! The facts of slides 10-17, as properties. Each test's name says which
-//! exercise it judges (`exercise_1_...`), so a red test names the function
-//! to write.
+//! The facts of slides 10-17, as properties of the reference solution
+//! (the exercises are judged in `exercises.rs`).
+
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
 
 use affine::{
     AffineFunction2, AffineFunction3, eval_row, interpolant_2d, interpolant_3d,
@@ -58,7 +60,7 @@ proptest! {
 
     /// Slide 13: the linear interpolant takes the three given values.
     #[test]
-    fn exercise_1_interpolant_reproduces_its_values(p in triangle2(), v in [value(), value(), value()]) {
+    fn interpolant_reproduces_its_values(p in triangle2(), v in [value(), value(), value()]) {
         let f = interpolant_2d(p, v).expect("a triangle that is not a sliver has an interpolant");
         for k in 0..3 {
             prop_assert!((f.eval(p[k]) - v[k]).abs() <= tol(100.0), "vertex {k}: {} vs {}", f.eval(p[k]), v[k]);
@@ -67,7 +69,7 @@ proptest! {
 
     /// Slide 13: three collinear points fix no affine function.
     #[test]
-    fn exercise_1_collinear_points_have_no_interpolant(
+    fn collinear_points_have_no_interpolant(
         p0 in point2(), p1 in point2(), v in [value(), value(), value()],
         // Not near 0 or 1: there the third point, rounded, is a tiny but honest triangle.
         t in prop_oneof![-3.0..-0.1f64, 0.1..0.9f64, 1.1..3.0f64],
@@ -81,7 +83,7 @@ proptest! {
     /// with plugging in. Each step rounds once, so after `k` steps the two
     /// differ by at most about `k` half-ulps of the row's largest term.
     #[test]
-    fn exercise_2_incremental_evaluation_agrees_with_plugging_in(
+    fn incremental_evaluation_agrees_with_plugging_in(
         a in -10.0..10.0f64, b in -10.0..10.0f64, c in -1e3..1e3f64,
         start in point2(), n in 1usize..1024,
     ) {
@@ -98,7 +100,7 @@ proptest! {
 
     /// Slide 14: four values at a tetrahedron's corners fix `a, b, c, d`.
     #[test]
-    fn exercise_3_tetrahedron_interpolant_reproduces_its_values(
+    fn tetrahedron_interpolant_reproduces_its_values(
         t in triangle3(), apex in point3(), v in [value(), value(), value(), value()],
     ) {
         let p = [t[0], t[1], t[2], apex];
@@ -112,7 +114,7 @@ proptest! {
 
     /// Slide 14: four coplanar points fix no 3D affine function.
     #[test]
-    fn exercise_3_coplanar_points_have_no_interpolant(t in triangle3(), s in -2.0..2.0f64, r in -2.0..2.0f64, v in [value(), value(), value(), value()]) {
+    fn coplanar_points_have_no_interpolant(t in triangle3(), s in -2.0..2.0f64, r in -2.0..2.0f64, v in [value(), value(), value(), value()]) {
         // Away from the vertices, where the rounded fourth point is a tiny but honest tetrahedron.
         prop_assume!([s, r, 1.0 - s - r].iter().all(|x| x.abs() > 0.1) && (s - 1.0).abs() > 0.1 && (r - 1.0).abs() > 0.1);
         let inside = t[0] + s * (t[1] - t[0]) + r * (t[2] - t[0]);
@@ -123,7 +125,7 @@ proptest! {
     /// values at the triangle's corners agrees with the interpolant on the
     /// triangle's plane, whatever it does off the plane.
     #[test]
-    fn exercise_3_all_matching_functions_agree_on_the_plane(
+    fn all_matching_functions_agree_on_the_plane(
         t in triangle3(), v in [value(), value(), value()],
         apex in point3(), v_apex in -1e3..1e3f64,
         s in -1.0..2.0f64, r in -1.0..2.0f64,
@@ -142,7 +144,7 @@ proptest! {
     /// Slide 16: the object coordinate `x_o` is itself affine in
     /// `(x_o, y_o, z_o)`, with `a = 1` and `b = c = d = 0`.
     #[test]
-    fn exercise_3_x_is_affine_in_x_y_z(t in triangle3(), apex in point3()) {
+    fn x_is_affine_in_x_y_z(t in triangle3(), apex in point3()) {
         let n = (t[1] - t[0]).cross(t[2] - t[0]).normalize();
         prop_assume!(n.dot(apex - t[0]).abs() > 1.0);
         let p = [t[0], t[1], t[2], apex];
@@ -155,7 +157,7 @@ proptest! {
 
     /// Degenerate input gives `None`, never NaN and never a panic.
     #[test]
-    fn exercise_1_and_3_never_return_nan(
+    fn never_return_nan(
         p in [point2(), point2(), point2()], q in [point3(), point3(), point3(), point3()],
         bad in prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(-f64::INFINITY), Just(1e300)],
         which in 0usize..3,

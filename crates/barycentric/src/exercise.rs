@@ -6,10 +6,12 @@
 //! cargo test -p barycentric --features exercise
 //! ```
 //!
-//! Each failing test names the exercise it checks. When they all pass,
+//! Each exercise is judged alone, so you can pass them in any order; a
+//! wrong answer is shown with its case and, where it is a classic
+//! mistake, its name. `cargo run -p ch15 -- hint barycentric N` gives hints. When they all pass,
 //! `cargo run -p barycentric --features exercise` draws the comparison
 //! through your functions (the rasterizer calls all three).
-#![allow(unused_variables)]
+#![allow(unused_variables, unused_imports)]
 
 use affine::AffineFunction2;
 use glam::{DVec2, DVec3};
@@ -21,12 +23,8 @@ use glam::{DVec2, DVec3};
 /// Task: return them, or `None` when the points are collinear or not
 /// finite.
 ///
-/// Hint: `λ_k` is zero along the edge opposite `p_k`, and so is that edge's
-/// edge function `AffineFunction2::edge(p_{k+1}, p_{k+2})` (indices mod 3).
-/// At `p_k` that edge function equals twice the triangle's signed area,
-/// `2A = (p1 - p0) × (p2 - p0)` (`DVec2::perp_dot`): divide its three
-/// coefficients by `2A`. Call the triangle flat when
-/// `|2A| <= affine::FLAT · |p1 - p0| |p2 - p0|`.
+/// Stuck? `cargo run -p ch15 -- hint barycentric 1` gives a hint, one
+/// level more each time you ask.
 pub fn barycentric_functions(triangle: [DVec2; 3]) -> Option<[AffineFunction2; 3]> {
     todo!("exercise 1: barycentric::barycentric_functions in crates/barycentric/src/exercise.rs")
 }
@@ -39,9 +37,8 @@ pub fn barycentric_functions(triangle: [DVec2; 3]) -> Option<[AffineFunction2; 3
 /// top edge (horizontal, triangle below) and on a left edge (triangle to
 /// its right); no otherwise.
 ///
-/// Hint: going counter-clockwise with `y` up, a top edge runs right to left
-/// (`q.x < p.x` with `p.y == q.y`) and a left edge runs downward
-/// (`q.y < p.y`). Draw a triangle on paper and walk around it.
+/// Stuck? `cargo run -p ch15 -- hint barycentric 2` gives a hint, one
+/// level more each time you ask.
 pub fn is_top_left(p: DVec2, q: DVec2) -> bool {
     todo!("exercise 2: barycentric::is_top_left in crates/barycentric/src/exercise.rs")
 }
@@ -53,10 +50,8 @@ pub fn is_top_left(p: DVec2, q: DVec2) -> bool {
 /// Task: return `[λ0, λ1, λ2]`, or `None` when the triangle is degenerate
 /// or an input is not finite.
 ///
-/// Hint: with the normal `n = (p1 - p0) × (p2 - p0)`, the signed area of
-/// the small triangle `(p, p1, p2)` measured along `n` is
-/// `n · ((p1 - p) × (p2 - p)) / 2`, and the whole triangle's is `n · n / 2`.
-/// Their ratio is `λ0`; rotate the indices for `λ1` and `λ2`.
+/// Stuck? `cargo run -p ch15 -- hint barycentric 3` gives a hint, one
+/// level more each time you ask.
 pub fn barycentric_3d(triangle: [DVec3; 3], p: DVec3) -> Option<[f64; 3]> {
     todo!("exercise 3: barycentric::barycentric_3d in crates/barycentric/src/exercise.rs")
 }

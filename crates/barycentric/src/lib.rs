@@ -67,12 +67,26 @@
 //! cargo run  -p barycentric --features exercise
 //! ```
 
-#[cfg_attr(feature = "exercise", path = "exercise.rs")]
+// The reference solution. Exercise mode keeps it compiled: while one
+// exercise is judged, the others are the reference's (`judge::yours`).
+// Only `cargo test --doc` leaves it out there, so that its examples do
+// not run against the student file.
+#[cfg(not(all(feature = "exercise", doctest)))]
 mod coordinates;
+#[cfg(not(feature = "exercise"))]
+pub use coordinates::{barycentric_3d, barycentric_functions, is_top_left};
+
+#[cfg(feature = "exercise")]
+mod exercise;
+#[cfg(all(feature = "exercise", doctest))]
+pub use exercise::{barycentric_3d, barycentric_functions, is_top_left};
+#[cfg(all(feature = "exercise", not(doctest)))]
+mod judged;
+#[cfg(all(feature = "exercise", not(doctest)))]
+pub use judged::{barycentric_3d, barycentric_functions, is_top_left};
 pub mod demo;
 mod raster;
 
-pub use coordinates::{barycentric_3d, barycentric_functions, is_top_left};
 pub use raster::{Fragment, GUARD_BAND, SUBPIXEL_BITS, Scissor, rasterize, rasterize_scissored};
 
 /// The barycentric coordinates `[λ0, λ1, λ2]` of the point `p` with

@@ -1,6 +1,9 @@
 //! The facts of slides 12-17 and of `SCENES.md`'s coverage rule, as
-//! properties. A test's name says which exercise it judges; the
-//! rasterizer's tests use all three.
+//! properties of the reference solution and its rasterizer (the exercises
+//! are judged in `exercises.rs`).
+
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
 
 use affine::interpolant_2d;
 use barycentric::{
@@ -93,7 +96,7 @@ proptest! {
     /// weights sum to 1 everywhere, and each `λ_k` is `affine`'s linear
     /// interpolant of the values `(1, 0, 0)` (rotated).
     #[test]
-    fn exercise_1_weights_are_the_interpolants_of_unit_values(t in triangle2(100.0), p in point2(200.0)) {
+    fn weights_are_the_interpolants_of_unit_values(t in triangle2(100.0), p in point2(200.0)) {
         let l = barycentric_functions(t).expect("not degenerate");
         for k in 0..3 {
             for (m, &vertex) in t.iter().enumerate() {
@@ -112,7 +115,7 @@ proptest! {
     }
 
     #[test]
-    fn exercise_1_degenerate_triangles_have_no_weights(
+    fn degenerate_triangles_have_no_weights(
         p in point2(100.0), q in point2(100.0),
         // Not near 0 or 1: there the third point, rounded, is a tiny but honest triangle.
         s in prop_oneof![-2.0..-0.1f64, 0.1..0.9f64, 1.1..2.0f64],
@@ -123,7 +126,7 @@ proptest! {
 
     /// Slides 14-17: on a 3D triangle's plane, `p = Σ λ_k p_k`, `Σ λ_k = 1`.
     #[test]
-    fn exercise_3_3d_weights_rebuild_the_point(
+    fn weights_in_3d_rebuild_the_point(
         t in [(-50.0..50.0, -50.0..50.0, -50.0..50.0f64), (-50.0..50.0, -50.0..50.0, -50.0..50.0f64), (-50.0..50.0, -50.0..50.0, -50.0..50.0f64)],
         s in -1.0..2.0f64, r in -1.0..2.0f64,
     ) {
@@ -185,7 +188,7 @@ proptest! {
     /// On a coarse grid the edge functions are exact, centres fall on
     /// edges, and ownership is decided by the top-left rule alone.
     #[test]
-    fn exercise_2_centres_on_edges_follow_the_top_left_rule(
+    fn centres_on_edges_follow_the_top_left_rule(
         t in [(0u32..64, 0u32..64), (0u32..64, 0u32..64), (0u32..64, 0u32..64)],
     ) {
         let t = t.map(|(x, y)| DVec2::new(x as f64 / 2.0, y as f64 / 2.0));
@@ -334,7 +337,7 @@ fn crossing_number(ring: &[DVec2], p: DVec2) -> Option<bool> {
 }
 
 #[test]
-fn exercise_2_top_and_left_edges_by_hand() {
+fn top_and_left_edges_by_hand() {
     let v = |x: f64, y: f64| DVec2::new(x, y);
     // Counter-clockwise (0,0) (4,0) (0,4): bottom, hypotenuse (right), left.
     assert!(!is_top_left(v(0.0, 0.0), v(4.0, 0.0)), "bottom edge");

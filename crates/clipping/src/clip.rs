@@ -51,16 +51,16 @@ pub fn clip_against<const N: usize>(polygon: &Polygon<N>, plane: Plane) -> Polyg
     for k in 0..v.len() {
         let (a, b) = (&v[k], &v[(k + 1) % v.len()]);
         let (da, db) = (
-            signed_distance(plane, a.clip),
-            signed_distance(plane, b.clip),
+            crate::signed_distance(plane, a.clip),
+            crate::signed_distance(plane, b.clip),
         );
         if da >= 0.0 {
             out.push(*a);
         }
         if da > 0.0 && db < 0.0 {
-            out.push(intersect(a, b, da, db));
+            out.push(crate::intersect(a, b, da, db));
         } else if da < 0.0 && db > 0.0 {
-            out.push(intersect(b, a, db, da));
+            out.push(crate::intersect(b, a, db, da));
         }
     }
     out

@@ -6,22 +6,24 @@
 //! cargo test -p clipping --features exercise
 //! ```
 //!
-//! Each failing test names the exercise it checks. When they all pass,
+//! Each exercise is judged alone, so you can pass them in any order; a
+//! wrong answer is shown with its case and, where it is a classic
+//! mistake, its name. `cargo run -p ch15 -- hint clipping N` gives hints. When they all pass,
 //! `cargo run -p clipping --features exercise` draws the floor through
 //! your clipper.
-#![allow(unused_variables)]
+#![allow(unused_variables, unused_imports)]
 
 use crate::{ClipVertex, Plane, Polygon};
 
 /// Exercise 1: the signed distance of a clip-space point to a plane of the
 /// view volume, up to a positive factor: positive inside, zero on it.
 ///
-/// Task: return it for each of the six planes.
+/// Task: return it for each of the six planes, as `w` plus or minus one
+/// clip coordinate, `>= 0` inside: no division, since clip space is where
+/// `w` may still be negative.
 ///
-/// Hint: the view volume is `-w <= x <= w` (and the same for `y`, `z`).
-/// Write each inequality as `something >= 0`: `x <= w` becomes
-/// `w - x >= 0`. No division: clip space is where `w` may still be
-/// negative.
+/// Stuck? `cargo run -p ch15 -- hint clipping 1` gives a hint, one
+/// level more each time you ask.
 pub fn signed_distance(plane: Plane, clip: glam::DVec4) -> f64 {
     todo!("exercise 1: clipping::signed_distance in crates/clipping/src/exercise.rs")
 }
@@ -32,10 +34,8 @@ pub fn signed_distance(plane: Plane, clip: glam::DVec4) -> f64 {
 ///
 /// Task: return the new vertex, clip coordinates and varyings.
 ///
-/// Hint: the distance is linear along the edge, so it is zero at
-/// `t = da / (da - db)`. Interpolate everything linearly with that `t`,
-/// varyings included: clip space is linear in object space, so linear here
-/// is exactly right.
+/// Stuck? `cargo run -p ch15 -- hint clipping 2` gives a hint, one
+/// level more each time you ask.
 pub fn intersect<const N: usize>(
     a: &ClipVertex<N>,
     b: &ClipVertex<N>,
@@ -48,15 +48,13 @@ pub fn intersect<const N: usize>(
 /// Exercise 3: one pass of Sutherland-Hodgman against one plane.
 ///
 /// Task: return the part of the convex `polygon` on the inside of `plane`.
+/// Call your exercises 1 and 2 as `crate::signed_distance` and
+/// `crate::intersect`: while this exercise is judged alone they are the
+/// reference's, so it can pass before they do. Two triangles that share
+/// an edge must make the very same crossing vertex on it: how?
 ///
-/// Hint: walk the edges `(v[k], v[k + 1])`, wrapping around. Keep the
-/// first end when it is inside (`d >= 0`). When the two ends lie strictly
-/// on opposite sides (one `d > 0`, the other `d < 0`; an end with `d = 0`
-/// is its own crossing, already kept), add the crossing point
-/// (exercise 2), computed from the inside end to the outside one whichever
-/// way you walk: then two triangles that share the edge make the very
-/// same vertex, and no crack opens between them. `Polygon::empty` and
-/// `Polygon::push` build the result.
+/// Stuck? `cargo run -p ch15 -- hint clipping 3` gives a hint, one
+/// level more each time you ask.
 pub fn clip_against<const N: usize>(polygon: &Polygon<N>, plane: Plane) -> Polygon<N> {
     todo!("exercise 3: clipping::clip_against in crates/clipping/src/exercise.rs")
 }

@@ -74,12 +74,26 @@
 //! cargo run  -p clipping --features exercise
 //! ```
 
-#[cfg_attr(feature = "exercise", path = "exercise.rs")]
+// The reference solution. Exercise mode keeps it compiled: while one
+// exercise is judged, the others are the reference's (`judge::yours`).
+// Only `cargo test --doc` leaves it out there, so that its examples do
+// not run against the student file.
+#[cfg(not(all(feature = "exercise", doctest)))]
 mod clip;
+#[cfg(not(feature = "exercise"))]
+pub use clip::{clip_against, intersect, signed_distance};
+
+#[cfg(feature = "exercise")]
+mod exercise;
+#[cfg(all(feature = "exercise", doctest))]
+pub use exercise::{clip_against, intersect, signed_distance};
+#[cfg(all(feature = "exercise", not(doctest)))]
+mod judged;
+#[cfg(all(feature = "exercise", not(doctest)))]
+pub use judged::{clip_against, intersect, signed_distance};
 pub mod demo;
 mod polygon;
 
-pub use clip::{clip_against, intersect, signed_distance};
 pub use polygon::{ClipVertex, MAX_VERTICES, Plane, Polygon};
 use rational::Interpolation;
 

@@ -1,5 +1,8 @@
 //! The binary as a student runs it.
 
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
+
 use scenes::check::{assert_refuses, assert_writes_raw_panel};
 use std::path::Path;
 

@@ -1,5 +1,8 @@
 //! The floor runs behind the eye: only clipping draws it right.
 
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
+
 use clipping::demo::{Mode, divided_before_clipping, render};
 use scenes::Floor;
 

@@ -1,5 +1,8 @@
-//! Slide 24's facts about clipping, as properties. A test's name says
-//! which exercise it judges; `clip_triangle` uses all three.
+//! Slide 24's facts about clipping, as properties of the reference
+//! solution (the exercises are judged in `exercises.rs`).
+
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
 
 use clipping::{
     ClipVertex, Plane, Polygon, clip_against, clip_triangle, intersect, signed_distance,
@@ -94,7 +97,7 @@ proptest! {
 
     /// The six planes: positive inside the view volume, zero on its faces.
     #[test]
-    fn exercise_1_signed_distances_bound_the_view_volume(x in -2.0..2.0f64, y in -2.0..2.0f64, z in -2.0..2.0f64, w in 0.1..10.0f64) {
+    fn signed_distances_bound_the_view_volume(x in -2.0..2.0f64, y in -2.0..2.0f64, z in -2.0..2.0f64, w in 0.1..10.0f64) {
         let c = DVec4::new(x * w, y * w, z * w, w);
         let inside = x.abs() <= 1.0 && y.abs() <= 1.0 && z.abs() <= 1.0;
         prop_assert_eq!(Plane::ALL.iter().all(|&p| signed_distance(p, c) >= 0.0), inside);
@@ -108,7 +111,7 @@ proptest! {
     /// object-space position (clip space is linear in object space, so
     /// linear interpolation there is exact).
     #[test]
-    fn exercise_2_new_vertices_carry_the_right_varyings(s in setup()) {
+    fn new_vertices_carry_the_right_varyings(s in setup()) {
         let t = s.triangle();
         let mut crossings = 0;
         for plane in Plane::ALL {
@@ -135,7 +138,7 @@ proptest! {
     /// One pass keeps the inside part: every vertex out is inside the plane,
     /// and a pass adds at most one vertex.
     #[test]
-    fn exercise_3_one_pass_keeps_the_inside(s in setup(), plane in prop::sample::select(Plane::ALL.to_vec())) {
+    fn one_pass_keeps_the_inside(s in setup(), plane in prop::sample::select(Plane::ALL.to_vec())) {
         let p = Polygon::triangle(s.triangle());
         let out = clip_against(&p, plane);
         prop_assert!(out.len() <= p.len() + 1);
@@ -255,7 +258,7 @@ proptest! {
 /// doubled by a crossing point at `t = 0` (doubled vertices use up the
 /// polygon's room and give the rasterizer empty triangles).
 #[test]
-fn exercise_3_a_vertex_on_the_plane_is_kept_once() {
+fn a_vertex_on_the_plane_is_kept_once() {
     let v = |x: f64, y: f64| ClipVertex {
         clip: DVec4::new(x, y, 0.0, 1.0),
         varyings: [x, y],

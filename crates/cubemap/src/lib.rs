@@ -47,10 +47,24 @@
 
 pub mod demo;
 mod face;
-#[cfg_attr(feature = "exercise", path = "exercise.rs")]
+// The reference solution. Exercise mode keeps it compiled: while one
+// exercise is judged, the others are the reference's (`judge::yours`).
+// Only `cargo test --doc` leaves it out there, so that its examples do
+// not run against the student file.
+#[cfg(not(all(feature = "exercise", doctest)))]
 mod lookup;
+#[cfg(not(feature = "exercise"))]
+pub use lookup::{face, face_coordinates};
+
+#[cfg(feature = "exercise")]
+mod exercise;
+#[cfg(all(feature = "exercise", doctest))]
+pub use exercise::{face, face_coordinates};
+#[cfg(all(feature = "exercise", not(doctest)))]
+mod judged;
+#[cfg(all(feature = "exercise", not(doctest)))]
+pub use judged::{face, face_coordinates};
 mod map;
 
 pub use face::Face;
-pub use lookup::{face, face_coordinates};
 pub use map::{CubeMap, CubeMapError, MAX_FACE, decode_image, direction, read_image};

@@ -1,6 +1,9 @@
 //! The binary as a student runs it, with cube maps that are missing,
 //! mismatched or broken.
 
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
+
 use scenes::check::{assert_refuses, assert_writes_raw_panel, claimed_png, scratch};
 use std::path::Path;
 

@@ -1,4 +1,8 @@
-//! Slides 37-39 as properties. A test's name says which exercise it judges.
+//! Slides 37-39 as properties of the reference solution (the exercises
+//! are judged in `exercises.rs`).
+
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
 
 use cubemap::{CubeMap, Face, direction, face, face_coordinates};
 use glam::DVec3;
@@ -38,13 +42,13 @@ proptest! {
 
     /// Every non-zero direction has exactly one face: the major axis.
     #[test]
-    fn exercise_1_every_direction_has_one_face(r in nonzero()) {
+    fn every_direction_has_one_face(r in nonzero()) {
         prop_assert_eq!(face(r), Some(major(r)));
     }
 
     /// Ties: z wins over x and y, y over x.
     #[test]
-    fn exercise_1_ties_prefer_z_then_y(a in 0.1..5.0f64, sx in any::<bool>(), sy in any::<bool>(), sz in any::<bool>()) {
+    fn ties_prefer_z_then_y(a in 0.1..5.0f64, sx in any::<bool>(), sy in any::<bool>(), sz in any::<bool>()) {
         let sign = |b: bool| if b { 1.0 } else { -1.0 };
         let (x, y, z) = (sign(sx) * a, sign(sy) * a, sign(sz) * a);
         prop_assert_eq!(face(DVec3::new(x, y, z)), Some(if sz { Face::PosZ } else { Face::NegZ }));
@@ -53,7 +57,7 @@ proptest! {
 
     /// `(s, t)` lies in `[0, 1]²`, and going back gives the same ray.
     #[test]
-    fn exercise_2_round_trip_gives_the_same_ray(r in nonzero()) {
+    fn round_trip_gives_the_same_ray(r in nonzero()) {
         let f = major(r);
         let (s, t) = face_coordinates(f, r);
         prop_assert!((0.0..=1.0).contains(&s) && (0.0..=1.0).contains(&t), "({s}, {t})");
@@ -64,7 +68,7 @@ proptest! {
 
     /// Scaling a direction changes nothing.
     #[test]
-    fn exercise_2_scaling_changes_nothing(r in nonzero(), k in 1e-3..1e3f64) {
+    fn scaling_changes_nothing(r in nonzero(), k in 1e-3..1e3f64) {
         let f = major(r);
         let ((s, t), (s2, t2)) = (face_coordinates(f, r), face_coordinates(f, k * r));
         prop_assert!((s - s2).abs() < 1e-12 && (t - t2).abs() < 1e-12);
@@ -72,7 +76,7 @@ proptest! {
 
     /// A face's centre is its axis.
     #[test]
-    fn exercise_2_a_face_centre_is_its_axis(k in 0usize..6) {
+    fn a_face_centre_is_its_axis(k in 0usize..6) {
         let f = Face::ALL[k];
         let axis = direction(f, 0.5, 0.5);
         prop_assert_eq!(face_coordinates(f, axis), (0.5, 0.5));
@@ -82,7 +86,7 @@ proptest! {
 }
 
 #[test]
-fn exercise_1_the_zero_vector_has_no_face() {
+fn the_zero_vector_has_no_face() {
     assert_eq!(face(DVec3::ZERO), None);
     assert_eq!(face(DVec3::new(f64::NAN, 1.0, 0.0)), None);
     assert_eq!(face(DVec3::new(f64::INFINITY, 1.0, 0.0)), None);

@@ -1,6 +1,9 @@
 //! The skybox's correct panel is the lookup with the ray through each
 //! pixel centre; a horizontal cross loads into the same faces.
 
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
+
 use canvas::BACKGROUND;
 use cubemap::demo::{Mode, render};
 use cubemap::{CubeMap, Face};

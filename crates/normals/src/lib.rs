@@ -70,13 +70,27 @@
 //! ```
 
 pub mod demo;
-#[cfg_attr(feature = "exercise", path = "exercise.rs")]
+// The reference solution. Exercise mode keeps it compiled: while one
+// exercise is judged, the others are the reference's (`judge::yours`).
+// Only `cargo test --doc` leaves it out there, so that its examples do
+// not run against the student file.
+#[cfg(not(all(feature = "exercise", doctest)))]
 mod encoding;
+#[cfg(not(feature = "exercise"))]
+pub use encoding::{decode, encode, tangent_frame};
+
+#[cfg(feature = "exercise")]
+mod exercise;
+#[cfg(all(feature = "exercise", doctest))]
+pub use exercise::{decode, encode, tangent_frame};
+#[cfg(all(feature = "exercise", not(doctest)))]
+mod judged;
+#[cfg(all(feature = "exercise", not(doctest)))]
+pub use judged::{decode, encode, tangent_frame};
 mod frame;
 mod maps;
 mod octahedral;
 
-pub use encoding::{decode, encode, tangent_frame};
 pub use frame::{TangentFrame, flip_green};
 pub use maps::{
     MAX_SIDE, MapError, bevelled_tiles, decode_normal_map, normal_map_from_heights,

@@ -1,6 +1,9 @@
 //! The binary as a student runs it, with normal maps that are missing,
 //! broken, or claim to be enormous.
 
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
+
 use scenes::check::{
     BAD_QUAD_INPUTS, assert_refuses, assert_writes_raw_panel, claimed_png, scratch,
 };

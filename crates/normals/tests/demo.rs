@@ -2,6 +2,9 @@
 //! conventions, held against a computation that takes the texture
 //! coordinates from `rational` and the frame from the tilt alone.
 
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
+
 use canvas::Raster;
 use glam::{DVec3, Vec2};
 use normals::demo::{Decoding, Mode, normal_colour, render};

@@ -1,4 +1,8 @@
-//! Slides 32-33 as properties. A test's name says which exercise it judges.
+//! Slides 32-33 as properties of the reference solution (the exercises
+//! are judged in `exercises.rs`).
+
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
 
 use glam::{DVec2, DVec3};
 use normals::{
@@ -33,7 +37,7 @@ proptest! {
     /// units; `√3` channels of that, at most doubled by renormalizing:
     /// `|decode(encode(n)) - n| <= 2√3 / max` (0.0136 at 8 bits, 5.3e-5 at 16).
     #[test]
-    fn exercise_1_and_2_round_trip_within_the_quantization_bound(n in unit()) {
+    fn round_trip_within_the_quantization_bound(n in unit()) {
         for max in [255u32, 65535] {
             let code = encode(n, max).expect("a unit vector encodes");
             prop_assert!(code.iter().all(|&c| c <= max));
@@ -45,7 +49,7 @@ proptest! {
 
     /// Encoding rounds to the nearest code of `n / 2 + 0.5`, after normalizing.
     #[test]
-    fn exercise_1_encodes_the_normalized_vector(n in unit(), scale in 0.01..100.0f64) {
+    fn encodes_the_normalized_vector(n in unit(), scale in 0.01..100.0f64) {
         let code = encode(n * scale, 255).unwrap();
         for k in 0..3 {
             let exact = (n[k] / 2.0 + 0.5) * 255.0;
@@ -55,7 +59,7 @@ proptest! {
 
     /// Every code decodes to a unit vector or to `None`, never NaN.
     #[test]
-    fn exercise_2_every_code_decodes_to_a_unit_vector(r in 0u32..65536, g in 0u32..65536, b in 0u32..65536) {
+    fn every_code_decodes_to_a_unit_vector(r in 0u32..65536, g in 0u32..65536, b in 0u32..65536) {
         for (code, max) in [([r, g, b], 65535u32), ([r % 256, g % 256, b % 256], 255)] {
             match decode(code, max) {
                 Some(n) => prop_assert!((n.length() - 1.0).abs() < 1e-12, "{code:?} -> {n}"),
@@ -75,7 +79,7 @@ proptest! {
     /// The tangent frame is orthonormal, `T` follows `∂p/∂u`, and it is
     /// right-handed (`T × B = N`) exactly where the texture is not mirrored.
     #[test]
-    fn exercise_3_tangent_frames_are_orthonormal(
+    fn tangent_frames_are_orthonormal(
         p in prop::array::uniform3((-5.0..5.0f64, -5.0..5.0f64, -5.0..5.0f64)),
         uv in prop::array::uniform3((0.0..1.0f64, 0.0..1.0f64)),
     ) {
@@ -105,7 +109,7 @@ proptest! {
 
     /// Tangent space to the frame's space and back is the identity.
     #[test]
-    fn exercise_3_tangent_space_round_trip(
+    fn tangent_space_round_trip(
         p in prop::array::uniform3((-5.0..5.0f64, -5.0..5.0f64, -5.0..5.0f64)),
         uv in prop::array::uniform3((0.0..1.0f64, 0.0..1.0f64)), n_t in unit(),
     ) {
@@ -130,7 +134,7 @@ proptest! {
 }
 
 #[test]
-fn exercise_1_refuses_what_has_no_direction() {
+fn refuses_what_has_no_direction() {
     assert_eq!(encode(DVec3::ZERO, 255), None);
     assert_eq!(encode(DVec3::new(f64::NAN, 0.0, 1.0), 255), None);
     assert_eq!(encode(DVec3::new(f64::INFINITY, 0.0, 1.0), 255), None);

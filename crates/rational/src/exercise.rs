@@ -6,21 +6,22 @@
 //! cargo test -p rational --features exercise
 //! ```
 //!
-//! Each failing test names the exercise it checks. When they all pass,
+//! Each exercise is judged alone, so you can pass them in any order; a
+//! wrong answer is shown with its case and, where it is a classic
+//! mistake, its name. `cargo run -p ch15 -- hint rational N` gives hints. When they all pass,
 //! `cargo run -p rational --features exercise` draws the comparison with
 //! your interpolation.
-#![allow(unused_variables)]
+#![allow(unused_variables, unused_imports)]
 
 use crate::Internal;
 
 /// Exercise 1 (slide 7, the wrong way): GLSL's `noperspective`.
 ///
-/// Task: return, for each varying `j`, the blend
-/// `λ0 v0[j] + λ1 v1[j] + λ2 v2[j]` of the three vertices' values with the
-/// window barycentric weights.
+/// Task: return each varying at the pixel as the wrong way computes it:
+/// blended from the three vertices' values with the window weights.
 ///
-/// Hint: `std::array::from_fn(|j| ...)` builds the `[f32; N]`; add up in
-/// `f64` and convert to `f32` (the fragment shader's precision) once at the end.
+/// Stuck? `cargo run -p ch15 -- hint rational 1` gives a hint, one
+/// level more each time you ask.
 pub fn noperspective<const N: usize>(weights: [f64; 3], varyings: &[[f64; N]; 3]) -> [f32; N] {
     todo!("exercise 1: rational::noperspective in crates/rational/src/exercise.rs")
 }
@@ -30,9 +31,8 @@ pub fn noperspective<const N: usize>(weights: [f64; 3], varyings: &[[f64; N]; 3]
 /// Task: return `v/w` for each varying and `1/w`, or `None` unless `w > 0`
 /// and all inputs are finite.
 ///
-/// Hint: a vertex with `w <= 0` is behind the eye; OpenGL clips it away
-/// before it gets here, so refuse it rather than divide by it. Compute
-/// `1/w` once and multiply.
+/// Stuck? `cargo run -p ch15 -- hint rational 2` gives a hint, one
+/// level more each time you ask.
 pub fn internal<const N: usize>(varying: [f64; N], w: f64) -> Option<Internal<N>> {
     todo!("exercise 2: rational::internal in crates/rational/src/exercise.rs")
 }
@@ -40,11 +40,13 @@ pub fn internal<const N: usize>(varying: [f64; N], w: f64) -> Option<Internal<N>
 /// Exercise 3 (slides 28-29): GLSL's `smooth`, rational-linear
 /// interpolation.
 ///
-/// Task: return `v = (Σ λ_k v_k/w_k) / (Σ λ_k / w_k)` for each varying.
+/// Task: return each varying at the pixel as it is on the surface, from
+/// the vertices' internal variables and the window weights. Slide 22 says
+/// which quantities may be blended with window weights; which division
+/// turns them back into `v`?
 ///
-/// Hint: slide 22 proves that `v/w` and `1/w` are affine in window
-/// coordinates, so the window weights interpolate them correctly (unlike
-/// `v` itself). Blend both, then divide.
+/// Stuck? `cargo run -p ch15 -- hint rational 3` gives a hint, one
+/// level more each time you ask.
 pub fn smooth<const N: usize>(weights: [f64; 3], vertices: &[Internal<N>; 3]) -> [f32; N] {
     todo!("exercise 3: rational::smooth in crates/rational/src/exercise.rs")
 }

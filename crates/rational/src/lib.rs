@@ -76,9 +76,23 @@
 //! ```
 
 pub mod demo;
-#[cfg_attr(feature = "exercise", path = "exercise.rs")]
+// The reference solution. Exercise mode keeps it compiled: while one
+// exercise is judged, the others are the reference's (`judge::yours`).
+// Only `cargo test --doc` leaves it out there, so that its examples do
+// not run against the student file.
+#[cfg(not(all(feature = "exercise", doctest)))]
 mod perspective;
 mod varyings;
 
+#[cfg(not(feature = "exercise"))]
 pub use perspective::{internal, noperspective, smooth};
+
+#[cfg(feature = "exercise")]
+mod exercise;
+#[cfg(all(feature = "exercise", doctest))]
+pub use exercise::{internal, noperspective, smooth};
+#[cfg(all(feature = "exercise", not(doctest)))]
+mod judged;
+#[cfg(all(feature = "exercise", not(doctest)))]
+pub use judged::{internal, noperspective, smooth};
 pub use varyings::{Internal, Interpolation, TriangleVaryings};

@@ -1,5 +1,8 @@
-//! The lecture's central claim and its consequences, as properties. A
-//! test's name says which exercise it judges.
+//! The lecture's central claim and its consequences, as properties of the
+//! reference solution (the exercises are judged in `exercises.rs`).
+
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
 
 use affine::{interpolant_2d, interpolant_on_triangle, seen_through};
 use barycentric::barycentric_2d;
@@ -136,7 +139,7 @@ proptest! {
     /// that is affine in object coordinates, at the point seen through
     /// that pixel. Bound: 2e-6 of the values' size (f32 output).
     #[test]
-    fn exercise_3_smooth_equals_the_object_space_interpolant(s in setup(), l in weights()) {
+    fn smooth_equals_the_object_space_interpolant(s in setup(), l in weights()) {
         prop_assume!(s.w().iter().all(|&w| w > 0.1));
         let pixel = s.at(l);
         let window = s.window();
@@ -156,7 +159,7 @@ proptest! {
     /// values at three pixels predict, through `affine`'s interpolant,
     /// their value at any fourth (here, one between the three).
     #[test]
-    fn exercise_2_v_over_w_and_inv_w_are_affine_in_window_coordinates(
+    fn v_over_w_and_inv_w_are_affine_in_window_coordinates(
         s in setup(), la in weights(), lb in weights(), lc in weights(), ld in weights(),
     ) {
         let pts = [s.at(la), s.at(lb), s.at(lc)];
@@ -175,7 +178,7 @@ proptest! {
 
     /// When every vertex has the same `w`, the two modes agree.
     #[test]
-    fn exercise_1_and_3_equal_w_makes_the_modes_agree(
+    fn equal_w_makes_the_modes_agree(
         v in prop::array::uniform3(prop::array::uniform2(-10.0..10.0f64)), w in 0.1..50.0f64, l in weights(),
     ) {
         let a = noperspective(l, &v);
@@ -189,7 +192,7 @@ proptest! {
     /// ratios of 3 across it, the error somewhere inside exceeds 5% of the
     /// values' range (so a test would catch the modes swapped).
     #[test]
-    fn exercise_1_noperspective_is_wrong_when_w_varies(l in weights(), w0 in 0.5..2.0f64) {
+    fn noperspective_is_wrong_when_w_varies(l in weights(), w0 in 0.5..2.0f64) {
         let v = [[0.0f64], [1.0], [0.0]];
         let w = [w0, 3.0 * w0, w0];
         let wrong = noperspective(l, &v)[0];
@@ -205,7 +208,7 @@ proptest! {
 
     /// `w <= 0` (or anything not finite) has no internal variables.
     #[test]
-    fn exercise_2_w_must_be_positive(v in -10.0..10.0f64, w in -10.0..=0.0f64) {
+    fn w_must_be_positive(v in -10.0..10.0f64, w in -10.0..=0.0f64) {
         prop_assert_eq!(internal([v], w), None);
         prop_assert_eq!(internal([f64::NAN], 1.0), None);
         prop_assert_eq!(internal([v], f64::INFINITY), None);
@@ -215,7 +218,7 @@ proptest! {
     /// The internal variables are `v/w` and `1/w`, and the triangle's
     /// varyings hand them to `smooth`.
     #[test]
-    fn exercise_2_internal_variables_are_v_over_w_and_inv_w(v in prop::array::uniform3(-10.0..10.0f64), w in 0.1..50.0f64, l in weights()) {
+    fn internal_variables_are_v_over_w_and_inv_w(v in prop::array::uniform3(-10.0..10.0f64), w in 0.1..50.0f64, l in weights()) {
         let i = internal(v, w).unwrap();
         prop_assert!((i.inv_w * w - 1.0).abs() < 1e-15);
         for (v_over_w, v) in i.v_over_w.iter().zip(v) {

@@ -6,34 +6,36 @@
 //! cargo test -p reflection --features exercise
 //! ```
 //!
-//! Each failing test names the exercise it checks. When they all pass,
+//! Each exercise is judged alone, so you can pass them in any order; a
+//! wrong answer is shown with its case and, where it is a classic
+//! mistake, its name. `cargo run -p ch15 -- hint reflection N` gives hints. When they all pass,
 //! `cargo run -p reflection --features exercise` shows your mirror.
-#![allow(unused_variables)]
+#![allow(unused_variables, unused_imports)]
 
 use glam::DVec3;
 
 /// Exercise 1 (slide 34): the mirror bounce.
 ///
-/// Task: return `B(w) = 2 (w · n) n - w` for a unit normal `n`.
+/// Task: return the direction the mirror shows, for `w` pointing from
+/// the surface to the eye and the unit normal `n`: the angle in equals
+/// the angle out, in the plane of `w` and `n`. (Split `w` into its parts
+/// along `n` and along the surface: which one does a mirror flip?)
 ///
-/// Hint: `w · n` is the length of `w`'s shadow on `n`; `(w · n) n` is that
-/// shadow as a vector. Going from `w` to the shadow and as far again gives
-/// `2 (w · n) n`; subtracting `w` keeps the part along `n` and flips the
-/// part across it.
+/// Stuck? `cargo run -p ch15 -- hint reflection 1` gives a hint, one
+/// level more each time you ask.
 pub fn bounce(w: DVec3, n: DVec3) -> DVec3 {
     todo!("exercise 1: reflection::bounce in crates/reflection/src/exercise.rs")
 }
 
 /// Exercise 2 (slide 43): GLSL's `refract(i, n, eta)`.
 ///
-/// Task: for the unit incident direction `i` (towards the surface), the
-/// unit normal `n` and `eta = η₁ / η₂`, return `None` when
-/// `k = 1 - η² (1 - (n · i)²)` is negative (total internal reflection),
-/// else `η i - (η (n · i) + √k) n`.
+/// Task: GLSL's `refract`, for the unit incident direction `i`
+/// (travelling towards the surface), the unit normal `n` on its side and
+/// `eta = η₁ / η₂`: the refracted unit direction by Snell's law, or
+/// `None` where none exists (total internal reflection).
 ///
-/// Hint: `1 - (n · i)²` is `sin²` of the angle of incidence, so `k` is
-/// `cos²` of the refracted angle by Snell's law; it goes negative exactly
-/// when no refracted angle exists.
+/// Stuck? `cargo run -p ch15 -- hint reflection 2` gives a hint, one
+/// level more each time you ask.
 pub fn refract(i: DVec3, n: DVec3, eta: f64) -> Option<DVec3> {
     todo!("exercise 2: reflection::refract in crates/reflection/src/exercise.rs")
 }

@@ -59,12 +59,25 @@
 //! cargo run  -p reflection --features exercise
 //! ```
 
-#[cfg_attr(feature = "exercise", path = "exercise.rs")]
+// The reference solution. Exercise mode keeps it compiled: while one
+// exercise is judged, the others are the reference's (`judge::yours`).
+// Only `cargo test --doc` leaves it out there, so that its examples do
+// not run against the student file.
+#[cfg(not(all(feature = "exercise", doctest)))]
 mod bounce;
+#[cfg(not(feature = "exercise"))]
+pub use bounce::{bounce, refract};
+
+#[cfg(feature = "exercise")]
+mod exercise;
+#[cfg(all(feature = "exercise", doctest))]
+pub use exercise::{bounce, refract};
+#[cfg(all(feature = "exercise", not(doctest)))]
+mod judged;
+#[cfg(all(feature = "exercise", not(doctest)))]
+pub use judged::{bounce, refract};
 pub mod demo;
 pub mod probe;
-
-pub use bounce::{bounce, refract};
 
 use glam::DVec3;
 

@@ -2,6 +2,9 @@
 //! the ray through each pixel centre meets the quad at `q`, and the
 //! environment is looked up in the direction SCENES.md names.
 
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
+
 use canvas::BACKGROUND;
 use cubemap::CubeMap;
 use glam::DVec3;

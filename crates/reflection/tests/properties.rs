@@ -1,4 +1,8 @@
-//! Slides 34-43 as properties. A test's name says which exercise it judges.
+//! Slides 34-43 as properties of the reference solution (the exercises
+//! are judged in `exercises.rs`).
+
+// In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
+#![cfg(not(feature = "exercise"))]
 
 use glam::{DMat3, DVec2, DVec3};
 use proptest::prelude::*;
@@ -26,7 +30,7 @@ proptest! {
     /// `|B(w)| = |w|`, `n · B(w) = n · w`, `B(B(w)) = w`, `B(w) + w ∥ n`,
     /// and `B(w) = reflect(-w, n)` (GLSL's convention).
     #[test]
-    fn exercise_1_the_bounce_keeps_length_and_angle(w in unit(), n in unit(), k in 0.1..10.0f64) {
+    fn the_bounce_keeps_length_and_angle(w in unit(), n in unit(), k in 0.1..10.0f64) {
         let w = k * w;
         let b = bounce(w, n);
         prop_assert!((b.length() - w.length()).abs() < 1e-12 * k);
@@ -41,7 +45,7 @@ proptest! {
     /// which at a grazing ray is large, since `k = 1 - (1 - cos²)` is off by
     /// `δ` (a few ulps of 1) and `√k` then by `min(δ / |cos|, √δ)`.
     #[test]
-    fn exercise_2_refraction_obeys_snell(i in unit(), n in unit(), eta in 0.2..3.0f64) {
+    fn refraction_obeys_snell(i in unit(), n in unit(), eta in 0.2..3.0f64) {
         let i = if i.dot(n) > 0.0 { -i } else { i }; // travelling towards the surface
         let sin_i = (1.0 - i.dot(n).powi(2)).max(0.0).sqrt();
         match refract(i, n, eta) {
@@ -63,7 +67,7 @@ proptest! {
     /// Every point of the ball shows a direction, and each direction (but
     /// straight behind) is seen at one point, which shows it back.
     #[test]
-    fn exercise_1_a_probe_shows_each_direction_once(d in unit()) {
+    fn a_probe_shows_each_direction_once(d in unit()) {
         prop_assume!(d.z > -0.999);
         let p = probe_position(d).unwrap();
         prop_assert!(p.length() <= 1.0 + 1e-12);

@@ -35,6 +35,20 @@ pub enum Status {
     Failing,
     /// Every test that judges it passes.
     Passing,
+    /// The student file does not compile.
+    DoesNotCompile,
+}
+
+impl Status {
+    /// The word `--json` gives it.
+    pub fn word(self) -> &'static str {
+        match self {
+            Status::NotWritten => "not_written",
+            Status::Failing => "failing",
+            Status::Passing => "passing",
+            Status::DoesNotCompile => "does_not_compile",
+        }
+    }
 }
 
 /// The exercises of a student file: each `/// Exercise N` doc comment and
@@ -60,52 +74,62 @@ pub fn exercises_in(student_file: &str) -> Vec<Exercise> {
     out
 }
 
-/// The exercise numbers a test's name says it judges:
-/// `exercise_2_...` judges 2, `exercise_1_and_3_...` judges 1 and 3.
-fn judged(test: &str) -> Vec<u32> {
-    let numbers = test.strip_prefix("exercise_").unwrap_or("");
-    numbers
-        .split('_')
-        .take_while(|w| *w == "and" || w.parse::<u32>().is_ok())
-        .filter_map(|w| w.parse().ok())
-        .collect()
-}
-
-/// The status of exercise `n` from the output of `cargo test` in exercise
-/// mode: not written if its `todo!` fired; failing if a failed test judges
-/// it and no other exercise that test judges is still unwritten (whose
-/// `todo!` would explain the failure); passing otherwise. Failed tests are
-/// the names cargo lists, one a line and indented, under `failures:`.
+/// How exercise `n` stands, from the output of its crate's
+/// `tests/exercises.rs` in exercise mode (the `judge` crate's words): not
+/// written if its test says so, failing if its test `exercise_N_...` is
+/// among the failures cargo lists (one a line, indented, under
+/// `failures:`), passing otherwise.
 pub fn status(n: u32, output: &str) -> Status {
-    let unwritten = |k: u32| output.contains(&format!("not yet implemented: exercise {k}:"));
-    if unwritten(n) {
+    if output.contains(&format!("not written: exercise {n}:")) {
         return Status::NotWritten;
     }
-    let blames_n = |test: &str| {
-        let judges = judged(test);
-        judges.contains(&n) && !judges.iter().any(|&k| k != n && unwritten(k))
-    };
+    let test = format!("exercise_{n}_");
     let failed = output
         .lines()
         .filter(|l| l.starts_with("    ") && !l.trim().contains(' '))
-        .map(str::trim);
-    if failed.into_iter().any(blames_n) {
+        .any(|l| l.trim().starts_with(&test));
+    if failed {
         Status::Failing
     } else {
         Status::Passing
     }
 }
 
-/// Runs every crate's tests in exercise mode and prints the list; returns
-/// whether every exercise passes.
-pub fn run(root: &Path) -> Result<bool, String> {
-    let mut next: Option<(String, Exercise)> = None;
-    say!("{:<12} {:<3} {:<24} status", "crate", "#", "function");
-    for name in CRATES {
+/// The crates named in `filter` (all of them when it is empty), in
+/// lecture order; `Err` names one that has no exercises.
+pub fn chosen(filter: &[String]) -> Result<Vec<&'static str>, String> {
+    for name in filter {
+        if !CRATES.contains(&name.as_str()) {
+            return Err(format!(
+                "no crate `{name}` has exercises (they are: {})",
+                CRATES.join(", ")
+            ));
+        }
+    }
+    Ok(CRATES
+        .iter()
+        .copied()
+        .filter(|c| filter.is_empty() || filter.iter().any(|f| f == c))
+        .collect())
+}
+
+/// Every exercise of `crates` with its status: each crate's
+/// `tests/exercises.rs` run once in exercise mode.
+pub fn statuses(
+    root: &Path,
+    crates: &[&str],
+) -> Result<Vec<(&'static str, Exercise, Status)>, String> {
+    let mut out = Vec::new();
+    for (k, &name) in crates.iter().enumerate() {
+        let name: &'static str = CRATES.iter().copied().find(|c| *c == name).unwrap_or("?");
         let student = root.join("crates").join(name).join("src/exercise.rs");
         let text = std::fs::read_to_string(&student)
             .map_err(|e| format!("cannot read {}: {e}", student.display()))?;
-        eprintln!("testing {name} in exercise mode ...");
+        eprintln!(
+            "[{}/{}] building and judging {name} ...",
+            k + 1,
+            crates.len()
+        );
         let output = Command::new(env!("CARGO"))
             .args([
                 "test",
@@ -114,6 +138,8 @@ pub fn run(root: &Path) -> Result<bool, String> {
                 name,
                 "--features",
                 "exercise",
+                "--test",
+                "exercises",
                 "--no-fail-fast",
             ])
             .current_dir(root)
@@ -129,31 +155,79 @@ pub fn run(root: &Path) -> Result<bool, String> {
             let st = if compiled {
                 status(ex.number, &log)
             } else {
-                Status::Failing
+                Status::DoesNotCompile
             };
-            let shown = match (st, compiled) {
-                (_, false) => "does not compile",
-                (Status::NotWritten, _) => "not written (todo!)",
-                (Status::Failing, _) => "FAILING",
-                (Status::Passing, _) => "passing",
-            };
-            say!("{name:<12} {:<3} {:<24} {shown}", ex.number, ex.function);
-            if st != Status::Passing && next.is_none() {
-                next = Some((name.to_string(), ex));
-            }
+            out.push((name, ex, st));
         }
     }
-    match next {
-        Some((name, ex)) => {
+    Ok(out)
+}
+
+/// The statuses as JSON: an array of `{"crate", "number", "function",
+/// "status"}`.
+pub fn json(statuses: &[(&str, Exercise, Status)]) -> String {
+    let rows: Vec<String> = statuses
+        .iter()
+        .map(|(c, ex, st)| {
+            format!(
+                "  {{\"crate\": \"{c}\", \"number\": {}, \"function\": \"{}\", \"status\": \"{}\"}}",
+                ex.number,
+                ex.function,
+                st.word()
+            )
+        })
+        .collect();
+    format!("[\n{}\n]", rows.join(",\n"))
+}
+
+/// Runs the exercises of `filter` (every crate when empty) and prints the
+/// list, or JSON; returns whether every exercise passes.
+pub fn run(root: &Path, filter: &[String], as_json: bool) -> Result<bool, String> {
+    let crates = chosen(filter)?;
+    let all = statuses(root, &crates)?;
+    if as_json {
+        say!("{}", json(&all));
+        return Ok(all.iter().all(|(_, _, st)| *st == Status::Passing));
+    }
+    say!("{:<12} {:<3} {:<24} status", "crate", "#", "function");
+    for (name, ex, st) in &all {
+        let shown = match st {
+            Status::DoesNotCompile => "does not compile",
+            Status::NotWritten => "not written (todo!)",
+            Status::Failing => "FAILING",
+            Status::Passing => "passing",
+        };
+        say!("{name:<12} {:<3} {:<24} {shown}", ex.number, ex.function);
+    }
+    for name in &crates {
+        if all
+            .iter()
+            .filter(|(c, _, _)| c == name)
+            .all(|(_, _, st)| *st == Status::Passing)
+        {
+            say!();
+            say!("{name}: every exercise passes. Your own picture, drawn with your code:");
+            say!("      cargo run -p {name} --features exercise");
+            say!(
+                "      cargo run -p ch15 -- compare {name}   # pixels that differ from the reference's"
+            );
+        }
+    }
+    match all.iter().find(|(_, _, st)| *st != Status::Passing) {
+        Some((name, ex, _)) => {
             say!();
             say!(
                 "next: exercise {} of {name}, `{}` in crates/{name}/src/exercise.rs",
                 ex.number,
                 ex.function
             );
-            say!("      its task and a hint are in its doc comment; check it with");
+            say!("      its task is in its doc comment; check it with");
             say!(
                 "      cargo test -p {name} --features exercise exercise_{}",
+                ex.number
+            );
+            say!(
+                "      a hint, one level more each time: cargo run -p ch15 -- hint {name} {}",
                 ex.number
             );
             Ok(false)
@@ -164,6 +238,67 @@ pub fn run(root: &Path) -> Result<bool, String> {
             Ok(true)
         }
     }
+}
+
+/// The reward: `krate`'s two raw panels drawn with the student's code
+/// (`--features exercise`) and with the reference, under `out/compare/`,
+/// and the number of pixels that differ (0 for a correct solution).
+pub fn compare(root: &Path, krate: &str) -> Result<(), String> {
+    chosen(&[krate.to_string()])?;
+    let dir = root.join("out/compare");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let mut differing = 0;
+    for panel in ["affine", "correct"] {
+        let mut pictures = Vec::new();
+        let sides: [(&str, &str, &[&str]); 2] = [
+            ("yours", "your code", &["--features", "exercise"]),
+            ("reference", "the reference", &[]),
+        ];
+        for (name, who, features) in sides {
+            let out = dir.join(format!("{krate}-{panel}-{name}.png"));
+            eprintln!("drawing the {panel} panel of {krate} with {who} ...");
+            let run = Command::new(env!("CARGO"))
+                .args(["run", "-q", "--release", "-p", krate])
+                .args(features)
+                .args(["--", "--panel", panel, "--out"])
+                .arg(&out)
+                .current_dir(root)
+                .output()
+                .map_err(|e| format!("cannot run cargo: {e}"))?;
+            if !run.status.success() {
+                let err = String::from_utf8_lossy(&run.stderr);
+                let lines = || err.lines().map(str::trim).filter(|l| !l.is_empty());
+                let why = lines()
+                    .find(|l| l.starts_with("not yet implemented"))
+                    .or_else(|| lines().filter(|l| !l.starts_with("note:")).last())
+                    .unwrap_or("it failed");
+                return Err(format!("{krate} with {who} could not draw: {why}"));
+            }
+            let image =
+                image::open(&out).map_err(|e| format!("cannot read {}: {e}", out.display()))?;
+            pictures.push((out, image.to_rgba16()));
+        }
+        let (yours, reference) = (&pictures[0].1, &pictures[1].1);
+        let n = if yours.dimensions() != reference.dimensions() {
+            (reference.width() * reference.height()) as usize
+        } else {
+            yours
+                .pixels()
+                .zip(reference.pixels())
+                .filter(|(a, b)| a != b)
+                .count()
+        };
+        say!(
+            "{krate} {panel:<8} {n} pixels differ ({} and {})",
+            pictures[0].0.display(),
+            pictures[1].0.display()
+        );
+        differing += n;
+    }
+    if differing == 0 {
+        say!("your {krate} draws the reference's pictures exactly");
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -197,15 +332,37 @@ pub fn eval_row<const N: usize>(f: &AffineFunction2) {
 
     #[test]
     fn statuses_come_from_the_test_output() {
-        let out = "thread 'x' panicked at src/exercise.rs:3:5:\nnot yet implemented: exercise 2: affine::eval_row in ...\n\
-                   failures:\n    exercise_1_and_3_never_return_nan\n    exercise_2_rows\n\ntest result: FAILED.";
+        let out = "---- exercise_2_eval_row stdout ----\nError: not written: exercise 2: affine::eval_row in ...\n\
+                   failures:\n    exercise_1_interpolant_2d\n    exercise_2_eval_row\n\ntest result: FAILED.";
         assert_eq!(status(2, out), Status::NotWritten);
-        // exercise_1_and_3_... fails, and neither 1 nor 3 is unwritten.
         assert_eq!(status(1, out), Status::Failing);
-        assert_eq!(status(3, out), Status::Failing);
-        assert_eq!(status(4, out), Status::Passing);
-        // A test of 1 and 2 failing while 2 is still unwritten does not blame 1.
-        let out = "not yet implemented: exercise 2: x\nfailures:\n    exercise_1_and_2_both\n";
-        assert_eq!(status(1, out), Status::Passing);
+        assert_eq!(status(3, out), Status::Passing);
+    }
+
+    #[test]
+    fn a_crate_filter_names_crates_with_exercises() {
+        assert_eq!(chosen(&[]).unwrap().len(), CRATES.len());
+        assert_eq!(
+            chosen(&["rational".into(), "affine".into()]).unwrap(),
+            ["affine", "rational"]
+        );
+        assert!(
+            chosen(&["canvas".into()])
+                .unwrap_err()
+                .contains("no crate `canvas`")
+        );
+    }
+
+    #[test]
+    fn json_has_one_object_per_exercise() {
+        let ex = Exercise {
+            number: 3,
+            function: "smooth".into(),
+        };
+        let text = json(&[("rational", ex, Status::NotWritten)]);
+        assert_eq!(
+            text,
+            "[\n  {\"crate\": \"rational\", \"number\": 3, \"function\": \"smooth\", \"status\": \"not_written\"}\n]"
+        );
     }
 }

@@ -4,6 +4,9 @@
 //! cargo run --release -p ch15                  # all figures, under out/ch15/
 //! cargo run --release -p ch15 -- doc-figures   # the figures the README and the docs embed
 //! cargo run -p ch15 -- exercises                # every exercise, its status, and the next one
+//! cargo run -p ch15 -- exercises rational --json  # one crate's, as JSON
+//! cargo run -p ch15 -- hint rational 3            # a hint, one level more each time
+//! cargo run -p ch15 -- compare rational           # your picture against the reference's
 //! ```
 
 /// `println!` that does not panic when the reader has gone (`... | head`).
@@ -18,6 +21,7 @@ mod animation;
 mod exercises;
 mod figures;
 mod filtering;
+mod hints;
 mod history;
 mod plots;
 mod scanline;
@@ -44,7 +48,30 @@ enum Command {
     /// Rewrite the small figures committed for the README and the crate docs
     DocFigures,
     /// List every exercise with its status (runs each crate's tests on your files)
-    Exercises,
+    Exercises {
+        /// Only these crates (all of them when none is named)
+        crates: Vec<String>,
+        /// An array of {"crate", "number", "function", "status"}, for grading
+        #[arg(long)]
+        json: bool,
+    },
+    /// A hint for one exercise, one level more each time it is asked
+    Hint {
+        /// The crate, e.g. `rational`
+        #[arg(value_name = "CRATE")]
+        krate: String,
+        /// The exercise's number
+        number: u32,
+        /// This level (1 to 3) instead of the next one
+        #[arg(long)]
+        level: Option<u32>,
+    },
+    /// Draw a crate's comparison with your code and with the reference, and count the pixels that differ
+    Compare {
+        /// The crate, e.g. `rational`
+        #[arg(value_name = "CRATE")]
+        krate: String,
+    },
     /// Write one figure, by its number (e.g. `figure 03`)
     Figure {
         /// The figure's number, as in out/ch15/NN-....png
@@ -78,7 +105,19 @@ fn main() -> ExitCode {
         Command::Figures => figures::write_all(Path::new("out/ch15")),
         Command::Figure { number } => figures::write_one(Path::new("out/ch15"), &number),
         Command::DocFigures => figures::write_doc_figures(Path::new(ROOT)),
-        Command::Exercises => match exercises::run(Path::new(ROOT)) {
+        Command::Hint {
+            krate,
+            number,
+            level,
+        } => hints::show(
+            &krate,
+            number,
+            level,
+            &Path::new(ROOT).join("out/hints-seen.txt"),
+        ),
+        Command::Compare { krate } => exercises::compare(Path::new(ROOT), &krate),
+        Command::Exercises { crates, json } => match exercises::run(Path::new(ROOT), &crates, json)
+        {
             Ok(true) => Ok(()),
             Ok(false) => return ExitCode::from(1), // like a failing test run
             Err(e) => Err(e),

@@ -1,0 +1,198 @@
+//! The exercises of `src/exercise.rs`, each judged alone (the others are
+//! the reference's while it is judged), with the classic mistakes each is
+//! checked for and a test per mistake that the judge names it.
+//! `cargo test -p reflection --features exercise` judges the student
+//! file; without the feature the same tests judge the reference solution.
+
+use glam::DVec3;
+use judge::{Check, Exercise, Mistake, Verdict, exercise, first_wrong, wrong};
+use proptest::prelude::*;
+
+const BOUNCE: Exercise = Exercise {
+    krate: "reflection",
+    number: 1,
+    function: "bounce",
+    slides: "34, 40",
+};
+const REFRACT: Exercise = Exercise {
+    krate: "reflection",
+    number: 2,
+    function: "refract",
+    slides: "43",
+};
+
+const GLSL_REFLECT: Mistake = Mistake {
+    name: "wrote GLSL's reflect(w, n) = w - 2 (n · w) n",
+    why: "that is -B(w): reflect takes the direction travelling *to* the surface, B takes w pointing *away*, to the eye (slide 34)",
+};
+const NO_TWO: Mistake = Mistake {
+    name: "left out the factor 2",
+    why: "(w · n) n - w is the projection of w onto the surface, negated; B(w) goes twice as far along n (slide 34)",
+};
+const BOUNCED_N: Mistake = Mistake {
+    name: "bounced n about w",
+    why: "the formula is symmetric-looking but not symmetric: B(w) = 2 (w · n) n - w reflects w about n (slide 34)",
+};
+const ETA_INVERTED: Mistake = Mistake {
+    name: "used η₂/η₁ where η₁/η₂ belongs",
+    why: "eta = η₁ / η₂, from the side the light comes from: air to glass is about 1/1.5 (slide 43)",
+};
+const NO_TIR: Mistake = Mistake {
+    name: "missed total internal reflection",
+    why: "when k = 1 - η² (1 - (n · i)²) < 0 no refracted ray exists: None (slide 43)",
+};
+const SIGN_COS: Mistake = Mistake {
+    name: "took the wrong sign of n · i",
+    why: "i travels towards the surface, so n · i < 0 on n's side; the formula is η i - (η (n · i) + √k) n",
+};
+
+fn unit() -> impl Strategy<Value = DVec3> {
+    prop::array::uniform3(-1.0..1.0f64)
+        .prop_map(DVec3::from_array)
+        .prop_filter_map("not zero", |v| v.try_normalize())
+}
+
+fn near(a: DVec3, b: DVec3) -> bool {
+    (a - b).length() <= 1e-12 * (1.0 + b.length())
+}
+
+fn check_bounce(f: impl Fn(DVec3, DVec3) -> DVec3) -> impl Fn((DVec3, DVec3, f64)) -> Check {
+    move |(w, n, length)| {
+        let w = w * length;
+        let want = 2.0 * w.dot(n) * n - w;
+        let got = f(w, n);
+        if near(got, want) {
+            return Ok(());
+        }
+        wrong(
+            vec![
+                format!("w (to the eye) = {w}"),
+                format!("unit normal n = {n}"),
+            ],
+            want,
+            got,
+            &[
+                (GLSL_REFLECT, near(got, -want)),
+                (NO_TWO, near(got, w.dot(n) * n - w)),
+                (BOUNCED_N, near(got, 2.0 * w.dot(n) * w - n)),
+            ],
+        )
+    }
+}
+
+#[test]
+fn exercise_1_bounce() -> Result<(), Verdict> {
+    exercise(
+        &BOUNCE,
+        (unit(), unit(), 0.5..3.0f64),
+        check_bounce(reflection::bounce),
+    )
+}
+
+/// An incident direction on n's side (n · i < 0), and eta from glass to
+/// air (1.5, where total internal reflection happens) to air to glass.
+fn refraction() -> impl Strategy<Value = (DVec3, DVec3, f64)> {
+    (
+        unit(),
+        unit(),
+        prop_oneof![Just(1.5f64), Just(1.0 / 1.5), 0.3..2.0f64],
+    )
+        .prop_map(|(i, n, eta)| (if i.dot(n) > 0.0 { -i } else { i }, n, eta))
+        .prop_filter("not grazing", |(i, n, _)| i.dot(*n) < -0.05)
+}
+
+fn glsl(i: DVec3, n: DVec3, eta: f64) -> Option<DVec3> {
+    let cos = n.dot(i);
+    let k = 1.0 - eta * eta * (1.0 - cos * cos);
+    (k >= 0.0).then(|| eta * i - (eta * cos + k.sqrt()) * n)
+}
+
+fn check_refract(
+    f: impl Fn(DVec3, DVec3, f64) -> Option<DVec3>,
+) -> impl Fn((DVec3, DVec3, f64)) -> Check {
+    move |(i, n, eta)| {
+        let k = 1.0 - eta * eta * (1.0 - n.dot(i).powi(2));
+        if k.abs() < 1e-9 {
+            return Err(judge::Fault::Skip); // grazing the critical angle
+        }
+        let want = glsl(i, n, eta);
+        let got = f(i, n, eta);
+        let same = |a: Option<DVec3>, b: Option<DVec3>| match (a, b) {
+            (Some(a), Some(b)) => (a - b).length() <= 1e-9,
+            (a, b) => a.is_none() && b.is_none(),
+        };
+        if same(got, want) {
+            return Ok(());
+        }
+        let flipped_cos = {
+            let cos = -n.dot(i);
+            let k = 1.0 - eta * eta * (1.0 - cos * cos);
+            (k >= 0.0).then(|| eta * i - (eta * cos + k.sqrt()) * n)
+        };
+        wrong(
+            vec![
+                format!("incident i (towards the surface) = {i}"),
+                format!("unit normal n = {n}, n · i = {}", n.dot(i)),
+                format!("eta = η₁/η₂ = {eta}, so k = {k}"),
+            ],
+            want,
+            got,
+            &[
+                (NO_TIR, want.is_none() && got.is_some()),
+                (ETA_INVERTED, same(got, glsl(i, n, 1.0 / eta))),
+                (SIGN_COS, same(got, flipped_cos)),
+            ],
+        )
+    }
+}
+
+#[test]
+fn exercise_2_refract() -> Result<(), Verdict> {
+    exercise(&REFRACT, refraction(), check_refract(reflection::refract))
+}
+
+#[track_caller]
+fn named(found: Option<judge::Wrong>, mistake: Mistake) {
+    let found = found.expect("the mistake passed the check");
+    assert_eq!(found.mistake, Some(mistake), "{found:?}");
+}
+
+#[test]
+fn the_judge_names_the_mistakes_of_exercise_1() {
+    let cases = || (unit(), unit(), 0.5..3.0f64);
+    named(
+        first_wrong(cases(), check_bounce(|w, n| w - 2.0 * n.dot(w) * n)),
+        GLSL_REFLECT,
+    );
+    named(
+        first_wrong(cases(), check_bounce(|w, n| w.dot(n) * n - w)),
+        NO_TWO,
+    );
+    named(
+        first_wrong(cases(), check_bounce(|w, n| 2.0 * w.dot(n) * w - n)),
+        BOUNCED_N,
+    );
+}
+
+#[test]
+fn the_judge_names_the_mistakes_of_exercise_2() {
+    let no_tir = |i: DVec3, n: DVec3, eta: f64| {
+        let cos = n.dot(i);
+        let k = (1.0 - eta * eta * (1.0 - cos * cos)).max(0.0);
+        Some(eta * i - (eta * cos + k.sqrt()) * n)
+    };
+    named(first_wrong(refraction(), check_refract(no_tir)), NO_TIR);
+    named(
+        first_wrong(
+            refraction(),
+            check_refract(|i, n, eta| reflection::refract(i, n, 1.0 / eta)),
+        ),
+        ETA_INVERTED,
+    );
+    let flipped = |i: DVec3, n: DVec3, eta: f64| {
+        let cos = -n.dot(i);
+        let k = 1.0 - eta * eta * (1.0 - cos * cos);
+        (k >= 0.0).then(|| eta * i - (eta * cos + k.sqrt()) * n)
+    };
+    named(first_wrong(refraction(), check_refract(flipped)), SIGN_COS);
+}
