@@ -67,8 +67,9 @@
 //!
 //! ## Exercises
 //!
-//! The student file is `src/exercise.rs`; each function has its task and a
-//! hint.
+//! The student file is `src/exercise.rs`; each function has its task
+//! (hints on request: `cargo run -p ch15 -- hint affine N`), and
+//! `tests/exercises.rs` judges each one alone.
 //!
 //! 1. [`interpolant_2d`]: the 2×2 solve of slide 13.
 //! 2. [`eval_row`]: incremental evaluation along a row, slide 12.

@@ -56,7 +56,8 @@
 //!
 //! ## Exercises
 //!
-//! In `src/exercise.rs`, each with its task and a hint:
+//! In `src/exercise.rs`, each with its task (hints on request: `cargo run
+//! -p ch15 -- hint barycentric N`), judged alone by `tests/exercises.rs`:
 //!
 //! 1. [`barycentric_functions`]: the three `λ_k` from the edge functions.
 //! 2. [`is_top_left`]: the tie rule on shared edges.

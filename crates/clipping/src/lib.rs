@@ -63,7 +63,8 @@
 //!
 //! ## Exercises
 //!
-//! In `src/exercise.rs`, each with its task and a hint:
+//! In `src/exercise.rs`, each with its task (hints on request: `cargo run
+//! -p ch15 -- hint clipping N`), judged alone by `tests/exercises.rs`:
 //!
 //! 1. [`signed_distance`]: the six planes as `something >= 0`.
 //! 2. [`intersect`]: the new vertex and its varyings.

@@ -35,7 +35,8 @@
 //!
 //! ## Exercises
 //!
-//! In `src/exercise.rs`, each with its task and a hint:
+//! In `src/exercise.rs`, each with its task (hints on request: `cargo run
+//! -p ch15 -- hint cubemap N`), judged alone by `tests/exercises.rs`:
 //!
 //! 1. [`face`]: the major axis and its side, with the tie rule.
 //! 2. [`face_coordinates`]: OpenGL's table.

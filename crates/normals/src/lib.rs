@@ -58,7 +58,8 @@
 //!
 //! ## Exercises
 //!
-//! In `src/exercise.rs`, each with its task and a hint:
+//! In `src/exercise.rs`, each with its task (hints on request: `cargo run
+//! -p ch15 -- hint normals N`), judged alone by `tests/exercises.rs`:
 //!
 //! 1. [`encode`]: `rgb = n / 2 + 0.5`, rounded.
 //! 2. [`decode`]: `n = 2 rgb - 1`, renormalized.

@@ -64,7 +64,8 @@
 //!
 //! ## Exercises
 //!
-//! In `src/exercise.rs`, each with its task and a hint:
+//! In `src/exercise.rs`, each with its task (hints on request: `cargo run
+//! -p ch15 -- hint rational N`), judged alone by `tests/exercises.rs`:
 //!
 //! 1. [`noperspective`]: the wrong way, to see the bend yourself.
 //! 2. [`internal`]: `v/w` and `1/w` for a vertex.

@@ -205,7 +205,10 @@ fn exercise_2_internal() -> Result<(), judge::Verdict> {
 
 /// A triangle's vertices as slide 25 makes them, by hand here (not by
 /// exercise 2), with `w` ratios up to 10 across the triangle.
-fn vertices() -> impl Strategy<Value = ([[f64; 2]; 3], [f64; 3])> {
+/// The varyings at the three vertices and their `w`.
+type Vertices = ([[f64; 2]; 3], [f64; 3]);
+
+fn vertices() -> impl Strategy<Value = Vertices> {
     (values(), prop::array::uniform3(0.5..5.0f64))
 }
 
@@ -218,7 +221,7 @@ fn by_hand(v: [f64; 2], w: f64) -> Internal<2> {
 
 fn check_smooth(
     f: impl Fn([f64; 3], &[Internal<2>; 3]) -> [f32; 2],
-) -> impl Fn(([f64; 3], ([[f64; 2]; 3], [f64; 3]))) -> Check {
+) -> impl Fn(([f64; 3], Vertices)) -> Check {
     move |(l, (v, w))| {
         let internal = [0, 1, 2].map(|k| by_hand(v[k], w[k]));
         let inv_w = blend(l, |k| internal[k].inv_w);

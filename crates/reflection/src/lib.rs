@@ -49,7 +49,8 @@
 //!
 //! ## Exercises
 //!
-//! In `src/exercise.rs`, each with its task and a hint:
+//! In `src/exercise.rs`, each with its task (hints on request: `cargo run
+//! -p ch15 -- hint reflection N`), judged alone by `tests/exercises.rs`:
 //!
 //! 1. [`bounce`]: `B(w) = 2 (w · n) n - w`.
 //! 2. [`refract`]: Snell's law, GLSL's way.

@@ -270,7 +270,7 @@ pub fn compare(root: &Path, krate: &str) -> Result<(), String> {
                 let lines = || err.lines().map(str::trim).filter(|l| !l.is_empty());
                 let why = lines()
                     .find(|l| l.starts_with("not yet implemented"))
-                    .or_else(|| lines().filter(|l| !l.starts_with("note:")).last())
+                    .or_else(|| lines().rfind(|l| !l.starts_with("note:")))
                     .unwrap_or("it failed");
                 return Err(format!("{krate} with {who} could not draw: {why}"));
             }
