@@ -41,3 +41,9 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
     scenes::check::assert_refuses(bin, scenes::check::BAD_QUAD_INPUTS);
     scenes::check::assert_refuses(bin, &[&["--distance", "0.5"]]); // reaches the near plane
 }
+
+/// The comparison's pictures: what they show, not their hashes.
+#[test]
+fn the_comparison_shows_what_the_lecture_says() {
+    scenes::check::assert_comparison_facts(affine::demo::render);
+}

@@ -6,7 +6,7 @@
 
 use affine::{AffineFunction2, AffineFunction3};
 use glam::{DVec2, DVec3};
-use judge::{Check, Exercise, Mistake, Verdict, exercise, first_wrong, wrong};
+use judge::{Check, Exercise, Mistake, Verdict, exercise, wrong};
 use proptest::prelude::*;
 
 const INTERPOLANT_2D: Exercise = Exercise {
@@ -258,87 +258,96 @@ fn exercise_3_interpolant_3d() -> Result<(), Verdict> {
     )
 }
 
-#[track_caller]
-fn named(found: Option<judge::Wrong>, mistake: Mistake) {
-    let found = found.expect("the mistake passed the check");
-    assert_eq!(found.mistake, Some(mistake), "{found:?}");
-}
+/// The judge's own tests, run without the feature: each classic mistake,
+/// planted in a solution, is caught and named (a mutation test of the
+/// diagnosis). In exercise mode the output is the student's alone.
+#[cfg(not(feature = "exercise"))]
+mod mistakes {
+    use super::*;
+    use judge::first_wrong;
 
-/// The reference, then `edit` applied to its answer (a planted mistake).
-fn planted_2d(
-    edit: impl Fn(AffineFunction2, [DVec2; 3]) -> Option<AffineFunction2>,
-) -> impl Fn([DVec2; 3], [f64; 3]) -> Option<AffineFunction2> {
-    move |p, v| match affine::interpolant_2d(p, v) {
-        Some(g) => edit(g, p),
-        None => edit(
-            AffineFunction2 {
+    #[track_caller]
+    fn named(found: Option<judge::Wrong>, mistake: Mistake) {
+        let found = found.expect("the mistake passed the check");
+        assert_eq!(found.mistake, Some(mistake), "{found:?}");
+    }
+
+    /// The reference, then `edit` applied to its answer (a planted mistake).
+    fn planted_2d(
+        edit: impl Fn(AffineFunction2, [DVec2; 3]) -> Option<AffineFunction2>,
+    ) -> impl Fn([DVec2; 3], [f64; 3]) -> Option<AffineFunction2> {
+        move |p, v| match affine::interpolant_2d(p, v) {
+            Some(g) => edit(g, p),
+            None => edit(
+                AffineFunction2 {
+                    a: 0.0,
+                    b: 0.0,
+                    c: v[0],
+                },
+                p,
+            ),
+        }
+    }
+
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_1() {
+        let good = |g: AffineFunction2, p: [DVec2; 3]| condition(p).is_finite().then_some(g);
+        let no_c = planted_2d(move |g, p| good(g, p).map(|g| AffineFunction2 { c: 0.0, ..g }));
+        named(
+            first_wrong(case_2d(), check_interpolant_2d(no_c)),
+            NO_CONSTANT,
+        );
+        let swapped = planted_2d(move |g, p| {
+            good(g, p).map(|g| AffineFunction2 {
+                a: g.b,
+                b: g.a,
+                ..g
+            })
+        });
+        named(
+            first_wrong(case_2d(), check_interpolant_2d(swapped)),
+            SWAPPED_AB,
+        );
+        let always = planted_2d(|g, _| Some(g));
+        named(
+            first_wrong(case_2d(), check_interpolant_2d(always)),
+            COLLINEAR,
+        );
+    }
+
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_2() {
+        let by_b = |g: &AffineFunction2, start: DVec2, out: &mut [f64]| {
+            for (k, o) in out.iter_mut().enumerate() {
+                *o = g.eval(start) + k as f64 * g.b;
+            }
+        };
+        named(first_wrong(case_row(), check_eval_row(by_b)), STEP_B);
+        let late = |g: &AffineFunction2, start: DVec2, out: &mut [f64]| {
+            for (k, o) in out.iter_mut().enumerate() {
+                *o = g.eval(start) + (k + 1) as f64 * g.a;
+            }
+        };
+        named(first_wrong(case_row(), check_eval_row(late)), OFF_BY_ONE);
+    }
+
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_3() {
+        let no_d = |p: [DVec3; 4], v: [f64; 4]| {
+            affine::interpolant_3d(p, v).map(|g| AffineFunction3 { d: 0.0, ..g })
+        };
+        named(first_wrong(case_3d(), check_interpolant_3d(no_d)), NO_D);
+        let always = |p: [DVec3; 4], v: [f64; 4]| {
+            Some(affine::interpolant_3d(p, v).unwrap_or(AffineFunction3 {
                 a: 0.0,
                 b: 0.0,
-                c: v[0],
-            },
-            p,
-        ),
+                c: 0.0,
+                d: v[0],
+            }))
+        };
+        named(
+            first_wrong(case_3d(), check_interpolant_3d(always)),
+            COPLANAR,
+        );
     }
-}
-
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_1() {
-    let good = |g: AffineFunction2, p: [DVec2; 3]| condition(p).is_finite().then_some(g);
-    let no_c = planted_2d(move |g, p| good(g, p).map(|g| AffineFunction2 { c: 0.0, ..g }));
-    named(
-        first_wrong(case_2d(), check_interpolant_2d(no_c)),
-        NO_CONSTANT,
-    );
-    let swapped = planted_2d(move |g, p| {
-        good(g, p).map(|g| AffineFunction2 {
-            a: g.b,
-            b: g.a,
-            ..g
-        })
-    });
-    named(
-        first_wrong(case_2d(), check_interpolant_2d(swapped)),
-        SWAPPED_AB,
-    );
-    let always = planted_2d(|g, _| Some(g));
-    named(
-        first_wrong(case_2d(), check_interpolant_2d(always)),
-        COLLINEAR,
-    );
-}
-
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_2() {
-    let by_b = |g: &AffineFunction2, start: DVec2, out: &mut [f64]| {
-        for (k, o) in out.iter_mut().enumerate() {
-            *o = g.eval(start) + k as f64 * g.b;
-        }
-    };
-    named(first_wrong(case_row(), check_eval_row(by_b)), STEP_B);
-    let late = |g: &AffineFunction2, start: DVec2, out: &mut [f64]| {
-        for (k, o) in out.iter_mut().enumerate() {
-            *o = g.eval(start) + (k + 1) as f64 * g.a;
-        }
-    };
-    named(first_wrong(case_row(), check_eval_row(late)), OFF_BY_ONE);
-}
-
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_3() {
-    let no_d = |p: [DVec3; 4], v: [f64; 4]| {
-        affine::interpolant_3d(p, v).map(|g| AffineFunction3 { d: 0.0, ..g })
-    };
-    named(first_wrong(case_3d(), check_interpolant_3d(no_d)), NO_D);
-    let always = |p: [DVec3; 4], v: [f64; 4]| {
-        Some(affine::interpolant_3d(p, v).unwrap_or(AffineFunction3 {
-            a: 0.0,
-            b: 0.0,
-            c: 0.0,
-            d: v[0],
-        }))
-    };
-    named(
-        first_wrong(case_3d(), check_interpolant_3d(always)),
-        COPLANAR,
-    );
 }

@@ -29,13 +29,21 @@ pub fn barycentric_functions(triangle: [DVec2; 3]) -> Option<[AffineFunction2; 3
     todo!("exercise 1: barycentric::barycentric_functions in crates/barycentric/src/exercise.rs")
 }
 
-/// Exercise 2 (coverage): the top-left rule.
+/// Exercise 2 (coverage): the top-left rule, derived.
+///
+/// Two triangles that share an edge walk it in opposite directions, and a
+/// pixel centre exactly on it must belong to exactly one of them: no
+/// pixel drawn twice, none left out. SCENES.md gives it to the triangle
+/// that has the edge on its *top* (a horizontal edge with the triangle
+/// below it) or on its *left* (the triangle to the edge's right).
 ///
 /// Task: for the directed edge `p → q` of a counter-clockwise triangle in
-/// window coordinates (`y` up, inside on the edge's left), say whether a
-/// pixel centre lying exactly on the edge belongs to the triangle: yes on a
-/// top edge (horizontal, triangle below) and on a left edge (triangle to
-/// its right); no otherwise.
+/// window coordinates (`y` grows upward, so the inside is on the edge's
+/// left), say whether a centre on it belongs to this triangle. Derive the
+/// test from two cases drawn on paper: the square `(0,0) (1,0) (1,1)
+/// (0,1)` split along its diagonal, and the same split along the other
+/// diagonal; which way does each triangle walk each edge, and which edges
+/// must it own?
 ///
 /// Stuck? `cargo run -p ch15 -- hint barycentric 2` gives a hint, one
 /// level more each time you ask.

@@ -1,4 +1,4 @@
-//! The binary as a student runs it.
+//! The binary as a student runs it, and what its pictures show.
 
 // In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
 #![cfg(not(feature = "exercise"))]
@@ -26,4 +26,10 @@ fn raw_panels_have_exactly_the_panel_size() {
         &["--panel", "correct", "--fov", "75"],
         false,
     );
+}
+
+/// The comparison's pictures: what they show, not their hashes.
+#[test]
+fn the_comparison_shows_what_the_lecture_says() {
+    scenes::check::assert_comparison_facts(barycentric::demo::render);
 }

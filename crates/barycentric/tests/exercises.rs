@@ -6,7 +6,7 @@
 
 use affine::AffineFunction2;
 use glam::{DVec2, DVec3};
-use judge::{Check, Exercise, Fault, Mistake, Verdict, exercise, first_wrong, wrong};
+use judge::{Check, Exercise, Fault, Mistake, Verdict, exercise, wrong};
 use proptest::prelude::*;
 
 const FUNCTIONS: Exercise = Exercise {
@@ -234,60 +234,70 @@ fn exercise_3_barycentric_3d() -> Result<(), Verdict> {
     exercise(&THREE_D, case_3d(), check_3d(barycentric::barycentric_3d))
 }
 
-#[track_caller]
-fn named(found: Option<judge::Wrong>, mistake: Mistake) {
-    let found = found.expect("the mistake passed the check");
-    assert_eq!(found.mistake, Some(mistake), "{found:?}");
-}
+/// The judge's own tests, run without the feature: each classic mistake,
+/// planted in a solution, is caught and named (a mutation test of the
+/// diagnosis). In exercise mode the output is the student's alone.
+#[cfg(not(feature = "exercise"))]
+mod mistakes {
+    use super::*;
+    use judge::first_wrong;
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_1() {
-    let raw = |p: [DVec2; 3]| {
-        (thinness(p) >= 1e-12)
-            .then(|| [0, 1, 2].map(|k| AffineFunction2::edge(p[(k + 1) % 3], p[(k + 2) % 3])))
-    };
-    named(first_wrong(triangle(), check_functions(raw)), RAW_EDGES);
-    let shifted = |p: [DVec2; 3]| barycentric::barycentric_functions(p).map(|l| [l[1], l[2], l[0]]);
-    named(
-        first_wrong(triangle(), check_functions(shifted)),
-        WRONG_EDGE,
-    );
-    let always = |p: [DVec2; 3]| {
-        let zero = AffineFunction2 {
-            a: 0.0,
-            b: 0.0,
-            c: 0.0,
+    #[track_caller]
+    fn named(found: Option<judge::Wrong>, mistake: Mistake) {
+        let found = found.expect("the mistake passed the check");
+        assert_eq!(found.mistake, Some(mistake), "{found:?}");
+    }
+
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_1() {
+        let raw = |p: [DVec2; 3]| {
+            (thinness(p) >= 1e-12)
+                .then(|| [0, 1, 2].map(|k| AffineFunction2::edge(p[(k + 1) % 3], p[(k + 2) % 3])))
         };
-        Some(barycentric::barycentric_functions(p).unwrap_or([zero; 3]))
-    };
-    named(first_wrong(triangle(), check_functions(always)), COLLINEAR);
-}
+        named(first_wrong(triangle(), check_functions(raw)), RAW_EDGES);
+        let shifted =
+            |p: [DVec2; 3]| barycentric::barycentric_functions(p).map(|l| [l[1], l[2], l[0]]);
+        named(
+            first_wrong(triangle(), check_functions(shifted)),
+            WRONG_EDGE,
+        );
+        let always = |p: [DVec2; 3]| {
+            let zero = AffineFunction2 {
+                a: 0.0,
+                b: 0.0,
+                c: 0.0,
+            };
+            Some(barycentric::barycentric_functions(p).unwrap_or([zero; 3]))
+        };
+        named(first_wrong(triangle(), check_functions(always)), COLLINEAR);
+    }
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_2() {
-    let y_down = |p: DVec2, q: DVec2| (p.y == q.y && q.x > p.x) || q.y > p.y;
-    named(first_wrong(edge(), check_top_left(y_down)), Y_DOWN);
-    let both = |p: DVec2, q: DVec2| (p.y == q.y && q.x < p.x) || q.y <= p.y;
-    named(
-        first_wrong(edge(), check_top_left(both)),
-        BOTH_OWN_HORIZONTAL,
-    );
-    let only_left = |p: DVec2, q: DVec2| q.y < p.y;
-    named(first_wrong(edge(), check_top_left(only_left)), ONLY_LEFT);
-}
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_2() {
+        let y_down = |p: DVec2, q: DVec2| (p.y == q.y && q.x > p.x) || q.y > p.y;
+        named(first_wrong(edge(), check_top_left(y_down)), Y_DOWN);
+        let both = |p: DVec2, q: DVec2| (p.y == q.y && q.x < p.x) || q.y <= p.y;
+        named(
+            first_wrong(edge(), check_top_left(both)),
+            BOTH_OWN_HORIZONTAL,
+        );
+        let only_left = |p: DVec2, q: DVec2| q.y < p.y;
+        named(first_wrong(edge(), check_top_left(only_left)), ONLY_LEFT);
+    }
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_3() {
-    let unsigned = |t: [DVec3; 3], p: DVec3| {
-        let n = (t[1] - t[0]).cross(t[2] - t[0]);
-        let area = |a: DVec3, b: DVec3| (a - p).cross(b - p).length() / n.length();
-        Some([area(t[1], t[2]), area(t[2], t[0]), area(t[0], t[1])])
-    };
-    named(first_wrong(case_3d(), check_3d(unsigned)), UNSIGNED);
-    let raw = |t: [DVec3; 3], p: DVec3| {
-        let n = (t[1] - t[0]).cross(t[2] - t[0]);
-        let area = |a: DVec3, b: DVec3| n.dot((a - p).cross(b - p));
-        Some([area(t[1], t[2]), area(t[2], t[0]), area(t[0], t[1])])
-    };
-    named(first_wrong(case_3d(), check_3d(raw)), NOT_NORMALIZED);
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_3() {
+        let unsigned = |t: [DVec3; 3], p: DVec3| {
+            let n = (t[1] - t[0]).cross(t[2] - t[0]);
+            let area = |a: DVec3, b: DVec3| (a - p).cross(b - p).length() / n.length();
+            Some([area(t[1], t[2]), area(t[2], t[0]), area(t[0], t[1])])
+        };
+        named(first_wrong(case_3d(), check_3d(unsigned)), UNSIGNED);
+        let raw = |t: [DVec3; 3], p: DVec3| {
+            let n = (t[1] - t[0]).cross(t[2] - t[0]);
+            let area = |a: DVec3, b: DVec3| n.dot((a - p).cross(b - p));
+            Some([area(t[1], t[2]), area(t[2], t[0]), area(t[0], t[1])])
+        };
+        named(first_wrong(case_3d(), check_3d(raw)), NOT_NORMALIZED);
+    }
 }

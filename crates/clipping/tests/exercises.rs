@@ -6,7 +6,7 @@
 
 use clipping::{ClipVertex, Plane, Polygon};
 use glam::DVec4;
-use judge::{Check, Exercise, Mistake, Verdict, exercise, first_wrong, wrong};
+use judge::{Check, Exercise, Mistake, Verdict, exercise, wrong};
 use proptest::prelude::*;
 
 const DISTANCE: Exercise = Exercise {
@@ -287,63 +287,72 @@ fn exercise_3_clip_against() -> Result<(), Verdict> {
     exercise(&PASS, pass_case(), check_pass(clipping::clip_against))
 }
 
-#[track_caller]
-fn named(found: Option<judge::Wrong>, mistake: Mistake) {
-    let found = found.expect("the mistake passed the check");
-    assert_eq!(found.mistake, Some(mistake), "{found:?}");
-}
+/// The judge's own tests, run without the feature: each classic mistake,
+/// planted in a solution, is caught and named (a mutation test of the
+/// diagnosis). In exercise mode the output is the student's alone.
+#[cfg(not(feature = "exercise"))]
+mod mistakes {
+    use super::*;
+    use judge::first_wrong;
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_1() {
-    let divided = |p: Plane, c: DVec4| distance(p, c) / c.w;
-    named(
-        first_wrong((plane(), clip()), check_distance(divided)),
-        DIVIDED,
-    );
-    let mirrored = |p: Plane, c: DVec4| distance(opposite(p), c);
-    named(
-        first_wrong((plane(), clip()), check_distance(mirrored)),
-        MIRRORED,
-    );
-    let inside_out = |p: Plane, c: DVec4| -distance(p, c);
-    named(
-        first_wrong((plane(), clip()), check_distance(inside_out)),
-        INSIDE_OUT,
-    );
-}
+    #[track_caller]
+    fn named(found: Option<judge::Wrong>, mistake: Mistake) {
+        let found = found.expect("the mistake passed the check");
+        assert_eq!(found.mistake, Some(mistake), "{found:?}");
+    }
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_2() {
-    let from_b =
-        |a: &ClipVertex<2>, b: &ClipVertex<2>, da: f64, db: f64| lerp(a, b, db / (db - da));
-    named(first_wrong(crossing(), check_intersect(from_b)), T_FROM_B);
-    let kept = |a: &ClipVertex<2>, b: &ClipVertex<2>, da: f64, db: f64| ClipVertex {
-        varyings: a.varyings,
-        ..lerp(a, b, da / (da - db))
-    };
-    named(
-        first_wrong(crossing(), check_intersect(kept)),
-        VARYINGS_KEPT,
-    );
-}
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_1() {
+        let divided = |p: Plane, c: DVec4| distance(p, c) / c.w;
+        named(
+            first_wrong((plane(), clip()), check_distance(divided)),
+            DIVIDED,
+        );
+        let mirrored = |p: Plane, c: DVec4| distance(opposite(p), c);
+        named(
+            first_wrong((plane(), clip()), check_distance(mirrored)),
+            MIRRORED,
+        );
+        let inside_out = |p: Plane, c: DVec4| -distance(p, c);
+        named(
+            first_wrong((plane(), clip()), check_distance(inside_out)),
+            INSIDE_OUT,
+        );
+    }
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_3() {
-    let planted = |crossings, touching, wrap| {
-        move |p: &Polygon<2>, plane: Plane| {
-            polygon(&pass(p.vertices(), plane, crossings, touching, wrap))
-        }
-    };
-    named(
-        first_wrong(pass_case(), check_pass(planted(false, false, true))),
-        NO_CROSSINGS,
-    );
-    named(
-        first_wrong(pass_case(), check_pass(planted(true, true, true))),
-        DOUBLED,
-    );
-    named(
-        first_wrong(pass_case(), check_pass(planted(true, false, false))),
-        NO_WRAP,
-    );
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_2() {
+        let from_b =
+            |a: &ClipVertex<2>, b: &ClipVertex<2>, da: f64, db: f64| lerp(a, b, db / (db - da));
+        named(first_wrong(crossing(), check_intersect(from_b)), T_FROM_B);
+        let kept = |a: &ClipVertex<2>, b: &ClipVertex<2>, da: f64, db: f64| ClipVertex {
+            varyings: a.varyings,
+            ..lerp(a, b, da / (da - db))
+        };
+        named(
+            first_wrong(crossing(), check_intersect(kept)),
+            VARYINGS_KEPT,
+        );
+    }
+
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_3() {
+        let planted = |crossings, touching, wrap| {
+            move |p: &Polygon<2>, plane: Plane| {
+                polygon(&pass(p.vertices(), plane, crossings, touching, wrap))
+            }
+        };
+        named(
+            first_wrong(pass_case(), check_pass(planted(false, false, true))),
+            NO_CROSSINGS,
+        );
+        named(
+            first_wrong(pass_case(), check_pass(planted(true, true, true))),
+            DOUBLED,
+        );
+        named(
+            first_wrong(pass_case(), check_pass(planted(true, false, false))),
+            NO_WRAP,
+        );
+    }
 }

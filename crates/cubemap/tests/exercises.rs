@@ -6,7 +6,7 @@
 
 use cubemap::Face;
 use glam::DVec3;
-use judge::{Check, Exercise, Mistake, Verdict, exercise, first_wrong, wrong};
+use judge::{Check, Exercise, Mistake, Verdict, exercise, wrong};
 use proptest::prelude::*;
 
 const FACE: Exercise = Exercise {
@@ -162,64 +162,73 @@ fn exercise_2_face_coordinates() -> Result<(), Verdict> {
     )
 }
 
-#[track_caller]
-fn named(found: Option<judge::Wrong>, mistake: Mistake) {
-    let found = found.expect("the mistake passed the check");
-    assert_eq!(found.mistake, Some(mistake), "{found:?}");
-}
+/// The judge's own tests, run without the feature: each classic mistake,
+/// planted in a solution, is caught and named (a mutation test of the
+/// diagnosis). In exercise mode the output is the student's alone.
+#[cfg(not(feature = "exercise"))]
+mod mistakes {
+    use super::*;
+    use judge::first_wrong;
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_1() {
-    let signed = |r: DVec3| {
-        (r != DVec3::ZERO).then(|| {
-            let m = r.max_element();
-            if r.z == m {
-                Face::PosZ
-            } else if r.y == m {
-                Face::PosY
-            } else {
-                Face::PosX
-            }
-        })
-    };
-    named(first_wrong(direction(), check_face(signed)), LARGEST_SIGNED);
-    let x_first = |r: DVec3| {
-        let a = r.abs();
-        cubemap::face(r).map(|f| match (a.x >= a.y && a.x >= a.z, r.x >= 0.0) {
-            (true, true) => Face::PosX,
-            (true, false) => Face::NegX,
-            _ => f,
-        })
-    };
-    named(first_wrong(direction(), check_face(x_first)), TIES);
-    let zero = |r: DVec3| cubemap::face(r).or(Some(Face::PosZ));
-    named(first_wrong(direction(), check_face(zero)), ZERO);
-}
+    #[track_caller]
+    fn named(found: Option<judge::Wrong>, mistake: Mistake) {
+        let found = found.expect("the mistake passed the check");
+        assert_eq!(found.mistake, Some(mistake), "{found:?}");
+    }
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_2() {
-    let signed = |f: Face, r: DVec3| {
-        let (sc, tc, ma) = table(f, r);
-        ((sc / ma + 1.0) / 2.0, (tc / ma + 1.0) / 2.0)
-    };
-    named(
-        first_wrong(on_a_face(), check_coordinates(signed)),
-        SIGNED_MA,
-    );
-    let swapped = |f: Face, r: DVec3| {
-        let (s, t) = cubemap::face_coordinates(f, r);
-        (t, s)
-    };
-    named(
-        first_wrong(on_a_face(), check_coordinates(swapped)),
-        S_T_SWAPPED,
-    );
-    let raw = |f: Face, r: DVec3| {
-        let (sc, tc, ma) = table(f, r);
-        (sc / ma.abs(), tc / ma.abs())
-    };
-    named(
-        first_wrong(on_a_face(), check_coordinates(raw)),
-        NOT_REMAPPED,
-    );
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_1() {
+        let signed = |r: DVec3| {
+            (r != DVec3::ZERO).then(|| {
+                let m = r.max_element();
+                if r.z == m {
+                    Face::PosZ
+                } else if r.y == m {
+                    Face::PosY
+                } else {
+                    Face::PosX
+                }
+            })
+        };
+        named(first_wrong(direction(), check_face(signed)), LARGEST_SIGNED);
+        let x_first = |r: DVec3| {
+            let a = r.abs();
+            cubemap::face(r).map(|f| match (a.x >= a.y && a.x >= a.z, r.x >= 0.0) {
+                (true, true) => Face::PosX,
+                (true, false) => Face::NegX,
+                _ => f,
+            })
+        };
+        named(first_wrong(direction(), check_face(x_first)), TIES);
+        let zero = |r: DVec3| cubemap::face(r).or(Some(Face::PosZ));
+        named(first_wrong(direction(), check_face(zero)), ZERO);
+    }
+
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_2() {
+        let signed = |f: Face, r: DVec3| {
+            let (sc, tc, ma) = table(f, r);
+            ((sc / ma + 1.0) / 2.0, (tc / ma + 1.0) / 2.0)
+        };
+        named(
+            first_wrong(on_a_face(), check_coordinates(signed)),
+            SIGNED_MA,
+        );
+        let swapped = |f: Face, r: DVec3| {
+            let (s, t) = cubemap::face_coordinates(f, r);
+            (t, s)
+        };
+        named(
+            first_wrong(on_a_face(), check_coordinates(swapped)),
+            S_T_SWAPPED,
+        );
+        let raw = |f: Face, r: DVec3| {
+            let (sc, tc, ma) = table(f, r);
+            (sc / ma.abs(), tc / ma.abs())
+        };
+        named(
+            first_wrong(on_a_face(), check_coordinates(raw)),
+            NOT_REMAPPED,
+        );
+    }
 }

@@ -5,7 +5,7 @@
 //! without the feature the same tests judge the reference solution.
 
 use glam::{DMat2, DVec2, DVec3};
-use judge::{Check, Exercise, Mistake, Verdict, exercise, first_wrong, wrong};
+use judge::{Check, Exercise, Mistake, Verdict, exercise, wrong};
 use normals::TangentFrame;
 use proptest::prelude::*;
 
@@ -245,88 +245,99 @@ fn exercise_3_tangent_frame() -> Result<(), Verdict> {
     exercise(&FRAME, frame_case(), check_frame(normals::tangent_frame))
 }
 
-#[track_caller]
-fn named(found: Option<judge::Wrong>, mistake: Mistake) {
-    let found = found.expect("the mistake passed the check");
-    assert_eq!(found.mistake, Some(mistake), "{found:?}");
-}
+/// The judge's own tests, run without the feature: each classic mistake,
+/// planted in a solution, is caught and named (a mutation test of the
+/// diagnosis). In exercise mode the output is the student's alone.
+#[cfg(not(feature = "exercise"))]
+mod mistakes {
+    use super::*;
+    use judge::first_wrong;
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_1() {
-    let cases = || (vector(), max());
-    let raw = |n: DVec3, max: u32| {
-        n.try_normalize()?;
-        Some(code(n / 2.0 + 0.5, max, |x| {
-            x.round().clamp(0.0, max as f64)
-        }))
-    };
-    named(first_wrong(cases(), check_encode(raw)), UNNORMALIZED);
-    let floor = |n: DVec3, max: u32| Some(code(n.try_normalize()? / 2.0 + 0.5, max, f64::floor));
-    named(first_wrong(cases(), check_encode(floor)), TRUNCATED);
-    let unshifted =
-        |n: DVec3, max: u32| Some(code(n.try_normalize()?, max, |x| x.round().max(0.0)));
-    named(first_wrong(cases(), check_encode(unshifted)), NO_HALF);
-}
+    #[track_caller]
+    fn named(found: Option<judge::Wrong>, mistake: Mistake) {
+        let found = found.expect("the mistake passed the check");
+        assert_eq!(found.mistake, Some(mistake), "{found:?}");
+    }
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_2() {
-    let dx = |c: [u32; 3], max: u32| normals::decode(c, max).map(|v| DVec3::new(v.x, -v.y, v.z));
-    named(first_wrong(code_case(), check_decode(dx)), DIRECTX);
-    let raw = |c: [u32; 3], max: u32| {
-        normals::decode(c, max)?;
-        Some(DVec3::from_array(
-            c.map(|x| 2.0 * x as f64 / max as f64 - 1.0),
-        ))
-    };
-    named(
-        first_wrong(code_case(), check_decode(raw)),
-        NOT_RENORMALIZED,
-    );
-    let as_is = |c: [u32; 3], max: u32| {
-        normals::decode(c, max)?;
-        DVec3::from_array(c.map(|x| x as f64 / max as f64)).try_normalize()
-    };
-    named(
-        first_wrong(code_case(), check_decode(as_is)),
-        NO_TWO_C_MINUS_1,
-    );
-    let unguarded = |c: [u32; 3], max: u32| {
-        DVec3::from_array(c.map(|x| 2.0 * x as f64 / max as f64 - 1.0)).try_normalize()
-    };
-    named(first_wrong(code_case(), check_decode(unguarded)), ABOVE_MAX);
-}
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_1() {
+        let cases = || (vector(), max());
+        let raw = |n: DVec3, max: u32| {
+            n.try_normalize()?;
+            Some(code(n / 2.0 + 0.5, max, |x| {
+                x.round().clamp(0.0, max as f64)
+            }))
+        };
+        named(first_wrong(cases(), check_encode(raw)), UNNORMALIZED);
+        let floor =
+            |n: DVec3, max: u32| Some(code(n.try_normalize()? / 2.0 + 0.5, max, f64::floor));
+        named(first_wrong(cases(), check_encode(floor)), TRUNCATED);
+        let unshifted =
+            |n: DVec3, max: u32| Some(code(n.try_normalize()?, max, |x| x.round().max(0.0)));
+        named(first_wrong(cases(), check_encode(unshifted)), NO_HALF);
+    }
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_3() {
-    let with_t = |t: fn(&FrameCase, DVec3) -> DVec3| {
-        move |p: [DVec3; 3], uv: [DVec2; 3]| {
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_2() {
+        let dx =
+            |c: [u32; 3], max: u32| normals::decode(c, max).map(|v| DVec3::new(v.x, -v.y, v.z));
+        named(first_wrong(code_case(), check_decode(dx)), DIRECTX);
+        let raw = |c: [u32; 3], max: u32| {
+            normals::decode(c, max)?;
+            Some(DVec3::from_array(
+                c.map(|x| 2.0 * x as f64 / max as f64 - 1.0),
+            ))
+        };
+        named(
+            first_wrong(code_case(), check_decode(raw)),
+            NOT_RENORMALIZED,
+        );
+        let as_is = |c: [u32; 3], max: u32| {
+            normals::decode(c, max)?;
+            DVec3::from_array(c.map(|x| x as f64 / max as f64)).try_normalize()
+        };
+        named(
+            first_wrong(code_case(), check_decode(as_is)),
+            NO_TWO_C_MINUS_1,
+        );
+        let unguarded = |c: [u32; 3], max: u32| {
+            DVec3::from_array(c.map(|x| 2.0 * x as f64 / max as f64 - 1.0)).try_normalize()
+        };
+        named(first_wrong(code_case(), check_decode(unguarded)), ABOVE_MAX);
+    }
+
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_3() {
+        let with_t = |t: fn(&FrameCase, DVec3) -> DVec3| {
+            move |p: [DVec3; 3], uv: [DVec2; 3]| {
+                let f = normals::tangent_frame(p, uv)?;
+                Some(TangentFrame {
+                    t: t(&(p, uv), f.n).normalize(),
+                    ..f
+                })
+            }
+        };
+        named(
+            first_wrong(frame_case(), check_frame(with_t(|(p, _), _| p[1] - p[0]))),
+            FIRST_EDGE,
+        );
+        named(
+            first_wrong(
+                frame_case(),
+                check_frame(with_t(|c, n| {
+                    let dv = gradients(c).1;
+                    dv - n * n.dot(dv)
+                })),
+            ),
+            U_V_SWAPPED,
+        );
+        let long = |p: [DVec3; 3], uv: [DVec2; 3]| {
             let f = normals::tangent_frame(p, uv)?;
             Some(TangentFrame {
-                t: t(&(p, uv), f.n).normalize(),
+                t: gradients(&(p, uv)).0,
                 ..f
             })
-        }
-    };
-    named(
-        first_wrong(frame_case(), check_frame(with_t(|(p, _), _| p[1] - p[0]))),
-        FIRST_EDGE,
-    );
-    named(
-        first_wrong(
-            frame_case(),
-            check_frame(with_t(|c, n| {
-                let dv = gradients(c).1;
-                dv - n * n.dot(dv)
-            })),
-        ),
-        U_V_SWAPPED,
-    );
-    let long = |p: [DVec3; 3], uv: [DVec2; 3]| {
-        let f = normals::tangent_frame(p, uv)?;
-        Some(TangentFrame {
-            t: gradients(&(p, uv)).0,
-            ..f
-        })
-    };
-    named(first_wrong(frame_case(), check_frame(long)), NOT_UNIT);
+        };
+        named(first_wrong(frame_case(), check_frame(long)), NOT_UNIT);
+    }
 }

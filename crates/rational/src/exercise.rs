@@ -50,3 +50,19 @@ pub fn internal<const N: usize>(varying: [f64; N], w: f64) -> Option<Internal<N>
 pub fn smooth<const N: usize>(weights: [f64; 3], vertices: &[Internal<N>; 3]) -> [f32; N] {
     todo!("exercise 3: rational::smooth in crates/rational/src/exercise.rs")
 }
+
+/// Exercise 4 (slides 18-23, 28): where on the screen is the floor's
+/// middle line? An edge runs from `a` to `b`, `ends = [(v_a, w_a), (v_b,
+/// w_b)]` (a varying's value and the clip `w` at each end).
+///
+/// Task: return the window fraction `s` (0 at `a`, 1 at `b`) at which the
+/// *surface* shows the value `v`, as OpenGL's `smooth` interpolation draws
+/// it. Derive it: write the varying at fraction `s` as slide 28 computes
+/// it, set it equal to `v`, and solve for `s`. `None` unless both `w > 0`,
+/// every input is finite, `v_a != v_b` and `v` lies between them.
+///
+/// Stuck? `cargo run -p ch15 -- hint rational 4` gives a hint, one
+/// level more each time you ask.
+pub fn window_fraction(v: f64, ends: [(f64, f64); 2]) -> Option<f64> {
+    todo!("exercise 4: rational::window_fraction in crates/rational/src/exercise.rs")
+}

@@ -27,3 +27,11 @@ pub fn smooth<const N: usize>(weights: [f64; 3], vertices: &[Internal<N>; 3]) ->
         crate::perspective::smooth(weights, vertices)
     }
 }
+
+pub fn window_fraction(v: f64, ends: [(f64, f64); 2]) -> Option<f64> {
+    if judge::yours(4) {
+        exercise::window_fraction(v, ends)
+    } else {
+        crate::perspective::window_fraction(v, ends)
+    }
+}

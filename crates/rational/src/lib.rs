@@ -70,6 +70,8 @@
 //! 1. [`noperspective`]: the wrong way, to see the bend yourself.
 //! 2. [`internal`]: `v/w` and `1/w` for a vertex.
 //! 3. [`smooth`]: the divide that makes it right.
+//! 4. [`window_fraction`]: where on the screen an edge shows a given value
+//!    (derive it: the floor's middle line is not halfway up the screen).
 //!
 //! ```text
 //! cargo test -p rational --features exercise
@@ -86,14 +88,14 @@ mod perspective;
 mod varyings;
 
 #[cfg(not(feature = "exercise"))]
-pub use perspective::{internal, noperspective, smooth};
+pub use perspective::{internal, noperspective, smooth, window_fraction};
 
 #[cfg(feature = "exercise")]
 mod exercise;
 #[cfg(all(feature = "exercise", doctest))]
-pub use exercise::{internal, noperspective, smooth};
+pub use exercise::{internal, noperspective, smooth, window_fraction};
 #[cfg(all(feature = "exercise", not(doctest)))]
 mod judged;
 #[cfg(all(feature = "exercise", not(doctest)))]
-pub use judged::{internal, noperspective, smooth};
+pub use judged::{internal, noperspective, smooth, window_fraction};
 pub use varyings::{Internal, Interpolation, TriangleVaryings};

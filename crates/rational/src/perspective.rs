@@ -62,3 +62,32 @@ pub fn smooth<const N: usize>(weights: [f64; 3], vertices: &[Internal<N>; 3]) ->
         (v_over_w * w) as f32
     })
 }
+
+/// Exercise 4 (slides 18-23, 28): where on the screen an edge shows the
+/// surface value `v`, the inverse of `smooth` along one edge. With the
+/// ends' values and clip `w`, `ends = [(v_a, w_a), (v_b, w_b)]`, the
+/// surface value at window fraction `s` from `a` to `b` is
+/// `v(s) = ((1 - s) v_a/w_a + s v_b/w_b) / ((1 - s)/w_a + s/w_b)`. Setting
+/// `v(s) = v` and collecting terms,
+/// `s = d_a / (d_a - d_b)` with `d_k = (v_k - v) / w_k`: the same form as
+/// a clip crossing, each end's distance to `v` divided by its `w`.
+/// `None` unless both `w > 0`, the inputs are finite, `v_a != v_b`, and
+/// `v` lies between them (inclusive).
+///
+/// ```
+/// // The middle line v = 1/2 of an edge from a near end (w = 1) to a far
+/// // one (w = 3) is three quarters of the way up the screen: the far half
+/// // of the edge fills only the last quarter.
+/// let s = rational::window_fraction(0.5, [(0.0, 1.0), (1.0, 3.0)]).unwrap();
+/// assert!((s - 0.75).abs() < 1e-15);
+/// ```
+pub fn window_fraction(v: f64, ends: [(f64, f64); 2]) -> Option<f64> {
+    let [(va, wa), (vb, wb)] = ends;
+    let finite = [v, va, wa, vb, wb].iter().all(|x| x.is_finite());
+    let between = (va.min(vb)..=va.max(vb)).contains(&v);
+    if !(finite && wa > 0.0 && wb > 0.0 && va != vb && between) {
+        return None;
+    }
+    let (da, db) = ((va - v) / wa, (vb - v) / wb);
+    Some(da / (da - db))
+}

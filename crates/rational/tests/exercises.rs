@@ -4,7 +4,7 @@
 //! `cargo test -p rational --features exercise` judges the student file;
 //! without the feature the same tests judge the reference solution.
 
-use judge::{Check, Exercise, Mistake, exercise, first_wrong, wrong};
+use judge::{Check, Exercise, Mistake, exercise, wrong};
 use proptest::prelude::*;
 use rational::Internal;
 
@@ -25,6 +25,13 @@ const SMOOTH: Exercise = Exercise {
     number: 3,
     function: "smooth",
     slides: "28-29",
+};
+
+const WINDOW_FRACTION: Exercise = Exercise {
+    krate: "rational",
+    number: 4,
+    function: "window_fraction",
+    slides: "18-23, 28",
 };
 
 const FLAT: Mistake = Mistake {
@@ -62,6 +69,23 @@ const BACK_TO_V: Mistake = Mistake {
 const TIMES_INV_W: Mistake = Mistake {
     name: "multiplied by the blended 1/w instead of dividing by it",
     why: "v = (v/w) / (1/w) (slide 28)",
+};
+
+const AFFINE_INVERSE: Mistake = Mistake {
+    name: "solved the noperspective blend, (v - v_a) / (v_b - v_a)",
+    why: "that is where the *wrong* picture shows v; on the surface, v is not affine in window coordinates, v/w and 1/w are (slide 22)",
+};
+const WEIGHTED_BY_W: Mistake = Mistake {
+    name: "weighted the ends by w instead of 1/w",
+    why: "the far end (large w) should count for less on the screen: it is v/w and 1/w that are blended (slide 28)",
+};
+const FROM_B: Mistake = Mistake {
+    name: "measured the fraction from b",
+    why: "s = 0 at a and 1 at b",
+};
+const OUTSIDE: Mistake = Mistake {
+    name: "answered for a value the edge never shows",
+    why: "along the edge v runs from v_a to v_b only; outside that range there is no such point: None",
 };
 
 /// Window weights: three non-negative numbers that add up to 1.
@@ -270,79 +294,203 @@ fn exercise_3_smooth() -> Result<(), judge::Verdict> {
     )
 }
 
-/// A mistake fed to its exercise's check is found, and named.
-#[track_caller]
-fn named(found: Option<judge::Wrong>, mistake: Mistake) {
-    let found = found.expect("the mistake passed the check");
-    assert_eq!(found.mistake, Some(mistake), "{found:?}");
+/// An edge's two ends `(v, w)` and a value, between them three times in
+/// four; one `w` in ten not positive.
+fn edge_case() -> impl Strategy<Value = (f64, [(f64, f64); 2])> {
+    let w = prop_oneof![9 => 0.2..20.0f64, 1 => -5.0..=0.0f64];
+    let ends = [(-1.0..2.0f64, w.clone()), (-1.0..2.0f64, w)];
+    (
+        ends,
+        0.0..1.0f64,
+        prop_oneof![3 => Just(true), 1 => Just(false)],
+    )
+        .prop_map(|(ends, t, inside)| {
+            let (va, vb) = (ends[0].0, ends[1].0);
+            let v = if inside {
+                va + t * (vb - va)
+            } else {
+                va.max(vb) + 0.01 + t
+            };
+            (v, ends)
+        })
+}
+
+/// The surface value at window fraction `s` along the edge (slide 28).
+fn smooth_along(s: f64, [(va, wa), (vb, wb)]: [(f64, f64); 2]) -> f64 {
+    ((1.0 - s) * va / wa + s * vb / wb) / ((1.0 - s) / wa + s / wb)
+}
+
+fn check_window_fraction(
+    f: impl Fn(f64, [(f64, f64); 2]) -> Option<f64>,
+) -> impl Fn((f64, [(f64, f64); 2])) -> Check {
+    move |(v, ends)| {
+        let [(va, wa), (vb, wb)] = ends;
+        if (va - vb).abs() < 1e-3 {
+            return Err(judge::Fault::Skip); // an edge that barely changes
+        }
+        let exists = wa > 0.0 && wb > 0.0 && (va.min(vb)..=va.max(vb)).contains(&v);
+        let got = f(v, ends);
+        let input = vec![
+            format!("the value v = {v}"),
+            format!("end a: v_a = {va}, w_a = {wa}"),
+            format!("end b: v_b = {vb}, w_b = {wb}"),
+        ];
+        let Some(s) = got else {
+            return if exists {
+                wrong(input, "a fraction in [0, 1]", "None", &[])
+            } else {
+                Ok(())
+            };
+        };
+        if !exists {
+            return wrong(input, "None", s, &[(OUTSIDE, true)]);
+        }
+        let shows = smooth_along(s, ends);
+        if (0.0..=1.0).contains(&s) && (shows - v).abs() <= 1e-9 {
+            return Ok(());
+        }
+        let is = |x: f64| (s - x).abs() <= 1e-9;
+        let (da, db) = ((va - v) / wa, (vb - v) / wb);
+        let (ea, eb) = ((va - v) * wa, (vb - v) * wb);
+        wrong(
+            input,
+            format!("s with v(s) = {v}: {}", da / (da - db)),
+            format!("{s}, where the surface shows {shows}"),
+            &[
+                (AFFINE_INVERSE, is((v - va) / (vb - va))),
+                (WEIGHTED_BY_W, is(ea / (ea - eb))),
+                (FROM_B, is(1.0 - da / (da - db))),
+            ],
+        )
+    }
 }
 
 #[test]
-fn the_judge_names_the_mistakes_of_exercise_1() {
-    let cases = || (weights(), values());
-    named(
-        first_wrong(cases(), check_noperspective(|_, v| v[0].map(|x| x as f32))),
-        FLAT,
-    );
-    named(
-        first_wrong(
-            cases(),
-            check_noperspective(|_, v| {
-                std::array::from_fn(|j| ((v[0][j] + v[1][j] + v[2][j]) / 3.0) as f32)
-            }),
-        ),
-        AVERAGED,
-    );
-    named(
-        first_wrong(
-            cases(),
-            check_noperspective(|l, v| {
-                std::array::from_fn(|j| blend(l, |k| v[(k + 1) % 3][j]) as f32)
-            }),
-        ),
-        ROTATED,
-    );
+fn exercise_4_window_fraction() -> Result<(), judge::Verdict> {
+    exercise(
+        &WINDOW_FRACTION,
+        edge_case(),
+        check_window_fraction(rational::window_fraction),
+    )
 }
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_2() {
-    let cases = || (prop::array::uniform2(-10.0..10.0f64), w_values());
-    let unguarded = |v: [f64; 2], w: f64| {
-        Some(Internal {
-            v_over_w: v.map(|x| x / w),
-            inv_w: 1.0 / w,
-        })
-    };
-    named(first_wrong(cases(), check_internal(unguarded)), BEHIND);
-    let times = |v: [f64; 2], w: f64| {
-        (w > 0.0 && w.is_finite()).then(|| Internal {
-            v_over_w: v.map(|x| x * w),
-            inv_w: 1.0 / w,
-        })
-    };
-    named(first_wrong(cases(), check_internal(times)), TIMES_W);
-    let kept_w = |v: [f64; 2], w: f64| {
-        (w > 0.0 && w.is_finite()).then(|| Internal {
-            v_over_w: v.map(|x| x / w),
-            inv_w: w,
-        })
-    };
-    named(first_wrong(cases(), check_internal(kept_w)), W_NOT_INV);
-}
+/// The judge's own tests, run without the feature: each classic mistake,
+/// planted in a solution, is caught and named (a mutation test of the
+/// diagnosis). In exercise mode the output is the student's alone.
+#[cfg(not(feature = "exercise"))]
+mod mistakes {
+    use super::*;
+    use judge::first_wrong;
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_3() {
-    let cases = || (weights(), vertices());
-    let no_divide = |l: [f64; 3], i: &[Internal<2>; 3]| {
-        std::array::from_fn(|j| blend(l, |k| i[k].v_over_w[j]) as f32)
-    };
-    named(first_wrong(cases(), check_smooth(no_divide)), NO_DIVIDE);
-    let back = |l: [f64; 3], i: &[Internal<2>; 3]| {
-        std::array::from_fn(|j| blend(l, |k| i[k].v_over_w[j] / i[k].inv_w) as f32)
-    };
-    named(first_wrong(cases(), check_smooth(back)), BACK_TO_V);
-    let times = |l: [f64; 3], i: &[Internal<2>; 3]| {
-        std::array::from_fn(|j| (blend(l, |k| i[k].v_over_w[j]) * blend(l, |k| i[k].inv_w)) as f32)
-    };
-    named(first_wrong(cases(), check_smooth(times)), TIMES_INV_W);
+    /// A mistake fed to its exercise's check is found, and named.
+    #[track_caller]
+    fn named(found: Option<judge::Wrong>, mistake: Mistake) {
+        let found = found.expect("the mistake passed the check");
+        assert_eq!(found.mistake, Some(mistake), "{found:?}");
+    }
+
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_1() {
+        let cases = || (weights(), values());
+        named(
+            first_wrong(cases(), check_noperspective(|_, v| v[0].map(|x| x as f32))),
+            FLAT,
+        );
+        named(
+            first_wrong(
+                cases(),
+                check_noperspective(|_, v| {
+                    std::array::from_fn(|j| ((v[0][j] + v[1][j] + v[2][j]) / 3.0) as f32)
+                }),
+            ),
+            AVERAGED,
+        );
+        named(
+            first_wrong(
+                cases(),
+                check_noperspective(|l, v| {
+                    std::array::from_fn(|j| blend(l, |k| v[(k + 1) % 3][j]) as f32)
+                }),
+            ),
+            ROTATED,
+        );
+    }
+
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_2() {
+        let cases = || (prop::array::uniform2(-10.0..10.0f64), w_values());
+        let unguarded = |v: [f64; 2], w: f64| {
+            Some(Internal {
+                v_over_w: v.map(|x| x / w),
+                inv_w: 1.0 / w,
+            })
+        };
+        named(first_wrong(cases(), check_internal(unguarded)), BEHIND);
+        let times = |v: [f64; 2], w: f64| {
+            (w > 0.0 && w.is_finite()).then(|| Internal {
+                v_over_w: v.map(|x| x * w),
+                inv_w: 1.0 / w,
+            })
+        };
+        named(first_wrong(cases(), check_internal(times)), TIMES_W);
+        let kept_w = |v: [f64; 2], w: f64| {
+            (w > 0.0 && w.is_finite()).then(|| Internal {
+                v_over_w: v.map(|x| x / w),
+                inv_w: w,
+            })
+        };
+        named(first_wrong(cases(), check_internal(kept_w)), W_NOT_INV);
+    }
+
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_3() {
+        let cases = || (weights(), vertices());
+        let no_divide = |l: [f64; 3], i: &[Internal<2>; 3]| {
+            std::array::from_fn(|j| blend(l, |k| i[k].v_over_w[j]) as f32)
+        };
+        named(first_wrong(cases(), check_smooth(no_divide)), NO_DIVIDE);
+        let back = |l: [f64; 3], i: &[Internal<2>; 3]| {
+            std::array::from_fn(|j| blend(l, |k| i[k].v_over_w[j] / i[k].inv_w) as f32)
+        };
+        named(first_wrong(cases(), check_smooth(back)), BACK_TO_V);
+        let times = |l: [f64; 3], i: &[Internal<2>; 3]| {
+            std::array::from_fn(|j| {
+                (blend(l, |k| i[k].v_over_w[j]) * blend(l, |k| i[k].inv_w)) as f32
+            })
+        };
+        named(first_wrong(cases(), check_smooth(times)), TIMES_INV_W);
+    }
+
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_4() {
+        let guarded = |f: fn(f64, [(f64, f64); 2]) -> f64| {
+            move |v: f64, ends: [(f64, f64); 2]| {
+                rational::window_fraction(v, ends).map(|_| f(v, ends))
+            }
+        };
+        let affine = guarded(|v, [(va, _), (vb, _)]| (v - va) / (vb - va));
+        named(
+            first_wrong(edge_case(), check_window_fraction(affine)),
+            AFFINE_INVERSE,
+        );
+        let by_w =
+            guarded(|v, [(va, wa), (vb, wb)]| (va - v) * wa / ((va - v) * wa - (vb - v) * wb));
+        named(
+            first_wrong(edge_case(), check_window_fraction(by_w)),
+            WEIGHTED_BY_W,
+        );
+        let from_b = guarded(|v, ends| 1.0 - rational::window_fraction(v, ends).unwrap_or(0.0));
+        named(
+            first_wrong(edge_case(), check_window_fraction(from_b)),
+            FROM_B,
+        );
+        let unguarded = |v: f64, [(va, wa), (vb, wb)]: [(f64, f64); 2]| {
+            let (da, db) = ((va - v) / wa, (vb - v) / wb);
+            Some(da / (da - db))
+        };
+        named(
+            first_wrong(edge_case(), check_window_fraction(unguarded)),
+            OUTSIDE,
+        );
+    }
 }

@@ -5,7 +5,7 @@
 //! file; without the feature the same tests judge the reference solution.
 
 use glam::DVec3;
-use judge::{Check, Exercise, Mistake, Verdict, exercise, first_wrong, wrong};
+use judge::{Check, Exercise, Mistake, Verdict, exercise, wrong};
 use proptest::prelude::*;
 
 const BOUNCE: Exercise = Exercise {
@@ -151,48 +151,57 @@ fn exercise_2_refract() -> Result<(), Verdict> {
     exercise(&REFRACT, refraction(), check_refract(reflection::refract))
 }
 
-#[track_caller]
-fn named(found: Option<judge::Wrong>, mistake: Mistake) {
-    let found = found.expect("the mistake passed the check");
-    assert_eq!(found.mistake, Some(mistake), "{found:?}");
-}
+/// The judge's own tests, run without the feature: each classic mistake,
+/// planted in a solution, is caught and named (a mutation test of the
+/// diagnosis). In exercise mode the output is the student's alone.
+#[cfg(not(feature = "exercise"))]
+mod mistakes {
+    use super::*;
+    use judge::first_wrong;
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_1() {
-    let cases = || (unit(), unit(), 0.5..3.0f64);
-    named(
-        first_wrong(cases(), check_bounce(|w, n| w - 2.0 * n.dot(w) * n)),
-        GLSL_REFLECT,
-    );
-    named(
-        first_wrong(cases(), check_bounce(|w, n| w.dot(n) * n - w)),
-        NO_TWO,
-    );
-    named(
-        first_wrong(cases(), check_bounce(|w, n| 2.0 * w.dot(n) * w - n)),
-        BOUNCED_N,
-    );
-}
+    #[track_caller]
+    fn named(found: Option<judge::Wrong>, mistake: Mistake) {
+        let found = found.expect("the mistake passed the check");
+        assert_eq!(found.mistake, Some(mistake), "{found:?}");
+    }
 
-#[test]
-fn the_judge_names_the_mistakes_of_exercise_2() {
-    let no_tir = |i: DVec3, n: DVec3, eta: f64| {
-        let cos = n.dot(i);
-        let k = (1.0 - eta * eta * (1.0 - cos * cos)).max(0.0);
-        Some(eta * i - (eta * cos + k.sqrt()) * n)
-    };
-    named(first_wrong(refraction(), check_refract(no_tir)), NO_TIR);
-    named(
-        first_wrong(
-            refraction(),
-            check_refract(|i, n, eta| reflection::refract(i, n, 1.0 / eta)),
-        ),
-        ETA_INVERTED,
-    );
-    let flipped = |i: DVec3, n: DVec3, eta: f64| {
-        let cos = -n.dot(i);
-        let k = 1.0 - eta * eta * (1.0 - cos * cos);
-        (k >= 0.0).then(|| eta * i - (eta * cos + k.sqrt()) * n)
-    };
-    named(first_wrong(refraction(), check_refract(flipped)), SIGN_COS);
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_1() {
+        let cases = || (unit(), unit(), 0.5..3.0f64);
+        named(
+            first_wrong(cases(), check_bounce(|w, n| w - 2.0 * n.dot(w) * n)),
+            GLSL_REFLECT,
+        );
+        named(
+            first_wrong(cases(), check_bounce(|w, n| w.dot(n) * n - w)),
+            NO_TWO,
+        );
+        named(
+            first_wrong(cases(), check_bounce(|w, n| 2.0 * w.dot(n) * w - n)),
+            BOUNCED_N,
+        );
+    }
+
+    #[test]
+    fn the_judge_names_the_mistakes_of_exercise_2() {
+        let no_tir = |i: DVec3, n: DVec3, eta: f64| {
+            let cos = n.dot(i);
+            let k = (1.0 - eta * eta * (1.0 - cos * cos)).max(0.0);
+            Some(eta * i - (eta * cos + k.sqrt()) * n)
+        };
+        named(first_wrong(refraction(), check_refract(no_tir)), NO_TIR);
+        named(
+            first_wrong(
+                refraction(),
+                check_refract(|i, n, eta| reflection::refract(i, n, 1.0 / eta)),
+            ),
+            ETA_INVERTED,
+        );
+        let flipped = |i: DVec3, n: DVec3, eta: f64| {
+            let cos = -n.dot(i);
+            let k = 1.0 - eta * eta * (1.0 - cos * cos);
+            (k >= 0.0).then(|| eta * i - (eta * cos + k.sqrt()) * n)
+        };
+        named(first_wrong(refraction(), check_refract(flipped)), SIGN_COS);
+    }
 }

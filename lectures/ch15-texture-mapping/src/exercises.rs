@@ -95,6 +95,12 @@ pub fn status(n: u32, output: &str) -> Status {
     }
 }
 
+/// The cargo that runs the tests: the one that built this binary, or
+/// `CH15_CARGO` (the runner's own tests put a stand-in there).
+fn cargo() -> std::ffi::OsString {
+    std::env::var_os("CH15_CARGO").unwrap_or_else(|| env!("CARGO").into())
+}
+
 /// The crates named in `filter` (all of them when it is empty), in
 /// lecture order; `Err` names one that has no exercises.
 pub fn chosen(filter: &[String]) -> Result<Vec<&'static str>, String> {
@@ -130,7 +136,7 @@ pub fn statuses(
             k + 1,
             crates.len()
         );
-        let output = Command::new(env!("CARGO"))
+        let output = Command::new(cargo())
             .args([
                 "test",
                 "-q",
@@ -189,8 +195,14 @@ pub fn run(root: &Path, filter: &[String], as_json: bool) -> Result<bool, String
         say!("{}", json(&all));
         return Ok(all.iter().all(|(_, _, st)| *st == Status::Passing));
     }
+    Ok(report(&crates, &all))
+}
+
+/// A student's report: the list, a word for each crate whose exercises
+/// all pass, and the next step; whether every exercise passes.
+pub fn report(crates: &[&str], all: &[(&str, Exercise, Status)]) -> bool {
     say!("{:<12} {:<3} {:<24} status", "crate", "#", "function");
-    for (name, ex, st) in &all {
+    for (name, ex, st) in all {
         let shown = match st {
             Status::DoesNotCompile => "does not compile",
             Status::NotWritten => "not written (todo!)",
@@ -199,7 +211,7 @@ pub fn run(root: &Path, filter: &[String], as_json: bool) -> Result<bool, String
         };
         say!("{name:<12} {:<3} {:<24} {shown}", ex.number, ex.function);
     }
-    for name in &crates {
+    for name in crates {
         if all
             .iter()
             .filter(|(c, _, _)| c == name)
@@ -230,12 +242,12 @@ pub fn run(root: &Path, filter: &[String], as_json: bool) -> Result<bool, String
                 "      a hint, one level more each time: cargo run -p ch15 -- hint {name} {}",
                 ex.number
             );
-            Ok(false)
+            false
         }
         None => {
             say!();
             say!("every exercise passes: well done");
-            Ok(true)
+            true
         }
     }
 }
@@ -257,7 +269,7 @@ pub fn compare(root: &Path, krate: &str) -> Result<(), String> {
         for (name, who, features) in sides {
             let out = dir.join(format!("{krate}-{panel}-{name}.png"));
             eprintln!("drawing the {panel} panel of {krate} with {who} ...");
-            let run = Command::new(env!("CARGO"))
+            let run = Command::new(cargo())
                 .args(["run", "-q", "--release", "-p", krate])
                 .args(features)
                 .args(["--", "--panel", panel, "--out"])

@@ -89,6 +89,15 @@ pub const HINTS: &[(&str, u32, &[&str])] = &[
         ],
     ),
     (
+        "rational",
+        4,
+        &[
+            "Slide 28 gives v at window fraction s along the edge: blend v/w and 1/w with weights (1 - s) and s, then divide. Set that equal to v.",
+            "Multiply out: (1 - s) v_a/w_a + s v_b/w_b = v ((1 - s)/w_a + s/w_b). Move everything to one side and group by (1 - s) and s.",
+            "With d_k = (v_k - v) / w_k the equation is (1 - s) d_a + s d_b = 0, so s = d_a / (d_a - d_b): a clip crossing again.",
+        ],
+    ),
+    (
         "clipping",
         1,
         &[

@@ -5,6 +5,7 @@
 //! cargo run --release -p ch15 -- doc-figures   # the figures the README and the docs embed
 //! cargo run -p ch15 -- exercises                # every exercise, its status, and the next one
 //! cargo run -p ch15 -- exercises rational --json  # one crate's, as JSON
+//! cargo run -p ch15 -- exercises --watch          # again each time a student file is saved
 //! cargo run -p ch15 -- hint rational 3            # a hint, one level more each time
 //! cargo run -p ch15 -- compare rational           # your picture against the reference's
 //! ```
@@ -26,6 +27,7 @@ mod history;
 mod plots;
 mod scanline;
 mod slides;
+mod watch;
 
 use clap::{Parser, Subcommand};
 use std::path::Path;
@@ -52,8 +54,11 @@ enum Command {
         /// Only these crates (all of them when none is named)
         crates: Vec<String>,
         /// An array of {"crate", "number", "function", "status"}, for grading
-        #[arg(long)]
+        #[arg(long, conflicts_with = "watch")]
         json: bool,
+        /// Judge a crate again each time its student file is saved (Ctrl-C stops)
+        #[arg(long)]
+        watch: bool,
     },
     /// A hint for one exercise, one level more each time it is asked
     Hint {
@@ -101,6 +106,9 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // `CH15_ROOT`: another workspace's student files (the runner's own tests).
+    let root =
+        std::env::var_os("CH15_ROOT").map_or_else(|| Path::new(ROOT).to_path_buf(), Into::into);
     let result = match args.command.unwrap_or(Command::Figures) {
         Command::Figures => figures::write_all(Path::new("out/ch15")),
         Command::Figure { number } => figures::write_one(Path::new("out/ch15"), &number),
@@ -109,15 +117,14 @@ fn main() -> ExitCode {
             krate,
             number,
             level,
-        } => hints::show(
-            &krate,
-            number,
-            level,
-            &Path::new(ROOT).join("out/hints-seen.txt"),
-        ),
-        Command::Compare { krate } => exercises::compare(Path::new(ROOT), &krate),
-        Command::Exercises { crates, json } => match exercises::run(Path::new(ROOT), &crates, json)
-        {
+        } => hints::show(&krate, number, level, &root.join("out/hints-seen.txt")),
+        Command::Compare { krate } => exercises::compare(&root, &krate),
+        Command::Exercises {
+            crates,
+            watch: true,
+            ..
+        } => watch::watch(&root, &crates),
+        Command::Exercises { crates, json, .. } => match exercises::run(&root, &crates, json) {
             Ok(true) => Ok(()),
             Ok(false) => return ExitCode::from(1), // like a failing test run
             Err(e) => Err(e),
