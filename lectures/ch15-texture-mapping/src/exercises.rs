@@ -195,7 +195,32 @@ pub fn run(root: &Path, filter: &[String], as_json: bool) -> Result<bool, String
         say!("{}", json(&all));
         return Ok(all.iter().all(|(_, _, st)| *st == Status::Passing));
     }
-    Ok(report(&crates, &all))
+    let done = report(&crates, &all);
+    reward(root, &crates, &all);
+    Ok(done)
+}
+
+/// The crates of `crates` whose exercises all pass.
+pub fn passing<'a>(crates: &[&'a str], all: &[(&str, Exercise, Status)]) -> Vec<&'a str> {
+    crates
+        .iter()
+        .copied()
+        .filter(|c| {
+            all.iter()
+                .filter(|(k, _, _)| k == c)
+                .all(|(_, _, st)| *st == Status::Passing)
+        })
+        .collect()
+}
+
+/// [`compare`] for each crate of `crates` whose exercises all pass; a
+/// picture that cannot be drawn is said in one line, not an error.
+pub fn reward(root: &Path, crates: &[&str], all: &[(&str, Exercise, Status)]) {
+    for c in passing(crates, all) {
+        if let Err(e) = compare(root, c) {
+            say!("{e}");
+        }
+    }
 }
 
 /// A student's report: the list, a word for each crate whose exercises
@@ -211,19 +236,11 @@ pub fn report(crates: &[&str], all: &[(&str, Exercise, Status)]) -> bool {
         };
         say!("{name:<12} {:<3} {:<24} {shown}", ex.number, ex.function);
     }
-    for name in crates {
-        if all
-            .iter()
-            .filter(|(c, _, _)| c == name)
-            .all(|(_, _, st)| *st == Status::Passing)
-        {
-            say!();
-            say!("{name}: every exercise passes. Your own picture, drawn with your code:");
-            say!("      cargo run -p {name} --features exercise");
-            say!(
-                "      cargo run -p ch15 -- compare {name}   # pixels that differ from the reference's"
-            );
-        }
+    for name in passing(crates, all) {
+        say!();
+        say!("{name}: every exercise passes. Your own picture, drawn with your code:");
+        say!("      cargo run -p {name} --features exercise");
+        say!("      and beside the reference's (below): cargo run -p ch15 -- compare {name}");
     }
     match all.iter().find(|(_, _, st)| *st != Status::Passing) {
         Some((name, ex, _)) => {
@@ -254,7 +271,9 @@ pub fn report(crates: &[&str], all: &[(&str, Exercise, Status)]) -> bool {
 
 /// The reward: `krate`'s two raw panels drawn with the student's code
 /// (`--features exercise`) and with the reference, under `out/compare/`,
-/// and the number of pixels that differ (0 for a correct solution).
+/// and the number of pixels that differ (0 for a correct solution). The
+/// binaries are the ones the tests built (the dev profile): no build of
+/// their own.
 pub fn compare(root: &Path, krate: &str) -> Result<(), String> {
     chosen(&[krate.to_string()])?;
     let dir = root.join("out/compare");
@@ -270,7 +289,7 @@ pub fn compare(root: &Path, krate: &str) -> Result<(), String> {
             let out = dir.join(format!("{krate}-{panel}-{name}.png"));
             eprintln!("drawing the {panel} panel of {krate} with {who} ...");
             let run = Command::new(cargo())
-                .args(["run", "-q", "--release", "-p", krate])
+                .args(["run", "-q", "-p", krate])
                 .args(features)
                 .args(["--", "--panel", panel, "--out"])
                 .arg(&out)
@@ -301,9 +320,7 @@ pub fn compare(root: &Path, krate: &str) -> Result<(), String> {
                 .count()
         };
         say!(
-            "{krate} {panel:<8} {n} pixels differ ({} and {})",
-            pictures[0].0.display(),
-            pictures[1].0.display()
+            "{krate} {panel:<8} {n} pixels differ (out/compare/{krate}-{panel}-yours.png, -reference.png)"
         );
         differing += n;
     }

@@ -8,7 +8,7 @@
 //! (a network file system, a container), Enter judges every crate again.
 //! Ctrl-C stops it.
 
-use crate::exercises::{Exercise, Status, chosen, report, statuses};
+use crate::exercises::{chosen, passing, report, reward, statuses};
 use notify_debouncer_mini::notify::RecursiveMode;
 use notify_debouncer_mini::{DebounceEventResult, new_debouncer};
 use std::path::Path;
@@ -86,7 +86,9 @@ pub fn watch(root: &Path, filter: &[String]) -> Result<(), String> {
     let mut judged: Vec<(&'static str, Option<String>)> =
         crates.iter().map(|&c| (c, text(c))).collect();
     let mut all = statuses(root, &crates)?;
-    show(&crates, &all);
+    report(&crates, &all);
+    say!();
+    say!("{}", watching(&crates));
     loop {
         let mut again: Vec<&'static str> = Vec::new();
         let mut everything = false;
@@ -126,20 +128,26 @@ pub fn watch(root: &Path, filter: &[String]) -> Result<(), String> {
             say!("stopped watching");
             return Ok(());
         }
+        let before = passing(&crates, &all);
         all.retain(|(c, _, _)| !again.contains(c));
         all.extend(fresh);
         all.sort_by_key(|(c, ex, _)| (crates.iter().position(|k| k == c), ex.number));
-        show(&crates, &all);
+        report(&crates, &all);
+        let newly: Vec<&str> = passing(&again, &all)
+            .into_iter()
+            .filter(|c| !before.contains(c))
+            .collect();
+        reward(root, &newly, &all);
+        say!();
+        say!("{}", watching(&crates));
     }
 }
 
-fn show(crates: &[&str], all: &[(&'static str, Exercise, Status)]) {
-    report(crates, all);
-    say!();
-    say!(
+fn watching(crates: &[&str]) -> String {
+    format!(
         "watching crates/{{{}}}/src/exercise.rs: save to judge again, Enter for all, Ctrl-C to stop",
         crates.join(",")
-    );
+    )
 }
 
 #[cfg(test)]

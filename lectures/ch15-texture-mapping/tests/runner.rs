@@ -17,7 +17,20 @@ const BIN: &str = env!("CARGO_BIN_EXE_ch15");
 /// A cargo that "tests" `crates/NAME/src/exercise.rs`: every exercise
 /// passes once the file contains `WRITTEN`, else each is "not written"
 /// as the judge says it. Each run adds the crate's name to `runs.log`.
+/// `run` (a binary drawing a panel) copies `same.png` to its `--out`, or
+/// `different.png` for the student's code when `DIFFERENT` exists.
 const FAKE_CARGO: &str = r#"#!/bin/sh
+if [ "$1" = run ]; then
+  picture=same.png
+  prev=""
+  for a in "$@"; do
+    [ "$prev" = --out ] && out=$a
+    [ "$a" = --features ] && [ -e DIFFERENT ] && picture=different.png
+    prev=$a
+  done
+  cp "$picture" "$out"
+  exit 0
+fi
 name=$4
 file=crates/$name/src/exercise.rs
 echo "$name" >> runs.log
@@ -45,6 +58,14 @@ fn workspace(name: &str, crates: &[&str]) -> PathBuf {
         )
         .unwrap();
     }
+    let picture = |changed: u32| {
+        image::RgbImage::from_fn(4, 3, |i, j| {
+            let c = if i + 4 * j < changed { 0 } else { 200 };
+            image::Rgb([c, 90, 140])
+        })
+    };
+    picture(0).save(root.join("same.png")).unwrap();
+    picture(5).save(root.join("different.png")).unwrap();
     let cargo = root.join("fake-cargo");
     std::fs::write(&cargo, FAKE_CARGO).unwrap();
     std::fs::set_permissions(&cargo, std::fs::Permissions::from_mode(0o755)).unwrap();
@@ -160,6 +181,16 @@ fn watch_judges_a_saved_file_again_and_stops_on_ctrl_c() {
         "{seen:?}"
     );
     assert_eq!(runs(&root), 2);
+    // Every exercise of the crate passes: its pictures against the reference's.
+    assert!(
+        seen.iter()
+            .any(|l| l.contains("cubemap affine") && l.contains("0 pixels differ")),
+        "{seen:?}"
+    );
+    assert!(
+        seen.iter()
+            .any(|l| l.contains("your cubemap draws the reference's pictures exactly"))
+    );
 
     // Enter judges again by hand (where file events do not arrive).
     writeln!(child.stdin.as_mut().unwrap()).unwrap();
@@ -175,5 +206,20 @@ fn watch_judges_a_saved_file_again_and_stops_on_ctrl_c() {
     assert!(kill.success());
     until(&lines, "stopped watching", &mut seen);
     assert!(child.wait().unwrap().success());
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+#[test]
+fn compare_counts_the_pixels_that_differ_from_the_reference() {
+    let root = workspace("compare", &["cubemap"]);
+    std::fs::write(root.join("DIFFERENT"), "").unwrap();
+    let out = ch15(&root).args(["compare", "cubemap"]).output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("cubemap affine   5 pixels differ"), "{text}");
+    assert!(text.contains("cubemap correct  5 pixels differ"), "{text}");
+    assert!(!text.contains("exactly"), "{text}");
+    let out = ch15(&root).args(["compare", "canvas"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&root);
 }
