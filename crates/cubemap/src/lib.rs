@@ -14,7 +14,21 @@
 //! picks the face ([`face`]); dividing the other two by it projects `r`
 //! onto that face at distance 1, where OpenGL's table turns them into
 //! `(s, t)` in `[0, 1]²` ([`face_coordinates`]), and `(s, t)` picks a texel
-//! as for any 2D texture, with row 0 at the top of the face's file. The
+//! as for any 2D texture, with row 0 at the top of the face's file.
+//! OpenGL's table (the GL specification's cube-map face selection, and
+//! `SCENES.md`):
+//!
+//! | major axis | face | `sc` | `tc` | `ma` |
+//! | --- | --- | --- | --- | --- |
+//! | `+x` | `px` | `-r_z` | `-r_y` | `r_x` |
+//! | `-x` | `nx` | `+r_z` | `-r_y` | `r_x` |
+//! | `+y` | `py` | `+r_x` | `+r_z` | `r_y` |
+//! | `-y` | `ny` | `+r_x` | `-r_z` | `r_y` |
+//! | `+z` | `pz` | `+r_x` | `-r_y` | `r_z` |
+//! | `-z` | `nz` | `-r_x` | `-r_y` | `r_z` |
+//!
+//! with `s = (sc / |ma| + 1) / 2` and `t = (tc / |ma| + 1) / 2`; where two
+//! magnitudes tie, `z` wins, then `y`. The
 //! lookup is the same for `r` and `k r` (`k > 0`): only the direction
 //! matters. [`direction`] goes back from a face point to its direction;
 //! bilinear filtering that crosses an edge fetches its missing texels from

@@ -66,7 +66,8 @@ proptest! {
         prop_assert_eq!(major(back), f);
     }
 
-    /// Scaling a direction changes nothing.
+    /// Scaling a direction by `k > 0` changes nothing (a negative `k`
+    /// turns it to the opposite face).
     #[test]
     fn scaling_changes_nothing(r in nonzero(), k in 1e-3..1e3f64) {
         let f = major(r);

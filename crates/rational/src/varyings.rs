@@ -25,7 +25,8 @@ pub enum Interpolation {
 
 /// A triangle's `N` varyings at its three vertices, with the internal
 /// variables `v/w`, `1/w` made once per triangle (slide 25), so that each
-/// pixel costs only the blend and, for `smooth`, one divide per varying.
+/// pixel costs only the blend and, for `smooth`, one divide (however
+/// many varyings).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TriangleVaryings<const N: usize> {
     varyings: [[f64; N]; 3],

@@ -23,7 +23,8 @@ pub fn bounce(w: DVec3, n: DVec3) -> DVec3 {
 /// normal `n` on its side, and the ratio of refractive indices
 /// `eta = η₁ / η₂`:
 /// `k = 1 - η² (1 - (n · i)²)`; `None` when `k < 0` (total internal
-/// reflection), else `η i - (η (n · i) + √k) n`.
+/// reflection; GLSL returns the zero vector there), else
+/// `η i - (η (n · i) + √k) n`.
 ///
 /// ```
 /// use glam::DVec3;

@@ -15,9 +15,21 @@
 //! out), and `B(B(w)) = w`. GLSL's built-in `reflect(I, N) = I - 2 (N · I) N`
 //! takes the *incident* direction instead, `I = -w`: `B(w) = reflect(-w, n)`
 //! ([`reflect`]). Glass bends the ray instead, by Snell's law
-//! `sin θ_t = η sin θ_i`; GLSL's `refract(I, N, η)` ([`refract`]) returns
-//! nothing (here `None`) when `η sin θ_i > 1`, total internal reflection.
+//! `sin θ_t = η sin θ_i`; where `η sin θ_i > 1` no refracted ray exists
+//! (total internal reflection): GLSL's `refract(I, N, η)` then returns the
+//! zero vector, and [`refract`] returns `None`.
 //! [`schlick`] is the usual estimate of how much a glass surface reflects.
+//!
+//! ## Light probes (slides 34-36)
+//!
+//! What a mirror shows can be photographed: a mirrored ball seen from far
+//! away shows the whole sphere of directions on one disk ([`probe`]). The
+//! ball's point with normal `n = (u, v, √(1 - u² - v²))` shows the
+//! direction `B((0, 0, 1))`, so the direction `d` is seen at
+//! `(d_x, d_y) / √(2 (1 + d_z))`. Slide 35 asks how to remove the camera,
+//! which every probe shows at its centre: photograph a second probe from
+//! 90° away and take the directions near each camera (and near each rim)
+//! from the other probe ([`probe::combine`]).
 //!
 //! ## Environment maps (slides 37-43)
 //!
@@ -27,18 +39,53 @@
 //! cube map is indexed in world coordinates, so the direction is turned
 //! back by the view's rotation first (slide 42, [`demo::world_from_eye`]).
 //!
+//! ### Slide 41's shader, corrected
+//!
+//! The fragment shader on slide 41 does not compile as printed, and one of
+//! its lines misleads even where it does:
+//!
+//! 1. `uniform sampler2D uTexUnit0;` is then read with `textureCube`,
+//!    which takes a `samplerCube`: a cube map is six textures looked up
+//!    with a direction, not one looked up with `(s, t)`.
+//! 2. `in vec3 nNormal;` is declared, but `main` reads `vNormal`, which
+//!    nothing declares.
+//! 3. `vec3 reflect(vec3 w, vec3 n)` computes the bounce
+//!    `B(w) = 2 (w · n) n - w`, with `w` pointing *away* from the surface,
+//!    under the name of a built-in that means the opposite. Desktop GLSL
+//!    lets a shader replace a built-in (GLSL ES does not), so it runs, but
+//!    the built-in `reflect(I, N) = I - 2 (N · I) N` takes the *incident*
+//!    direction: given the slide's `w` it returns `-B(w)`, the mirror
+//!    direction turned around, and `B(w) = reflect(-w, n)`. A reader who
+//!    knows the built-in reads the line backwards. Name it for what it
+//!    computes.
+//!
+//! With the three mended (and the cube map indexed in world coordinates,
+//! slide 42), the shader [`demo::shade`] runs is
+//!
+//! ```glsl
+//! #version 130
+//! uniform samplerCube uEnvironment;
+//! uniform mat3 uWorldFromEye;          // the view's rotation, inverted (slide 42)
+//! in vec3 vNormal;                      // eye space
+//! in vec4 vPosition;                    // eye space
+//! out vec4 fragColor;
+//!
+//! vec3 bounce(vec3 w, vec3 n) {         // B(w) = 2 (w . n) n - w
+//!     return 2.0 * dot(w, n) * n - w;
+//! }
+//!
+//! void main() {
+//!     vec3 n = normalize(vNormal);
+//!     vec3 w = normalize(-vPosition.xyz);  // towards the eye
+//!     vec3 r = uWorldFromEye * bounce(w, n);
+//!     fragColor = vec4(texture(uEnvironment, r).rgb, 1.0);
+//! }
+//! ```
+//!
+//! (`texture` is `textureCube`'s name since GLSL 1.30; the built-in would
+//! give the same `r` as `reflect(-w, n)`.)
+//!
 #![doc = include_str!("../doc/figure.md")]
-//!
-//! ## Light probes (slides 34-36)
-//!
-//! Such an environment can be photographed: a mirrored ball seen from far
-//! away shows the whole sphere of directions on one disk ([`probe`]). The
-//! ball's point with normal `n = (u, v, √(1 - u² - v²))` shows the
-//! direction `B((0, 0, 1))`, so the direction `d` is seen at
-//! `(d_x, d_y) / √(2 (1 + d_z))`. Slide 35 asks how to remove the camera,
-//! which every probe shows at its centre: photograph a second probe from
-//! 90° away and take the directions near each camera (and near each rim)
-//! from the other probe ([`probe::combine`]).
 //!
 //! ## The figure
 //!

@@ -79,7 +79,7 @@ pub const FIGURES: &[Figure] = &[
     Figure {
         name: "slides-24-30-error-of-the-affine-mode.png",
         command: None,
-        caption: "How wrong the affine mode is, pixel by pixel: zero along the top and bottom edges, where the vertices sit, and largest midway up the quad.",
+        caption: "How wrong the affine mode is, pixel by pixel: the error uv_affine - uv_correct in u, in v and its length |uv_affine - uv_correct|, one scale, a contour every tenth. Zero at the vertices, largest inside, and creased along the diagonal, where the two triangles' affine interpolants meet: the bend of the checkerboard.",
         draw: scanline::error_heat_map,
     },
     Figure {
@@ -96,7 +96,7 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         name: "slide-24-beyond-the-slides-filtering-at-grazing-angles.png",
-        caption: "Far down the floor one pixel covers many texels. Nearest and bilinear sampling read one or four of them and alias into moire; a mipmap, with the level chosen from the screen-space derivatives of (u, v), averages them (trilinear filtering, the next lecture's subject).",
+        caption: "Far down the floor one pixel covers many texels. Nearest and bilinear sampling read one or four of them and alias into moire; a mipmap, with the level chosen from the screen-space derivatives of (u, v), averages them (trilinear filtering: resampling, Gortler's chapter 18).",
         command: None,
         draw: filtering::grazing_angles,
     },

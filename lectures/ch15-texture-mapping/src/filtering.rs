@@ -2,8 +2,8 @@
 //! pixel covers many texels; nearest and bilinear sampling pick one (or
 //! four) of them and alias. A mipmap keeps the texture at every halved
 //! size, and trilinear filtering reads the level whose texels are about a
-//! pixel big, chosen from the screen-space derivatives of `(u, v)` (the
-//! next lecture's subject).
+//! pixel big, chosen from the screen-space derivatives of `(u, v)`
+//! (resampling, Gortler's chapter 18).
 
 use canvas::{BACKGROUND, Mipmap, Picture, Raster, figure, lod};
 use glam::Vec2;

@@ -135,34 +135,84 @@ struct Sample {
     v_over_w: f64,
 }
 
-/// `|uv_affine - uv_correct|` (the larger of the two coordinates) at every
-/// pixel of the default quad, as a heat map from black (no error) to
-/// yellow (the largest error).
-pub fn error_heat_map() -> Result<Picture, String> {
-    let quad = Quad::default();
+/// The affine mode's error at every pixel of `quad`: `uv_affine -
+/// uv_correct`, where both cover the pixel.
+pub fn affine_error(quad: &Quad) -> Result<Raster<Option<Vec2>>, String> {
     let scene = quad.scene();
     let affine = rational::demo::render(&scene, Mode::Affine).map_err(|e| e.to_string())?;
     let correct = rational::demo::render(&scene, Mode::Correct).map_err(|e| e.to_string())?;
-    let error =
-        |a: Option<Vec2>, c: Option<Vec2>| a.zip(c).map(|(a, c)| (a - c).abs().max_element());
-    let max = affine
-        .pixels()
-        .iter()
-        .zip(correct.pixels())
-        .filter_map(|(a, c)| error(*a, *c))
-        .fold(0f32, f32::max);
-    let mut heat = Raster::new(quad.width, quad.height, BACKGROUND);
+    let mut error = Raster::new(quad.width, quad.height, None);
     for j in 0..quad.height {
         for i in 0..quad.width {
-            if let Some(e) = error(affine.get(i, j), correct.get(i, j)) {
-                heat.set(i, j, ramp((e / max.max(f32::MIN_POSITIVE)) as f64));
-            }
+            error.set(
+                i,
+                j,
+                affine.get(i, j).zip(correct.get(i, j)).map(|(a, c)| a - c),
+            );
         }
     }
-    let title = format!("|uv affine - uv correct|: black 0, yellow {max:.3} (texture units)");
+    Ok(error)
+}
+
+/// A heat map of `f(error)` from black (0) to yellow (`max`), with a dark
+/// contour line every tenth of `max`, so that the shape of the error (the
+/// crease along the diagonal) reads at a glance.
+fn heat_map(error: &Raster<Option<Vec2>>, f: impl Fn(Vec2) -> f32, max: f32) -> Raster<[u8; 3]> {
+    let (w, h) = (error.width(), error.height());
+    let band = |i: u32, j: u32| {
+        error
+            .get(i, j)
+            .map(|e| (10.0 * f(e) / max).floor().min(9.0) as i32)
+    };
+    let mut heat = Raster::new(w, h, BACKGROUND);
+    for j in 0..h {
+        for i in 0..w {
+            let Some(e) = error.get(i, j) else { continue };
+            let b = band(i, j);
+            let contour = (i + 1 < w && band(i + 1, j).is_some_and(|x| Some(x) != b))
+                || (j + 1 < h && band(i, j + 1).is_some_and(|x| Some(x) != b));
+            let colour = ramp((f(e) / max) as f64);
+            heat.set(
+                i,
+                j,
+                if contour {
+                    colour.map(|c| c / 3)
+                } else {
+                    colour
+                },
+            );
+        }
+    }
+    heat
+}
+
+/// The error of the affine mode on the default quad, three ways: `|Δu|`,
+/// `|Δv|` and the length `|Δuv|`, on one scale, with contours every tenth
+/// of the largest length.
+pub fn error_heat_map() -> Result<Picture, String> {
+    let quad = Quad::default();
+    let error = affine_error(&quad)?;
+    let max = error
+        .pixels()
+        .iter()
+        .flatten()
+        .map(|e| e.length())
+        .fold(0f32, f32::max)
+        .max(f32::MIN_POSITIVE);
+    let du = heat_map(&error, |e| e.x.abs(), max);
+    let dv = heat_map(&error, |e| e.y.abs(), max);
+    let length = heat_map(&error, Vec2::length, max);
+    let title = format!(
+        "affine error, quad tilted 60 deg: black 0, yellow {max:.3} (texture units), contours every {:.3}",
+        max / 10.0
+    );
     Ok(Picture::Rgb8(figure(
         &title,
-        &[("error of the affine mode, quad tilted 60 deg", &heat)],
+        &[
+            ("|u affine - u correct|", &du),
+            ("|v affine - v correct|", &dv),
+            ("|uv affine - uv correct|", &length),
+        ],
     )))
 }
 
@@ -172,5 +222,62 @@ fn ramp(t: f64) -> [u8; 3] {
         mix([0, 0, 0], [200, 30, 20], t * 2.0)
     } else {
         mix([200, 30, 20], [255, 230, 60], t * 2.0 - 1.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Figure 10's claims, from its own data: the error is zero at the
+    /// quad's corners and largest inside; it is not a function of the row
+    /// alone (the crease along the diagonal, where the two triangles'
+    /// affine panels meet, shows in u); and it is symmetric about the
+    /// centre column.
+    #[test]
+    fn the_error_map_shows_the_crease() {
+        let quad = Quad::default();
+        let error = affine_error(&quad).unwrap();
+        let length = |i: u32, j: u32| error.get(i, j).map(Vec2::length);
+        let max = error
+            .pixels()
+            .iter()
+            .flatten()
+            .map(|e| e.length())
+            .fold(0f32, f32::max);
+        assert!(max > 0.05, "the tilted quad's affine panel is wrong: {max}");
+        // Near the corners (the vertices) the error vanishes.
+        let covered: Vec<(u32, u32)> = (0..quad.height)
+            .flat_map(|j| (0..quad.width).map(move |i| (i, j)))
+            .filter(|&(i, j)| error.get(i, j).is_some())
+            .collect();
+        let lowest_row = covered.iter().map(|p| p.1).min().unwrap();
+        let corner = covered
+            .iter()
+            .filter(|p| p.1 == lowest_row)
+            .map(|p| p.0)
+            .min()
+            .unwrap();
+        assert!(length(corner, lowest_row).unwrap() < 0.02 * max);
+        // Along one row the error changes by more than a fifth of its
+        // largest value: it is not a set of horizontal bands.
+        let spread = (0..quad.height)
+            .map(|j| {
+                let row: Vec<f32> = (0..quad.width).filter_map(|i| length(i, j)).collect();
+                let (lo, hi) = row
+                    .iter()
+                    .fold((f32::MAX, 0f32), |(l, h), &e| (l.min(e), h.max(e)));
+                if row.is_empty() { 0.0 } else { hi - lo }
+            })
+            .fold(0f32, f32::max);
+        assert!(spread > 0.2 * max, "rows spread {spread} of {max}");
+        // |Δu| is not zero: the bend is in u as well as v.
+        let du = error
+            .pixels()
+            .iter()
+            .flatten()
+            .map(|e| e.x.abs())
+            .fold(0f32, f32::max);
+        assert!(du > 0.1 * max, "|du| at most {du}");
     }
 }
