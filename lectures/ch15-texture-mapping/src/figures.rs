@@ -24,7 +24,7 @@ pub struct Figure {
 pub const FIGURES: &[Figure] = &[
     Figure {
         name: "slides-04-06-a-texture-glued-to-a-quad.png",
-        caption: "Texture coordinates at the vertices glue the image to the triangles; the fetched texel can go straight to the frame buffer, or be the diffuse colour that lighting then shades.",
+        caption: "Texture coordinates at the vertices glue the image to the triangles; the fetched texel can go straight to the frame buffer, or be the diffuse colour that lighting then shades: the same checks, brighter under a point light just left of and below the quad's centre.",
         command: None,
         draw: slides::texture_as_colour,
     },
@@ -36,9 +36,9 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         name: "slides-07-09-the-varyings-as-colour.png",
-        command: Some("cargo run -p affine -- --shade uv"),
-        caption: "The same two panels coloured by (u, v) itself: red grows with u, green with v.",
-        draw: || compare("affine", affine::demo::comparison, &["--shade", "uv"]),
+        command: None,
+        caption: "The same two panels coloured by (u, v) itself, red growing with u and green with v, with white lines where u or v crosses a multiple of 1/8: straight in the correct panel, bent at the diagonal in the wrong one (cargo run -p affine -- --shade uv draws the colours alone).",
+        draw: slides::varyings_as_colour,
     },
     Figure {
         name: "slides-11-13-an-affine-function.png",

@@ -7,33 +7,103 @@ use canvas::tiny_skia::{Color, Pixmap};
 use canvas::{BACKGROUND, Picture, Raster, draw_text, figure, from_pixmap};
 use glam::{DVec2, DVec3};
 use scenes::Quad;
-use scenes::cli::Convention;
 use scenes::comparison::Mode;
 
-/// Slides 4-6: the texture fetched straight into the frame buffer, and the
-/// same texture as the diffuse colour of a lit surface.
-pub fn texture_as_colour() -> Result<Picture, String> {
+/// The point light of figure 01, in eye space: 0.9 above the quad, over
+/// a point left of and below its centre, so that the shading visibly
+/// changes across it.
+fn point_light(quad: &Quad) -> DVec3 {
+    let m = quad.model().as_dmat4();
+    let normal = m.transform_vector3(DVec3::Z);
+    m.transform_point3(DVec3::new(-0.3, -0.3, 0.0)) + 0.9 * normal
+}
+
+/// How much of the diffuse colour the point light leaves at texture
+/// coordinates `uv` of the quad (a flat one: its own normal): Lambert's
+/// `max(0, n · l)` with the light's falloff `1.2 / (1 + d² / 2)`, over a
+/// little ambient light (at most 1).
+pub fn light_at(quad: &Quad, uv: glam::Vec2) -> f64 {
+    let m = quad.model().as_dmat4();
+    let p = m.transform_point3(DVec3::new(
+        2.0 * uv.x as f64 - 1.0,
+        2.0 * uv.y as f64 - 1.0,
+        0.0,
+    ));
+    let n = m.transform_vector3(DVec3::Z);
+    let to_light = point_light(quad) - p;
+    let d2 = to_light.length_squared();
+    (0.15 + 0.85 * n.dot(to_light.normalize()).max(0.0) * 1.2 / (1.0 + d2 / 2.0)).min(1.0)
+}
+
+/// The two panels of figure 01: the texel at each pixel, and the texel
+/// as diffuse colour lit by [`light_at`].
+pub fn glued_panels() -> Result<[Raster<[u8; 3]>; 2], String> {
     let quad = Quad::default();
-    let flat = Raster::new(1, 1, [128u8, 128, 255]); // no relief: the quad's own normal
-    let panel = normals::demo::render(
-        &quad,
-        &flat,
-        Convention::Gl,
-        normals::demo::Decoding::Right,
-        Mode::Correct,
-    )
-    .map_err(|e| e.to_string())?;
-    let fetched = panel.map(|p| p.map_or(BACKGROUND, |(_, uv)| canvas::checker(uv, quad.checks)));
-    let lit = panel.map(|p| {
-        p.map_or(BACKGROUND, |(n, uv)| {
-            normals::demo::lit_colour(n, uv, quad.checks)
+    let uv = affine::demo::render(&quad.scene(), Mode::Correct).map_err(|e| e.to_string())?;
+    let fetched = uv.map(|t| t.map_or(BACKGROUND, |t| canvas::checker(t, quad.checks)));
+    let lit = uv.map(|t| {
+        t.map_or(BACKGROUND, |t| {
+            let k = light_at(&quad, t);
+            canvas::checker(t, quad.checks).map(|c| (c as f64 * k).round() as u8)
         })
     });
+    Ok([fetched, lit])
+}
+
+/// Slides 4-6: the texture fetched straight into the frame buffer, and the
+/// same texels as the diffuse colour of a surface lit by a point light.
+pub fn texture_as_colour() -> Result<Picture, String> {
+    let [fetched, lit] = glued_panels()?;
     Ok(Picture::Rgb8(figure(
         "slides 4-6: a texture glued to two triangles by their texture coordinates",
         &[
             ("the texel straight to the frame buffer", &fetched),
-            ("the texel as diffuse colour, then lit", &lit),
+            (
+                "the same texel as diffuse colour, lit by a point light",
+                &lit,
+            ),
+        ],
+    )))
+}
+
+/// The two panels of figure 03: `(u, v)` as red and green, with a dark
+/// line where `floor(checks u)` or `floor(checks v)` changes (the checks'
+/// edges): straight lines in the correct panel, bent at the diagonal in
+/// the affine one.
+pub fn varying_panels() -> Result<[Raster<[u8; 3]>; 2], String> {
+    let quad = Quad::default();
+    let scene = quad.scene();
+    let n = quad.checks as f32;
+    let panel = |mode: Mode| -> Result<Raster<[u8; 3]>, String> {
+        let uv = affine::demo::render(&scene, mode).map_err(|e| e.to_string())?;
+        let cell = |i: u32, j: u32| {
+            uv.get(i, j)
+                .map(|t| ((t.x * n).floor() as i32, (t.y * n).floor() as i32))
+        };
+        let mut out = Raster::new(uv.width(), uv.height(), BACKGROUND);
+        for j in 0..uv.height() {
+            for i in 0..uv.width() {
+                let Some(t) = uv.get(i, j) else { continue };
+                let here = cell(i, j);
+                let edge = (i + 1 < uv.width() && cell(i + 1, j).is_some_and(|c| Some(c) != here))
+                    || (j + 1 < uv.height() && cell(i, j + 1).is_some_and(|c| Some(c) != here));
+                let colour = [t.x, t.y, 0.0].map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
+                out.set(i, j, if edge { [255, 255, 255] } else { colour });
+            }
+        }
+        Ok(out)
+    };
+    Ok([panel(Mode::Affine)?, panel(Mode::Correct)?])
+}
+
+/// Slides 7-9: the varyings themselves as colour, with the checks' edges.
+pub fn varyings_as_colour() -> Result<Picture, String> {
+    let [affine, correct] = varying_panels()?;
+    Ok(Picture::Rgb8(figure(
+        "slides 7-9: (u, v) as (red, green), white where u or v crosses a multiple of 1/8",
+        &[
+            ("affine in window coordinates (wrong)", &affine),
+            ("affine in object coordinates (correct)", &correct),
         ],
     )))
 }
@@ -172,4 +242,59 @@ pub fn planes_in_window_space() -> Result<Picture, String> {
             ("1 / w: affine", &inv_w),
         ],
     )))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Figure 01: the lit panel is the fetched panel's own colours, each
+    /// scaled by the light there (`k` in `(0, 1]`), and the light changes
+    /// visibly across the quad.
+    #[test]
+    fn the_lit_panel_shades_the_same_texels() {
+        let [fetched, lit] = glued_panels().unwrap();
+        let (mut lo, mut hi) = (f64::MAX, 0f64);
+        for (f, l) in fetched.pixels().iter().zip(lit.pixels()) {
+            if *f == BACKGROUND {
+                assert_eq!(l, f);
+                continue;
+            }
+            let k = l[0] as f64 / f[0] as f64;
+            assert!(k > 0.0 && k <= 1.0 + 1e-9, "{f:?} lit as {l:?}");
+            assert!(
+                l.iter()
+                    .zip(f)
+                    .all(|(a, b)| (*a as f64 - *b as f64 * k).abs() <= 1.0)
+            );
+            if f[0] > 200 {
+                lo = lo.min(k);
+                hi = hi.max(k);
+            }
+        }
+        assert!(hi - lo > 0.3, "the light only ranges over {lo}..{hi}");
+    }
+
+    /// Figure 03: the line `u = 1/2` runs straight up the centre column in
+    /// the correct panel (the quad is symmetric about it) and bends in the
+    /// affine one.
+    #[test]
+    fn the_line_u_one_half_bends_only_in_the_affine_panel() {
+        let quad = Quad::default();
+        let scene = quad.scene();
+        let drift = |mode: Mode| {
+            let uv = affine::demo::render(&scene, mode).unwrap();
+            let centre = quad.width as f64 / 2.0;
+            (0..quad.height)
+                .filter_map(|j| (0..quad.width).find(|&i| uv.get(i, j).is_some_and(|t| t.x >= 0.5)))
+                .map(|i| (i as f64 - centre).abs())
+                .fold(0f64, f64::max)
+        };
+        assert!(drift(Mode::Correct) <= 1.0, "{}", drift(Mode::Correct));
+        assert!(drift(Mode::Affine) > 5.0, "{}", drift(Mode::Affine));
+        let [affine, correct] = varying_panels().unwrap();
+        let white =
+            |r: &Raster<[u8; 3]>| r.pixels().iter().filter(|p| **p == [255, 255, 255]).count();
+        assert!(white(&affine) > 1000 && white(&correct) > 1000);
+    }
 }
