@@ -51,7 +51,9 @@
 //! cuts it at the edges of the view volume. (Interpolated with the
 //! clip-space `t`, the wrong panel of a quad that crosses the sides of
 //! the window would grow bends of its own that the lecture's mistake does
-//! not make.)
+//! not make.) A triangle reaching behind the eye, as the floor's do, has
+//! no window-linear interpolant to keep; there the crate interpolates in
+//! clip space for both, and the affine panel shows the fan's bends.
 //!
 //! ## The figure
 //!
@@ -143,11 +145,17 @@ pub fn clip_triangle<const N: usize>(t: [ClipVertex<N>; 3]) -> Polygon<N> {
 /// is how it is done here. Kept vertices keep their varyings exactly.
 /// So where every vertex lies in front of the eye, clipping does not
 /// change a `noperspective` picture: it only cuts it at the view volume.
+///
+/// A triangle with a vertex at or behind the eye (`w <= 0`, the `floor`
+/// and `skybox` scenes) has no window-linear varying to keep: its
+/// `noperspective` vertices are interpolated in clip space, like `smooth`
+/// ones (`SCENES.md` leaves those affine panels to the binary).
 pub fn clip_triangle_for<const N: usize>(
     t: [ClipVertex<N>; 3],
     interpolation: Interpolation,
 ) -> Polygon<N> {
-    if interpolation == Interpolation::Smooth {
+    let in_front = t.iter().all(|v| v.clip.w > 0.0);
+    if interpolation == Interpolation::Smooth || !in_front {
         return clip_triangle(t);
     }
     let times_w = |v: ClipVertex<N>| ClipVertex {

@@ -2,7 +2,7 @@
 //! map's environment, through the pipeline, with the fragment shader of
 //! slide 41; and a sphere, for the lecture's figures.
 
-use crate::{bounce, refract};
+use crate::{bounce, refract, through_ball};
 use canvas::{BACKGROUND, Picture, Raster};
 use clipping::ClipVertex;
 use cubemap::CubeMap;
@@ -142,7 +142,9 @@ pub fn draw_with<P: Copy>(
 }
 
 /// A sphere of radius 1 at distance 3, its eye-space position and smooth
-/// per-vertex normal as varyings (6 of them), as mirror or glass.
+/// per-vertex normal as varyings (6 of them), as a mirror (one bounce) or
+/// a ball of glass (in through the front, out through the back:
+/// [`through_ball`]).
 pub fn sphere(
     env: &CubeMap,
     material: Material,
@@ -172,7 +174,8 @@ pub fn sphere(
         }
     }
     let vp = Viewport { width, height };
-    let model = DMat4::from_translation(DVec3::new(0.0, 0.0, -3.0));
+    let centre = DVec3::new(0.0, 0.0, -3.0);
+    let model = DMat4::from_translation(centre);
     let pm = perspective(40.0, vp.aspect()).as_dmat4() * model;
     let mut fb = Framebuffer::new(vp, BACKGROUND);
     draw(
@@ -189,14 +192,11 @@ pub fn sphere(
         },
         |v| {
             let v = v.map(f64::from);
-            shade(
-                env,
-                DMat3::IDENTITY,
-                DVec3::new(v[0], v[1], v[2]),
-                DVec3::new(v[3], v[4], v[5]),
-                material,
-                eta,
-            )
+            let (q, n) = (DVec3::new(v[0], v[1], v[2]), DVec3::new(v[3], v[4], v[5]));
+            match material {
+                Material::Mirror => shade(env, DMat3::IDENTITY, q, n, material, eta),
+                Material::Glass => env.sample_nearest(through_ball(q, n, centre, eta)?),
+            }
         },
     );
     fb.color

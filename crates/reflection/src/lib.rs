@@ -142,3 +142,39 @@ pub fn schlick(cos_theta: f64, eta: f64) -> f64 {
     let r0 = ((1.0 - eta) / (1.0 + eta)).powi(2);
     r0 + (1.0 - r0) * (1.0 - cos_theta).powi(5)
 }
+
+/// The most reflections inside a ball that [`through_ball`] follows.
+pub const MAX_INSIDE: usize = 8;
+
+/// The direction a ray leaves a glass ball in: the ray from the eye (at
+/// the origin of eye space) meets the ball of radius 1 around `centre` at
+/// `q`, refracts in (`refract(i, n, eta)` with `i = q / |q|` and the
+/// outward normal `n` at `q`), crosses the ball to the far side, where
+/// the chord from `p` along `d` ends at `p + t d` with
+/// `t = -b + √(b² - c)`, `b = d · (p - centre)`, `c = |p - centre|² - 1`
+/// (`t = -2b` for a `p` on the sphere), and refracts out
+/// (`refract(d, -n', 1 / eta)`, `n'` the outward normal there). Where
+/// refraction is impossible the ray reflects (outside: [`bounce`] of
+/// `-i`; inside: [`reflect`] off the far side, then on to the next chord),
+/// at most [`MAX_INSIDE`] times inside. For a sphere the angle inside at
+/// the exit equals the angle of the entry, so the first exit never
+/// reflects totally; the loop is there for what is not a sphere to
+/// rounding. `None` for a `q` or `n` that is zero or not finite.
+pub fn through_ball(q: DVec3, n: DVec3, centre: DVec3, eta: f64) -> Option<DVec3> {
+    let i = q.try_normalize()?;
+    let n = n.try_normalize()?;
+    let Some(mut d) = refract(i, n, eta) else {
+        return Some(reflect(i, n));
+    };
+    let mut p = q;
+    for _ in 0..MAX_INSIDE {
+        let (b, c) = (d.dot(p - centre), (p - centre).length_squared() - 1.0);
+        p += (-b + (b * b - c).max(0.0).sqrt()) * d;
+        let out = (p - centre).try_normalize()?;
+        match refract(d, -out, 1.0 / eta) {
+            Some(leaving) => return Some(leaving),
+            None => d = reflect(d, -out),
+        }
+    }
+    Some(d)
+}

@@ -149,3 +149,38 @@ fn two_probes_remove_the_camera() {
         "two probes combined still show the camera"
     );
 }
+
+/// A point on the front of the unit ball around `(0, 0, -3)`, seen from
+/// the eye, and its outward normal.
+fn front_of_ball() -> impl Strategy<Value = (DVec3, DVec3)> {
+    (-0.95..0.95f64, -0.95..0.95f64)
+        .prop_filter("on the disk", |(x, y)| x * x + y * y < 0.9)
+        .prop_map(|(x, y)| {
+            let n = DVec3::new(x, y, (1.0 - x * x - y * y).sqrt());
+            (DVec3::new(0.0, 0.0, -3.0) + n, n)
+        })
+        .prop_filter("facing the eye", |(q, n)| n.dot(*q) < -0.05)
+}
+
+proptest! {
+    /// Through a glass ball: a unit direction; with `eta = 1` the ray goes
+    /// straight on; through glass, a ray that enters above (right of) the
+    /// ball's centre leaves heading below (left of) the axis, at least as
+    /// steeply as it came in: the ball is a lens, and the picture through
+    /// it is upside down. (One refraction alone, into endless glass, would
+    /// only flatten the ray towards the axis.)
+    #[test]
+    fn a_glass_ball_is_a_lens((q, n) in front_of_ball()) {
+        let centre = DVec3::new(0.0, 0.0, -3.0);
+        let i = q.normalize();
+        let straight = reflection::through_ball(q, n, centre, 1.0).unwrap();
+        prop_assert!((straight - i).length() < 1e-9, "{straight} vs {i}");
+        let out = reflection::through_ball(q, n, centre, 1.0 / 1.5).unwrap();
+        prop_assert!((out.length() - 1.0).abs() < 1e-9);
+        let off_axis = q - centre - i * i.dot(q - centre);
+        if off_axis.length() > 0.2 {
+            let e = off_axis.normalize();
+            prop_assert!(out.dot(e) < -0.8 * i.dot(e), "{out} does not cross the axis: entered along {i}");
+        }
+    }
+}

@@ -178,7 +178,7 @@ pub const FIGURES: &[Figure] = &[
     Figure {
         name: "slides-40-43-a-sphere-as-mirror-and-glass.png",
         command: None,
-        caption: "A sphere with smooth per-vertex normals, as a mirror (B(w)) and as glass (eta = 0.6667): the whole environment in one ball, the light probe of slide 34 again.",
+        caption: "A sphere with smooth per-vertex normals, as a mirror (one bounce, B(w)): the whole environment in one ball, the light probe of slide 34 again; and as a ball of glass (eta = 1/1.5), refracted in at the front and out at the back: a lens, which shows what lies behind it upside down, the faces above and below swapped at its rim.",
         draw: plots::spheres,
     },
 ];

@@ -256,12 +256,12 @@ pub fn spheres_sized(size: u32) -> Result<Picture, String> {
     use scenes::cli::Material;
     let env = cubemap::CubeMap::procedural(256);
     let mirror = reflection::demo::sphere(&env, Material::Mirror, 1.0, size, size);
-    let glass = reflection::demo::sphere(&env, Material::Glass, 0.6667, size, size);
+    let glass = reflection::demo::sphere(&env, Material::Glass, 1.0 / 1.5, size, size);
     Ok(Picture::Rgb8(figure(
         "slides 40-43: a sphere in the cube map",
         &[
             ("mirror: B(w) = 2 (w . n) n - w", &mirror),
-            ("glass: refract(-w, n, 0.6667)", &glass),
+            ("glass ball: refracted in, then out", &glass),
         ],
     )))
 }
