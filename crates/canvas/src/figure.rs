@@ -88,6 +88,26 @@ pub fn draw_text(pixmap: &mut Pixmap, x: u32, y: u32, scale: u32, text: &str, in
     }
 }
 
+/// [`draw_text`] on a box of `paper` two pixels wider than the text on
+/// every side: a label that stays legible over the lines of a plot.
+pub fn draw_label(
+    pixmap: &mut Pixmap,
+    x: u32,
+    y: u32,
+    scale: u32,
+    text: &str,
+    ink: [u8; 3],
+    paper: [u8; 3],
+) {
+    let mut paint = Paint::default();
+    paint.set_color(color(paper));
+    let (w, h) = (text_width(text, scale) + 4, GLYPH * scale + 4);
+    if let Some(r) = Rect::from_xywh(x as f32 - 2.0, y as f32 - 2.0, w as f32, h as f32) {
+        pixmap.fill_rect(r, &paint, Transform::identity(), None);
+    }
+    draw_text(pixmap, x, y, scale, text, ink);
+}
+
 fn wrap(text: &str, max_chars: usize) -> Vec<String> {
     let mut lines = vec![String::new()];
     for word in text.split_whitespace() {

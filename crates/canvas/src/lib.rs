@@ -24,7 +24,7 @@ mod png;
 mod raster;
 mod texture;
 
-pub use figure::{draw_text, figure, from_pixmap, text_width, to_pixmap};
+pub use figure::{draw_label, draw_text, figure, from_pixmap, text_width, to_pixmap};
 pub use mipmap::{Mipmap, lod};
 pub use png::{Picture, SaveError};
 pub use raster::Raster;

@@ -2,7 +2,7 @@
 
 use affine::{AffineFunction2, interpolant_2d};
 use canvas::tiny_skia::{Color, Paint, PathBuilder, Pixmap, Stroke, Transform};
-use canvas::{Picture, Raster, draw_text, figure, from_pixmap, to_pixmap};
+use canvas::{Picture, Raster, draw_label, figure, from_pixmap, to_pixmap};
 use glam::DVec2;
 
 const SIZE: u32 = 384;
@@ -64,7 +64,7 @@ pub fn affine_function() -> Result<Picture, String> {
         } else {
             SIZE - p.y as u32 + 8
         };
-        draw_text(&mut a, x, y, 1, label, [0, 0, 0]);
+        draw_label(&mut a, x, y, 1, label, [0, 0, 0], [255, 255, 255]);
     }
     // Incremental evaluation along one row (slide 12): plug in once at the
     // row's first covered centre, then add a per pixel; a dot every 12 steps.
@@ -96,40 +96,69 @@ pub fn affine_function() -> Result<Picture, String> {
             [255, 255, 255],
             3.0,
         );
-        draw_text(
+        let label = format!("{value:.2}");
+        let half = canvas::text_width(&label, 1) / 2;
+        draw_label(
             &mut a,
-            dot.x as u32,
-            SIZE - row_y as u32 + 6,
+            (dot.x as u32).saturating_sub(half),
+            SIZE - row_y as u32 + 8,
             1,
-            &format!("{value:.2}"),
+            &label,
             [255, 255, 255],
+            [60, 60, 60],
         );
     }
-    draw_text(
+    draw_label(
         &mut a,
         8,
         8,
         1,
         &format!("white row: v(x+1, y) = v(x, y) + a, a = {:.4}", v.a),
         [0, 0, 0],
+        [255, 255, 255],
     );
     let mut b = to_pixmap(&right).ok_or("empty panel")?;
-    for (k, &(p, q)) in [(0, 1), (1, 2), (2, 0)].iter().enumerate() {
-        let (p, q) = (TRIANGLE[p], TRIANGLE[q]);
+    // E_k is the edge opposite p_k (barycentric's naming): 0 on the line
+    // through p_{k+1} and p_{k+2}, positive towards p_k.
+    for k in 0..3 {
+        let (p, q) = (TRIANGLE[(k + 1) % 3], TRIANGLE[(k + 2) % 3]);
         let d = (q - p) * 4.0;
         line(&mut b, p - d, q + d, [200, 60, 60], 1.0);
+        // The label outside the triangle, beside the edge's midpoint.
         let mid = (p + q) / 2.0;
-        draw_text(
+        let away = (mid - TRIANGLE[k]).normalize() * 34.0;
+        let label = format!("E{k} = 0");
+        let at = mid + away;
+        let x = (at.x as i64 - canvas::text_width(&label, 1) as i64 / 2).clamp(2, SIZE as i64 - 60);
+        draw_label(
             &mut b,
-            mid.x as u32 + 6,
-            SIZE - mid.y as u32,
+            x as u32,
+            SIZE - at.y as u32 - 4,
             1,
-            &format!("E{k} = 0"),
+            &label,
             [160, 40, 40],
+            [255, 255, 255],
         );
     }
     outline(&mut b);
-    draw_text(&mut b, 8, 8, 1, "green: E0, E1, E2 >= 0", [0, 0, 0]);
+    draw_label(
+        &mut b,
+        8,
+        8,
+        1,
+        "green: E0, E1, E2 >= 0",
+        [0, 0, 0],
+        [255, 255, 255],
+    );
+    draw_label(
+        &mut b,
+        8,
+        22,
+        1,
+        "E_k = 0 on the edge opposite v_k",
+        [0, 0, 0],
+        [255, 255, 255],
+    );
 
     let title = "slides 11-13: v = a x + b y + c through three values; edge functions";
     Ok(Picture::Rgb8(figure(

@@ -3,7 +3,7 @@
 
 use crate::plots::{line, mix};
 use canvas::tiny_skia::Pixmap;
-use canvas::{BACKGROUND, Picture, Raster, draw_text, figure, from_pixmap};
+use canvas::{BACKGROUND, Picture, Raster, draw_label, draw_text, figure, from_pixmap};
 use glam::{DVec2, Vec2};
 use scenes::Quad;
 use scenes::comparison::Mode;
@@ -76,7 +76,7 @@ pub fn along_a_column() -> Result<Picture, String> {
         ("1/w, over its largest value", [60, 90, 200], |s| s.inv_w),
         ("v/w, over the largest 1/w", [150, 80, 180], |s| s.v_over_w),
     ];
-    for (n, (label, colour, value)) in curves.iter().enumerate() {
+    for (n, (_, colour, value)) in curves.iter().enumerate() {
         let scale = if n < 2 { 1.0 } else { max_inv_w };
         for pair in samples.windows(2) {
             let p = to_plot(pair[0].y_w, value(&pair[0]) / scale);
@@ -89,7 +89,18 @@ pub fn along_a_column() -> Result<Picture, String> {
                 2.0,
             );
         }
-        draw_text(&mut plot, 290, 230 + 12 * n as u32, 1, label, *colour);
+    }
+    // The legend after the curves, on paper, in the corner below them all.
+    for (n, (label, colour, _)) in curves.iter().enumerate() {
+        draw_label(
+            &mut plot,
+            300,
+            256 + 12 * n as u32,
+            1,
+            label,
+            *colour,
+            [255; 3],
+        );
     }
     draw_text(
         &mut plot,

@@ -4,7 +4,7 @@
 
 use crate::plots::{line, mix};
 use canvas::tiny_skia::{Color, Pixmap};
-use canvas::{BACKGROUND, Picture, Raster, draw_text, figure, from_pixmap};
+use canvas::{BACKGROUND, Picture, Raster, draw_label, draw_text, figure, from_pixmap};
 use glam::{DVec2, DVec3};
 use scenes::Quad;
 use scenes::comparison::Mode;
@@ -108,11 +108,17 @@ pub fn varyings_as_colour() -> Result<Picture, String> {
     )))
 }
 
-/// Slides 14-15: three values at a triangle's corners, and three of the
-/// many affine functions of `(x, y, z)` that take them, plotted along the
-/// line through the triangle's centroid along its normal: they differ off
-/// the plane and agree on it.
-pub fn affine_in_3d() -> Result<Picture, String> {
+/// Figure 06's data: a triangle `t`, its unit normal `n` and centroid,
+/// and three affine functions of `(x, y, z)` that take the same values at
+/// its corners (and different ones at the point `n` above the centroid).
+struct Three {
+    t: [DVec3; 3],
+    functions: Vec<affine::AffineFunction3>,
+    n: DVec3,
+    centroid: DVec3,
+}
+
+fn three_functions() -> Result<Three, String> {
     let t = [
         DVec3::new(0.0, 0.0, 0.0),
         DVec3::new(2.0, 0.3, 0.1),
@@ -121,7 +127,7 @@ pub fn affine_in_3d() -> Result<Picture, String> {
     let values = [0.2, 0.9, 0.5];
     let n = (t[1] - t[0]).cross(t[2] - t[0]).normalize();
     let centroid = (t[0] + t[1] + t[2]) / 3.0;
-    let functions: Vec<affine::AffineFunction3> = [-0.6, 0.0, 0.45]
+    let functions = [-0.6, 0.0, 0.45]
         .iter()
         .map(|&off| {
             let apex = centroid + n;
@@ -133,53 +139,122 @@ pub fn affine_in_3d() -> Result<Picture, String> {
             .ok_or("flat")
         })
         .collect::<Result<_, _>>()?;
-    let (w, h) = (560u32, 340u32);
+    Ok(Three {
+        t,
+        functions,
+        n,
+        centroid,
+    })
+}
+
+/// Slides 14-15: three values at a triangle's corners, and three of the
+/// many affine functions of `(x, y, z)` that take them, plotted along the
+/// line through the triangle's centroid along its normal: they differ off
+/// the plane and agree on it.
+pub fn affine_in_3d() -> Result<Picture, String> {
+    let Three {
+        t,
+        functions,
+        n,
+        centroid,
+    } = three_functions()?;
+    let colours = [[200, 60, 60], [40, 120, 40], [60, 90, 200]];
+    // Off the plane: along the normal through the centroid.
+    let across = plot_lines(
+        &functions,
+        colours,
+        |s| centroid + s * n,
+        "distance from the plane along its normal",
+        Some("the triangle's plane"),
+    )?;
+    // On the plane: along the line through v0 (at -1) and v1 (at 1).
+    let along = plot_lines(
+        &functions,
+        colours,
+        |s| (t[0] + t[1]) / 2.0 + s / 2.0 * (t[1] - t[0]),
+        "along the line v0 v1 (v0 at -1, v1 at 1)",
+        None,
+    )?;
+    Ok(Picture::Rgb8(figure(
+        "slides 14-15: three affine v(x, y, z) with the same corner values",
+        &[
+            ("off the plane they differ (along its normal)", &across),
+            ("on the plane they agree (one line: all three)", &along),
+        ],
+    )))
+}
+
+/// A plot of `functions` at the points `at(s)`, `s` from -1.5 to 1.5,
+/// thick to thin so that lines that coincide all show; ticks on both
+/// axes; `mark` labels the line `s = 0`.
+fn plot_lines(
+    functions: &[affine::AffineFunction3],
+    colours: [[u8; 3]; 3],
+    at: impl Fn(f64) -> DVec3,
+    axis: &str,
+    mark: Option<&str>,
+) -> Result<Raster<[u8; 3]>, String> {
+    let (w, h) = (460u32, 340u32);
     let mut plot = Pixmap::new(w, h).ok_or("plot")?;
     plot.fill(Color::WHITE);
-    let (x0, x1, y0, y1) = (40.0, w as f64 - 20.0, 30.0, h as f64 - 40.0);
+    let (x0, x1, y0, y1) = (50.0, w as f64 - 20.0, 40.0, h as f64 - 50.0);
+    let (v_lo, v_hi) = (-0.5, 1.5);
+    // (s, v) to window points (y up): s across, v up.
     let to = |s: f64, v: f64| {
         DVec2::new(
             x0 + (s + 1.5) / 3.0 * (x1 - x0),
-            h as f64 - (y1 - (v + 0.5) / 2.0 * (y1 - y0)),
+            h as f64 - y1 + (v - v_lo) / (v_hi - v_lo) * (y1 - y0),
         )
     };
-    line(&mut plot, to(0.0, -0.5), to(0.0, 1.5), [160; 3], 1.0);
-    draw_text(
-        &mut plot,
-        to(0.0, 1.45).x as u32 + 6,
-        34,
-        1,
-        "the triangle's plane",
-        [90; 3],
-    );
-    let colours = [[200, 60, 60], [40, 120, 40], [60, 90, 200]];
-    for (f, c) in functions.iter().zip(colours) {
-        let at = |s: f64| f.eval(centroid + s * n);
-        line(&mut plot, to(-1.5, at(-1.5)), to(1.5, at(1.5)), c, 2.0);
+    line(&mut plot, to(-1.5, v_lo), to(1.5, v_lo), [0; 3], 1.0);
+    line(&mut plot, to(-1.5, v_lo), to(-1.5, v_hi), [0; 3], 1.0);
+    for k in 0..=4 {
+        let v = v_lo + k as f64 * 0.5;
+        let p = to(-1.5, v);
+        line(&mut plot, p, p - DVec2::new(5.0, 0.0), [0; 3], 1.0);
+        draw_text(
+            &mut plot,
+            8,
+            (h as f64 - p.y) as u32 - 4,
+            1,
+            &format!("{v:4.1}"),
+            [0; 3],
+        );
+    }
+    for k in 0..=6 {
+        let s = -1.5 + k as f64 * 0.5;
+        let p = to(s, v_lo);
+        line(&mut plot, p, p - DVec2::new(0.0, 5.0), [0; 3], 1.0);
+        let label = format!("{s}");
+        let x = (p.x as u32).saturating_sub(canvas::text_width(&label, 1) / 2);
+        draw_text(&mut plot, x, (h as f64 - p.y) as u32 + 8, 1, &label, [0; 3]);
     }
     draw_text(
         &mut plot,
-        50,
-        h - 30,
+        x0 as u32,
+        h - 18,
         1,
-        "distance from the plane along its normal ->",
+        &format!("{axis} ->"),
         [0; 3],
     );
-    draw_text(
-        &mut plot,
-        50,
-        50,
-        1,
-        "three affine v(x, y, z) with the same corner values",
-        [0; 3],
-    );
-    Ok(Picture::Rgb8(figure(
-        "slides 14-15: off the plane they differ, on it they agree",
-        &[(
-            "v along the normal through the triangle's centroid",
-            &from_pixmap(&plot),
-        )],
-    )))
+    if let Some(mark) = mark {
+        line(&mut plot, to(0.0, v_lo), to(0.0, v_hi), [160; 3], 1.0);
+        let p = to(0.0, v_hi);
+        draw_label(
+            &mut plot,
+            p.x as u32 + 6,
+            (h as f64 - p.y) as u32,
+            1,
+            mark,
+            [90; 3],
+            [255; 3],
+        );
+    }
+    for (f, (c, width)) in functions.iter().zip(colours.iter().zip([6.0, 3.5, 1.5])) {
+        let v = |s: f64| f.eval(at(s));
+        line(&mut plot, to(-1.5, v(-1.5)), to(1.5, v(1.5)), *c, width);
+    }
+    Ok(from_pixmap(&plot))
 }
 
 /// Slides 19-23: over the tilted quad, the texture coordinate `v` (correct)
@@ -251,6 +326,32 @@ mod tests {
     /// Figure 01: the lit panel is the fetched panel's own colours, each
     /// scaled by the light there (`k` in `(0, 1]`), and the light changes
     /// visibly across the quad.
+    /// Figure 06: the three functions agree on the triangle's plane (here
+    /// along the line through v0 and v1, and at random points of the
+    /// plane) and differ off it.
+    #[test]
+    fn three_affine_functions_agree_only_on_the_plane() {
+        let Three {
+            t,
+            functions,
+            n,
+            centroid,
+        } = three_functions().unwrap();
+        for k in 0..40 {
+            let (a, b) = (k as f64 / 7.0 - 2.0, (k % 9) as f64 / 3.0 - 1.0);
+            let p = t[0] + a * (t[1] - t[0]) + b * (t[2] - t[0]);
+            let v: Vec<f64> = functions.iter().map(|f| f.eval(p)).collect();
+            assert!(v.iter().all(|x| (x - v[0]).abs() < 1e-9), "{v:?} at {p}");
+        }
+        let off: Vec<f64> = functions
+            .iter()
+            .map(|f| f.eval(centroid + 1.5 * n))
+            .collect();
+        let spread = off.iter().cloned().fold(f64::MIN, f64::max)
+            - off.iter().cloned().fold(f64::MAX, f64::min);
+        assert!(spread > 0.5, "{off:?}");
+    }
+
     #[test]
     fn the_lit_panel_shades_the_same_texels() {
         let [fetched, lit] = glued_panels().unwrap();
