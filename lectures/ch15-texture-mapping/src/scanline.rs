@@ -94,7 +94,7 @@ pub fn along_a_column() -> Result<Picture, String> {
     for (n, (label, colour, _)) in curves.iter().enumerate() {
         draw_label(
             &mut plot,
-            300,
+            290,
             256 + 12 * n as u32,
             1,
             label,
