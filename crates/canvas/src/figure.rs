@@ -5,6 +5,8 @@ use tiny_skia::{Color, Paint, PathBuilder, Pixmap, PixmapPaint, Rect, Stroke, Tr
 
 const MARGIN: u32 = 16;
 const GLYPH: u32 = 8;
+/// Paper between a panel's label and its frame.
+const LABEL_GAP: u32 = 10;
 const INK: [u8; 3] = [20, 20, 20];
 const PAPER: [u8; 3] = [255, 255, 255];
 
@@ -34,7 +36,7 @@ pub fn figure(title: &str, panels: &[(&str, &Raster<[u8; 3]>)]) -> image::RgbIma
         0 => 0,
         n => n * line_h + MARGIN / 2,
     };
-    let height = MARGIN + title_h + label_lines * line_h + 4 + panel_h + MARGIN;
+    let height = MARGIN + title_h + label_lines * line_h + LABEL_GAP + panel_h + MARGIN;
     let mut pixmap = Pixmap::new(width, height).expect("figure size is positive");
     pixmap.fill(color(PAPER));
     for (k, line) in title_lines.iter().enumerate() {
@@ -54,7 +56,7 @@ pub fn figure(title: &str, panels: &[(&str, &Raster<[u8; 3]>)]) -> image::RgbIma
         for (k, line) in lines.iter().enumerate() {
             draw_text(&mut pixmap, x, top + k as u32 * line_h, scale, line, INK);
         }
-        let y = top + label_lines * line_h + 4;
+        let y = top + label_lines * line_h + LABEL_GAP;
         draw_raster(&mut pixmap, x, y, panel);
         frame(&mut pixmap, x, y, panel.width(), panel.height());
         x += panel.width() + MARGIN;

@@ -41,12 +41,10 @@ pub fn stages(scene: &Scene) -> [Raster<[u8; 3]>; 3] {
         .fold(1.0, f64::max)
         .min(scenes::FAR as f64);
     let (pw, ph) = (w as f64, h as f64);
-    let top = |x_e: f64, z_e: f64| {
-        DVec2::new(
-            pw / 2.0 + x_e / reach * pw * 0.45,
-            ph * 0.9 + z_e / reach * ph * 0.85,
-        )
-    };
+    // One scale for both axes, so that angles are true: the 60-degree
+    // frustum is drawn 60 degrees wide.
+    let scale = (pw * 0.45).min(ph * 0.85) / reach;
+    let top = |x_e: f64, z_e: f64| DVec2::new(pw / 2.0 + x_e * scale, ph * 0.9 + z_e * scale);
     let mut eye = to_pixmap(&blank).expect("panel");
     let half_x = (scene.projection.x_axis.x as f64).recip(); // tan(fov_x / 2)
     for side in [-1.0, 1.0] {
@@ -68,16 +66,20 @@ pub fn stages(scene: &Scene) -> [Raster<[u8; 3]>; 3] {
             .collect();
         polyline(&mut eye, &outline, [150, 150, 150], true);
     }
-    for (n, t) in triangles.iter().enumerate() {
-        let kept = clip_triangle(*t);
-        let outline: Vec<DVec2> = kept
-            .vertices()
-            .iter()
-            .map(|v| eye_of(v.clip))
-            .map(|e| top(e.x, e.z))
-            .collect();
-        fill(&mut eye, &outline, PIECES[n % PIECES.len()]);
-        polyline(&mut eye, &outline, [40, 40, 40], true);
+    // Each piece (a triangle of a clipped polygon's fan) has one colour in
+    // all three panels.
+    let mut piece = 0;
+    for t in &triangles {
+        for fan in clip_triangle(*t).fan() {
+            let outline: Vec<DVec2> = fan
+                .iter()
+                .map(|v| eye_of(v.clip))
+                .map(|e| top(e.x, e.z))
+                .collect();
+            fill(&mut eye, &outline, PIECES[piece % PIECES.len()]);
+            polyline(&mut eye, &outline, [40, 40, 40], true);
+            piece += 1;
+        }
     }
     dot(&mut eye, top(0.0, 0.0), [200, 40, 40]);
 

@@ -32,20 +32,40 @@ pub fn probe_position(d: DVec3) -> Option<DVec2> {
 /// up and backward axes in world space, so the camera itself is at
 /// `camera · (0, 0, 1)`). A camera of angular radius `camera_deg` shows
 /// (black) at the ball's centre, reflected, as real probes show the
-/// photographer. Pixels off the ball are black.
+/// photographer. Pixels off the ball are black; each pixel on it is the
+/// mean of 3 × 3 samples.
 pub fn photograph(env: &CubeMap, camera: DMat3, size: u32, camera_deg: f64) -> RgbImage {
-    RgbImage::from_fn(size, size, |i, j| {
-        let p = DVec2::new(
-            2.0 * (i as f64 + 0.5) / size as f64 - 1.0,
-            1.0 - 2.0 * (j as f64 + 0.5) / size as f64,
-        );
-        let colour = probe_direction(p).and_then(|d_camera| {
+    let seen = |p: DVec2| {
+        probe_direction(p).and_then(|d_camera| {
             if d_camera.z.acos().to_degrees() < camera_deg {
                 return Some([0, 0, 0]);
             }
             env.sample_nearest(camera * d_camera)
-        });
-        image::Rgb(colour.unwrap_or([0, 0, 0]))
+        })
+    };
+    RgbImage::from_fn(size, size, |i, j| {
+        let at = |di: f64, dj: f64| {
+            DVec2::new(
+                2.0 * (i as f64 + di) / size as f64 - 1.0,
+                1.0 - 2.0 * (j as f64 + dj) / size as f64,
+            )
+        };
+        if seen(at(0.5, 0.5)).is_none() {
+            return image::Rgb([0, 0, 0]);
+        }
+        // A pixel integrates the light it receives: here the mean of 3 x 3
+        // samples on the ball. One sample would alias into speckle at the
+        // rim, where the directions behind the ball are squeezed together.
+        let samples: Vec<[u8; 3]> = [1.0 / 6.0, 0.5, 5.0 / 6.0]
+            .iter()
+            .flat_map(|&dj| [1.0 / 6.0, 0.5, 5.0 / 6.0].map(|di| (di, dj)))
+            .filter_map(|(di, dj)| seen(at(di, dj)))
+            .collect();
+        let mean = |c: usize| {
+            let sum: u32 = samples.iter().map(|s| s[c] as u32).sum();
+            ((sum as f64) / samples.len() as f64).round() as u8
+        };
+        image::Rgb([mean(0), mean(1), mean(2)])
     })
 }
 

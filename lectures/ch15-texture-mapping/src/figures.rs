@@ -120,14 +120,14 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         name: "slides-32-33-the-lit-relief-and-two-mistakes.png",
-        command: Some("cargo run -p normals"),
-        caption: "The normal-mapped quad lit by one light: noperspective (wrong) and smooth (correct) texture coordinates, and the two mistakes: decoding without 2 rgb - 1, and the green channel read in the wrong convention, which turns bumps into dents.",
-        draw: || compare_bumps(&[]),
+        command: Some("cargo run -p normals -- --tilt 40 --distance 1.9 --checks 4"),
+        caption: "The normal-mapped quad lit by one light, seen close (tilt 40 deg, distance 1.9, 4 x 4 tiles) so that each bevel is tens of pixels wide: noperspective (wrong) and smooth (correct) texture coordinates, and the two mistakes: decoding without 2 rgb - 1 (everything dim and tilted), and the green channel read in the wrong convention, which lights the bevels facing up and down the wrong way round (bumps turn into dents).",
+        draw: || compare_bumps(&["--tilt", "40", "--distance", "1.9", "--checks", "4"]),
     },
     Figure {
         name: "slides-34-36-a-light-probe.png",
         command: None,
-        caption: "A light probe: a mirrored ball photographed from afar shows every direction on one disk, the camera at its centre and what lies behind the ball squeezed into the rim. The cube map made from one probe shows the camera; made from two probes 90 degrees apart, it does not.",
+        caption: "A light probe: a mirrored ball photographed from afar shows every direction on one disk, the camera at its centre and what lies behind the ball squeezed into the rim. The cube map made from one probe shows the camera on +Z, and its -Z face, which the probe holds only in the last pixels of its rim, smears into streaks: there the probe's resolution runs out. Made from two probes 90 degrees apart, it has neither.",
         draw: plots::light_probe,
     },
     Figure {
@@ -268,8 +268,9 @@ fn remove_stale(dir: &Path) {
     };
     for entry in entries.flatten() {
         let name = entry.file_name().to_string_lossy().to_string();
+        let b = name.as_bytes(); // bytes: a name may start with any character
         let numbered =
-            name.len() > 3 && name[..2].chars().all(|c| c.is_ascii_digit()) && &name[2..3] == "-";
+            b.len() > 3 && b[0].is_ascii_digit() && b[1].is_ascii_digit() && b[2] == b'-';
         if numbered && (name.ends_with(".png") || name.ends_with(".gif")) {
             let _ = std::fs::remove_file(entry.path());
         }
@@ -280,18 +281,22 @@ fn remove_stale(dir: &Path) {
 fn index_html() -> String {
     let mut html = String::from(
         "<!doctype html>\n<meta charset=\"utf-8\">\n<title>Chapter 15: texture mapping</title>\n\
-         <style>body{font-family:sans-serif;max-width:60em;margin:2em auto}img{max-width:100%}</style>\n\
+         <style>body{font-family:sans-serif;max-width:60em;margin:2em auto}\
+         .fig{overflow-x:auto;margin:0 0 2em}.fig img{max-width:none}</style>\n\
          <h1>Chapter 15: texture mapping</h1>\n\
          <p>Every figure below is a still; <code>cargo run --release -p viewer</code> opens the same scenes \
-         in a window, to tilt with the mouse and flip between affine and correct with the space bar.</p>\n",
+         in a window, to tilt with the mouse and flip between affine and correct with the space bar. \
+         The figures are shown at their own size, so that their labels stay readable: scroll a wide one \
+         sideways, or click it to open it alone.</p>\n",
     );
     for (k, f) in FIGURES.iter().enumerate() {
         let (file, command) = (f.file(k + 1), f.command_line(k + 1));
         html += &format!(
-            "<h2>{}</h2>\n<p>{}</p>\n<p><code>{}</code></p>\n<img src=\"{}\" alt=\"{}\">\n",
+            "<h2>{}</h2>\n<p>{}</p>\n<p><code>{}</code></p>\n<div class=\"fig\"><a href=\"{}\"><img src=\"{}\" alt=\"{}\"></a></div>\n",
             title(&file),
             f.caption,
             command,
+            file,
             file,
             f.caption
         );
@@ -417,4 +422,28 @@ fn draw_with<E: std::fmt::Display>(
     };
     let request = parse(&offer, args).map_err(|e| e.to_string())?;
     comparison(&request).map_err(|e| e.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Clearing old figures reads names as bytes: one that starts with a
+    /// character of several bytes is left alone, not a panic.
+    #[test]
+    fn stale_figures_go_and_other_files_stay() {
+        let dir = std::env::temp_dir().join(format!("ch15-stale-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for name in ["07-old.png", "é1-mine.png", "ü.png", "notes.txt"] {
+            std::fs::write(dir.join(name), "x").unwrap();
+        }
+        remove_stale(&dir);
+        let mut left: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        left.sort();
+        assert_eq!(left, ["notes.txt", "é1-mine.png", "ü.png"]);
+        let _ = std::fs::remove_dir_all(dir);
+    }
 }
