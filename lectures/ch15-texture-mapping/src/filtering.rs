@@ -10,8 +10,31 @@ use glam::Vec2;
 use scenes::Floor;
 use scenes::comparison::Mode;
 
+const TITLE: &str = "beyond the slides: the floor sampled three ways from a 1024 x 1024 checkerboard texture of 64 checks; below each, the 64 rows under its horizon (the middle quarter), enlarged 4 x";
+
+/// Rows between a panel and its enlarged strip, and the enlargement.
+const ZOOM_GAP: u32 = 8;
+const ZOOM: u32 = 4;
+
 /// The figure: the floor sampled three ways.
 pub fn grazing_angles() -> Result<Picture, String> {
+    let [nearest, bilinear, trilinear] = sampled_three_ways()?;
+    Ok(Picture::Rgb8(figure(
+        TITLE,
+        &[
+            ("nearest: aliasing, moire", &nearest),
+            ("bilinear: still aliasing far away", &bilinear),
+            (
+                "mipmapped, trilinear: the far checks blur to grey, as they should",
+                &trilinear,
+            ),
+        ],
+    )))
+}
+
+/// The three panels of the figure: nearest, bilinear, trilinear, each
+/// with its enlarged strip under the horizon at the bottom.
+fn sampled_three_ways() -> Result<[Raster<[u8; 3]>; 3], String> {
     let floor = Floor {
         checks: 64,
         ..Floor::default()
@@ -29,18 +52,62 @@ pub fn grazing_angles() -> Result<Picture, String> {
         }
         out
     };
-    let nearest = shade(&|_, _, t| map.nearest(t));
-    let bilinear = shade(&|_, _, t| map.bilinear(0, t));
-    let trilinear = shade(&|i, j, t| map.trilinear(lod(&uv, i, j, map.size()).unwrap_or(0.0), t));
-    Ok(Picture::Rgb8(figure(
-        "beyond the slides: the floor's far half, sampled three ways (a 1024 x 1024 checkerboard texture, 64 checks)",
-        &[
-            ("nearest: aliasing, moire", &nearest),
-            ("bilinear: still aliasing far away", &bilinear),
-            (
-                "mipmapped, trilinear: the far checks blur to grey, as they should",
-                &trilinear,
-            ),
-        ],
-    )))
+    // Where the three differ: the rows just below the horizon, where one
+    // pixel covers many texels. Under each panel, the middle quarter of the
+    // 64 rows below the horizon, enlarged 4 times.
+    let horizon = (0..floor.height)
+        .rev()
+        .find(|&j| (0..floor.width).any(|i| uv.get(i, j).is_some()))
+        .unwrap_or(0);
+    let with_zoom = |full: Raster<[u8; 3]>| -> Raster<[u8; 3]> {
+        let (w, h) = (full.width(), full.height());
+        let mut out = Raster::new(w, h + ZOOM_GAP + 64 * ZOOM, [255, 255, 255]);
+        for j in 0..h {
+            for i in 0..w {
+                out.set(i, j + ZOOM_GAP + 64 * ZOOM, full.get(i, j));
+            }
+        }
+        let (i0, j0) = (w / 2 - w / 8, horizon.saturating_sub(63));
+        for j in 0..64 * ZOOM {
+            for i in 0..(w / 4) * ZOOM {
+                let (si, sj) = (i0 + i / ZOOM, j0 + j / ZOOM);
+                if si < w && sj < h && i < w {
+                    out.set(i, j, full.get(si, sj));
+                }
+            }
+        }
+        out
+    };
+    let nearest = with_zoom(shade(&|_, _, t| map.nearest(t)));
+    let bilinear = with_zoom(shade(&|_, _, t| map.bilinear(0, t)));
+    let trilinear = with_zoom(shade(&|i, j, t| {
+        map.trilinear(lod(&uv, i, j, map.size()).unwrap_or(0.0), t)
+    }));
+    Ok([nearest, bilinear, trilinear])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Figure 13's claim, from its panels: in the enlarged strip's top rows
+    /// (the farthest floor) nearest and bilinear sampling still show
+    /// full-contrast checks (aliasing), the mipmap blurs them towards grey.
+    #[test]
+    fn far_away_only_the_mipmap_turns_grey() {
+        let panels = sampled_three_ways().unwrap();
+        // Mean distance from mid-grey over the strip's top 16 enlarged rows.
+        let contrast = |r: &Raster<[u8; 3]>| {
+            let top = 64 * ZOOM;
+            let rows = (top - 16 * ZOOM)..top;
+            let values: Vec<f64> = rows
+                .flat_map(|j| (0..r.width()).map(move |i| (i, j)))
+                .map(|(i, j)| (r.get(i, j)[0] as f64 - 140.0).abs())
+                .collect();
+            values.iter().sum::<f64>() / values.len() as f64
+        };
+        let [n, b, t] = panels.each_ref().map(contrast);
+        assert!(n > 70.0 && b > 50.0, "nearest {n}, bilinear {b}");
+        assert!(t < 0.5 * b, "trilinear {t} against bilinear {b}");
+    }
 }

@@ -124,18 +124,22 @@ pub fn historical_fixes() -> Result<Picture, String> {
         &ls.map(|l| format!("{l}")),
         &span,
     )?;
-    let four = shade_checker(
-        &rational::demo::render(&subdivided(&base, 4), Mode::Affine).map_err(|e| e.to_string())?,
-        quad.checks,
-    );
-    let sixteen = shade_checker(&spans(&correct, 16), quad.checks);
+    // The pictures at the coarsest settings, where the error still shows.
+    let two =
+        rational::demo::render(&subdivided(&base, 2), Mode::Affine).map_err(|e| e.to_string())?;
+    let sixty_four = spans(&correct, 64);
+    let (two_error, span_error) = (error(&two, &correct).0, error(&sixty_four, &correct).0);
+    let two = shade_checker(&two, quad.checks);
+    let sixty_four = shade_checker(&sixty_four, quad.checks);
+    let two_label = format!("2 x 2 pieces, affine in each: largest error {two_error:.2}");
+    let span_label = format!("a divide every 64 pixels: largest error {span_error:.3}");
     Ok(Picture::Rgb8(figure(
-        "beyond the slides: the quad turned 60 deg about y, subdivided or divided every L pixels (error in texture units, log scale; red max, blue mean)",
+        "beyond the slides: the quad turned 60 deg about y, subdivided into k x k pieces or divided exactly every L pixels of a row (error in texture units, log scale: red the largest, printed under each setting; blue the mean)",
         &[
             ("error against k", &plot_sub),
             ("error against L", &plot_span),
-            ("4 x 4 pieces, affine in each", &four),
-            ("a divide every 16 pixels", &sixteen),
+            (&two_label, &two),
+            (&span_label, &sixty_four),
         ],
     )))
 }
@@ -149,7 +153,7 @@ fn log_plot(
     let (w, h) = (512u32, 512u32);
     let mut plot = Pixmap::new(w, h).ok_or("plot")?;
     plot.fill(Color::WHITE);
-    let (x0, x1, y0, y1) = (70.0, w as f64 - 30.0, 40.0, h as f64 - 70.0);
+    let (x0, x1, y0, y1) = (80.0, w as f64 - 50.0, 40.0, h as f64 - 110.0);
     let (lo, hi) = (-5.0f64, 0.0f64); // log10 of the error
     let at = |k: usize, e: f64| {
         let x = x0 + k as f64 / (labels.len() - 1) as f64 * (x1 - x0);
@@ -165,7 +169,7 @@ fn log_plot(
             [225; 3],
             1.0,
         );
-        draw_text(&mut plot, 8, y as u32 - 4, 1, &format!("1e{p}"), [90; 3]);
+        draw_text(&mut plot, 8, y as u32 - 8, 2, &format!("1e{p}"), [90; 3]);
     }
     for (series, colour) in [(0usize, [200, 60, 60]), (1, [60, 90, 200])] {
         let value = |k: usize| {
@@ -187,17 +191,48 @@ fn log_plot(
     }
     for (k, label) in labels.iter().enumerate() {
         let p = at(k, 1e-7);
-        draw_text(&mut plot, p.x as u32 - 6, y1 as u32 + 8, 1, label, [0; 3]);
-        let text = format!("{:.1e}", errors[k].0);
+        let centred = |text: &str| (p.x as u32).saturating_sub(canvas::text_width(text, 2) / 2);
+        draw_text(&mut plot, centred(label), y1 as u32 + 16, 2, label, [0; 3]);
+        let text = format!("{:.0e}", errors[k].0);
         draw_text(
             &mut plot,
-            p.x as u32 - 20,
-            y1 as u32 + 24 + 12 * (k as u32 % 2),
-            1,
+            centred(&text),
+            y1 as u32 + 38 + 20 * (k as u32 % 2),
+            2,
             &text,
             [200, 60, 60],
         );
     }
-    draw_text(&mut plot, x0 as u32, h - 20, 1, what, [0; 3]);
+    draw_text(&mut plot, 8, h - 24, 2, what, [0; 3]);
     Ok(from_pixmap(&plot))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Figure 11's claims, from its data: the largest error falls as
+    /// `1/k²` with subdivision and as `L²` with the span length (each
+    /// halving divides it by about 4).
+    #[test]
+    fn errors_fall_as_the_square() {
+        let base = turned(&Quad::default());
+        let correct = rational::demo::render(&base, Mode::Correct).unwrap();
+        let sub = |k: usize| {
+            error(
+                &rational::demo::render(&subdivided(&base, k), Mode::Affine).unwrap(),
+                &correct,
+            )
+            .0
+        };
+        for k in [2, 4, 8] {
+            let ratio = sub(k) / sub(2 * k);
+            assert!((3.0..5.0).contains(&ratio), "k = {k}: {ratio}");
+        }
+        let span = |l: usize| error(&spans(&correct, l), &correct).0;
+        for l in [16, 8] {
+            let ratio = span(l) / span(l / 2);
+            assert!((3.0..5.0).contains(&ratio), "L = {l}: {ratio}");
+        }
+    }
 }
