@@ -105,6 +105,46 @@ pub fn draw_with<P: Copy>(
     mode: Mode,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
 ) -> Result<(), NeedsClipping> {
+    draw_viewed(fb, quad, env, material, eta, mode, DMat3::IDENTITY, sample)
+}
+
+/// The `mirror` scene seen by a camera turned by the rotation `view`
+/// (`V`, world to eye): the quad is where the `mirror` scene has it in
+/// *eye* space, so the picture of the quad is the same, but the world it
+/// reflects turns, and the shader's direction goes through `V⁻¹` before
+/// the lookup (slide 42). `view = I` is the `mirror` scene itself.
+pub fn render_viewed(
+    quad: &Quad,
+    env: &CubeMap,
+    material: Material,
+    eta: f64,
+    view: DMat3,
+) -> Result<Raster<[u8; 3]>, NeedsClipping> {
+    let mut fb = Framebuffer::new(quad.scene().viewport, BACKGROUND);
+    draw_viewed(
+        &mut fb,
+        quad,
+        env,
+        material,
+        eta,
+        Mode::Correct,
+        view,
+        CubeMap::sample_nearest,
+    )?;
+    Ok(fb.color)
+}
+
+#[allow(clippy::too_many_arguments)] // the scene's numbers, the camera, and the texture read
+fn draw_viewed<P: Copy>(
+    fb: &mut Framebuffer<P>,
+    quad: &Quad,
+    env: &CubeMap,
+    material: Material,
+    eta: f64,
+    mode: Mode,
+    view: DMat3,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
+) -> Result<(), NeedsClipping> {
     let scene = quad.scene();
     for &tri in &scene.triangles {
         scene.project_unclipped(tri)?; // the scene is defined only in front of the near plane
@@ -130,7 +170,7 @@ pub fn draw_with<P: Copy>(
             shade_with(
                 env,
                 sample,
-                DMat3::IDENTITY,
+                view,
                 DVec3::from_array(q.map(f64::from)),
                 n,
                 material,

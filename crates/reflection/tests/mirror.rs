@@ -231,3 +231,68 @@ fn the_affine_panel_blends_q_in_window_coordinates() {
         "{differ} of {covered} pixels differ"
     );
 }
+
+/// Slide 42 with a camera that is not the world's: the camera turned by
+/// `V` (world to eye) sees the quad where the `mirror` scene has it in eye
+/// space, in a world that is turned. Traced here in *world* space (the
+/// ray, the quad, its normal and the bounce all taken through `V⁻¹`
+/// first, so no shader's frame change is involved), the mirror must show
+/// what the pipeline draws with the direction turned back by `V⁻¹`.
+#[test]
+fn a_turned_camera_sees_the_world_in_the_mirror() {
+    use glam::DMat3;
+    let env = scrambled();
+    let quad = Quad {
+        width: 240,
+        height: 200,
+        tilt_deg: 35.0,
+        ..Quad::default()
+    };
+    for view in [
+        DMat3::from_rotation_y(0.7),
+        DMat3::from_rotation_x(-0.4) * DMat3::from_rotation_y(-1.1),
+    ] {
+        let eye_to_world = view.transpose();
+        let panel =
+            reflection::demo::render_viewed(&quad, &env, Material::Mirror, 1.0, view).unwrap();
+        let unturned = render(&quad, &env, Material::Mirror, 1.0, Mode::Correct).unwrap();
+        let (w, h) = (quad.width as f64, quad.height as f64);
+        let t = ((quad.fov_deg as f64).to_radians() / 2.0).tan();
+        let (s, c) = (quad.tilt_deg as f64).to_radians().sin_cos();
+        let centre = eye_to_world * DVec3::new(0.0, 0.0, -(quad.distance as f64));
+        let n = eye_to_world * DVec3::new(0.0, s, c);
+        let up = eye_to_world * DVec3::new(0.0, c, -s);
+        let across = eye_to_world * DVec3::X;
+        let (mut covered, mut differ, mut turned) = (0, 0, 0);
+        for j in 0..quad.height {
+            for i in 0..quad.width {
+                let d = eye_to_world
+                    * DVec3::new(
+                        (2.0 * (i as f64 + 0.5) / w - 1.0) * t * w / h,
+                        (2.0 * (j as f64 + 0.5) / h - 1.0) * t,
+                        -1.0,
+                    );
+                let k = n.dot(centre) / n.dot(d);
+                let q = k * d;
+                let local = q - centre;
+                if k <= 0.0 || local.dot(across).abs() > 1.0 || local.dot(up).abs() > 1.0 {
+                    continue;
+                }
+                let to_eye = (-q).normalize();
+                let want = env.sample_nearest(2.0 * to_eye.dot(n) * n - to_eye);
+                covered += 1;
+                differ += usize::from(Some(panel.get(i, j)) != want);
+                turned += usize::from(panel.get(i, j) != unturned.get(i, j));
+            }
+        }
+        assert!(covered > 1000);
+        assert!(
+            differ * 200 <= covered,
+            "{differ} of {covered} pixels differ from the world-space trace"
+        );
+        assert!(
+            turned * 2 > covered,
+            "turning the camera changed only {turned} of {covered} pixels"
+        );
+    }
+}

@@ -163,6 +163,12 @@ pub const FIGURES: &[Figure] = &[
         },
     },
     Figure {
+        name: "slide-42-the-camera-turned.png",
+        command: None,
+        caption: "Slide 42's frame change, with a camera that is not the world's: turned 50 degrees to the right, it sees the mirror where it always does, and the mirror must show the world turned with it, so the shader's direction B(w), computed in eye coordinates, goes through V^-1 before the cube-map lookup. Forget V^-1 and the reflection turns with the camera: the picture is the unturned one.",
+        draw: plots::camera_turned,
+    },
+    Figure {
         name: "slide-43-glass.png",
         command: Some("cargo run -p reflection -- --material glass"),
         caption: "The quad as glass: the direction is refract(-w, n, eta), bent by Snell's law, or B(w) where total internal reflection leaves no refracted ray.",

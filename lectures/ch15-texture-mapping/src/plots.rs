@@ -280,6 +280,32 @@ pub fn spheres() -> Result<Picture, String> {
     spheres_sized(384)
 }
 
+/// Slide 42: the mirror seen by a camera turned 50 degrees right (`V =`
+/// `rotation_y(50°)`, as `SCENES.md`'s yaw),
+/// its direction turned back by `V⁻¹` (right) or not (wrong).
+pub fn camera_turned() -> Result<Picture, String> {
+    use glam::DMat3;
+    use scenes::cli::Material;
+    let env = cubemap::CubeMap::procedural(256);
+    let quad = scenes::Quad {
+        tilt_deg: 35.0,
+        ..scenes::Quad::default()
+    };
+    let view = DMat3::from_rotation_y(50f64.to_radians());
+    let draw = |v| {
+        reflection::demo::render_viewed(&quad, &env, Material::Mirror, 1.0, v)
+            .map_err(|e| e.to_string())
+    };
+    let (right, forgot) = (draw(view)?, draw(DMat3::IDENTITY)?);
+    Ok(Picture::Rgb8(figure(
+        "slide 42: the camera turned 50 deg right (V = rotation_y(50 deg), as the skybox's yaw), the mirror in front of it",
+        &[
+            ("textureCube(env, V^-1 B(w)) (correct)", &right),
+            ("V^-1 forgotten: textureCube(env, B(w)) (wrong)", &forgot),
+        ],
+    )))
+}
+
 /// [`spheres`] with panels of `size` pixels.
 pub fn spheres_sized(size: u32) -> Result<Picture, String> {
     use scenes::cli::Material;
