@@ -13,35 +13,7 @@ use scenes::comparison::Mode;
 /// in window coordinates is a straight line, the correct `v` is a rational
 /// curve, and `v/w` and `1/w` are straight lines again (slide 22).
 pub fn along_a_column() -> Result<Picture, String> {
-    let quad = Quad::default();
-    let scene = quad.scene();
-    let affine = rational::demo::render(&scene, Mode::Affine).map_err(|e| e.to_string())?;
-    let correct = rational::demo::render(&scene, Mode::Correct).map_err(|e| e.to_string())?;
-    let i = quad.width / 2;
-    let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
-    let pm = scene.clip_from_object().as_dmat4();
-    let object = [0, 1, 2].map(|k| scene.positions[k].as_dvec3());
-
-    let mut samples: Vec<Sample> = Vec::new();
-    for j in 0..quad.height {
-        let (Some(a), Some(c)) = (affine.get(i, j), correct.get(i, j)) else {
-            continue;
-        };
-        let centre = DVec2::new(i as f64 + 0.5, j as f64 + 0.5);
-        let seen = affine::seen_through(object_from_ndc, object, scene.viewport.ndc(centre))
-            .ok_or("the column misses the quad's plane")?;
-        let w = (pm * seen.extend(1.0)).w;
-        samples.push(Sample {
-            y_w: centre.y,
-            v_affine: a.y as f64,
-            v_correct: c.y as f64,
-            inv_w: 1.0 / w,
-            v_over_w: c.y as f64 / w,
-        });
-    }
-    if samples.len() < 2 {
-        return Err("the centre column does not cross the quad".into());
-    }
+    let samples = column_samples()?;
 
     let (w, h) = (560u32, 360u32);
     let mut plot = Pixmap::new(w, h).ok_or("plot size")?;
@@ -132,6 +104,41 @@ pub fn along_a_column() -> Result<Picture, String> {
         title,
         &[("the centre column of the tilted quad", &from_pixmap(&plot))],
     )))
+}
+
+/// Figure 08's data: every covered pixel of the default quad's centre
+/// column, with `v` both ways and `v/w`, `1/w` at the point it sees.
+fn column_samples() -> Result<Vec<Sample>, String> {
+    let quad = Quad::default();
+    let scene = quad.scene();
+    let affine = rational::demo::render(&scene, Mode::Affine).map_err(|e| e.to_string())?;
+    let correct = rational::demo::render(&scene, Mode::Correct).map_err(|e| e.to_string())?;
+    let i = quad.width / 2;
+    let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
+    let pm = scene.clip_from_object().as_dmat4();
+    let object = [0, 1, 2].map(|k| scene.positions[k].as_dvec3());
+
+    let mut samples: Vec<Sample> = Vec::new();
+    for j in 0..quad.height {
+        let (Some(a), Some(c)) = (affine.get(i, j), correct.get(i, j)) else {
+            continue;
+        };
+        let centre = DVec2::new(i as f64 + 0.5, j as f64 + 0.5);
+        let seen = affine::seen_through(object_from_ndc, object, scene.viewport.ndc(centre))
+            .ok_or("the column misses the quad's plane")?;
+        let w = (pm * seen.extend(1.0)).w;
+        samples.push(Sample {
+            y_w: centre.y,
+            v_affine: a.y as f64,
+            v_correct: c.y as f64,
+            inv_w: 1.0 / w,
+            v_over_w: c.y as f64 / w,
+        });
+    }
+    if samples.len() < 2 {
+        return Err("the centre column does not cross the quad".into());
+    }
+    Ok(samples)
 }
 
 /// A curve of the plot: its legend, its colour, its value at a sample.
@@ -239,6 +246,31 @@ fn ramp(t: f64) -> [u8; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Figure 08's claim, from its data: along the column `1/w` and `v/w`
+    /// are straight (their second differences vanish, to the rounding of
+    /// an f32 `v`), the affine `v` is straight too except where the column
+    /// crosses the diagonal, and the correct `v` is curved.
+    #[test]
+    fn along_the_column_only_v_bends() {
+        let s = column_samples().unwrap();
+        let second = |f: &dyn Fn(&Sample) -> f64| -> Vec<f64> {
+            s.windows(3)
+                .map(|w| (f(&w[0]) - 2.0 * f(&w[1]) + f(&w[2])).abs())
+                .collect()
+        };
+        let largest = |d: Vec<f64>| d.into_iter().fold(0f64, f64::max);
+        assert!(largest(second(&|x| x.inv_w)) < 1e-9);
+        assert!(largest(second(&|x| x.v_over_w)) < 1e-6);
+        let mut affine = second(&|x| x.v_affine);
+        affine.sort_by(f64::total_cmp);
+        assert!(
+            affine[affine.len() - 3] < 1e-6,
+            "the affine v bends: {:?}",
+            &affine[affine.len() - 3..]
+        );
+        assert!(largest(second(&|x| x.v_correct)) > 1e-5);
+    }
 
     /// Figure 10's claims, from its own data: the error is zero at the
     /// quad's corners and largest inside; it is not a function of the row
