@@ -231,12 +231,12 @@ pub fn normal_map() -> Result<Picture, String> {
     )))
 }
 
-/// Slides 34-36: a probe photographed from the procedural environment
-/// (with the camera showing at its centre), the cube map made from it,
-/// and the cube map made from two probes 90° apart.
-pub fn light_probe() -> Result<Picture, String> {
+/// Figure 17's data: the probe photographed from the front, the cross of
+/// the cube map made from it, and the cross of the one made from it and a
+/// second probe 90° away.
+fn probe_pictures() -> [image::RgbImage; 3] {
     use glam::DMat3;
-    use reflection::probe::{as_raster, combine, cube_from_probe, photograph};
+    use reflection::probe::{combine, cube_from_probe, photograph};
     let env = cubemap::CubeMap::procedural(128);
     let (front, side) = (
         DMat3::IDENTITY,
@@ -246,6 +246,15 @@ pub fn light_probe() -> Result<Picture, String> {
     let b = photograph(&env, side, 384, 10.0);
     let single = cube_from_probe(&a, front, 96).to_cross([255; 3]);
     let both = combine((&a, front), (&b, side), 96).to_cross([255; 3]);
+    [a, single, both]
+}
+
+/// Slides 34-36: a probe photographed from the procedural environment
+/// (with the camera showing at its centre), the cube map made from it,
+/// and the cube map made from two probes 90° apart.
+pub fn light_probe() -> Result<Picture, String> {
+    use reflection::probe::as_raster;
+    let [a, single, both] = probe_pictures();
     let raster = |img: &image::RgbImage| as_raster(img);
     Ok(Picture::Rgb8(figure(
         "slides 34-36: a light probe, and removing the camera from it",
@@ -319,4 +328,45 @@ pub fn spheres_sized(size: u32) -> Result<Picture, String> {
             ("glass ball: refracted in, then out", &glass),
         ],
     )))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Figure 04's claims, from its data: the white row's values, stepped
+    /// by `a` from one plug-in, are the function's values there; and `E_k`
+    /// vanishes on the edge opposite `v_k` and is positive at `v_k`.
+    #[test]
+    fn the_row_and_the_edge_functions_are_what_the_labels_say() {
+        let v = interpolant_2d(TRIANGLE, VALUES).unwrap();
+        let start = DVec2::new(100.5, 160.5);
+        let mut row = vec![0.0; 150];
+        affine::eval_row(&v, start, &mut row);
+        for (k, x) in row.iter().enumerate() {
+            assert!((x - v.eval(start + DVec2::new(k as f64, 0.0))).abs() < 1e-12);
+        }
+        for k in 0..3 {
+            let e = AffineFunction2::edge(TRIANGLE[(k + 1) % 3], TRIANGLE[(k + 2) % 3]);
+            assert!(e.eval(TRIANGLE[k]) > 0.0);
+            assert!(
+                e.eval(TRIANGLE[(k + 1) % 3]).abs() < 1e-9
+                    && e.eval(TRIANGLE[(k + 2) % 3]).abs() < 1e-9
+            );
+        }
+    }
+
+    /// Figure 17's claim, from its data: the camera (black) shows in the
+    /// cube map made from one probe, and nowhere in the one made from two.
+    #[test]
+    fn two_probes_remove_the_camera() {
+        let [_, single, both] = probe_pictures();
+        let black = |img: &image::RgbImage| img.pixels().filter(|p| p.0 == [0, 0, 0]).count();
+        assert!(
+            black(&single) > 50,
+            "{} black texels from one probe",
+            black(&single)
+        );
+        assert_eq!(black(&both), 0);
+    }
 }

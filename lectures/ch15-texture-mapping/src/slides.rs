@@ -257,20 +257,16 @@ fn plot_lines(
     Ok(from_pixmap(&plot))
 }
 
-/// Slides 19-23: over the tilted quad, the texture coordinate `v` (correct)
-/// has level lines that crowd towards the horizon, while `v/w` and `1/w`
-/// have level lines that are straight, parallel and evenly spaced: they
-/// are affine in window coordinates.
-pub fn planes_in_window_space() -> Result<Picture, String> {
-    let quad = Quad::default();
+/// Figure 07's data: `(v, 1/w)` at every covered pixel of `quad`'s first
+/// triangle's plane (the whole quad), `v` as drawn and `w` at the point
+/// the pixel sees.
+fn window_field(quad: &Quad) -> Result<Raster<Option<(f64, f64)>>, String> {
     let scene = quad.scene();
     let uv = rational::demo::render(&scene, Mode::Correct).map_err(|e| e.to_string())?;
     let pm = scene.clip_from_object().as_dmat4();
     let object_from_ndc = pm.inverse();
     let object = [0, 1, 2].map(|k| scene.positions[k].as_dvec3());
-    // (v, 1/w) at every covered pixel.
-    let field = Raster::new(quad.width, quad.height, None::<(f64, f64)>);
-    let mut field = field;
+    let mut field = Raster::new(quad.width, quad.height, None);
     for j in 0..quad.height {
         for i in 0..quad.width {
             if let Some(t) = uv.get(i, j) {
@@ -283,6 +279,16 @@ pub fn planes_in_window_space() -> Result<Picture, String> {
             }
         }
     }
+    Ok(field)
+}
+
+/// Slides 19-23: over the tilted quad, the texture coordinate `v` (correct)
+/// has level lines that crowd towards the horizon, while `v/w` and `1/w`
+/// have level lines that are straight, parallel and evenly spaced: they
+/// are affine in window coordinates.
+pub fn planes_in_window_space() -> Result<Picture, String> {
+    let quad = Quad::default();
+    let field = window_field(&quad)?;
     let max_inv_w = field
         .pixels()
         .iter()
@@ -326,6 +332,39 @@ mod tests {
     /// Figure 01: the lit panel is the fetched panel's own colours, each
     /// scaled by the light there (`k` in `(0, 1]`), and the light changes
     /// visibly across the quad.
+    /// Figure 07's claim, from its data: `1/w` and `v/w` are affine in
+    /// window coordinates (fixed by three pixels, they predict every other
+    /// one), `v` is not.
+    #[test]
+    fn v_over_w_and_inv_w_are_planes_and_v_is_not() {
+        let quad = Quad::default();
+        let field = window_field(&quad).unwrap();
+        let covered: Vec<(DVec2, (f64, f64))> = (0..quad.height)
+            .flat_map(|j| (0..quad.width).map(move |i| (i, j)))
+            .filter_map(|(i, j)| {
+                field
+                    .get(i, j)
+                    .map(|p| (DVec2::new(i as f64 + 0.5, j as f64 + 0.5), p))
+            })
+            .collect();
+        let (a, b, c) = (
+            covered[0],
+            covered[covered.len() / 2],
+            covered[covered.len() - 1],
+        );
+        let worst = |f: &dyn Fn((f64, f64)) -> f64| {
+            let g = affine::interpolant_2d([a.0, b.0, c.0], [f(a.1), f(b.1), f(c.1)]).unwrap();
+            covered
+                .iter()
+                .map(|(p, x)| (g.eval(*p) - f(*x)).abs())
+                .fold(0f64, f64::max)
+        };
+        let max_inv_w = covered.iter().map(|x| x.1.1).fold(0f64, f64::max);
+        assert!(worst(&|(_, inv_w)| inv_w) < 1e-9 * max_inv_w);
+        assert!(worst(&|(v, inv_w)| v * inv_w) < 1e-6 * max_inv_w);
+        assert!(worst(&|(v, _)| v) > 0.05);
+    }
+
     /// Figure 06: the three functions agree on the triangle's plane (here
     /// along the line through v0 and v1, and at random points of the
     /// plane) and differ off it.
