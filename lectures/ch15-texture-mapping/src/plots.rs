@@ -356,6 +356,63 @@ mod tests {
         }
     }
 
+    /// Figure 15's claim, from its data: the map's most common texel is
+    /// the flat top, `(128, 128, 255)`, and the quad's most common eye-space
+    /// colour is its own normal `R (0, 0, 1)` encoded.
+    #[test]
+    fn flat_texels_are_lilac_and_the_quad_shows_its_normal() {
+        let quad = scenes::Quad::default();
+        let map = normals::bevelled_tiles(quad.checks, normals::demo::TILE_TEXELS);
+        let commonest = |pixels: &[[u8; 3]]| {
+            let mut counts = std::collections::HashMap::new();
+            for p in pixels.iter().filter(|p| **p != canvas::BACKGROUND) {
+                *counts.entry(*p).or_insert(0usize) += 1;
+            }
+            counts.into_iter().max_by_key(|(_, n)| *n).map(|(p, _)| p)
+        };
+        assert_eq!(commonest(map.pixels()), Some([128, 128, 255]));
+        let Picture::Rgb8(_) = normal_map().unwrap() else {
+            panic!("an 8-bit figure")
+        };
+        let eye = normals::demo::render(
+            &quad,
+            &map,
+            scenes::cli::Convention::Gl,
+            normals::demo::Decoding::Right,
+            scenes::comparison::Mode::Correct,
+        )
+        .unwrap()
+        .map(|p| p.map_or(canvas::BACKGROUND, |(n, _)| normals::demo::normal_colour(n)));
+        let (s, c) = 60f64.to_radians().sin_cos();
+        let own = normals::demo::normal_colour(glam::DVec3::new(0.0, s, c));
+        assert_eq!(commonest(eye.pixels()), Some(own));
+    }
+
+    /// Figure 18's claim, from its data: the cross holds -X +Z +X -Z
+    /// across the middle, +Y above +Z and -Y below it.
+    #[test]
+    fn the_cross_lays_the_faces_out_as_labelled() {
+        use glam::DVec3;
+        let map = cubemap::CubeMap::procedural(128);
+        let cross = map.to_cross([255; 3]);
+        let s = 128;
+        for (dir, (col, row)) in [
+            (-DVec3::X, (0, 1)),
+            (DVec3::Z, (1, 1)),
+            (DVec3::X, (2, 1)),
+            (-DVec3::Z, (3, 1)),
+            (DVec3::Y, (1, 0)),
+            (-DVec3::Y, (1, 2)),
+        ] {
+            let centre = cross.get_pixel(col * s + s / 2, row * s + s / 2).0;
+            assert_eq!(
+                Some(centre),
+                map.sample_nearest(dir),
+                "{dir} at slot ({col}, {row})"
+            );
+        }
+    }
+
     /// Figure 17's claim, from its data: the camera (black) shows in the
     /// cube map made from one probe, and nowhere in the one made from two.
     #[test]
