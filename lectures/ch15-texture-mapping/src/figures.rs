@@ -348,7 +348,19 @@ pub fn write_doc_figures(root: &Path) -> Result<(), String> {
     )?;
     let alt = "The floor through the pipeline, stage by stage";
     inline(&stages, alt, &root.join("crates/pipeline/doc/figure.md"))?;
-    let bumps = compare_bumps(&["--width", "200", "--height", "200"])?;
+    // Seen close and 320 px a panel: the two mistakes must be visible here too.
+    let bumps = compare_bumps(&[
+        "--width",
+        "320",
+        "--height",
+        "320",
+        "--tilt",
+        "40",
+        "--distance",
+        "1.9",
+        "--checks",
+        "4",
+    ])?;
     let alt = "The normal-mapped quad, lit: noperspective, smooth, and the two mistakes";
     inline(&bumps, alt, &root.join("crates/normals/doc/figure.md"))?;
     let sky = draw_with(
