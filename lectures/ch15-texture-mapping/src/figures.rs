@@ -242,7 +242,27 @@ fn title(file: &str) -> String {
         .take_while(|w| w.parse::<u32>().is_ok())
         .map(|w| w.trim_start_matches('0'))
         .collect();
-    let what = words[2 + slides.len()..].join(" ");
+    // File names cannot hold the heading's punctuation: `v-over-w` is
+    // `v/w`, and "beyond the slides" is followed by what it is about.
+    let mut what: Vec<String> = Vec::new();
+    let rest = &words[2 + slides.len()..];
+    let mut k = 0;
+    while k < rest.len() {
+        if k + 2 < rest.len()
+            && rest[k + 1] == "over"
+            && rest[k].len() == 1
+            && rest[k + 2].len() == 1
+        {
+            what.push(format!("{}/{}", rest[k], rest[k + 2]));
+            k += 3;
+        } else {
+            what.push(rest[k].to_string());
+            k += 1;
+        }
+    }
+    let what = what
+        .join(" ")
+        .replacen("beyond the slides ", "beyond the slides: ", 1);
     format!("{number}. {kind} {}: {what}", slides.join("-"))
 }
 
@@ -445,6 +465,18 @@ fn draw_with<E: std::fmt::Display>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn headings_get_their_punctuation_back() {
+        assert_eq!(
+            title("07-slides-19-23-v-over-w-and-1-over-w-are-planes.png"),
+            "7. Slides 19-23: v/w and 1/w are planes"
+        );
+        assert_eq!(
+            title("13-slide-24-beyond-the-slides-filtering-at-grazing-angles.png"),
+            "13. Slide 24: beyond the slides: filtering at grazing angles"
+        );
+    }
 
     /// Clearing old figures reads names as bytes: one that starts with a
     /// character of several bytes is left alone, not a panic.
