@@ -31,7 +31,7 @@ pub const FIGURES: &[Figure] = &[
     Figure {
         name: "slides-07-09-wrong-and-right.png",
         command: Some("cargo run -p affine"),
-        caption: "The tilted checkerboard with u, v affine in window coordinates (bent) and affine in object coordinates (foreshortened).",
+        caption: "The tilted checkerboard with u, v affine in window coordinates, u = λ0 u0 + λ1 u1 + λ2 u2 with the window weights (bent), and affine in object coordinates (foreshortened).",
         draw: || compare("affine", affine::demo::comparison, &[]),
     },
     Figure {
@@ -49,7 +49,7 @@ pub const FIGURES: &[Figure] = &[
     Figure {
         name: "slides-12-17-through-the-rasterizer.png",
         command: Some("cargo run -p barycentric"),
-        caption: "The same comparison through the rasterizer: blending with the window barycentric weights (wrong), or with the 3D barycentric coordinates of the point seen through each pixel (correct).",
+        caption: "The same comparison through the rasterizer: v = Σ λ_k v_k blended with the window barycentric weights (wrong), or with the 3D barycentric coordinates of the point seen through each pixel (correct).",
         draw: || compare("barycentric", barycentric::demo::comparison, &[]),
     },
     Figure {
@@ -91,7 +91,7 @@ pub const FIGURES: &[Figure] = &[
     Figure {
         name: "slide-24-the-floor-clipped-before-the-divide.png",
         command: Some("cargo run -p clipping"),
-        caption: "The floor runs behind the eye. Divided before clipping, its near corners land mirrored and the floor is lost; clipped in clip space first, it reaches the horizon, wrong with noperspective and right with smooth.",
+        caption: "The floor runs behind the eye. Divided before clipping (x_n = x_c / w_c with w_c < 0), its near corners land mirrored and the floor is lost; clipped in clip space first, against -w <= x, y, z <= w, it reaches the horizon, wrong with noperspective and right with smooth.",
         draw: || compare_floor("clipping", clipping::demo::comparison, &[]),
     },
     Figure {
@@ -103,7 +103,7 @@ pub const FIGURES: &[Figure] = &[
     Figure {
         name: "slides-24-30-the-pipeline-stage-by-stage.png",
         command: Some("cargo run -p pipeline -- --scene floor"),
-        caption: "The floor through the whole pipeline: eye space from above with the view volume and what clipping keeps, the clipped pieces in NDC, the pixels each piece covers, and the final panels.",
+        caption: "The floor through the whole pipeline, gl_Position = P V p, clipped to -w <= x, y, z <= w, divided (x_n = x_c / w_c) and put in the window: eye space from above with the view volume and what clipping keeps, the clipped pieces in NDC, the pixels each piece covers, and the final panels, v = (v/w) / (1/w) on the right.",
         draw: || {
             compare_floor(
                 "pipeline",
@@ -127,19 +127,19 @@ pub const FIGURES: &[Figure] = &[
     Figure {
         name: "slides-34-36-a-light-probe.png",
         command: None,
-        caption: "A light probe: a mirrored ball photographed from afar shows every direction on one disk, the camera at its centre and what lies behind the ball squeezed into the rim. The cube map made from one probe shows the camera on +Z, and its -Z face, which the probe holds only in the last pixels of its rim, smears into streaks: there the probe's resolution runs out. Made from two probes 90 degrees apart, it has neither.",
+        caption: "A light probe: a mirrored ball photographed from afar shows every direction d on one disk, at (d_x, d_y) / sqrt(2 (1 + d_z)), the camera at its centre and what lies behind the ball squeezed into the rim. The cube map made from one probe shows the camera on +Z, and its -Z face, which the probe holds only in the last pixels of its rim, smears into streaks: there the probe's resolution runs out. Made from two probes 90 degrees apart, it has neither.",
         draw: plots::light_probe,
     },
     Figure {
         name: "slides-37-39-a-cube-map-unfolded.png",
         command: None,
-        caption: "A cube map unfolded as a horizontal cross, each face labelled: -X +Z +X -Z across the middle, +Y above +Z, -Y below.",
+        caption: "A cube map unfolded as a horizontal cross, each face labelled: -X +Z +X -Z across the middle, +Y above +Z, -Y below. A direction r picks the face of its largest |r_i| and the texel at s = (sc / |ma| + 1) / 2, t = (tc / |ma| + 1) / 2.",
         draw: plots::cube_cross,
     },
     Figure {
         name: "slides-37-39-the-skybox.png",
         command: Some("cargo run -p cubemap"),
-        caption: "Looking around inside the cube map: the direction varying interpolated noperspective bends the cube's edges; smooth shows each pixel its own ray. (OpenGL's cube-map table is left-handed, so from inside a right-handed scene the labels read mirrored.)",
+        caption: "Looking around inside the cube map, textureCube(env, p) with the cube's position p as the varying: interpolated noperspective, p bends the cube's edges; smooth shows each pixel its own ray. (OpenGL's cube-map table is left-handed, so from inside a right-handed scene the labels read mirrored.)",
         draw: || {
             draw_with(
                 "cubemap",
