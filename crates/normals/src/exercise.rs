@@ -40,7 +40,7 @@ pub fn decode(code: [u32; 3], max: u32) -> Option<DVec3> {
     todo!("exercise 2: normals::decode in crates/normals/src/exercise.rs")
 }
 
-/// Exercise 3: the tangent frame of a textured triangle.
+/// Exercise 3 (slides 32-33): the tangent frame of a textured triangle.
 ///
 /// Task: return `T` (the direction `u` grows across the surface), `B` (the
 /// direction `v` grows) and `N`, orthonormal, and whether the texture is
