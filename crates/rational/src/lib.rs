@@ -39,7 +39,7 @@
 //! on a triangle, `z_w` is itself affine in `(x_w, y_w)`, so finally `v/w`
 //! and `1/w` are affine in `(x_w, y_w)`: the rasterizer's window weights
 //! interpolate them exactly. The derivation can now be forgotten; only
-//! its conclusion is used. (`tests/derivation.rs` checks each step, from
+//! its conclusion is used. (`tests/steps.rs` checks each step, from
 //! slide 16's object coordinates as varyings to the rows `e ... l`; the
 //! conclusion is `tests/properties.rs`'s central claim.)
 //!
