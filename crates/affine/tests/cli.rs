@@ -47,3 +47,121 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
 fn the_comparison_shows_what_the_lecture_says() {
     scenes::check::assert_comparison_facts(affine::demo::render);
 }
+
+/// `--texture`: a picture in place of the checkerboard (SCENES.md's 2D
+/// texture rule). A texture that *is* the checkerboard, `checks x checks`
+/// texels, draws the procedural panel pixel for pixel, away from the
+/// texel-boundary ties SCENES.md leaves out; a JPEG reads too; a file that
+/// is not an image, or is no file, is one line and exit 2.
+#[test]
+fn a_texture_file_takes_the_checkerboards_place() {
+    let dir = scratch("texture");
+    let checks = 8;
+    let checker = image::RgbImage::from_fn(checks, checks, |i, r| {
+        let j = checks - 1 - r; // the file's bottom row is texel row 0
+        image::Rgb(if (i + j) % 2 == 0 {
+            canvas::LIGHT
+        } else {
+            canvas::DARK
+        })
+    });
+    let png = dir.join("checker.png");
+    checker.save(&png).unwrap();
+    let panel = |extra: &[&str], name: &str| {
+        let out = dir.join(name);
+        let mut args = vec![
+            "--panel",
+            "correct",
+            "--tilt",
+            "50",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let r = run(&dir, &args);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        image::open(out).unwrap().into_rgb8()
+    };
+    let procedural = panel(&[], "procedural.png");
+    let textured = panel(&["--texture", png.to_str().unwrap()], "textured.png");
+    let quad = scenes::Quad {
+        tilt_deg: 50.0,
+        ..scenes::Quad::default()
+    };
+    let uv = affine::demo::render(&quad.scene(), affine::demo::Mode::Correct).unwrap();
+    let (mut compared, mut differ) = (0, 0);
+    for j in 0..quad.height {
+        for i in 0..quad.width {
+            let Some(t) = uv.get(i, j) else { continue };
+            let tie = |x: f32| ((x * checks as f32) - (x * checks as f32).round()).abs() < 1e-3;
+            if tie(t.x) || tie(t.y) {
+                continue;
+            }
+            compared += 1;
+            let row = quad.height - 1 - j;
+            differ += usize::from(procedural.get_pixel(i, row) != textured.get_pixel(i, row));
+        }
+    }
+    assert!(compared > 10_000, "{compared}");
+    assert_eq!(
+        differ, 0,
+        "{differ} of {compared} pixels differ from the procedural checkerboard"
+    );
+    // The texture is what is drawn: its colours swapped, every pixel swaps.
+    let swapped = dir.join("swapped.png");
+    image::RgbImage::from_fn(checks, checks, |i, r| {
+        let p = checker.get_pixel(i, r).0;
+        image::Rgb(if p == canvas::LIGHT {
+            canvas::DARK
+        } else {
+            canvas::LIGHT
+        })
+    })
+    .save(&swapped)
+    .unwrap();
+    let inverse = panel(
+        &["--texture", swapped.to_str().unwrap()],
+        "swapped-panel.png",
+    );
+    let same = procedural
+        .pixels()
+        .zip(inverse.pixels())
+        .filter(|(a, b)| a == b && a.0 != canvas::BACKGROUND)
+        .count();
+    assert!(
+        same * 100 < compared,
+        "{same} pixels ignore the swapped texture"
+    );
+
+    // A photo is a JPEG: read, and close to the checker's colours (JPEG is lossy).
+    let jpeg = dir.join("checker.jpg");
+    let big = image::imageops::resize(&checker, 256, 256, image::imageops::FilterType::Nearest);
+    big.save(&jpeg).unwrap();
+    let from_jpeg = panel(&["--texture", jpeg.to_str().unwrap()], "jpeg.png");
+    let far = from_jpeg
+        .pixels()
+        .zip(textured.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0).any(|(x, y)| x.abs_diff(y) > 60))
+        .count();
+    assert!(
+        far * 50 < (quad.width * quad.height) as usize,
+        "{far} pixels far from the PNG's"
+    );
+
+    let not_an_image = dir.join("notes.png");
+    std::fs::write(&not_an_image, b"not a picture").unwrap();
+    let truncated = dir.join("truncated.png");
+    let bytes = std::fs::read(&png).unwrap();
+    std::fs::write(&truncated, &bytes[..bytes.len() / 2]).unwrap();
+    let dir_arg = dir.to_str().unwrap().to_string();
+    scenes::check::assert_refuses(
+        Path::new(BIN),
+        &[
+            &["--texture", not_an_image.to_str().unwrap()],
+            &["--texture", truncated.to_str().unwrap()],
+            &["--texture", &dir_arg],
+            &["--texture", "/no/such/texture.png"],
+            &["--texture", png.to_str().unwrap(), "--shade", "uv"],
+        ],
+    );
+}

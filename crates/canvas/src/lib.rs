@@ -22,13 +22,16 @@ mod figure;
 mod mipmap;
 mod png;
 mod raster;
+mod read;
 mod texture;
 
 pub use figure::{draw_label, draw_text, figure, from_pixmap, text_width, to_pixmap};
 pub use mipmap::{Mipmap, lod};
 pub use png::{Picture, SaveError};
 pub use raster::Raster;
+pub use read::{MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE, decode_texture, read_texture};
 pub use texture::{
-    BACKGROUND, DARK, LIGHT, UV_BACKGROUND, UvBuffer, checker, shade_checker, shade_uv, uv_rgb16,
+    BACKGROUND, DARK, LIGHT, UV_BACKGROUND, UvBuffer, checker, sample_nearest, shade_checker,
+    shade_texture, shade_uv, uv_rgb16,
 };
 pub use tiny_skia;

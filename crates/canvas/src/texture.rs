@@ -50,6 +50,22 @@ pub fn shade_checker(uv: &UvBuffer, checks: u32) -> Raster<[u8; 3]> {
     uv.map(|p| p.map_or(BACKGROUND, |t| checker(t, checks)))
 }
 
+/// Nearest sampling of a 2D texture at `(u, v)` (`SCENES.md`): texel
+/// `i = floor(u W)`, `j = floor(v H)`, each clamped to the image, row 0 at
+/// the bottom.
+pub fn sample_nearest(map: &Raster<[u8; 3]>, uv: Vec2) -> [u8; 3] {
+    // `as u32` truncates, which floors every t >= 0 and sends t < 0 (and NaN)
+    // to 0, the clamp: floor and clamp without a call into libm per pixel.
+    let texel = |t: f32, n: u32| ((t * n as f32) as u32).min(n - 1);
+    map.get(texel(uv.x, map.width()), texel(uv.y, map.height()))
+}
+
+/// Each covered pixel coloured by the texel [`sample_nearest`] reads from
+/// `texture`, the rest [`BACKGROUND`].
+pub fn shade_texture(uv: &UvBuffer, texture: &Raster<[u8; 3]>) -> Raster<[u8; 3]> {
+    uv.map(|p| p.map_or(BACKGROUND, |t| sample_nearest(texture, t)))
+}
+
 /// Each covered pixel coloured by [`uv_rgb16`], the rest [`UV_BACKGROUND`].
 pub fn shade_uv(uv: &UvBuffer) -> Raster<[u16; 3]> {
     uv.map(|p| p.map_or(UV_BACKGROUND, uv_rgb16))

@@ -15,7 +15,7 @@ use glam::{DVec3, DVec4, Vec2};
 use rational::TriangleVaryings;
 use scenes::cli::{Panel, Request};
 pub use scenes::comparison::{DrawError, Mode};
-use scenes::comparison::{Labels, display, draw, quad_title, uv_scene};
+use scenes::comparison::{Labels, Surface, display_on, draw, quad_title, uv_scene};
 use scenes::{NeedsClipping, Scene};
 
 /// The scene's triangles after the vertex shader: clip coordinates
@@ -91,7 +91,8 @@ pub fn comparison(request: &Request) -> Result<Picture, DrawError> {
         return draw(request, render, labels, &title);
     }
     let scene = uv_scene(request)?;
-    let show = |uv: &UvBuffer| display(uv, request.shade, scene.checks);
+    let surface = Surface::for_request(request, &scene)?;
+    let show = |uv: &UvBuffer| display_on(uv, request.shade, &surface);
     let before = show(&divided_before_clipping(&scene));
     let affine = show(&render(&scene, Mode::Affine)?);
     let correct = show(&render(&scene, Mode::Correct)?);

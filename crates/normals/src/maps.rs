@@ -3,12 +3,13 @@
 
 use crate::encode;
 use canvas::Raster;
-use glam::{DVec3, Vec2};
+pub use canvas::sample_nearest;
+use glam::DVec3;
 use std::fmt;
 use std::path::Path;
 
 /// The largest side of a normal map read from a file, in pixels.
-pub const MAX_SIDE: u32 = 8192;
+pub const MAX_SIDE: u32 = canvas::MAX_TEXTURE_SIDE;
 
 /// The normal map of a height field `h` (one height a texel, row 0 at the
 /// bottom), by central differences: `n = normalize(-s ∂h/∂x, -s ∂h/∂y, 1)`
@@ -68,12 +69,10 @@ impl std::error::Error for MapError {}
 
 /// A normal map read from a PNG file (RGB or RGBA; alpha ignored), rows
 /// flipped so that row 0 is the bottom of the image, as OpenGL programs
-/// upload it. Refused before anything large is allocated when the header
-/// claims more than [`MAX_SIDE`] pixels a side.
+/// upload it ([`canvas::read_texture`]). Refused before anything large is
+/// allocated when the header claims more than [`MAX_SIDE`] pixels a side.
 pub fn read_normal_map(path: &Path) -> Result<Raster<[u8; 3]>, MapError> {
-    let file = std::fs::File::open(path)
-        .map_err(|e| MapError(format!("cannot read normal map {}: {e}", path.display())))?;
-    decode_normal_map(std::io::BufReader::new(file), &path.display().to_string())
+    canvas::read_texture(path, "normal map").map_err(MapError)
 }
 
 /// [`read_normal_map`] from any reader (`name` is for messages).
@@ -81,33 +80,5 @@ pub fn decode_normal_map<R: std::io::BufRead + std::io::Seek>(
     source: R,
     name: &str,
 ) -> Result<Raster<[u8; 3]>, MapError> {
-    let fail = |why: String| MapError(format!("cannot read normal map {name}: {why}"));
-    let mut reader = image::ImageReader::new(source)
-        .with_guessed_format()
-        .map_err(|e| fail(e.to_string()))?;
-    let mut limits = image::Limits::default();
-    limits.max_image_width = Some(MAX_SIDE);
-    limits.max_image_height = Some(MAX_SIDE);
-    limits.max_alloc = Some(512 * 1024 * 1024);
-    reader.limits(limits);
-    let image = reader
-        .decode()
-        .map_err(|e| fail(e.to_string()))?
-        .into_rgb8();
-    let (w, h) = image.dimensions();
-    let mut out = Raster::new(w, h, [0u8; 3]);
-    for (x, y, p) in image.enumerate_pixels() {
-        out.set(x, h - 1 - y, p.0);
-    }
-    Ok(out)
-}
-
-/// Nearest sampling of a 2D texture at `(u, v)` (`SCENES.md`): texel
-/// `i = floor(u W)`, `j = floor(v H)`, each clamped to the image, row 0 at
-/// the bottom.
-pub fn sample_nearest(map: &Raster<[u8; 3]>, uv: Vec2) -> [u8; 3] {
-    // `as u32` truncates, which floors every t >= 0 and sends t < 0 (and NaN)
-    // to 0, the clamp: floor and clamp without a call into libm per pixel.
-    let texel = |t: f32, n: u32| ((t * n as f32) as u32).min(n - 1);
-    map.get(texel(uv.x, map.width()), texel(uv.y, map.height()))
+    canvas::decode_texture(source, name, "normal map").map_err(MapError)
 }

@@ -9,7 +9,9 @@ use clipping::ClipVertex;
 use glam::Vec2;
 use scenes::cli::{Panel, Request};
 pub use scenes::comparison::{DrawError, Mode};
-use scenes::comparison::{Labels, display, draw as draw_comparison, quad_title, uv_scene};
+use scenes::comparison::{
+    Labels, Surface, display_on, draw as draw_comparison, quad_title, uv_scene,
+};
 use scenes::{NeedsClipping, Scene};
 
 /// The texture coordinates seen at every pixel, through the pipeline.
@@ -56,9 +58,10 @@ pub fn comparison(request: &Request) -> Result<Picture, DrawError> {
         return draw_comparison(request, render, labels, &title);
     }
     let scene = uv_scene(request)?;
+    let surface = Surface::for_request(request, &scene)?;
     let [eye, ndc, window] = crate::stages_figure::stages(&scene);
-    let affine = display(&render(&scene, Mode::Affine)?, request.shade, scene.checks);
-    let correct = display(&render(&scene, Mode::Correct)?, request.shade, scene.checks);
+    let affine = display_on(&render(&scene, Mode::Affine)?, request.shade, &surface);
+    let correct = display_on(&render(&scene, Mode::Correct)?, request.shade, &surface);
     let panels = [
         (
             "1. eye space from above: the view volume, the triangles, and what clipping keeps",

@@ -110,6 +110,9 @@ pub struct Request {
     pub panel: Panel,
     /// Which shading.
     pub shade: Shade,
+    /// `quad`, `floor`: the 2D texture the checker shading samples in place
+    /// of the checkerboard.
+    pub texture: Option<PathBuf>,
     /// Where the PNG goes.
     pub out: PathBuf,
     /// Whether `out` is the binary's own default (under `out/`, which may be created).
@@ -179,6 +182,9 @@ struct Flags {
     /// bumps: a tangent-space normal map (PNG) [default: procedural]
     #[arg(long)]
     normal_map: Option<PathBuf>,
+    /// quad, floor: a 2D texture (PNG or JPEG) in place of the checkerboard [default: the checkerboard]
+    #[arg(long)]
+    texture: Option<PathBuf>,
     /// bumps: how the normal map stores y [default: gl]
     #[arg(long, value_enum)]
     convention: Option<Convention>,
@@ -205,6 +211,7 @@ fn applies(flag: &str, scene: SceneName) -> bool {
         "cubemap" => matches!(scene, Skybox | Mirror),
         "material" | "eta" => scene == Mirror,
         "normal-map" | "convention" => scene == Bumps,
+        "texture" => matches!(scene, Quad | Floor),
         "shade" => matches!(scene, Quad | Floor | Bumps),
         _ => true,
     }
@@ -324,6 +331,7 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
         ("eta", f.eta.is_some()),
         ("normal-map", f.normal_map.is_some()),
         ("convention", f.convention.is_some()),
+        ("texture", f.texture.is_some()),
         ("shade", f.shade.is_some()),
     ];
     if let Some((flag, _)) = given.iter().find(|(flag, g)| *g && !applies(flag, scene)) {
@@ -393,6 +401,9 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
         Shade::Checker
     };
     let shade = f.shade.unwrap_or(shade_default);
+    if f.texture.is_some() && shade == Shade::Uv {
+        return Err("--texture: the uv shading shows no texture (use --shade checker)".into());
+    }
     if matches!(shade, Shade::Normal | Shade::Lit) && scene != SceneName::Bumps {
         return Err(format!(
             "--shade {}: only the bumps scene offers it",
@@ -449,6 +460,7 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
         scene: scene_request,
         panel,
         shade,
+        texture: f.texture.clone(),
         out,
         default_out,
     })
