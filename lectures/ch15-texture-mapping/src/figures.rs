@@ -127,7 +127,7 @@ pub const FIGURES: &[Figure] = &[
     Figure {
         name: "slides-34-36-a-light-probe.png",
         command: None,
-        caption: "A light probe: a mirrored ball photographed from afar shows every direction d on one disk, at (d_x, d_y) / sqrt(2 (1 + d_z)), the camera at its centre and what lies behind the ball squeezed into the rim. The cube map made from one probe shows the camera on +Z, and its -Z face, which the probe holds only in the last pixels of its rim, smears into streaks: there the probe's resolution runs out. Made from two probes 90 degrees apart, it has neither.",
+        caption: "A light probe: a mirrored ball photographed from afar shows every direction d on one disk, at (d_x, d_y) / sqrt(2 (1 + d_z)), the camera at its centre and what lies behind the ball squeezed into the rim. The cube map made from one probe shows the camera on +Z, and its -Z face, which the probe holds only in a thin ring at its rim, is the softest: there the probe's resolution runs out (the probes are photographed at 1024 px and shown smaller; at 384 px that face smeared into streaks and the face borders caught the neighbours' colours). Made from two probes 90 degrees apart, it has neither flaw.",
         draw: plots::light_probe,
     },
     Figure {

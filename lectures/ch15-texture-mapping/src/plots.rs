@@ -242,11 +242,15 @@ fn probe_pictures() -> [image::RgbImage; 3] {
         DMat3::IDENTITY,
         DMat3::from_rotation_y(std::f64::consts::FRAC_PI_2),
     );
-    let a = photograph(&env, front, 384, 10.0);
-    let b = photograph(&env, side, 384, 10.0);
+    // Photographed at 1024 px: several probe pixels to each cube texel near
+    // the face borders (at 384 px, a probe pixel there straddles two faces
+    // and a seventh of the border texels come out the neighbour's colour).
+    let a = photograph(&env, front, 1024, 10.0);
+    let b = photograph(&env, side, 1024, 10.0);
     let single = cube_from_probe(&a, front, 96).to_cross([255; 3]);
     let both = combine((&a, front), (&b, side), 96).to_cross([255; 3]);
-    [a, single, both]
+    let shown = image::imageops::resize(&a, 384, 384, image::imageops::FilterType::Triangle);
+    [shown, single, both]
 }
 
 /// Slides 34-36: a probe photographed from the procedural environment
@@ -410,6 +414,34 @@ mod tests {
                 map.sample_nearest(dir),
                 "{dir} at slot ({col}, {row})"
             );
+        }
+    }
+
+    /// Figure 17's cube maps have clean face borders: hardly a border texel
+    /// differs from the texel two inside it (a map resampled straight from
+    /// the environment has none; from a 384-px probe, one in seven did).
+    #[test]
+    fn probe_cube_maps_have_clean_face_borders() {
+        let [_, single, both] = probe_pictures();
+        for img in [&single, &both] {
+            let s = 96u32;
+            let (mut odd, mut total) = (0, 0);
+            for (c, r) in [(0, 1), (1, 1), (2, 1), (3, 1), (1, 0), (1, 2)] {
+                for k in 1..s - 1 {
+                    for (x, y, ix, iy) in [
+                        (c * s + k, r * s, c * s + k, r * s + 2),
+                        (c * s + k, r * s + s - 1, c * s + k, r * s + s - 3),
+                        (c * s, r * s + k, c * s + 2, r * s + k),
+                        (c * s + s - 1, r * s + k, c * s + s - 3, r * s + k),
+                    ] {
+                        total += 1;
+                        let (a, b) = (img.get_pixel(x, y).0, img.get_pixel(ix, iy).0);
+                        let d: u32 = a.iter().zip(b).map(|(p, q)| p.abs_diff(q) as u32).sum();
+                        odd += usize::from(d > 120);
+                    }
+                }
+            }
+            assert!(odd * 100 <= total, "{odd} of {total} border texels stray");
         }
     }
 
