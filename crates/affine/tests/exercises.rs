@@ -264,13 +264,7 @@ fn exercise_3_interpolant_3d() -> Result<(), Verdict> {
 #[cfg(not(feature = "exercise"))]
 mod mistakes {
     use super::*;
-    use judge::first_wrong;
-
-    #[track_caller]
-    fn named(found: Option<judge::Wrong>, mistake: Mistake) {
-        let found = found.expect("the mistake passed the check");
-        assert_eq!(found.mistake, Some(mistake), "{found:?}");
-    }
+    use judge::{first_wrong, named};
 
     /// The reference, then `edit` applied to its answer (a planted mistake).
     fn planted_2d(

@@ -204,6 +204,14 @@ pub fn first_wrong<S: Strategy>(strategy: S, check: impl Fn(S::Value) -> Check) 
     }
 }
 
+/// Asserts that a planted mistake was caught and named: `found` (what
+/// [`first_wrong`] found) is a wrong answer recognised as `mistake`.
+#[track_caller]
+pub fn named(found: Option<Wrong>, mistake: Mistake) {
+    let found = found.expect("the planted mistake passed the check");
+    assert_eq!(found.mistake, Some(mistake), "{found:?}");
+}
+
 /// No exercise has this number: judged "alone", it makes every exercise
 /// the reference's.
 const EVERY_EXERCISE_THE_REFERENCE: u32 = u32::MAX;

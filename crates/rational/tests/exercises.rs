@@ -380,14 +380,9 @@ fn exercise_4_window_fraction() -> Result<(), judge::Verdict> {
 #[cfg(not(feature = "exercise"))]
 mod mistakes {
     use super::*;
-    use judge::first_wrong;
+    use judge::{first_wrong, named};
 
     /// A mistake fed to its exercise's check is found, and named.
-    #[track_caller]
-    fn named(found: Option<judge::Wrong>, mistake: Mistake) {
-        let found = found.expect("the mistake passed the check");
-        assert_eq!(found.mistake, Some(mistake), "{found:?}");
-    }
 
     #[test]
     fn the_judge_names_the_mistakes_of_exercise_1() {

@@ -157,13 +157,7 @@ fn exercise_2_refract() -> Result<(), Verdict> {
 #[cfg(not(feature = "exercise"))]
 mod mistakes {
     use super::*;
-    use judge::first_wrong;
-
-    #[track_caller]
-    fn named(found: Option<judge::Wrong>, mistake: Mistake) {
-        let found = found.expect("the mistake passed the check");
-        assert_eq!(found.mistake, Some(mistake), "{found:?}");
-    }
+    use judge::{first_wrong, named};
 
     #[test]
     fn the_judge_names_the_mistakes_of_exercise_1() {
