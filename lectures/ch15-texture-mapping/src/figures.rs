@@ -24,7 +24,7 @@ pub struct Figure {
 pub const FIGURES: &[Figure] = &[
     Figure {
         name: "slides-04-06-a-texture-glued-to-a-quad.png",
-        caption: "Texture coordinates at the vertices glue the image to the triangles; the fetched texel can go straight to the frame buffer, or be the diffuse colour that lighting then shades: the same checks, brighter under a point light just left of and below the quad's centre.",
+        caption: "Texture coordinates at the vertices glue the image to the triangles; the fetched texel, (floor(u W), floor(v H)), can go straight to the frame buffer, or be the diffuse colour that lighting then shades: the same checks, brighter under a point light just left of and below the quad's centre.",
         command: None,
         draw: slides::texture_as_colour,
     },
@@ -54,7 +54,7 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         name: "slides-14-15-affine-functions-in-3d.png",
-        caption: "Three values at a triangle's corners fix an affine function of (x, y, z) only on the triangle's plane: here three different ones, which part off the plane and meet on it.",
+        caption: "Three values at a triangle's corners fix an affine function v = a x + b y + c z + d only on the triangle's plane: here three different ones, which part off the plane and meet on it.",
         command: None,
         draw: slides::affine_in_3d,
     },
@@ -96,7 +96,7 @@ pub const FIGURES: &[Figure] = &[
     },
     Figure {
         name: "slide-24-beyond-the-slides-filtering-at-grazing-angles.png",
-        caption: "Far down the floor one pixel covers many texels. Nearest and bilinear sampling read one or four of them and alias into moire; a mipmap, with the level chosen from the screen-space derivatives of (u, v), averages them (trilinear filtering: resampling, Gortler's chapter 18).",
+        caption: "Far down the floor one pixel covers many texels. Nearest and bilinear sampling read one or four of them and alias into moire; a mipmap, with the level log2 of the texels a pixel spans, from the screen-space derivatives of (u, v), averages them (trilinear filtering: resampling, Gortler's chapter 18).",
         command: None,
         draw: filtering::grazing_angles,
     },
