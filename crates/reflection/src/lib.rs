@@ -31,6 +31,15 @@
 //! 90° away and take the directions near each camera (and near each rim)
 //! from the other probe ([`probe::combine`]).
 //!
+//! `cargo run -p reflection -- probe ball.jpg --out cube/` does it to a
+//! photograph (PNG or JPEG): the ball's circle given (`--circle X,Y,R`,
+//! pixels, `y` down) or found against a plain background, the camera
+//! looking along `-z`, a second photograph from 90° to the right
+//! (`--second`) to remove the camera and the rim; `--cubemap cube/` then
+//! reads the result. Resolution runs out towards `-z`: a pixel of a ball
+//! of radius `r` spans `2 / (r cos(θ/2))` radians at `θ` from the camera,
+//! 1.5° at 30° from `-z` for `r = 300`, 8.8° at 5°.
+//!
 //! ## Environment maps (slides 37-43)
 //!
 //! Looking the bounced direction up in a cube map of the distant

@@ -1,5 +1,8 @@
 //! `cargo run -p reflection`: the quad as a mirror (or `--material glass`)
-//! in a cube map's environment.
+//! in a cube map's environment. `cargo run -p reflection -- probe PHOTO
+//! --out DIR`: a photograph of a mirror ball to a cube map folder.
+
+mod probe_command;
 
 use scenes::cli::{self, Offer, SceneName};
 use std::process::ExitCode;
@@ -11,6 +14,22 @@ const OFFER: Offer = Offer {
 };
 
 fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().map(String::as_str) == Some("probe") {
+        return match probe_command::run(args[1..].to_vec()) {
+            Ok(paths) => {
+                for p in paths {
+                    println!("{}", p.display());
+                }
+                ExitCode::SUCCESS
+            }
+            Err(e) if e.is_empty() => ExitCode::SUCCESS, // --help
+            Err(e) => {
+                eprintln!("reflection probe: {e}");
+                ExitCode::from(2)
+            }
+        };
+    }
     let request = cli::parse_or_exit(&OFFER);
     let picture = reflection::demo::comparison(&request);
     cli::write(&OFFER, &request, picture)

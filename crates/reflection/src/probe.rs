@@ -69,20 +69,97 @@ pub fn photograph(env: &CubeMap, camera: DMat3, size: u32, camera_deg: f64) -> R
     })
 }
 
-/// The probe's colour for the world direction `d`, for a probe taken by a
-/// camera with frame `camera` (nearest pixel); `None` where the probe has
-/// nothing (straight behind the ball).
-pub fn seen_in(probe: &RgbImage, camera: DMat3, d: DVec3) -> Option<[u8; 3]> {
+/// Where the mirror ball is in a photograph: its centre `(x, y)` and
+/// radius `r`, in pixels, `x` from the left edge and `y` down from the top
+/// (as image editors report them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Circle {
+    /// Centre, from the left edge.
+    pub x: f64,
+    /// Centre, down from the top edge.
+    pub y: f64,
+    /// Radius.
+    pub r: f64,
+}
+
+impl Circle {
+    /// The whole (square) image as the ball: a probe cropped to it.
+    pub fn whole(photo: &RgbImage) -> Circle {
+        let n = photo.width() as f64;
+        Circle {
+            x: n / 2.0,
+            y: n / 2.0,
+            r: n / 2.0,
+        }
+    }
+
+    /// Whether the circle lies inside `photo`, with a radius of at least 4
+    /// pixels.
+    pub fn fits(&self, photo: &RgbImage) -> bool {
+        let (w, h) = (photo.width() as f64, photo.height() as f64);
+        [self.x, self.y, self.r].iter().all(|v| v.is_finite())
+            && self.r >= 4.0
+            && self.x - self.r >= -0.5
+            && self.y - self.r >= -0.5
+            && self.x + self.r <= w + 0.5
+            && self.y + self.r <= h + 0.5
+    }
+
+    /// The ball found in a photograph against a plain background: the
+    /// bounding box of the pixels that differ (by more than 24 in some
+    /// channel) from the top-left corner's colour. `None` when there are
+    /// none, or the box is not nearly square (no ball there, or one cut by
+    /// the frame); then `--circle` must say where it is.
+    pub fn find(photo: &RgbImage) -> Option<Circle> {
+        let corner = photo.get_pixel(0, 0).0;
+        let (mut x0, mut y0, mut x1, mut y1) = (u32::MAX, u32::MAX, 0, 0);
+        for (x, y, p) in photo.enumerate_pixels() {
+            if p.0.iter().zip(corner).any(|(a, b)| a.abs_diff(b) > 24) {
+                (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
+            }
+        }
+        if x0 > x1 {
+            return None;
+        }
+        let (w, h) = ((x1 - x0 + 1) as f64, (y1 - y0 + 1) as f64);
+        ((w - h).abs() <= 0.05 * w.max(h)).then(|| Circle {
+            x: x0 as f64 + w / 2.0,
+            y: y0 as f64 + h / 2.0,
+            r: (w + h) / 4.0,
+        })
+    }
+}
+
+/// The photograph's colour for the world direction `d`, the ball being
+/// `circle` and the camera's frame `camera` (nearest pixel): the ball's
+/// point `p` of the unit disk ([`probe_position`]) is the pixel at
+/// `(x + p_x r, y - p_y r)`. `None` where the ball shows nothing (straight
+/// behind it).
+pub fn seen_in_photo(photo: &RgbImage, circle: Circle, camera: DMat3, d: DVec3) -> Option<[u8; 3]> {
     let p = probe_position(camera.transpose() * d)?;
-    let n = probe.width() as f64;
-    let i = (((p.x + 1.0) / 2.0 * n).floor() as i64).clamp(0, n as i64 - 1) as u32;
-    let j = (((1.0 - p.y) / 2.0 * n).floor() as i64).clamp(0, probe.height() as i64 - 1) as u32;
-    Some(probe.get_pixel(i, j).0)
+    let pixel = |c: f64, n: u32| (c.floor() as i64).clamp(0, n as i64 - 1) as u32;
+    let i = pixel(circle.x + p.x * circle.r, photo.width());
+    let j = pixel(circle.y - p.y * circle.r, photo.height());
+    Some(photo.get_pixel(i, j).0)
+}
+
+/// The probe's colour for the world direction `d`, for a probe cropped to
+/// the ball and taken with the camera frame `camera` ([`seen_in_photo`]).
+pub fn seen_in(probe: &RgbImage, camera: DMat3, d: DVec3) -> Option<[u8; 3]> {
+    seen_in_photo(probe, Circle::whole(probe), camera, d)
 }
 
 /// A cube map of `size` from one probe taken with the camera frame `camera`.
 pub fn cube_from_probe(probe: &RgbImage, camera: DMat3, size: u32) -> CubeMap {
-    CubeMap::from_directions(size, |d| seen_in(probe, camera, d).unwrap_or([0, 0, 0]))
+    cube_from_photo(probe, Circle::whole(probe), camera, size)
+}
+
+/// A cube map of `size` from a photograph of a mirror ball at `circle`,
+/// taken with the camera frame `camera`.
+pub fn cube_from_photo(photo: &RgbImage, circle: Circle, camera: DMat3, size: u32) -> CubeMap {
+    CubeMap::from_directions(size, |d| {
+        seen_in_photo(photo, circle, camera, d).unwrap_or([0, 0, 0])
+    })
 }
 
 /// Slide 35's question, answered: the camera shows in the middle of every
@@ -93,14 +170,28 @@ pub fn cube_from_probe(probe: &RgbImage, camera: DMat3, size: u32) -> CubeMap {
 /// it lies between [`CLEAR_OF_CAMERA_DEG`] and [`CLEAR_OF_RIM_DEG`] from
 /// `a`'s camera, and from `b` otherwise.
 pub fn combine(a: (&RgbImage, DMat3), b: (&RgbImage, DMat3), size: u32) -> CubeMap {
+    combine_photos(
+        (a.0, Circle::whole(a.0), a.1),
+        (b.0, Circle::whole(b.0), b.1),
+        size,
+    )
+}
+
+/// [`combine`] for two photographs, each with its ball's circle.
+pub fn combine_photos(
+    a: (&RgbImage, Circle, DMat3),
+    b: (&RgbImage, Circle, DMat3),
+    size: u32,
+) -> CubeMap {
     CubeMap::from_directions(size, |d| {
-        let from_a_camera = d.dot(a.1.z_axis).clamp(-1.0, 1.0).acos().to_degrees();
-        let (probe, camera) = if (CLEAR_OF_CAMERA_DEG..=CLEAR_OF_RIM_DEG).contains(&from_a_camera) {
-            a
-        } else {
-            b
-        };
-        seen_in(probe, camera, d).unwrap_or([0, 0, 0])
+        let from_a_camera = d.dot(a.2.z_axis).clamp(-1.0, 1.0).acos().to_degrees();
+        let (photo, circle, camera) =
+            if (CLEAR_OF_CAMERA_DEG..=CLEAR_OF_RIM_DEG).contains(&from_a_camera) {
+                a
+            } else {
+                b
+            };
+        seen_in_photo(photo, circle, camera, d).unwrap_or([0, 0, 0])
     })
 }
 
