@@ -29,7 +29,9 @@ pub use figure::{draw_label, draw_text, figure, from_pixmap, text_width, to_pixm
 pub use mipmap::{Mipmap, lod};
 pub use png::{Picture, SaveError};
 pub use raster::Raster;
-pub use read::{MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE, decode_texture, read_texture};
+pub use read::{
+    MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE, decode_texture, read_texture, rgb8, tone_map, untone,
+};
 pub use texture::{
     BACKGROUND, DARK, LIGHT, UV_BACKGROUND, UvBuffer, checker, sample_nearest, shade_checker,
     shade_texture, shade_uv, uv_rgb16,

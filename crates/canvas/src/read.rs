@@ -55,3 +55,82 @@ pub fn decode_texture<R: std::io::BufRead + std::io::Seek>(
     }
     Ok(out)
 }
+
+/// An image in 8 bits a channel: as it is if it has 8 or 16 bits, or, for
+/// high dynamic range (Radiance `.hdr`: linear floats), exposed by `2^ev`
+/// and [`tone_map`]ped. `ev` other than 0 for an image that is not HDR is
+/// an error: there is no linear light to expose.
+pub fn rgb8(image: image::DynamicImage, ev: f32) -> Result<image::RgbImage, String> {
+    let hdr = matches!(
+        image,
+        image::DynamicImage::ImageRgb32F(_) | image::DynamicImage::ImageRgba32F(_)
+    );
+    if !hdr {
+        if ev != 0.0 {
+            return Err(format!(
+                "--exposure {ev}: this image has no high dynamic range to expose"
+            ));
+        }
+        return Ok(image.into_rgb8());
+    }
+    let linear = image.into_rgb32f();
+    Ok(image::RgbImage::from_fn(
+        linear.width(),
+        linear.height(),
+        |x, y| image::Rgb(tone_map(linear.get_pixel(x, y).0, ev)),
+    ))
+}
+
+/// The tone map of every HDR environment here: linear light times `2^ev`,
+/// then Reinhard's global operator `x / (1 + x)` per channel (Reinhard,
+/// Stark, Shirley and Ferwerda, "Photographic Tone Reproduction for
+/// Digital Images", SIGGRAPH 2002), then the sRGB transfer function
+/// (IEC 61966-2-1), rounded to 8 bits. Negative light and NaN are black,
+/// infinite light white.
+pub fn tone_map(linear: [f32; 3], ev: f32) -> [u8; 3] {
+    let scale = 2f32.powf(ev);
+    linear.map(|v| {
+        let x = (v * scale).max(0.0);
+        let y = match x {
+            x if x.is_nan() => 0.0,
+            x if x.is_infinite() => 1.0,
+            x => x / (1.0 + x),
+        };
+        let s = if y <= 0.003_130_8 {
+            12.92 * y
+        } else {
+            1.055 * y.powf(1.0 / 2.4) - 0.055
+        };
+        (s * 255.0).round().clamp(0.0, 255.0) as u8
+    })
+}
+
+/// The linear value [`tone_map`] takes (at `ev = 0`) to the 8-bit `code`,
+/// as a test or a converter needs it: sRGB decoded, Reinhard inverted.
+/// `None` for 255, which only infinite light reaches.
+pub fn untone(code: u8) -> Option<f32> {
+    let s = code as f32 / 255.0;
+    let y = if s <= 0.040_45 {
+        s / 12.92
+    } else {
+        ((s + 0.055) / 1.055).powf(2.4)
+    };
+    (y < 1.0).then(|| y / (1.0 - y))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn untone_inverts_the_tone_map() {
+        for code in 0..255u8 {
+            let x = untone(code).unwrap();
+            assert_eq!(tone_map([x; 3], 0.0), [code; 3], "{code}");
+        }
+        assert_eq!(untone(255), None);
+        // One stop brighter, brighter; infinite light white, negative and NaN black.
+        assert!(tone_map([0.2; 3], 1.0)[0] > tone_map([0.2; 3], 0.0)[0]);
+        assert_eq!(tone_map([f32::INFINITY, -1.0, f32::NAN], 0.0), [255, 0, 0]);
+    }
+}

@@ -112,10 +112,22 @@ impl std::error::Error for SkyboxError {}
 /// The cube map a request names (`--cubemap DIR`, or `DIR` naming a
 /// horizontal-cross PNG), or the procedural one.
 pub fn map_for(path: Option<&std::path::Path>) -> Result<CubeMap, crate::CubeMapError> {
+    map_for_exposed(path, 0.0)
+}
+
+/// [`map_for`], an HDR cross or faces exposed by `2^ev` before the tone
+/// map ([`canvas::tone_map`]); `ev` other than 0 needs an HDR file.
+pub fn map_for_exposed(
+    path: Option<&std::path::Path>,
+    ev: f32,
+) -> Result<CubeMap, crate::CubeMapError> {
     match path {
+        None if ev != 0.0 => Err(crate::CubeMapError(format!(
+            "--exposure {ev}: the procedural cube map has no high dynamic range"
+        ))),
         None => Ok(CubeMap::procedural(PROCEDURAL_SIZE)),
-        Some(p) if p.is_file() => CubeMap::from_cross(&crate::read_image(p)?),
-        Some(p) => CubeMap::read_folder(p),
+        Some(p) if p.is_file() => CubeMap::from_cross(&crate::read_image_exposed(p, ev)?),
+        Some(p) => CubeMap::read_folder_exposed(p, ev),
     }
 }
 
@@ -126,7 +138,8 @@ pub fn comparison(request: &Request) -> Result<Picture, SkyboxError> {
             "this binary draws only the skybox scene".into(),
         ));
     };
-    let map = map_for(path.as_deref()).map_err(|e| SkyboxError(e.to_string()))?;
+    let map = map_for_exposed(path.as_deref(), request.exposure)
+        .map_err(|e| SkyboxError(e.to_string()))?;
     Ok(match request.panel {
         Panel::Affine => Picture::from(&render(sky, &map, Mode::Affine)),
         Panel::Correct => Picture::from(&render(sky, &map, Mode::Correct)),

@@ -82,4 +82,7 @@ pub use judged::{face, face_coordinates};
 mod map;
 
 pub use face::Face;
-pub use map::{CubeMap, CubeMapError, MAX_FACE, decode_image, direction, read_image};
+pub use map::{
+    CubeMap, CubeMapError, MAX_FACE, decode_image, decode_image_exposed, direction, read_image,
+    read_image_exposed,
+};

@@ -178,6 +178,12 @@ impl CubeMap {
 
     /// The six faces `px.png nx.png py.png ny.png pz.png nz.png` of a folder.
     pub fn read_folder(dir: &Path) -> Result<Self, CubeMapError> {
+        Self::read_folder_exposed(dir, 0.0)
+    }
+
+    /// [`read_folder`](Self::read_folder), each face `px.png` or, where
+    /// there is none, `px.hdr` (Radiance, exposed by `2^ev` and tone-mapped).
+    pub fn read_folder_exposed(dir: &Path, ev: f32) -> Result<Self, CubeMapError> {
         if !dir.is_dir() {
             return Err(CubeMapError(format!(
                 "cube map folder {} does not exist",
@@ -186,7 +192,14 @@ impl CubeMap {
         }
         let mut faces = Vec::with_capacity(6);
         for f in Face::ALL {
-            faces.push(read_image(&dir.join(f.file_name()))?);
+            let png = dir.join(f.file_name());
+            let hdr = png.with_extension("hdr");
+            let file = if !png.exists() && hdr.exists() {
+                hdr
+            } else {
+                png
+            };
+            faces.push(read_image_exposed(&file, ev)?);
         }
         let faces: [RgbImage; 6] = faces.try_into().expect("six faces");
         CubeMap::new(faces)
@@ -254,17 +267,42 @@ impl CubeMap {
 }
 
 /// An 8-bit image from a file, refused before decoding when its header
-/// claims more than [`MAX_FACE`] pixels a side.
+/// claims more than [`MAX_FACE`] pixels a side; an HDR one (Radiance
+/// `.hdr`) tone-mapped at exposure 0 ([`read_image_exposed`]).
 pub fn read_image(path: &Path) -> Result<RgbImage, CubeMapError> {
-    let file = std::fs::File::open(path)
-        .map_err(|e| CubeMapError(format!("cannot read {}: {e}", path.display())))?;
-    decode_image(std::io::BufReader::new(file), &path.display().to_string())
+    read_image_exposed(path, 0.0)
+}
+
+/// [`read_image`], an HDR image exposed by `2^ev` before the tone map
+/// ([`canvas::tone_map`]); `ev` other than 0 for an 8-bit image is an
+/// error. Only a regular file is opened (a FIFO would block forever).
+pub fn read_image_exposed(path: &Path, ev: f32) -> Result<RgbImage, CubeMapError> {
+    let fail = |why: String| CubeMapError(format!("cannot read {}: {why}", path.display()));
+    let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
+    if !meta.is_file() {
+        return Err(fail("not a regular file".into()));
+    }
+    let file = std::fs::File::open(path).map_err(|e| fail(e.to_string()))?;
+    decode_image_exposed(
+        std::io::BufReader::new(file),
+        &path.display().to_string(),
+        ev,
+    )
 }
 
 /// [`read_image`] from any reader (`name` is for messages).
 pub fn decode_image<R: std::io::BufRead + std::io::Seek>(
     source: R,
     name: &str,
+) -> Result<RgbImage, CubeMapError> {
+    decode_image_exposed(source, name, 0.0)
+}
+
+/// [`read_image_exposed`] from any reader.
+pub fn decode_image_exposed<R: std::io::BufRead + std::io::Seek>(
+    source: R,
+    name: &str,
+    ev: f32,
 ) -> Result<RgbImage, CubeMapError> {
     let fail = |why: String| CubeMapError(format!("cannot read {name}: {why}"));
     let mut reader = image::ImageReader::new(source)
@@ -275,8 +313,5 @@ pub fn decode_image<R: std::io::BufRead + std::io::Seek>(
     limits.max_image_height = Some(MAX_FACE * 3);
     limits.max_alloc = Some(512 * 1024 * 1024);
     reader.limits(limits);
-    Ok(reader
-        .decode()
-        .map_err(|e| fail(e.to_string()))?
-        .into_rgb8())
+    canvas::rgb8(reader.decode().map_err(|e| fail(e.to_string()))?, ev).map_err(fail)
 }

@@ -98,3 +98,73 @@ fn raw_panels_and_users_cube_maps() {
     );
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// HDR environments (`--exposure`): a Radiance `.hdr` cross whose linear
+/// light tone-maps (`canvas::tone_map`) to the procedural map's colours
+/// draws the skybox the PNG cross draws, to the precision of Radiance's
+/// shared-exponent pixels; one stop of exposure brightens it; an exposure
+/// on an 8-bit map is one line and exit 2.
+#[test]
+fn an_hdr_cross_draws_as_its_tone_mapped_colours() {
+    let dir = scratch("hdr");
+    let cross = cubemap::CubeMap::procedural(64).to_cross([0, 0, 0]);
+    let png = dir.join("cross.png");
+    cross.save(&png).unwrap();
+    let linear: Vec<image::Rgb<f32>> = cross
+        .pixels()
+        .map(|p| image::Rgb(p.0.map(|c| canvas::untone(c).unwrap_or(1e4))))
+        .collect();
+    let hdr = dir.join("cross.hdr");
+    let file = std::io::BufWriter::new(std::fs::File::create(&hdr).unwrap());
+    image::codecs::hdr::HdrEncoder::new(file)
+        .encode(&linear, cross.width() as usize, cross.height() as usize)
+        .unwrap();
+    let panel = |map: &Path, extra: &[&str], name: &str| {
+        let out = dir.join(name);
+        let mut args = vec![
+            "--panel",
+            "correct",
+            "--cubemap",
+            map.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let r = scenes::check::run(Path::new(BIN), &dir, &args);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        image::open(out).unwrap().into_rgb8()
+    };
+    let from_png = panel(&png, &[], "png.png");
+    let from_hdr = panel(&hdr, &[], "hdr.png");
+    let worst = from_png
+        .pixels()
+        .zip(from_hdr.pixels())
+        .map(|(a, b)| {
+            a.0.iter()
+                .zip(b.0)
+                .map(|(x, y)| x.abs_diff(y))
+                .max()
+                .unwrap()
+        })
+        .max()
+        .unwrap();
+    eprintln!("HDR cross against the PNG cross: worst channel difference {worst}");
+    // Measured 4: a channel far dimmer than its pixel's brightest keeps few bits
+    // of the shared-exponent mantissa.
+    assert!(worst <= 5, "{worst}");
+    let mean = |img: &image::RgbImage| {
+        img.pixels()
+            .map(|p| p.0.iter().map(|&c| c as f64).sum::<f64>())
+            .sum::<f64>()
+    };
+    let brighter = panel(&hdr, &["--exposure", "1"], "brighter.png");
+    assert!(mean(&brighter) > 1.05 * mean(&from_hdr));
+    assert_refuses(
+        Path::new(BIN),
+        &[
+            &["--cubemap", png.to_str().unwrap(), "--exposure", "1"],
+            &["--exposure", "1"],
+            &["--cubemap", hdr.to_str().unwrap(), "--exposure", "40"],
+        ],
+    );
+}

@@ -261,7 +261,8 @@ pub fn comparison(request: &Request) -> Result<Picture, MirrorError> {
             "this binary draws only the mirror scene".into(),
         ));
     };
-    let env = cubemap::demo::map_for(path.as_deref()).map_err(|e| MirrorError(e.to_string()))?;
+    let env = cubemap::demo::map_for_exposed(path.as_deref(), request.exposure)
+        .map_err(|e| MirrorError(e.to_string()))?;
     let panel = |mode| {
         render(quad, &env, *material, *eta as f64, mode).map_err(|e| MirrorError(e.to_string()))
     };

@@ -113,6 +113,9 @@ pub struct Request {
     /// `quad`, `floor`: the 2D texture the checker shading samples in place
     /// of the checkerboard.
     pub texture: Option<PathBuf>,
+    /// `skybox`, `mirror`: the exposure in stops of an HDR cube map
+    /// (its light times `2^exposure` before the tone map).
+    pub exposure: f32,
     /// Where the PNG goes.
     pub out: PathBuf,
     /// Whether `out` is the binary's own default (under `out/`, which may be created).
@@ -185,6 +188,9 @@ struct Flags {
     /// quad, floor: a 2D texture (PNG or JPEG) in place of the checkerboard [default: the checkerboard]
     #[arg(long)]
     texture: Option<PathBuf>,
+    /// skybox, mirror: an HDR cube map's (Radiance .hdr) light times 2^EV, then Reinhard's x / (1 + x) and sRGB [default: 0]
+    #[arg(long, allow_negative_numbers = true)]
+    exposure: Option<f32>,
     /// bumps: how the normal map stores y [default: gl]
     #[arg(long, value_enum)]
     convention: Option<Convention>,
@@ -212,6 +218,7 @@ fn applies(flag: &str, scene: SceneName) -> bool {
         "material" | "eta" => scene == Mirror,
         "normal-map" | "convention" => scene == Bumps,
         "texture" => matches!(scene, Quad | Floor),
+        "exposure" => matches!(scene, Skybox | Mirror),
         "shade" => matches!(scene, Quad | Floor | Bumps),
         _ => true,
     }
@@ -332,6 +339,7 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
         ("normal-map", f.normal_map.is_some()),
         ("convention", f.convention.is_some()),
         ("texture", f.texture.is_some()),
+        ("exposure", f.exposure.is_some()),
         ("shade", f.shade.is_some()),
     ];
     if let Some((flag, _)) = given.iter().find(|(flag, g)| *g && !applies(flag, scene)) {
@@ -389,6 +397,12 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
         f.eta.unwrap_or(0.6667),
         |x| x > 0.0 && x <= 10.0,
         "lie in (0, 10]",
+    )?;
+    let exposure = ranged(
+        "exposure",
+        f.exposure.unwrap_or(0.0),
+        |x| x.abs() <= 20.0,
+        "lie in [-20, 20] stops",
     )?;
     let checks_default = if scene == SceneName::Floor { 100 } else { 8 };
     let checks = f.checks.unwrap_or(checks_default);
@@ -461,6 +475,7 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
         panel,
         shade,
         texture: f.texture.clone(),
+        exposure,
         out,
         default_out,
     })
