@@ -157,14 +157,30 @@ pub fn lit_colour(n: DVec3, uv: Vec2, checks: u32) -> [u8; 3] {
     albedo.map(|a| (a * diffuse).round().clamp(0.0, 255.0) as u8)
 }
 
-/// The normal map a request names, or the procedural one.
+/// The normal map a request names, or the procedural one: `checks` tiles
+/// a side of [`TILE_TEXELS`] texels each, fewer where that would pass
+/// [`crate::MAX_SIDE`] texels a side (more than 256 checks), and refused,
+/// before anything is allocated, where a tile would have fewer than 4.
 pub fn map_for(
     quad: &Quad,
     path: Option<&std::path::Path>,
 ) -> Result<Raster<[u8; 3]>, crate::MapError> {
     match path {
         Some(p) => read_normal_map(p),
-        None => Ok(bevelled_tiles(quad.checks, TILE_TEXELS)),
+        None => {
+            let texels = TILE_TEXELS.min(crate::MAX_SIDE / quad.checks.max(1));
+            if texels < 4 {
+                return Err(crate::MapError(format!(
+                    "--checks {}: the procedural normal map needs 4 texels a tile, {} x {} texels in all; at most {} a side: lower --checks to {} or less",
+                    quad.checks,
+                    4 * quad.checks as u64,
+                    4 * quad.checks as u64,
+                    crate::MAX_SIDE,
+                    crate::MAX_SIDE / 4
+                )));
+            }
+            Ok(bevelled_tiles(quad.checks, texels))
+        }
     }
 }
 

@@ -33,6 +33,9 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
         &["--normal-map", missing],
         &["--normal-map", dir.to_str().unwrap()],
         &["--convention", "opengl"],
+        // The procedural map of 4096 checks would need 16384 texels a side
+        // (it asked for 64 GiB and aborted); refused before allocating.
+        &["--checks", "4096", "--width", "16", "--height", "16"],
         &["--shade", "shiny"],
         &["--cubemap", "sky"],
     ];
