@@ -54,8 +54,12 @@ impl Picture {
     }
 
     /// Writes the picture as a PNG at `path`: first to a temporary file in
-    /// the same folder, then renamed over `path`, so `path` is either left
-    /// as it was or holds the whole new picture. The folder must exist.
+    /// the same folder, created exclusively under an unpredictable name
+    /// (`.NAME.XXXXXX.tmp`, never through a link planted there), then
+    /// renamed over `path`, so `path` is either left as it was or holds
+    /// the whole new picture. The folder must exist; an existing `path`
+    /// that is not a regular file (a folder, a FIFO, a device) is refused,
+    /// not replaced.
     pub fn save(&self, path: &Path) -> Result<(), SaveError> {
         let fail = |reason: String| SaveError {
             path: path.to_path_buf(),
@@ -67,6 +71,11 @@ impl Picture {
         if path.is_dir() {
             return Err(fail("it is a folder".into()));
         }
+        if let Ok(meta) = std::fs::metadata(path)
+            && !meta.is_file()
+        {
+            return Err(fail("it is not a regular file".into()));
+        }
         let dir = match path.parent() {
             Some(d) if !d.as_os_str().is_empty() => d,
             _ => Path::new("."),
@@ -74,22 +83,23 @@ impl Picture {
         if !dir.is_dir() {
             return Err(fail(format!("the folder {} does not exist", dir.display())));
         }
-        let tmp = dir.join(format!(
-            ".{}.{}.tmp",
-            name.to_string_lossy(),
-            std::process::id()
-        ));
+        let mut tmp = tempfile::Builder::new()
+            .prefix(&format!(".{}.", name.to_string_lossy()))
+            .suffix(".tmp")
+            .tempfile_in(dir)
+            .map_err(|e| fail(e.to_string()))?;
+        let mut writer = std::io::BufWriter::new(tmp.as_file_mut());
         let written = match self {
-            Picture::Rgb8(i) => i.save_with_format(&tmp, image::ImageFormat::Png),
-            Picture::Rgb16(i) => i.save_with_format(&tmp, image::ImageFormat::Png),
+            Picture::Rgb8(i) => i.write_to(&mut writer, image::ImageFormat::Png),
+            Picture::Rgb16(i) => i.write_to(&mut writer, image::ImageFormat::Png),
         };
-        let result = written
-            .map_err(|e| fail(e.to_string()))
-            .and_then(|()| std::fs::rename(&tmp, path).map_err(|e| fail(e.to_string())));
-        if result.is_err() {
-            let _ = std::fs::remove_file(&tmp);
-        }
-        result
+        written.map_err(|e| fail(e.to_string()))?;
+        use std::io::Write;
+        writer.flush().map_err(|e| fail(e.to_string()))?;
+        drop(writer);
+        // On any error above, dropping `tmp` removes the temporary file.
+        tmp.persist(path).map_err(|e| fail(e.error.to_string()))?;
+        Ok(())
     }
 }
 
@@ -114,6 +124,16 @@ mod tests {
         let pic = Picture::from(&Raster::new(2, 2, [1u8; 3]));
         assert!(pic.save(&dir.join("missing/x.png")).is_err());
         assert!(pic.save(&dir).is_err());
+        #[cfg(unix)]
+        {
+            // A FIFO as --out is refused (not replaced, and no hang).
+            let fifo = dir.join("fifo.png");
+            let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+            if made.is_ok_and(|s| s.success()) {
+                assert!(pic.save(&fifo).is_err());
+                std::fs::remove_file(&fifo).unwrap();
+            }
+        }
         pic.save(&dir.join("ok.png")).unwrap();
         let names: Vec<_> = std::fs::read_dir(&dir)
             .unwrap()
