@@ -199,7 +199,8 @@ impl CubeMap {
             } else {
                 png
             };
-            faces.push(read_image_exposed(&file, ev)?);
+            // A face alone: at most MAX_FACE a side, refused before decoding.
+            faces.push(read_limited(&file, ev, MAX_FACE, MAX_FACE)?);
         }
         let faces: [RgbImage; 6] = faces.try_into().expect("six faces");
         CubeMap::new(faces)
@@ -277,17 +278,20 @@ pub fn read_image(path: &Path) -> Result<RgbImage, CubeMapError> {
 /// ([`canvas::tone_map`]); `ev` other than 0 for an 8-bit image is an
 /// error. Only a regular file is opened (a FIFO would block forever).
 pub fn read_image_exposed(path: &Path, ev: f32) -> Result<RgbImage, CubeMapError> {
+    read_limited(path, ev, MAX_FACE * 4, MAX_FACE * 3)
+}
+
+/// [`read_image_exposed`], refusing a header that claims more than
+/// `max_w x max_h` pixels.
+fn read_limited(path: &Path, ev: f32, max_w: u32, max_h: u32) -> Result<RgbImage, CubeMapError> {
     let fail = |why: String| CubeMapError(format!("cannot read {}: {why}", path.display()));
     let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
     if !meta.is_file() {
         return Err(fail("not a regular file".into()));
     }
     let file = std::fs::File::open(path).map_err(|e| fail(e.to_string()))?;
-    decode_image_exposed(
-        std::io::BufReader::new(file),
-        &path.display().to_string(),
-        ev,
-    )
+    let name = path.display().to_string();
+    decode_limited(std::io::BufReader::new(file), &name, ev, max_w, max_h)
 }
 
 /// [`read_image`] from any reader (`name` is for messages).
@@ -304,13 +308,23 @@ pub fn decode_image_exposed<R: std::io::BufRead + std::io::Seek>(
     name: &str,
     ev: f32,
 ) -> Result<RgbImage, CubeMapError> {
+    decode_limited(source, name, ev, MAX_FACE * 4, MAX_FACE * 3)
+}
+
+fn decode_limited<R: std::io::BufRead + std::io::Seek>(
+    source: R,
+    name: &str,
+    ev: f32,
+    max_w: u32,
+    max_h: u32,
+) -> Result<RgbImage, CubeMapError> {
     let fail = |why: String| CubeMapError(format!("cannot read {name}: {why}"));
     let mut reader = image::ImageReader::new(source)
         .with_guessed_format()
         .map_err(|e| fail(e.to_string()))?;
     let mut limits = image::Limits::default();
-    limits.max_image_width = Some(MAX_FACE * 4);
-    limits.max_image_height = Some(MAX_FACE * 3);
+    limits.max_image_width = Some(max_w);
+    limits.max_image_height = Some(max_h);
     limits.max_alloc = Some(512 * 1024 * 1024);
     reader.limits(limits);
     canvas::rgb8(reader.decode().map_err(|e| fail(e.to_string()))?, ev).map_err(fail)

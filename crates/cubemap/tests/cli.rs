@@ -33,6 +33,12 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
     let huge = dir.join("huge");
     write_faces(&huge, |_| (16, 16));
     std::fs::write(huge.join("pz.png"), claimed_png(100_000, 100_000)).unwrap();
+    // Faces over MAX_FACE: six 12288 x 12288 faces were once read (5.3 GB).
+    let big = dir.join("big");
+    write_faces(&big, |_| (16, 16));
+    for f in ["px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png"] {
+        std::fs::write(big.join(f), claimed_png(12288, 12288)).unwrap();
+    }
     let corrupt = dir.join("corrupt");
     write_faces(&corrupt, |_| (16, 16));
     std::fs::write(corrupt.join("py.png"), b"\x89PNG\r\n\x1a\nnot really").unwrap();
@@ -45,12 +51,21 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
         s(&dir.join("nothing")),
     );
     let e = s(&huge);
+    let g = s(&big);
+    // Refused by its header, before any decoding.
+    let r = scenes::check::run(Path::new(BIN), &dir, &["--cubemap", &g, "--out", "x.png"]);
+    assert!(
+        String::from_utf8_lossy(&r.stderr).contains("exceeds limit"),
+        "{}",
+        String::from_utf8_lossy(&r.stderr)
+    );
     let cases: Vec<Vec<&str>> = vec![
         vec!["--cubemap", &a],
         vec!["--cubemap", &b],
         vec!["--cubemap", &c],
         vec!["--cubemap", &d],
         vec!["--cubemap", &e],
+        vec!["--cubemap", &g],
         vec!["--cubemap", &missing],
         vec!["--fov", "180"],
         vec!["--pitch", "91"],
