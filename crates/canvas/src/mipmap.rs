@@ -26,14 +26,33 @@ impl Mipmap {
                 level.set(i, j, crate::checker(uv, checks).map(f32::from));
             }
         }
+        Self::from_level(level)
+    }
+
+    /// A texture read from a file (any size), with its mipmap: each level
+    /// half the one before in each direction (at least 1), every 2 x 2
+    /// block averaged (an odd last row or column is clamped).
+    pub fn from_texture(texture: &Raster<[u8; 3]>) -> Self {
+        Self::from_level(texture.map(|p| p.map(f32::from)))
+    }
+
+    fn from_level(level: Raster<[f32; 3]>) -> Self {
         let mut levels = vec![level];
-        while levels.last().expect("level 0").width() > 1 {
+        loop {
             let prev = levels.last().expect("a level");
-            let n = prev.width() / 2;
-            let mut next = Raster::new(n, n, [0f32; 3]);
-            for j in 0..n {
-                for i in 0..n {
-                    let at = |a, b| prev.get(2 * i + a, 2 * j + b);
+            if prev.width() == 1 && prev.height() == 1 {
+                break;
+            }
+            let (w, h) = ((prev.width() / 2).max(1), (prev.height() / 2).max(1));
+            let mut next = Raster::new(w, h, [0f32; 3]);
+            for j in 0..h {
+                for i in 0..w {
+                    let at = |a: u32, b: u32| {
+                        prev.get(
+                            (2 * i + a).min(prev.width() - 1),
+                            (2 * j + b).min(prev.height() - 1),
+                        )
+                    };
                     let (p, q, r, s) = (at(0, 0), at(1, 0), at(0, 1), at(1, 1));
                     next.set(i, j, [0, 1, 2].map(|c| (p[c] + q[c] + r[c] + s[c]) / 4.0));
                 }
@@ -53,8 +72,10 @@ impl Mipmap {
     /// The four texel centres around `uv` on `level`, blended by distance.
     pub fn bilinear(&self, level: usize, uv: Vec2) -> [f32; 3] {
         let t = &self.levels[level.min(self.levels.len() - 1)];
-        let n = t.width() as f32;
-        let (x, y) = (uv.x * n - 0.5, uv.y * n - 0.5);
+        let (x, y) = (
+            uv.x * t.width() as f32 - 0.5,
+            uv.y * t.height() as f32 - 0.5,
+        );
         let (i, j) = (floor(x), floor(y));
         let (fx, fy) = (x - i as f32, y - j as f32);
         let (w, h) = (t.width() as i32, t.height() as i32);
@@ -79,9 +100,9 @@ impl Mipmap {
         [blend(0), blend(1), blend(2)]
     }
 
-    /// The texture's side at level 0.
+    /// The texture's (longer) side at level 0.
     pub fn size(&self) -> u32 {
-        self.levels[0].width()
+        self.levels[0].width().max(self.levels[0].height())
     }
 }
 

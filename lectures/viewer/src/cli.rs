@@ -86,6 +86,7 @@ pub fn parse<S: AsRef<str>>(args: &[S]) -> Result<State, CliError> {
         ..State::default()
     };
     let shade = request.shade;
+    state.texture = request.texture.clone();
     let size = match &request.scene {
         SceneRequest::Floor(f) => (f.width, f.height),
         SceneRequest::Skybox(s, _) => (s.width, s.height),

@@ -23,6 +23,9 @@ pub struct Assets {
     pub quad_checker: Mipmap,
     /// The checkerboard of `floor` as a mipmapped texture.
     pub floor_checker: Mipmap,
+    /// `--texture`: the file's texels (for nearest, as the binaries read
+    /// them) and its mipmap (for the filters), in place of both checkerboards.
+    pub texture: Option<(Raster<[u8; 3]>, Mipmap)>,
 }
 
 /// Texels a checker square in the mipmapped checkerboards (at most).
@@ -37,11 +40,20 @@ impl Assets {
         let cube = cubemap::demo::map_for(state.cubemap.as_deref()).map_err(|e| e.to_string())?;
         let normal_map = normals::demo::map_for(&state.quad, state.normal_map.as_deref())
             .map_err(|e| e.to_string())?;
+        let texture = match &state.texture {
+            Some(path) => {
+                let t = canvas::read_texture(path, "texture")?;
+                let mip = Mipmap::from_texture(&t);
+                Some((t, mip))
+            }
+            None => None,
+        };
         Ok(Assets {
             cube,
             normal_map,
             quad_checker: checker_texture(state.quad.checks),
             floor_checker: checker_texture(state.floor.checks),
+            texture,
         })
     }
 }
@@ -94,12 +106,12 @@ pub fn colour(state: &State, assets: &Assets, mode: Mode) -> Result<Raster<[u8; 
     let bilinear = state.filter() == Filter::Bilinear;
     match state.scene {
         SceneName::Quad | SceneName::Floor => {
-            let (checks, texture) = checker(state, assets);
+            let (surface, texture) = checker(state, assets);
             Ok(shade(
                 &uv(state, assets, mode)?,
                 state.shade,
                 state.filter(),
-                checks,
+                surface,
                 texture,
             ))
         }
@@ -163,12 +175,12 @@ pub fn split(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> 
                 fb.scissor = scissor;
                 pipeline::demo::draw_uv(&mut fb, &scene, mode);
             }
-            let (checks, texture) = checker(state, assets);
+            let (surface, texture) = checker(state, assets);
             Ok(shade(
                 &fb.color,
                 state.shade,
                 state.filter(),
-                checks,
+                surface,
                 texture,
             ))
         }
@@ -282,11 +294,21 @@ fn bumps(
     .map_err(s)
 }
 
-fn checker<'a>(state: &State, assets: &'a Assets) -> (u32, &'a Mipmap) {
-    match state.scene {
-        SceneName::Floor => (state.floor.checks, &assets.floor_checker),
-        _ => (state.quad.checks, &assets.quad_checker),
+fn checker<'a>(state: &State, assets: &'a Assets) -> (Surface<'a>, &'a Mipmap) {
+    match (&assets.texture, state.scene) {
+        (Some((t, mip)), SceneName::Quad | SceneName::Floor) => (Surface::Texture(t), mip),
+        (_, SceneName::Floor) => (Surface::Checks(state.floor.checks), &assets.floor_checker),
+        _ => (Surface::Checks(state.quad.checks), &assets.quad_checker),
     }
+}
+
+/// What nearest sampling reads: the checkerboard's rule, or the file's texels.
+#[derive(Clone, Copy)]
+pub enum Surface<'a> {
+    /// `SCENES.md`'s checkerboard of this many squares.
+    Checks(u32),
+    /// A texture read from a file (row 0 at the bottom).
+    Texture(&'a Raster<[u8; 3]>),
 }
 
 /// The texture coordinates shaded: the checkerboard read through
@@ -296,7 +318,7 @@ pub fn shade(
     uv: &UvBuffer,
     shade: Shade,
     filter: Filter,
-    checks: u32,
+    surface: Surface,
     texture: &Mipmap,
 ) -> Raster<[u8; 3]> {
     // Rounded by adding a half and truncating: the channels are >= 0 (no libm call per pixel).
@@ -317,7 +339,11 @@ pub fn shade(
             }
             out
         }
-        _ => display(uv, shade, checks),
+        (Shade::Checker, Filter::Nearest) => match surface {
+            Surface::Checks(checks) => display(uv, shade, checks),
+            Surface::Texture(t) => canvas::shade_texture(uv, t),
+        },
+        _ => display(uv, shade, 0),
     }
 }
 
@@ -346,7 +372,11 @@ pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, Str
             }
         }
         _ => {
-            let checks = checker(state, assets).0 as f32;
+            // In checks of the checkerboard, or in texels of a texture.
+            let checks = match checker(state, assets).0 {
+                Surface::Checks(c) => c as f32,
+                Surface::Texture(t) => t.width().max(t.height()) as f32,
+            };
             let a = uv(state, assets, Mode::Affine)?;
             let c = uv(state, assets, Mode::Correct)?;
             for j in 0..height {

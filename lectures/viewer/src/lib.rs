@@ -3,7 +3,13 @@
 //! ```text
 //! cargo run --release -p viewer                      # the tilted quad, correct
 //! cargo run --release -p viewer -- --scene floor --panel split
+//! cargo run --release -p viewer -- --texture photo.jpg  # your picture on the quad
 //! ```
+//!
+//! Drop a picture (PNG or JPEG) on the window to put it on the quad, or a
+//! cube map (a horizontal cross, a Radiance `.hdr` cross, a folder of six
+//! faces) to make it the environment ([`dropped`]); a file it cannot read
+//! shows its one-line reason in the overlay and changes nothing.
 //!
 #![doc = include_str!("../doc/figure.md")]
 //!
@@ -93,6 +99,7 @@
 //! status 2.
 
 pub mod cli;
+pub mod dropped;
 pub mod frame;
 pub mod input;
 pub mod overlay;

@@ -160,6 +160,18 @@ impl ApplicationHandler for App {
                 }
             }
             WindowEvent::CursorLeft { .. } => self.pointer.left(),
+            WindowEvent::DroppedFile(path) => {
+                match viewer::dropped::dropped(&self.state, &path) {
+                    Ok((state, assets)) => {
+                        (self.state, self.assets) = (state, assets);
+                        self.message = None;
+                    }
+                    Err(e) => self.message = Some(e),
+                }
+                if let Some((window, _)) = &self.window {
+                    window.request_redraw();
+                }
+            }
             WindowEvent::MouseWheel { delta, .. } => self.input(
                 event_loop,
                 Input::Scroll {

@@ -60,6 +60,8 @@ pub struct State {
     pub cubemap: Option<PathBuf>,
     /// A normal map (`bumps`), else the procedural one.
     pub normal_map: Option<PathBuf>,
+    /// A 2D texture (`quad`, `floor`) in place of the checkerboard.
+    pub texture: Option<PathBuf>,
     /// Whether the help overlay is shown (not part of the picture).
     pub help: bool,
 }
@@ -96,6 +98,7 @@ impl Default for State {
             filter: Filter::Nearest,
             cubemap: None,
             normal_map: None,
+            texture: None,
             help: false,
         }
     }
@@ -215,6 +218,11 @@ impl State {
             }
             (SceneName::Bumps, _, Some(path)) => flag("normal-map", path.display().to_string()),
             _ => {}
+        }
+        if let (SceneName::Quad | SceneName::Floor, Some(path)) = (self.scene, &self.texture)
+            && self.shade() == Some(Shade::Checker)
+        {
+            flag("texture", path.display().to_string());
         }
         flags
     }

@@ -277,3 +277,78 @@ fn a_quad_through_the_near_plane_is_an_error_not_a_panic() {
         }
     }
 }
+
+/// `--texture`: the viewer's nearest panels of a user's picture are the
+/// pipeline binary's, given the command line it prints (which names the
+/// texture), on the quad and the floor; the filters read it too.
+#[test]
+fn a_texture_file_is_the_pipeline_binarys_picture() {
+    let dir = std::env::temp_dir().join(format!("viewer-texture-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("photo.png");
+    // Not square, not a power of two, no two neighbours alike.
+    image::RgbImage::from_fn(37, 23, |x, y| {
+        image::Rgb([(x * 7) as u8, (y * 11) as u8, ((x + y) * 3) as u8])
+    })
+    .save(&path)
+    .unwrap();
+    for scene in [SceneName::Quad, SceneName::Floor] {
+        let mut state = small(scene);
+        state.texture = Some(path.clone());
+        let (_, args) = state.binary_args().unwrap();
+        assert!(args.windows(2).any(|w| w[0] == "--texture"), "{args:?}");
+        assert_same_as_binary(&state);
+        let assets = Assets::load(&state).unwrap();
+        let nearest = frame::picture(&state, &assets).unwrap();
+        for filter in [Filter::Bilinear, Filter::Mipmapped] {
+            let filtered = frame::picture(
+                &State {
+                    filter,
+                    ..state.clone()
+                },
+                &assets,
+            )
+            .unwrap();
+            assert_ne!(filtered, nearest, "{scene:?} {filter:?} reads no texture");
+        }
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// Dropping files on the window: a picture becomes the quad's texture, a
+/// cross (4 x 3) the environment, each switching to a scene that shows it;
+/// a file that cannot be read changes nothing and says why in one line.
+#[test]
+fn dropped_files_become_the_texture_or_the_environment() {
+    use viewer::dropped::dropped;
+    let dir = std::env::temp_dir().join(format!("viewer-drop-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let photo = dir.join("photo.jpg");
+    image::RgbImage::from_fn(40, 30, |x, y| image::Rgb([x as u8 * 6, y as u8 * 8, 90]))
+        .save(&photo)
+        .unwrap();
+    let cross = dir.join("cross.png");
+    cubemap::CubeMap::procedural(16)
+        .to_cross([0, 0, 0])
+        .save(&cross)
+        .unwrap();
+    let broken = dir.join("broken.png");
+    std::fs::write(&broken, b"not a picture").unwrap();
+
+    let state = small(SceneName::Bumps);
+    let (state, _) = dropped(&state, &photo).unwrap();
+    assert_eq!(
+        (state.scene, state.texture.as_deref()),
+        (SceneName::Quad, Some(photo.as_path()))
+    );
+    let (state, _) = dropped(&state, &cross).unwrap();
+    assert_eq!(
+        (state.scene, state.cubemap.as_deref()),
+        (SceneName::Skybox, Some(cross.as_path()))
+    );
+    let e = dropped(&state, &broken)
+        .err()
+        .expect("a broken file is refused");
+    assert_eq!(e.lines().count(), 1, "{e}");
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -1,0 +1,63 @@
+//! A file dropped on the window: an environment (a Radiance `.hdr`, a
+//! horizontal cross, 4 x 3 faces, or a folder of six faces) becomes the
+//! cube map of `skybox` and `mirror`; any other picture (PNG or JPEG)
+//! becomes the texture of `quad` and `floor`. The view switches to a scene
+//! that shows it. A file that cannot be read changes nothing: its one-line
+//! reason goes to the overlay.
+
+use crate::{Assets, State};
+use scenes::cli::SceneName;
+use std::path::Path;
+
+/// Whether `path` names an environment rather than a 2D texture.
+fn is_environment(path: &Path) -> bool {
+    if path.is_dir() {
+        return true;
+    }
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("hdr"))
+    {
+        return true;
+    }
+    // A horizontal cross: 4 faces wide and 3 high, its six cells beside the
+    // faces each of one plain colour (a 4:3 photograph, as phones take
+    // them, is not).
+    let Ok(dims) = image::image_dimensions(path) else {
+        return false;
+    };
+    let (w, h) = dims;
+    if w == 0 || 3 * w != 4 * h {
+        return false;
+    }
+    let Ok(img) = image::open(path).map(|i| i.into_rgb8()) else {
+        return false;
+    };
+    let s = w / 4;
+    let plain = |cx: u32, cy: u32| {
+        let first = img.get_pixel(cx * s, cy * s);
+        (0..s).all(|y| (0..s).all(|x| img.get_pixel(cx * s + x, cy * s + y) == first))
+    };
+    [(0, 0), (2, 0), (3, 0), (0, 2), (2, 2), (3, 2)]
+        .iter()
+        .all(|&(cx, cy)| plain(cx, cy))
+}
+
+/// The state and textures after `path` is dropped on the window showing
+/// `state`, or why the file cannot be used (one line).
+pub fn dropped(state: &State, path: &Path) -> Result<(State, Assets), String> {
+    let mut next = state.clone();
+    if is_environment(path) {
+        next.cubemap = Some(path.to_path_buf());
+        if !matches!(next.scene, SceneName::Skybox | SceneName::Mirror) {
+            next.scene = SceneName::Skybox;
+        }
+    } else {
+        next.texture = Some(path.to_path_buf());
+        if !matches!(next.scene, SceneName::Quad | SceneName::Floor) {
+            next.scene = SceneName::Quad;
+        }
+    }
+    let assets = Assets::load(&next)?;
+    Ok((next, assets))
+}
