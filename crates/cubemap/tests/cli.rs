@@ -174,9 +174,13 @@ fn an_hdr_cross_draws_as_its_tone_mapped_colours() {
     };
     let brighter = panel(&hdr, &["--exposure", "1"], "brighter.png");
     assert!(mean(&brighter) > 1.05 * mean(&from_hdr));
+    let truncated = dir.join("truncated.hdr");
+    let bytes = std::fs::read(&hdr).unwrap();
+    std::fs::write(&truncated, &bytes[..bytes.len() / 3]).unwrap();
     assert_refuses(
         Path::new(BIN),
         &[
+            &["--cubemap", truncated.to_str().unwrap()],
             &["--cubemap", png.to_str().unwrap(), "--exposure", "1"],
             &["--exposure", "1"],
             &["--cubemap", hdr.to_str().unwrap(), "--exposure", "40"],

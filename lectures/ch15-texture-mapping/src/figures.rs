@@ -458,9 +458,34 @@ fn draw_with<E: std::fmt::Display>(
         about: "",
         scenes,
     };
-    let request = parse(&offer, args).map_err(|e| e.to_string())?;
+    let mut args: Vec<String> = args.iter().map(|a| a.to_string()).collect();
+    // `ch15 figure NN --texture PATH`: the comparisons of quad and floor
+    // (in checker colours) draw the student's picture instead.
+    let chosen = args
+        .windows(2)
+        .find(|w| w[0] == "--scene")
+        .map(|w| w[1].clone())
+        .unwrap_or_else(|| {
+            if scenes[0] == SceneName::Floor {
+                "floor"
+            } else {
+                "quad"
+            }
+            .to_string()
+        });
+    let textured = matches!(chosen.as_str(), "quad" | "floor")
+        && matches!(scenes[0], SceneName::Quad | SceneName::Floor)
+        && !args.iter().any(|a| a == "uv");
+    if let (Some(path), true) = (TEXTURE.get(), textured) {
+        args.extend(["--texture".to_string(), path.display().to_string()]);
+    }
+    let request = parse(&offer, &args).map_err(|e| e.to_string())?;
     comparison(&request).map_err(|e| e.to_string())
 }
+
+/// `ch15 figure NN --texture PATH`: the picture the quad and floor
+/// comparisons draw in place of the checkerboard.
+pub static TEXTURE: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
 
 #[cfg(test)]
 mod tests {

@@ -81,6 +81,9 @@ enum Command {
     Figure {
         /// The figure's number, as in out/ch15/NN-....png
         number: String,
+        /// A picture (PNG or JPEG) for the quad and the floor in place of the checkerboard
+        #[arg(long)]
+        texture: Option<std::path::PathBuf>,
     },
 }
 
@@ -111,7 +114,12 @@ fn main() -> ExitCode {
         std::env::var_os("CH15_ROOT").map_or_else(|| Path::new(ROOT).to_path_buf(), Into::into);
     let result = match args.command.unwrap_or(Command::Figures) {
         Command::Figures => figures::write_all(Path::new("out/ch15")),
-        Command::Figure { number } => figures::write_one(Path::new("out/ch15"), &number),
+        Command::Figure { number, texture } => {
+            if let Some(path) = texture {
+                let _ = figures::TEXTURE.set(path);
+            }
+            figures::write_one(Path::new("out/ch15"), &number)
+        }
         Command::DocFigures => figures::write_doc_figures(Path::new(ROOT)),
         Command::Hint {
             krate,
