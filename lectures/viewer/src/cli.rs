@@ -87,6 +87,7 @@ pub fn parse<S: AsRef<str>>(args: &[S]) -> Result<State, CliError> {
     };
     let shade = request.shade;
     state.texture = request.texture.clone();
+    state.exposure = request.exposure;
     let size = match &request.scene {
         SceneRequest::Floor(f) => (f.width, f.height),
         SceneRequest::Skybox(s, _) => (s.width, s.height),

@@ -26,6 +26,8 @@ pub struct Assets {
     /// `--texture`: the file's texels (for nearest, as the binaries read
     /// them) and its mipmap (for the filters), in place of both checkerboards.
     pub texture: Option<(Raster<[u8; 3]>, Mipmap)>,
+    /// The exposure the environment was tone-mapped with.
+    pub exposure: f32,
 }
 
 /// Texels a checker square in the mipmapped checkerboards (at most).
@@ -37,7 +39,8 @@ impl Assets {
     /// The textures `state` names: its cube map and normal map files, or
     /// the procedural ones; a one-line error if a file cannot be read.
     pub fn load(state: &State) -> Result<Assets, String> {
-        let cube = cubemap::demo::map_for(state.cubemap.as_deref()).map_err(|e| e.to_string())?;
+        let cube = cubemap::demo::map_for_exposed(state.cubemap.as_deref(), state.exposure)
+            .map_err(|e| e.to_string())?;
         let normal_map = normals::demo::map_for(&state.quad, state.normal_map.as_deref())
             .map_err(|e| e.to_string())?;
         let texture = match &state.texture {
@@ -54,6 +57,7 @@ impl Assets {
             quad_checker: checker_texture(state.quad.checks),
             floor_checker: checker_texture(state.floor.checks),
             texture,
+            exposure: state.exposure,
         })
     }
 }

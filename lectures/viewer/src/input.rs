@@ -62,6 +62,8 @@ pub enum Action {
     Redraw,
     /// Save the current picture as PNG and print its command lines.
     Save,
+    /// The textures changed (the exposure): load them again, then draw.
+    Reload,
     /// Close the window.
     Quit,
 }
@@ -73,6 +75,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("arrows", "tilt or look, a degree a press"),
     ("1 2 3 4 5", "quad, floor, skybox, mirror, bumps"),
     ("space", "flip affine / correct"),
+    ("[ ]", "exposure of an HDR environment, a stop a press"),
     ("a c b d", "affine, correct, both (split), difference"),
     ("t", "shading: checker, uv (bumps: lit, normal)"),
     ("f", "filter: nearest, bilinear, mipmapped"),
@@ -214,6 +217,11 @@ fn press(state: &mut State, key: Key) -> Action {
                 Convention::Gl => Convention::Dx,
                 Convention::Dx => Convention::Gl,
             }
+        }
+        Char('[') | Char(']') if matches!(state.scene, SceneName::Skybox | SceneName::Mirror) => {
+            let step = if key == Char(']') { 1.0 } else { -1.0 };
+            state.exposure = (state.exposure + step).clamp(-20.0, 20.0);
+            return Action::Reload;
         }
         Char('r') => reset(state),
         Char('+') | Char('=') => state.set_fov_deg((state.fov_deg() - 5.0).max(FOV_RANGE.0)),

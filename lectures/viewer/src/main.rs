@@ -109,6 +109,13 @@ impl App {
             Action::Redraw => self.message = None,
             Action::Quit => return event_loop.exit(),
             Action::Save => self.message = Some(save(&self.state, &self.assets)),
+            Action::Reload => match Assets::load(&self.state) {
+                Ok(assets) => (self.assets, self.message) = (assets, None),
+                Err(e) => {
+                    self.state.exposure = self.assets.exposure; // nothing changes
+                    self.message = Some(e);
+                }
+            },
         }
         if let Some((window, _)) = &self.window {
             window.request_redraw();

@@ -62,6 +62,8 @@ pub struct State {
     pub normal_map: Option<PathBuf>,
     /// A 2D texture (`quad`, `floor`) in place of the checkerboard.
     pub texture: Option<PathBuf>,
+    /// The exposure, in stops, of an HDR environment (`skybox`, `mirror`).
+    pub exposure: f32,
     /// Whether the help overlay is shown (not part of the picture).
     pub help: bool,
 }
@@ -99,6 +101,7 @@ impl Default for State {
             cubemap: None,
             normal_map: None,
             texture: None,
+            exposure: 0.0,
             help: false,
         }
     }
@@ -218,6 +221,9 @@ impl State {
             }
             (SceneName::Bumps, _, Some(path)) => flag("normal-map", path.display().to_string()),
             _ => {}
+        }
+        if matches!(self.scene, SceneName::Skybox | SceneName::Mirror) && self.exposure != 0.0 {
+            flag("exposure", self.exposure.to_string());
         }
         if let (SceneName::Quad | SceneName::Floor, Some(path)) = (self.scene, &self.texture)
             && self.shade() == Some(Shade::Checker)

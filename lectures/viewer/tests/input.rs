@@ -375,3 +375,38 @@ fn the_pointer_drags_only_with_the_button_held() {
     p.button(false);
     assert_eq!(p.moved(310.0, 300.0), None);
 }
+
+/// `[` and `]`: the exposure of an HDR environment, a stop a press, in
+/// the scenes that show one; the textures are loaded again (`Reload`).
+#[test]
+fn brackets_expose_the_environment() {
+    let mut state = State {
+        scene: SceneName::Skybox,
+        ..State::default()
+    };
+    assert_eq!(
+        apply(&mut state, Input::Key(Key::Char(']'))),
+        Action::Reload
+    );
+    assert_eq!(
+        apply(&mut state, Input::Key(Key::Char(']'))),
+        Action::Reload
+    );
+    assert_eq!(
+        apply(&mut state, Input::Key(Key::Char('['))),
+        Action::Reload
+    );
+    assert_eq!(state.exposure, 1.0);
+    assert!(
+        state
+            .viewer_args()
+            .windows(2)
+            .any(|w| w == ["--exposure", "1"])
+    );
+    let mut quad = State::default();
+    assert_eq!(
+        apply(&mut quad, Input::Key(Key::Char(']'))),
+        Action::Nothing
+    );
+    assert_eq!(quad.exposure, 0.0);
+}
