@@ -16,17 +16,20 @@ pub const MAX_TEXTURE_BYTES: u64 = 512 * 1024 * 1024;
 /// [`MAX_TEXTURE_SIDE`] pixels a side is refused before anything large is
 /// allocated.
 pub fn read_texture(path: &Path, what: &str) -> Result<Raster<[u8; 3]>, String> {
+    read_texture_exposed(path, what, 0.0)
+}
+
+/// [`read_texture`], an HDR file's light times `2^ev` before the
+/// [`tone_map`] (`ev` other than 0 for an 8-bit file is an error).
+pub fn read_texture_exposed(path: &Path, what: &str, ev: f32) -> Result<Raster<[u8; 3]>, String> {
     let fail = |why: String| format!("cannot read {what} {}: {why}", path.display());
     let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
     if !meta.is_file() {
         return Err(fail("not a regular file".into()));
     }
     let file = std::fs::File::open(path).map_err(|e| fail(e.to_string()))?;
-    decode_texture(
-        std::io::BufReader::new(file),
-        &path.display().to_string(),
-        what,
-    )
+    let name = path.display().to_string();
+    decode_exposed(std::io::BufReader::new(file), &name, what, ev)
 }
 
 /// [`read_texture`] from any reader (`name` is for messages).
@@ -34,6 +37,15 @@ pub fn decode_texture<R: std::io::BufRead + std::io::Seek>(
     source: R,
     name: &str,
     what: &str,
+) -> Result<Raster<[u8; 3]>, String> {
+    decode_exposed(source, name, what, 0.0)
+}
+
+fn decode_exposed<R: std::io::BufRead + std::io::Seek>(
+    source: R,
+    name: &str,
+    what: &str,
+    ev: f32,
 ) -> Result<Raster<[u8; 3]>, String> {
     let fail = |why: String| format!("cannot read {what} {name}: {why}");
     let mut reader = image::ImageReader::new(source)
@@ -44,10 +56,8 @@ pub fn decode_texture<R: std::io::BufRead + std::io::Seek>(
     limits.max_image_height = Some(MAX_TEXTURE_SIDE);
     limits.max_alloc = Some(MAX_TEXTURE_BYTES);
     reader.limits(limits);
-    let image = reader
-        .decode()
-        .map_err(|e| fail(e.to_string()))?
-        .into_rgb8();
+    let decoded = reader.decode().map_err(|e| fail(e.to_string()))?;
+    let image = rgb8(decoded, ev).map_err(fail)?;
     let (w, h) = image.dimensions();
     let mut out = Raster::new(w, h, [0u8; 3]);
     for (x, y, p) in image.enumerate_pixels() {

@@ -37,6 +37,9 @@ struct Args {
     /// Side of each cube face in texels, 1 to 2048
     #[arg(long, default_value_t = 256)]
     size: u32,
+    /// An HDR photograph's (Radiance .hdr) light times 2^EV, then Reinhard's x / (1 + x) and sRGB
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    exposure: f32,
 }
 
 fn circle(text: &str) -> Result<Circle, String> {
@@ -52,8 +55,8 @@ fn circle(text: &str) -> Result<Circle, String> {
 }
 
 /// A photograph, as an image with row 0 at the top.
-fn read_photo(path: &Path) -> Result<image::RgbImage, String> {
-    let r = canvas::read_texture(path, "photograph")?;
+fn read_photo(path: &Path, ev: f32) -> Result<image::RgbImage, String> {
+    let r = canvas::read_texture_exposed(path, "photograph", ev)?;
     let (w, h) = (r.width(), r.height());
     Ok(image::RgbImage::from_fn(w, h, |x, y| {
         image::Rgb(r.get(x, h - 1 - y))
@@ -61,8 +64,8 @@ fn read_photo(path: &Path) -> Result<image::RgbImage, String> {
 }
 
 /// The photograph at `path` and its ball.
-fn ball(path: &Path, given: Option<Circle>) -> Result<(image::RgbImage, Circle), String> {
-    let photo = read_photo(path)?;
+fn ball(path: &Path, given: Option<Circle>, ev: f32) -> Result<(image::RgbImage, Circle), String> {
+    let photo = read_photo(path, ev)?;
     let circle = match given {
         Some(c) => c,
         None => Circle::find(&photo).ok_or_else(|| {
@@ -116,12 +119,18 @@ pub fn run(args: Vec<String>) -> Result<Vec<PathBuf>, String> {
     if a.second_circle.is_some() && a.second.is_none() {
         return Err("--second-circle needs --second".into());
     }
-    let (first, circle) = ball(&a.photo, a.circle)?;
+    if !(a.exposure.is_finite() && a.exposure.abs() <= 20.0) {
+        return Err(format!(
+            "--exposure {}: must lie in [-20, 20] stops",
+            a.exposure
+        ));
+    }
+    let (first, circle) = ball(&a.photo, a.circle, a.exposure)?;
     let front = DMat3::IDENTITY;
     let map: CubeMap = match &a.second {
         None => cube_from_photo(&first, circle, front, a.size),
         Some(path) => {
-            let (second, second_circle) = ball(path, a.second_circle)?;
+            let (second, second_circle) = ball(path, a.second_circle, a.exposure)?;
             let side = DMat3::from_rotation_y(std::f64::consts::FRAC_PI_2);
             combine_photos(
                 (&first, circle, front),

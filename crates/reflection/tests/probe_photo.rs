@@ -190,3 +190,60 @@ fn bad_photographs_are_one_line_and_write_nothing() {
         assert!(!dir.join(args[2]).exists(), "{args:?} wrote {}", args[2]);
     }
 }
+
+/// A Radiance `.hdr` photograph reads as linear light, tone-mapped as
+/// stated (`canvas::tone_map`): its cube map is the one of the 8-bit
+/// photograph that tone map makes of the file's own values, exactly; +1 EV
+/// is brighter; `--exposure` on an 8-bit photograph is one line, exit 2.
+#[test]
+fn an_hdr_photograph_reads_as_linear_light() {
+    let dir = scratch("hdr");
+    let photo = framed(DMat3::IDENTITY, 0.0);
+    photo.save(dir.join("ball.png")).unwrap();
+    let linear: Vec<image::Rgb<f32>> = photo
+        .pixels()
+        .map(|p| image::Rgb(p.0.map(|c| canvas::untone(c.min(250)).unwrap())))
+        .collect();
+    let file = std::io::BufWriter::new(std::fs::File::create(dir.join("ball.hdr")).unwrap());
+    image::codecs::hdr::HdrEncoder::new(file)
+        .encode(&linear, 900, 700)
+        .unwrap();
+    // What the file holds, tone-mapped here, as an 8-bit photograph.
+    let stored = image::open(dir.join("ball.hdr")).unwrap().into_rgb32f();
+    image::RgbImage::from_fn(900, 700, |x, y| {
+        image::Rgb(canvas::tone_map(stored.get_pixel(x, y).0, 0.0))
+    })
+    .save(dir.join("expected.png"))
+    .unwrap();
+    let run = |args: &[&str]| {
+        let r = probe(&dir, args);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    };
+    run(&["expected.png", "--out", "expected", "--size", "32"]);
+    run(&["ball.hdr", "--out", "from-hdr", "--size", "32"]);
+    run(&[
+        "ball.hdr",
+        "--out",
+        "brighter",
+        "--size",
+        "32",
+        "--exposure",
+        "1",
+    ]);
+    let read = |name: &str| CubeMap::read_folder(&dir.join(name)).unwrap();
+    let (expected, hdr, brighter) = (read("expected"), read("from-hdr"), read("brighter"));
+    let sum = |m: &CubeMap| {
+        Face::ALL
+            .iter()
+            .flat_map(|&f| m.face_image(f).pixels().flat_map(|p| p.0))
+            .map(u64::from)
+            .sum::<u64>()
+    };
+    for f in Face::ALL {
+        assert_eq!(expected.face_image(f), hdr.face_image(f), "{f:?}");
+    }
+    assert!(sum(&brighter) > sum(&hdr), "+1 EV is not brighter");
+    let r = probe(&dir, &["ball.png", "--out", "o", "--exposure", "1"]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(!dir.join("o").exists());
+}
