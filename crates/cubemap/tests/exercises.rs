@@ -74,6 +74,19 @@ fn major(r: DVec3) -> Option<Face> {
     })
 }
 
+/// The mistaken face: the positive face of the largest coordinate, sign
+/// and all (z first, then y, on ties).
+fn largest_signed(r: DVec3) -> Face {
+    let m = r.max_element();
+    if r.z == m {
+        Face::PosZ
+    } else if r.y == m {
+        Face::PosY
+    } else {
+        Face::PosX
+    }
+}
+
 fn check_face(f: impl Fn(DVec3) -> Option<Face>) -> impl Fn(DVec3) -> Check {
     move |r| {
         let want = major(r);
@@ -83,16 +96,7 @@ fn check_face(f: impl Fn(DVec3) -> Option<Face>) -> impl Fn(DVec3) -> Check {
         }
         let a = r.abs();
         let tied = a.x == a.y && a.x >= a.z || a.x == a.z && a.x >= a.y || a.y == a.z && a.y >= a.x;
-        let signed = {
-            let m = r.max_element();
-            if r.z == m {
-                Face::PosZ
-            } else if r.y == m {
-                Face::PosY
-            } else {
-                Face::PosX
-            }
-        };
+        let signed = largest_signed(r);
         wrong(
             vec![format!("direction r = {r}")],
             want,
@@ -172,18 +176,7 @@ mod mistakes {
 
     #[test]
     fn the_judge_names_the_mistakes_of_exercise_1() {
-        let signed = |r: DVec3| {
-            (r != DVec3::ZERO).then(|| {
-                let m = r.max_element();
-                if r.z == m {
-                    Face::PosZ
-                } else if r.y == m {
-                    Face::PosY
-                } else {
-                    Face::PosX
-                }
-            })
-        };
+        let signed = |r: DVec3| (r != DVec3::ZERO).then(|| largest_signed(r));
         named(first_wrong(direction(), check_face(signed)), LARGEST_SIGNED);
         let x_first = |r: DVec3| {
             let a = r.abs();

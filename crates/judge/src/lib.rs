@@ -323,7 +323,8 @@ mod tests {
     #[test]
     fn an_unwritten_exercise_is_one_line() {
         let report = exercise(&EX, 1..100, |_| -> Check {
-            todo!("exercise 2: demo::double in src/exercise.rs")
+            // What a student file's `todo!` panics with.
+            panic!("not yet implemented: exercise 2: demo::double in src/exercise.rs")
         })
         .unwrap_err()
         .0;
