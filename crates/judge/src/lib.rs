@@ -7,7 +7,7 @@
 //! 1. **Each exercise alone.** While exercise `N` is judged, every other
 //!    exercise of its crate is the reference solution ([`yours`], which the
 //!    crate's exercise-mode functions ask), so exercise 2 can pass
-//!    while exercises 1 and 3 are still `todo!()`.
+//!    while exercises 1 and 3 are still `todo!`.
 //! 2. **The plain case.** Cases come from a proptest strategy, in a fixed
 //!    order (the same failing case every run), and are never shrunk: the
 //!    report shows the case that failed, not a degenerate one a shrinker
@@ -17,7 +17,7 @@
 //!    expected and got, in the lecture's terms, and where the answer is
 //!    the one a classic [`Mistake`] gives, names it with its reason.
 //!
-//! An exercise still `todo!()` is reported in one line, `not written:`
+//! An exercise still `todo!` is reported in one line, `not written:`
 //! and the text of its `todo!` (what `cargo run -p ch15 -- exercises` and
 //! CI read).
 
