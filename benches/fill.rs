@@ -28,7 +28,7 @@ use divan::counter::ItemsCount;
 use divan::{Bencher, black_box};
 use glam::Vec2;
 use pipeline::{Framebuffer, draw};
-use scenes::comparison::Mode;
+use scenes::Interpolation;
 use scenes::{Floor, Quad};
 use tiny_skia::{FillRule, Pixmap, Transform};
 
@@ -43,11 +43,11 @@ fn quad() -> Quad {
 }
 
 fn covered(q: &Quad) -> usize {
-    let uv = rational::demo::render(&q.scene(), Mode::Correct).unwrap();
+    let uv = rational::demo::render(&q.scene(), Interpolation::Smooth).unwrap();
     uv.pixels().iter().filter(|p| p.is_some()).count()
 }
 
-fn fill(bencher: Bencher, mode: Mode) {
+fn fill(bencher: Bencher, mode: Interpolation) {
     let q = quad();
     let scene = q.scene();
     let mut target = Raster::new(SIZE, SIZE, BACKGROUND);
@@ -63,12 +63,12 @@ fn fill(bencher: Bencher, mode: Mode) {
 
 #[divan::bench]
 fn rational_smooth(bencher: Bencher) {
-    fill(bencher, Mode::Correct);
+    fill(bencher, Interpolation::Smooth);
 }
 
 #[divan::bench]
 fn rational_noperspective(bencher: Bencher) {
-    fill(bencher, Mode::Affine);
+    fill(bencher, Interpolation::NoPerspective);
 }
 
 #[divan::bench]
@@ -86,7 +86,7 @@ fn tiny_skia_pattern(bencher: Bencher) {
         });
 }
 
-fn floor(bencher: Bencher, mode: Mode) {
+fn floor(bencher: Bencher, mode: Interpolation) {
     let f = Floor {
         width: SIZE,
         height: SIZE,
@@ -95,13 +95,13 @@ fn floor(bencher: Bencher, mode: Mode) {
     let scene = f.scene();
     let pm = scene.clip_from_object().as_dmat4();
     let vertices: Vec<_> = scene.positions.iter().zip(&scene.tex_coords).collect();
-    let covered = clipping::demo::render(&scene, Mode::Correct)
+    let covered = clipping::demo::render(&scene, Interpolation::Smooth)
         .unwrap()
         .pixels()
         .iter()
         .filter(|p| p.is_some())
         .count();
-    let interpolation = rational::demo::interpolation(mode);
+    let interpolation = mode;
     let mut fb = Framebuffer::new(scene.viewport, BACKGROUND);
     bencher.counter(ItemsCount::new(covered)).bench_local(|| {
         fb.clear(BACKGROUND);
@@ -121,12 +121,12 @@ fn floor(bencher: Bencher, mode: Mode) {
 
 #[divan::bench]
 fn pipeline_floor_smooth(bencher: Bencher) {
-    floor(bencher, Mode::Correct);
+    floor(bencher, Interpolation::Smooth);
 }
 
 #[divan::bench]
 fn pipeline_floor_noperspective(bencher: Bencher) {
-    floor(bencher, Mode::Affine);
+    floor(bencher, Interpolation::NoPerspective);
 }
 
 /// The pixels of `raster` that are not the background.
@@ -134,7 +134,7 @@ fn drawn(raster: &canvas::Raster<[u8; 3]>) -> usize {
     raster.pixels().iter().filter(|&&p| p != BACKGROUND).count()
 }
 
-fn scene_bench(bencher: Bencher, scene: &str, mode: Mode, width: u32, height: u32) {
+fn scene_bench(bencher: Bencher, scene: &str, mode: Interpolation, width: u32, height: u32) {
     let quad = Quad {
         width,
         height,
@@ -168,18 +168,24 @@ fn scene_bench(bencher: Bencher, scene: &str, mode: Mode, width: u32, height: u3
                 .count(),
             "skybox" => drawn(&cubemap::demo::render(&sky, &env, mode)),
             "mirror" => drawn(
-                &reflection::demo::render(&quad, &env, scenes::cli::Material::Mirror, 1.0, mode)
+                &reflection::demo::render(&quad, &env, scenes::Material::Mirror, 1.0, mode)
                     .unwrap(),
             ),
             "glass" => drawn(
-                &reflection::demo::render(&quad, &env, scenes::cli::Material::Glass, 0.6667, mode)
-                    .unwrap(),
+                &reflection::demo::render(
+                    &quad,
+                    &env,
+                    scenes::Material::Glass,
+                    scenes::GLASS_ETA as f64,
+                    mode,
+                )
+                .unwrap(),
             ),
             _ => {
                 let n = normals::demo::render(
                     &quad,
                     &map,
-                    scenes::cli::Convention::Gl,
+                    scenes::Convention::Gl,
                     normals::demo::Decoding::Right,
                     mode,
                 )
@@ -198,17 +204,17 @@ const SCENES: [&str; 6] = ["quad", "floor", "skybox", "mirror", "glass", "bumps"
 
 #[divan::bench(args = SCENES)]
 fn scene_smooth_1024x1024(bencher: Bencher, scene: &str) {
-    scene_bench(bencher, scene, Mode::Correct, SIZE, SIZE);
+    scene_bench(bencher, scene, Interpolation::Smooth, SIZE, SIZE);
 }
 
 #[divan::bench(args = SCENES)]
 fn scene_noperspective_1024x1024(bencher: Bencher, scene: &str) {
-    scene_bench(bencher, scene, Mode::Affine, SIZE, SIZE);
+    scene_bench(bencher, scene, Interpolation::NoPerspective, SIZE, SIZE);
 }
 
 #[divan::bench(args = SCENES)]
 fn frame_1024x768(bencher: Bencher, scene: &str) {
-    scene_bench(bencher, scene, Mode::Correct, 1024, 768);
+    scene_bench(bencher, scene, Interpolation::Smooth, 1024, 768);
 }
 
 fn main() {

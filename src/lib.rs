@@ -34,15 +34,15 @@
 //! right; tilt it, and it is not.
 //!
 //! ```
-//! use texture_mapping::affine::demo::{Mode, render};
-//! use texture_mapping::scenes::Quad;
+//! use texture_mapping::affine::demo::render;
+//! use texture_mapping::scenes::{Interpolation::{NoPerspective, Smooth}, Quad};
 //!
 //! let small = Quad { width: 64, height: 64, ..Quad::default() };
 //! let flat = Quad { tilt_deg: 0.0, ..small }.scene();
-//! assert_eq!(render(&flat, Mode::Affine)?, render(&flat, Mode::Correct)?);
+//! assert_eq!(render(&flat, NoPerspective)?, render(&flat, Smooth)?);
 //!
 //! let tilted = small.scene(); // 60 degrees
-//! assert_ne!(render(&tilted, Mode::Affine)?, render(&tilted, Mode::Correct)?);
+//! assert_ne!(render(&tilted, NoPerspective)?, render(&tilted, Smooth)?);
 //! # Ok::<(), texture_mapping::scenes::NeedsClipping>(())
 //! ```
 
@@ -50,6 +50,7 @@ pub use affine;
 pub use barycentric;
 pub use canvas;
 pub use clipping;
+pub use command;
 pub use cubemap;
 pub use normals;
 pub use pipeline;

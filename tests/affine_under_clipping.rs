@@ -9,8 +9,8 @@
 
 use canvas::{UvBuffer, uv_rgb16};
 use glam::DVec2;
+use scenes::Interpolation;
 use scenes::Quad;
-use scenes::comparison::Mode;
 
 #[path = "reference/sweep.rs"]
 mod sweep;
@@ -120,8 +120,8 @@ fn against(
 fn clipping_does_not_change_the_pipelines_affine_panel() {
     for q in clipped_quads() {
         let scene = q.scene();
-        let piped = pipeline::demo::render(&scene, Mode::Affine).unwrap();
-        let unclipped = affine::demo::render(&scene, Mode::Affine).unwrap();
+        let piped = pipeline::demo::render(&scene, Interpolation::NoPerspective).unwrap();
+        let unclipped = affine::demo::render(&scene, Interpolation::NoPerspective).unwrap();
         let (covered, mismatched, units) = against(&q, &piped, |i, j| {
             Some(unclipped.get(i, j).map(|uv| uv.as_dvec2()))
         });

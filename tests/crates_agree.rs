@@ -4,7 +4,8 @@
 //! Their panels must agree, pixel for pixel, over a sweep of flags.
 
 use canvas::{UvBuffer, uv_rgb16};
-use scenes::comparison::{Mode, Render};
+use scenes::Interpolation;
+use scenes::comparison::Render;
 
 #[path = "reference/sweep.rs"]
 mod sweep;
@@ -41,7 +42,7 @@ fn the_three_crates_draw_the_same_panels() {
     let sweep = sweep::quads();
     for q in sweep {
         let scene = q.scene();
-        for mode in [Mode::Affine, Mode::Correct] {
+        for mode in [Interpolation::NoPerspective, Interpolation::Smooth] {
             let panels: Vec<_> = CRATES
                 .iter()
                 .map(|(name, render)| (name, render(&scene, mode).unwrap()))

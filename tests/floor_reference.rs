@@ -5,7 +5,8 @@
 use canvas::uv_rgb16;
 use glam::Vec2;
 use scenes::Floor;
-use scenes::comparison::{Mode, Render};
+use scenes::Interpolation;
+use scenes::comparison::Render;
 
 /// What pixel `(i, j)` of the floor's correct panel shows: `Some(uv)` where
 /// the ray through its centre meets the floor between the near and far
@@ -66,7 +67,7 @@ fn check(render: Render, name: &str) {
         },
     ];
     for f in sweep {
-        let uv = render(&f.scene(), Mode::Correct).unwrap();
+        let uv = render(&f.scene(), Interpolation::Smooth).unwrap();
         let (mut max_units, mut coverage, mut covered) = (0i32, 0, 0);
         for j in 0..f.height {
             for i in 0..f.width {

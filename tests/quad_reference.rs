@@ -2,9 +2,10 @@
 //! nothing but SCENES.md: a ray from the eye through each pixel centre,
 //! met with the quad's plane in eye space, in f64.
 
-use affine::demo::{Mode, render};
+use affine::demo::render;
 use canvas::uv_rgb16;
 use glam::Vec2;
+use scenes::Interpolation;
 use scenes::Quad;
 
 #[path = "reference/sweep.rs"]
@@ -46,7 +47,7 @@ fn ray_plane(q: &Quad, i: u32, j: u32) -> Option<(f64, f64)> {
 fn the_correct_panel_is_the_ray_plane_intersection() {
     let sweep = sweep::quads();
     for q in sweep {
-        let uv = render(&q.scene(), Mode::Correct).unwrap();
+        let uv = render(&q.scene(), Interpolation::Smooth).unwrap();
         let (mut max_units, mut coverage_mismatch, mut covered) = (0i32, 0, 0);
         for j in 0..q.height {
             for i in 0..q.width {
@@ -99,8 +100,8 @@ fn at_tilt_zero_the_affine_panel_equals_the_correct_panel() {
     ] {
         let scene = q.scene();
         assert_eq!(
-            render(&scene, Mode::Affine).unwrap(),
-            render(&scene, Mode::Correct).unwrap(),
+            render(&scene, Interpolation::NoPerspective).unwrap(),
+            render(&scene, Interpolation::Smooth).unwrap(),
             "{q:?}"
         );
     }

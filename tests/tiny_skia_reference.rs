@@ -5,7 +5,7 @@
 //! coordinates affine in window coordinates", done by a 2D library.
 
 use canvas::{BACKGROUND, shade_checker};
-use scenes::comparison::Mode;
+use scenes::Interpolation;
 
 #[path = "reference/sweep.rs"]
 mod sweep;
@@ -19,7 +19,7 @@ fn the_affine_panel_is_tiny_skias_affine_pattern_fill() {
     let sweep = sweep::quads();
     for q in sweep {
         let ours = shade_checker(
-            &rational::demo::render(&q.scene(), Mode::Affine).unwrap(),
+            &rational::demo::render(&q.scene(), Interpolation::NoPerspective).unwrap(),
             q.checks,
         );
         let theirs = tiny_skia_panel(&q);

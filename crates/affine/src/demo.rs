@@ -18,16 +18,14 @@
 //! refused (the `clipping` crate handles it).
 
 use crate::{AffineFunction2, eval_row, interpolant_2d, interpolant_on_triangle, seen_through};
-use canvas::{Picture, UvBuffer};
+use canvas::UvBuffer;
 use glam::DVec2;
-use scenes::cli::Request;
-pub use scenes::comparison::{DrawError, Mode};
-use scenes::comparison::{Labels, draw, quad_title};
-use scenes::{NeedsClipping, Scene};
+use scenes::comparison::UvComparison;
+use scenes::{Interpolation, NeedsClipping, Offer, Scene, SceneName};
 
 /// The texture coordinates seen at every pixel of `scene`, interpolated as
 /// `mode` says; `None` where no triangle covers the pixel centre.
-pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, NeedsClipping> {
+pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
     let vp = scene.viewport;
     let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
     let mut buffer = UvBuffer::new(vp.width, vp.height, None);
@@ -72,8 +70,8 @@ pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, NeedsClipping> {
                 }
                 let k = (i - i0) as usize;
                 let seen = match mode {
-                    Mode::Affine => Some(DVec2::new(row_u[k], row_v[k])),
-                    Mode::Correct => seen_through(object_from_ndc, object, vp.ndc(centre))
+                    Interpolation::NoPerspective => Some(DVec2::new(row_u[k], row_v[k])),
+                    Interpolation::Smooth => seen_through(object_from_ndc, object, vp.ndc(centre))
                         .map(|p| DVec2::new(u_object.eval(p), v_object.eval(p))),
                 };
                 if let Some(t) = seen {
@@ -85,14 +83,22 @@ pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, NeedsClipping> {
     Ok(buffer)
 }
 
-/// The picture a request asks for: one raw panel, or the labelled figure.
-pub fn comparison(request: &Request) -> Result<Picture, DrawError> {
-    let labels = Labels {
-        affine: "affine in window coordinates (wrong)",
-        correct: "affine in object coordinates (correct)",
-    };
-    draw(request, render, labels, &quad_title(request, "quad"))
-}
+/// What `cargo run -p affine` draws: [`render`]'s panels, coloured as
+/// `SCENES.md` says.
+pub const COMPARISON: UvComparison = UvComparison {
+    offer: Offer {
+        binary: "affine",
+        about: "The tilted checkerboard: u, v affine in window coordinates (wrong) or in object coordinates (correct)",
+        scenes: &[SceneName::Quad],
+    },
+    render,
+    what: "quad",
+    labels: [
+        "affine in window coordinates (wrong)",
+        "affine in object coordinates (correct)",
+    ],
+    before: None,
+};
 
 /// The three edge functions of a triangle in window coordinates, oriented
 /// so that its inside is where all three are positive.

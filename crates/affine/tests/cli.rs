@@ -3,26 +3,26 @@
 // In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
 #![cfg(not(feature = "exercise"))]
 
-use scenes::check::scratch;
+use command::check::scratch;
 use std::path::Path;
 
 const BIN: &str = env!("CARGO_BIN_EXE_affine");
 
 fn run(dir: &Path, args: &[&str]) -> std::process::Output {
-    scenes::check::run(Path::new(BIN), dir, args)
+    command::check::run(Path::new(BIN), dir, args)
 }
 
 #[test]
 fn raw_panels_have_exactly_the_panel_size() {
     let bin = Path::new(BIN);
-    scenes::check::assert_writes_raw_panel(
+    command::check::assert_writes_raw_panel(
         bin,
         &[
             "--tilt", "35", "--fov", "75", "--panel", "correct", "--shade", "uv",
         ],
         true,
     );
-    scenes::check::assert_writes_raw_panel(bin, &["--panel", "affine"], false);
+    command::check::assert_writes_raw_panel(bin, &["--panel", "affine"], false);
 }
 
 #[test]
@@ -38,14 +38,14 @@ fn the_default_writes_out_affine_png() {
 #[test]
 fn bad_input_is_one_line_exit_2_and_no_file() {
     let bin = Path::new(BIN);
-    scenes::check::assert_refuses(bin, scenes::check::BAD_QUAD_INPUTS);
-    scenes::check::assert_refuses(bin, &[&["--distance", "0.5"]]); // reaches the near plane
+    command::check::assert_refuses(bin, command::check::BAD_QUAD_INPUTS);
+    command::check::assert_refuses(bin, &[&["--distance", "0.5"]]); // reaches the near plane
 }
 
 /// The comparison's pictures: what they show, not their hashes.
 #[test]
 fn the_comparison_shows_what_the_lecture_says() {
-    scenes::check::assert_comparison_facts(affine::demo::render);
+    command::check::assert_comparison_facts(affine::demo::render);
 }
 
 /// `--texture`: a picture in place of the checkerboard (SCENES.md's 2D
@@ -88,7 +88,7 @@ fn a_texture_file_takes_the_checkerboards_place() {
         tilt_deg: 50.0,
         ..scenes::Quad::default()
     };
-    let uv = affine::demo::render(&quad.scene(), affine::demo::Mode::Correct).unwrap();
+    let uv = affine::demo::render(&quad.scene(), scenes::Interpolation::Smooth).unwrap();
     let (mut compared, mut differ) = (0, 0);
     for j in 0..quad.height {
         for i in 0..quad.width {
@@ -154,7 +154,7 @@ fn a_texture_file_takes_the_checkerboards_place() {
     let bytes = std::fs::read(&png).unwrap();
     std::fs::write(&truncated, &bytes[..bytes.len() / 2]).unwrap();
     let dir_arg = dir.to_str().unwrap().to_string();
-    scenes::check::assert_refuses(
+    command::check::assert_refuses(
         Path::new(BIN),
         &[
             &["--texture", not_an_image.to_str().unwrap()],

@@ -12,15 +12,13 @@
 
 use crate::{Fragment, barycentric_3d, rasterize};
 use affine::seen_through;
-use canvas::{Picture, UvBuffer};
+use canvas::UvBuffer;
 use glam::DVec2;
-use scenes::cli::Request;
-pub use scenes::comparison::{DrawError, Mode};
-use scenes::comparison::{Labels, draw, quad_title};
-use scenes::{NeedsClipping, Scene};
+use scenes::comparison::UvComparison;
+use scenes::{Interpolation, NeedsClipping, Offer, Scene, SceneName};
 
 /// The texture coordinates seen at every pixel of `scene`.
-pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, NeedsClipping> {
+pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
     let vp = scene.viewport;
     let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
     let mut buffer = UvBuffer::new(vp.width, vp.height, None);
@@ -31,8 +29,8 @@ pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, NeedsClipping> {
         let blend = |w: [f64; 3]| w[0] * uv[0] + w[1] * uv[1] + w[2] * uv[2];
         rasterize(projected.map(|v| v.window), vp, |f: Fragment| {
             let seen = match mode {
-                Mode::Affine => Some(blend(f.weights)),
-                Mode::Correct => {
+                Interpolation::NoPerspective => Some(blend(f.weights)),
+                Interpolation::Smooth => {
                     let centre = DVec2::new(f.i as f64 + 0.5, f.j as f64 + 0.5);
                     seen_through(object_from_ndc, object, vp.ndc(centre))
                         .and_then(|p| barycentric_3d(object, p))
@@ -47,16 +45,19 @@ pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, NeedsClipping> {
     Ok(buffer)
 }
 
-/// The picture a request asks for: one raw panel, or the labelled figure.
-pub fn comparison(request: &Request) -> Result<Picture, DrawError> {
-    let labels = Labels {
-        affine: "window barycentric weights (wrong)",
-        correct: "3D barycentric coordinates of the point seen (correct)",
-    };
-    draw(
-        request,
-        render,
-        labels,
-        &quad_title(request, "quad through the rasterizer"),
-    )
-}
+/// What `cargo run -p barycentric` draws: [`render`]'s panels, coloured as
+/// `SCENES.md` says.
+pub const COMPARISON: UvComparison = UvComparison {
+    offer: Offer {
+        binary: "barycentric",
+        about: "The tilted checkerboard through the rasterizer: window weights (wrong) or 3D barycentric coordinates (correct)",
+        scenes: &[SceneName::Quad],
+    },
+    render,
+    what: "quad through the rasterizer",
+    labels: [
+        "window barycentric weights (wrong)",
+        "3D barycentric coordinates of the point seen (correct)",
+    ],
+    before: None,
+};

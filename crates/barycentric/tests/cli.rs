@@ -3,7 +3,7 @@
 // In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
 #![cfg(not(feature = "exercise"))]
 
-use scenes::check::{BAD_QUAD_INPUTS, assert_refuses, assert_writes_raw_panel};
+use command::check::{BAD_QUAD_INPUTS, assert_refuses, assert_writes_raw_panel};
 use std::path::Path;
 
 const BIN: &str = env!("CARGO_BIN_EXE_barycentric");
@@ -31,5 +31,5 @@ fn raw_panels_have_exactly_the_panel_size() {
 /// The comparison's pictures: what they show, not their hashes.
 #[test]
 fn the_comparison_shows_what_the_lecture_says() {
-    scenes::check::assert_comparison_facts(barycentric::demo::render);
+    command::check::assert_comparison_facts(barycentric::demo::render);
 }

@@ -10,13 +10,12 @@
 
 use crate::{ClipVertex, clip_triangle_for};
 use barycentric::{Fragment, rasterize};
-use canvas::{Picture, UvBuffer};
+use canvas::Raster;
+use canvas::UvBuffer;
 use glam::{DVec3, DVec4, Vec2};
 use rational::TriangleVaryings;
-use scenes::cli::{Panel, Request};
-pub use scenes::comparison::{DrawError, Mode};
-use scenes::comparison::{Labels, Surface, display_on, draw, quad_title, uv_scene};
-use scenes::{NeedsClipping, Scene};
+use scenes::comparison::{Shading, UvComparison};
+use scenes::{Interpolation, NeedsClipping, Offer, Scene, SceneName};
 
 /// The scene's triangles after the vertex shader: clip coordinates
 /// `P V p` and the texture coordinates as the two varyings.
@@ -36,9 +35,9 @@ pub fn window(scene: &Scene, clip: DVec4) -> DVec3 {
 }
 
 /// The texture coordinates seen at every pixel: clipped, then drawn.
-pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, NeedsClipping> {
+pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
     let vp = scene.viewport;
-    let how = rational::demo::interpolation(mode);
+    let how = mode;
     let mut buffer = UvBuffer::new(vp.width, vp.height, None);
     for triangle in clip_triangles(scene) {
         for fan in clip_triangle_for(triangle, how).fan() {
@@ -79,27 +78,27 @@ pub fn divided_before_clipping(scene: &Scene) -> UvBuffer {
     buffer
 }
 
-/// The picture a request asks for: one raw panel, or the labelled figure
-/// with the third panel, divided before clipping.
-pub fn comparison(request: &Request) -> Result<Picture, DrawError> {
-    let labels = Labels {
-        affine: "clipped, noperspective (wrong)",
-        correct: "clipped, smooth (correct)",
-    };
-    let title = quad_title(request, "clip space, then the divide");
-    if request.panel != Panel::Both {
-        return draw(request, render, labels, &title);
-    }
-    let scene = uv_scene(request)?;
-    let surface = Surface::for_request(request, &scene)?;
-    let show = |uv: &UvBuffer| display_on(uv, request.shade, &surface);
-    let before = show(&divided_before_clipping(&scene));
-    let affine = show(&render(&scene, Mode::Affine)?);
-    let correct = show(&render(&scene, Mode::Correct)?);
-    let panels = [
-        ("divided before clipping (wrong)", &before),
-        (labels.affine, &affine),
-        (labels.correct, &correct),
-    ];
-    Ok(Picture::Rgb8(canvas::figure(&title, &panels)))
+/// What `cargo run -p clipping` draws: [`render`]'s panels, coloured as
+/// `SCENES.md` says.
+pub const COMPARISON: UvComparison = UvComparison {
+    offer: Offer {
+        binary: "clipping",
+        about: "The floor that runs behind the eye: clipped in clip space before the divide",
+        scenes: &[SceneName::Floor],
+    },
+    render,
+    what: "clip space, then the divide",
+    labels: [
+        "clipped, noperspective (wrong)",
+        "clipped, smooth (correct)",
+    ],
+    before: Some(divided_first),
+};
+
+/// The figure's first panel: the floor divided before clipping (wrong).
+fn divided_first(scene: &Scene, shading: &Shading) -> Vec<(&'static str, Raster<[u8; 3]>)> {
+    vec![(
+        "divided before clipping (wrong)",
+        shading.display(&divided_before_clipping(scene)),
+    )]
 }

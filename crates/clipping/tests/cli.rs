@@ -3,7 +3,7 @@
 // In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
 #![cfg(not(feature = "exercise"))]
 
-use scenes::check::{assert_refuses, assert_writes_raw_panel};
+use command::check::{assert_refuses, assert_writes_raw_panel};
 use std::path::Path;
 
 const BIN: &str = env!("CARGO_BIN_EXE_clipping");

@@ -3,8 +3,9 @@
 // In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
 #![cfg(not(feature = "exercise"))]
 
-use clipping::demo::{Mode, divided_before_clipping, render};
+use clipping::demo::{divided_before_clipping, render};
 use scenes::Floor;
+use scenes::Interpolation;
 
 /// At any pitch from -10° to 80° and any field of view from 20° to 150°,
 /// the clipped floor covers every pixel below the horizon and the affine
@@ -28,8 +29,8 @@ fn the_floor_reaches_the_horizon_at_any_pitch_and_fov() {
             ..Floor::default()
         };
         let scene = floor.scene();
-        let correct = render(&scene, Mode::Correct).unwrap();
-        let affine = render(&scene, Mode::Affine).unwrap();
+        let correct = render(&scene, Interpolation::Smooth).unwrap();
+        let affine = render(&scene, Interpolation::NoPerspective).unwrap();
         let covered = |b: &canvas::UvBuffer| b.pixels().iter().filter(|p| p.is_some()).count();
         assert_eq!(
             covered(&correct),

@@ -7,10 +7,10 @@ use canvas::{BACKGROUND, Picture, Raster};
 use clipping::ClipVertex;
 use glam::{DMat4, DVec3};
 use pipeline::{Framebuffer, draw};
-use scenes::cli::{Panel, Request, SceneRequest};
-pub use scenes::comparison::Mode;
-use scenes::{Skybox, Viewport, perspective};
-use std::fmt;
+use scenes::{
+    Comparison, DrawError, Interpolation, Offer, SceneName, SceneRequest, Skybox, View, Viewport,
+    perspective,
+};
 
 /// The side of the procedural cube map's faces.
 pub const PROCEDURAL_SIZE: u32 = 256;
@@ -50,7 +50,7 @@ pub fn clip_from_world(sky: &Skybox) -> DMat4 {
 /// What the eye sees looking around inside `map`: the cube through the
 /// pipeline, `p` interpolated as `mode` says, `textureCube(map, p)` per
 /// fragment (nearest); background where nothing is drawn.
-pub fn render(sky: &Skybox, map: &CubeMap, mode: Mode) -> Raster<[u8; 3]> {
+pub fn render(sky: &Skybox, map: &CubeMap, mode: Interpolation) -> Raster<[u8; 3]> {
     render_with(sky, map, mode, CubeMap::sample_nearest)
 }
 
@@ -59,7 +59,7 @@ pub fn render(sky: &Skybox, map: &CubeMap, mode: Mode) -> Raster<[u8; 3]> {
 pub fn render_with(
     sky: &Skybox,
     map: &CubeMap,
-    mode: Mode,
+    mode: Interpolation,
     sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]>,
 ) -> Raster<[u8; 3]> {
     let viewport = Viewport {
@@ -79,14 +79,14 @@ pub fn draw_with<P: Copy>(
     fb: &mut Framebuffer<P>,
     sky: &Skybox,
     map: &CubeMap,
-    mode: Mode,
+    mode: Interpolation,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
 ) {
     let (corners, triangles) = cube();
     let pv = clip_from_world(sky);
     draw(
         fb,
-        rational::demo::interpolation(mode),
+        mode,
         &corners,
         &triangles,
         |&p| ClipVertex {
@@ -96,18 +96,6 @@ pub fn draw_with<P: Copy>(
         |p| sample(map, DVec3::from_array(p.map(f64::from))),
     );
 }
-
-/// Why the skybox could not be drawn.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SkyboxError(pub String);
-
-impl fmt::Display for SkyboxError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for SkyboxError {}
 
 /// The cube map a request names (`--cubemap DIR`, or `DIR` naming a
 /// horizontal-cross PNG), or the procedural one.
@@ -131,34 +119,52 @@ pub fn map_for_exposed(
     }
 }
 
-/// The picture a request asks for: a raw panel, or the labelled figure.
-pub fn comparison(request: &Request) -> Result<Picture, SkyboxError> {
-    let SceneRequest::Skybox(sky, path) = &request.scene else {
-        return Err(SkyboxError(
-            "this binary draws only the skybox scene".into(),
-        ));
-    };
-    let map = map_for_exposed(path.as_deref(), request.exposure)
-        .map_err(|e| SkyboxError(e.to_string()))?;
-    Ok(match request.panel {
-        Panel::Affine => Picture::from(&render(sky, &map, Mode::Affine)),
-        Panel::Correct => Picture::from(&render(sky, &map, Mode::Correct)),
-        Panel::Both => {
-            let (a, c) = (
-                render(sky, &map, Mode::Affine),
-                render(sky, &map, Mode::Correct),
-            );
-            let title = format!(
-                "skybox: yaw {} deg, pitch {} deg, fov {} deg",
-                sky.yaw_deg, sky.pitch_deg, sky.fov_deg
-            );
-            Picture::Rgb8(canvas::figure(
-                &title,
-                &[
-                    ("direction noperspective (wrong)", &a),
-                    ("direction smooth (correct)", &c),
-                ],
-            ))
+/// What `cargo run -p cubemap` draws: the `skybox` scene, through
+/// [`render`].
+pub struct SkyboxComparison;
+
+/// The crate's comparison.
+pub const COMPARISON: SkyboxComparison = SkyboxComparison;
+
+impl SkyboxComparison {
+    /// The view's camera and its cube map, read now.
+    fn skybox(view: &View) -> Result<(&Skybox, CubeMap), DrawError> {
+        let SceneRequest::Skybox(sky, path) = &view.scene else {
+            return Err(DrawError::Unsupported(view.scene.name()));
+        };
+        let map = map_for_exposed(path.as_deref(), view.exposure)
+            .map_err(|e| DrawError::Refused(e.to_string()))?;
+        Ok((sky, map))
+    }
+}
+
+impl Comparison for SkyboxComparison {
+    fn offer(&self) -> Offer {
+        Offer {
+            binary: "cubemap",
+            about: "The skybox: the eye inside a cube map, the direction varying noperspective (wrong) or smooth (correct)",
+            scenes: &[SceneName::Skybox],
         }
-    })
+    }
+
+    fn panel(&self, view: &View, interpolation: Interpolation) -> Result<Picture, DrawError> {
+        let (sky, map) = Self::skybox(view)?;
+        Ok(Picture::from(&render(sky, &map, interpolation)))
+    }
+
+    fn figure(&self, view: &View) -> Result<Picture, DrawError> {
+        let (sky, map) = Self::skybox(view)?;
+        let [a, c] = Interpolation::BOTH.map(|i| render(sky, &map, i));
+        let title = format!(
+            "skybox: yaw {} deg, pitch {} deg, fov {} deg",
+            sky.yaw_deg, sky.pitch_deg, sky.fov_deg
+        );
+        Ok(Picture::Rgb8(canvas::figure(
+            &title,
+            &[
+                ("direction noperspective (wrong)", &a),
+                ("direction smooth (correct)", &c),
+            ],
+        )))
+    }
 }

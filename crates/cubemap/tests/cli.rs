@@ -4,7 +4,7 @@
 // In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
 #![cfg(not(feature = "exercise"))]
 
-use scenes::check::{assert_refuses, assert_writes_raw_panel, claimed_png, scratch};
+use command::check::{assert_refuses, assert_writes_raw_panel, claimed_png, scratch};
 use std::path::Path;
 
 const BIN: &str = env!("CARGO_BIN_EXE_cubemap");
@@ -53,7 +53,7 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
     let e = s(&huge);
     let g = s(&big);
     // Refused by its header, before any decoding.
-    let r = scenes::check::run(Path::new(BIN), &dir, &["--cubemap", &g, "--out", "x.png"]);
+    let r = command::check::run(Path::new(BIN), &dir, &["--cubemap", &g, "--out", "x.png"]);
     assert!(
         String::from_utf8_lossy(&r.stderr).contains("exceeds limit"),
         "{}",
@@ -145,7 +145,7 @@ fn an_hdr_cross_draws_as_its_tone_mapped_colours() {
             out.to_str().unwrap(),
         ];
         args.extend_from_slice(extra);
-        let r = scenes::check::run(Path::new(BIN), &dir, &args);
+        let r = command::check::run(Path::new(BIN), &dir, &args);
         assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
         image::open(out).unwrap().into_rgb8()
     };

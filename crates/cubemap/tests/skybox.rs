@@ -5,9 +5,10 @@
 #![cfg(not(feature = "exercise"))]
 
 use canvas::BACKGROUND;
-use cubemap::demo::{Mode, render};
+use cubemap::demo::render;
 use cubemap::{CubeMap, Face};
 use glam::{DMat3, DVec3};
+use scenes::Interpolation;
 use scenes::Skybox;
 
 /// The ray through pixel `(i, j)`, in world space: eye ray `(x_n tan a, y_n
@@ -44,7 +45,7 @@ fn the_correct_panel_is_the_ray_lookup() {
             pitch_deg: 85.0,
         },
     ] {
-        let panel = render(&sky, &map, Mode::Correct);
+        let panel = render(&sky, &map, Interpolation::Smooth);
         let (mut differ, mut total) = (0, 0);
         for j in 0..sky.height {
             for i in 0..sky.width {
@@ -64,7 +65,7 @@ fn the_correct_panel_is_the_ray_lookup() {
             differ * 1000 <= total,
             "{sky:?}: {differ} of {total} pixels differ from the ray lookup"
         );
-        let affine = render(&sky, &map, Mode::Affine);
+        let affine = render(&sky, &map, Interpolation::NoPerspective);
         let bent = panel
             .pixels()
             .iter()

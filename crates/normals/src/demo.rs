@@ -6,10 +6,10 @@ use canvas::{Picture, Raster, UvBuffer, checker, shade_uv};
 use clipping::ClipVertex;
 use glam::{DVec3, Mat4, Vec2, Vec3};
 use pipeline::{Framebuffer, draw};
-use scenes::cli::{Convention, Panel, Request, SceneRequest, Shade};
-pub use scenes::comparison::{DrawError, Mode};
-use scenes::{NeedsClipping, Quad};
-use std::fmt;
+use scenes::{
+    Comparison, Convention, DrawError, Interpolation, NeedsClipping, Offer, Quad, SceneName,
+    SceneRequest, Shade, View,
+};
 
 /// Texels a checker square in the procedural map.
 pub const TILE_TEXELS: u32 = 32;
@@ -27,29 +27,6 @@ pub enum Decoding {
     /// The green channel read in the other convention (a DirectX map read as OpenGL).
     GreenFlipped,
 }
-
-/// Why the `bumps` scene could not be drawn.
-#[derive(Debug, Clone, PartialEq)]
-pub enum BumpsError {
-    /// The quad reaches the near or far plane (this scene needs it in front).
-    NeedsClipping(NeedsClipping),
-    /// The normal map could not be read.
-    Map(crate::MapError),
-    /// Not the bumps scene.
-    Unsupported,
-}
-
-impl fmt::Display for BumpsError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            BumpsError::NeedsClipping(e) => e.fmt(f),
-            BumpsError::Map(e) => e.fmt(f),
-            BumpsError::Unsupported => f.write_str("this binary draws only the bumps scene"),
-        }
-    }
-}
-
-impl std::error::Error for BumpsError {}
 
 /// The `bumps` scene's tangent frame, the same at every point of the quad
 /// (`SCENES.md`): `T = R (1,0,0)`, `B = R (0,1,0)`, `N = R (0,0,1)` with
@@ -93,7 +70,7 @@ pub fn render(
     map: &Raster<[u8; 3]>,
     convention: Convention,
     decoding: Decoding,
-    mode: Mode,
+    mode: Interpolation,
 ) -> Result<Raster<Option<(DVec3, Vec2)>>, NeedsClipping> {
     let mut fb = Framebuffer::new(quad.scene().viewport, None);
     draw_normals(&mut fb, quad, map, convention, decoding, mode)?;
@@ -107,7 +84,7 @@ pub fn draw_normals(
     map: &Raster<[u8; 3]>,
     convention: Convention,
     decoding: Decoding,
-    mode: Mode,
+    mode: Interpolation,
 ) -> Result<(), NeedsClipping> {
     let scene = quad.scene();
     for &tri in &scene.triangles {
@@ -123,7 +100,7 @@ pub fn draw_normals(
         .collect();
     draw(
         fb,
-        rational::demo::interpolation(mode),
+        mode,
         &vertices,
         &scene.triangles,
         |&(p, uv)| ClipVertex {
@@ -184,66 +161,112 @@ pub fn map_for(
     }
 }
 
-/// The picture a request asks for: a raw panel (`--shade normal` as
-/// `SCENES.md` defines it, `lit`, `checker` or `uv`), or the figure with
-/// the two mistakes beside the two interpolation modes.
-pub fn comparison(request: &Request) -> Result<Picture, BumpsError> {
-    let SceneRequest::Bumps(quad, map_path, convention) = &request.scene else {
-        return Err(BumpsError::Unsupported);
-    };
-    let map = map_for(quad, map_path.as_deref()).map_err(BumpsError::Map)?;
-    let draw_panel =
-        |mode: Mode, decoding: Decoding| -> Result<Raster<Option<(DVec3, Vec2)>>, BumpsError> {
-            render(quad, &map, *convention, decoding, mode).map_err(BumpsError::NeedsClipping)
+/// What `cargo run -p normals` draws: the `bumps` scene, through
+/// [`render`], shaded as the view says.
+pub struct BumpsComparison;
+
+/// The crate's comparison.
+pub const COMPARISON: BumpsComparison = BumpsComparison;
+
+/// A `bumps` view read: the quad, its normal map (read now), its convention.
+struct Bumps<'a> {
+    quad: &'a Quad,
+    map: Raster<[u8; 3]>,
+    convention: Convention,
+    shade: Shade,
+}
+
+impl<'a> Bumps<'a> {
+    fn of(view: &'a View) -> Result<Self, DrawError> {
+        let SceneRequest::Bumps(quad, path, convention) = &view.scene else {
+            return Err(DrawError::Unsupported(view.scene.name()));
         };
-    let colour = |panel: &Raster<Option<(DVec3, Vec2)>>| -> Raster<[u8; 3]> {
-        panel.map(|p| match p {
+        let map = map_for(quad, path.as_deref()).map_err(|e| DrawError::Refused(e.to_string()))?;
+        Ok(Bumps {
+            quad,
+            map,
+            convention: *convention,
+            shade: view.shade,
+        })
+    }
+
+    fn normals(
+        &self,
+        interpolation: Interpolation,
+        decoding: Decoding,
+    ) -> Result<Raster<Option<(DVec3, Vec2)>>, DrawError> {
+        Ok(render(
+            self.quad,
+            &self.map,
+            self.convention,
+            decoding,
+            interpolation,
+        )?)
+    }
+
+    /// Each pixel coloured as the view's shading says.
+    fn colour(&self, normals: &Raster<Option<(DVec3, Vec2)>>) -> Raster<[u8; 3]> {
+        let checks = self.quad.checks;
+        normals.map(|p| match p {
             None => canvas::BACKGROUND,
-            Some((n, uv)) => match request.shade {
+            Some((n, uv)) => match self.shade {
                 Shade::Normal => normal_colour(n),
-                Shade::Checker => checker(uv, quad.checks),
+                Shade::Checker => checker(uv, checks),
                 Shade::Uv => canvas::uv_rgb16(uv).map(|c| (c >> 8) as u8),
-                Shade::Lit => lit_colour(n, uv, quad.checks),
+                Shade::Lit => lit_colour(n, uv, checks),
             },
         })
-    };
-    let raw = |mode: Mode| -> Result<Picture, BumpsError> {
-        let panel = draw_panel(mode, Decoding::Right)?;
-        Ok(match request.shade {
-            Shade::Uv => Picture::from(&shade_uv(&uvs(&panel))),
-            _ => Picture::from(&colour(&panel)),
-        })
-    };
-    match request.panel {
-        Panel::Affine => raw(Mode::Affine),
-        Panel::Correct => raw(Mode::Correct),
-        Panel::Both => {
-            let panels = [
-                (
-                    "uv noperspective (wrong)",
-                    colour(&draw_panel(Mode::Affine, Decoding::Right)?),
-                ),
-                (
-                    "uv smooth (correct)",
-                    colour(&draw_panel(Mode::Correct, Decoding::Right)?),
-                ),
-                (
-                    "decoded without 2 rgb - 1",
-                    colour(&draw_panel(Mode::Correct, Decoding::Without2cMinus1)?),
-                ),
-                (
-                    "green read the wrong way (DirectX map read as OpenGL)",
-                    colour(&draw_panel(Mode::Correct, Decoding::GreenFlipped)?),
-                ),
-            ];
-            let labelled: Vec<(&str, &Raster<[u8; 3]>)> =
-                panels.iter().map(|(l, r)| (*l, r)).collect();
-            let title = format!(
-                "bumps: a normal map on the quad, tilt {} deg, fov {} deg",
-                quad.tilt_deg, quad.fov_deg
-            );
-            Ok(Picture::Rgb8(canvas::figure(&title, &labelled)))
+    }
+}
+
+impl Comparison for BumpsComparison {
+    fn offer(&self) -> Offer {
+        Offer {
+            binary: "normals",
+            about: "The tilted quad with a normal map: n = 2 rgb - 1, in the quad's tangent frame, lit",
+            scenes: &[SceneName::Bumps],
         }
+    }
+
+    /// `--shade normal` as `SCENES.md` defines it, `lit`, `checker` or the
+    /// 16-bit `uv` image.
+    fn panel(&self, view: &View, interpolation: Interpolation) -> Result<Picture, DrawError> {
+        let bumps = Bumps::of(view)?;
+        let normals = bumps.normals(interpolation, Decoding::Right)?;
+        Ok(match bumps.shade {
+            Shade::Uv => Picture::from(&shade_uv(&uvs(&normals))),
+            _ => Picture::from(&bumps.colour(&normals)),
+        })
+    }
+
+    /// The two interpolation modes, and beside them the two mistakes.
+    fn figure(&self, view: &View) -> Result<Picture, DrawError> {
+        let bumps = Bumps::of(view)?;
+        let panel = |i, d| bumps.normals(i, d).map(|n| bumps.colour(&n));
+        let panels = [
+            (
+                "uv noperspective (wrong)",
+                panel(Interpolation::NoPerspective, Decoding::Right)?,
+            ),
+            (
+                "uv smooth (correct)",
+                panel(Interpolation::Smooth, Decoding::Right)?,
+            ),
+            (
+                "decoded without 2 rgb - 1",
+                panel(Interpolation::Smooth, Decoding::Without2cMinus1)?,
+            ),
+            (
+                "green read the wrong way (DirectX map read as OpenGL)",
+                panel(Interpolation::Smooth, Decoding::GreenFlipped)?,
+            ),
+        ];
+        let labelled: Vec<(&str, &Raster<[u8; 3]>)> = panels.iter().map(|(l, r)| (*l, r)).collect();
+        let title = format!(
+            "bumps: a normal map on the quad, tilt {} deg, fov {} deg",
+            bumps.quad.tilt_deg, bumps.quad.fov_deg
+        );
+        Ok(Picture::Rgb8(canvas::figure(&title, &labelled)))
     }
 }
 

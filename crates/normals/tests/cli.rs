@@ -4,7 +4,7 @@
 // In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
 #![cfg(not(feature = "exercise"))]
 
-use scenes::check::{
+use command::check::{
     BAD_QUAD_INPUTS, assert_refuses, assert_writes_raw_panel, claimed_png, scratch,
 };
 use std::path::Path;

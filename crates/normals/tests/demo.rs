@@ -7,10 +7,11 @@
 
 use canvas::Raster;
 use glam::{DVec3, Vec2};
-use normals::demo::{Decoding, Mode, normal_colour, render};
+use normals::demo::{Decoding, normal_colour, render};
 use normals::{bevelled_tiles, decode, sample_nearest};
+use scenes::Convention;
+use scenes::Interpolation;
 use scenes::Quad;
-use scenes::cli::Convention;
 
 /// SCENES.md's normal at texture coordinates `uv` for a quad tilted by
 /// `tilt`: `n_t = 2 c - 1` (green negated for DirectX maps), then
@@ -41,9 +42,16 @@ fn the_normal_panel_is_scenes_mds_for_either_convention() {
             fov_deg,
             ..Quad::default()
         };
-        let uv = rational::demo::render(&quad.scene(), Mode::Correct).unwrap();
+        let uv = rational::demo::render(&quad.scene(), Interpolation::Smooth).unwrap();
         for (map, convention) in [(&gl_map, Convention::Gl), (&dx_map, Convention::Dx)] {
-            let panel = render(&quad, map, convention, Decoding::Right, Mode::Correct).unwrap();
+            let panel = render(
+                &quad,
+                map,
+                convention,
+                Decoding::Right,
+                Interpolation::Smooth,
+            )
+            .unwrap();
             let mut covered = 0;
             for j in 0..h {
                 for i in 0..w {
@@ -66,9 +74,15 @@ fn the_normal_panel_is_scenes_mds_for_either_convention() {
         }
         // The two maps are the same relief: the same normal image.
         let image = |map, convention| {
-            render(&quad, map, convention, Decoding::Right, Mode::Correct)
-                .unwrap()
-                .map(|p| p.map(|(n, _)| normal_colour(n)))
+            render(
+                &quad,
+                map,
+                convention,
+                Decoding::Right,
+                Interpolation::Smooth,
+            )
+            .unwrap()
+            .map(|p| p.map(|(n, _)| normal_colour(n)))
         };
         let (a, b) = (
             image(&gl_map, Convention::Gl),
@@ -96,7 +110,8 @@ fn the_mistakes_show() {
         ..Quad::default()
     };
     let map = bevelled_tiles(quad.checks, 16);
-    let normal = |d: Decoding| render(&quad, &map, Convention::Gl, d, Mode::Correct).unwrap();
+    let normal =
+        |d: Decoding| render(&quad, &map, Convention::Gl, d, Interpolation::Smooth).unwrap();
     let right = normal(Decoding::Right);
     for mistake in [Decoding::Without2cMinus1, Decoding::GreenFlipped] {
         let wrong = normal(mistake);
@@ -109,7 +124,14 @@ fn the_mistakes_show() {
         assert!(differ > 500, "{mistake:?} changed only {differ} pixels");
     }
     let flat = Raster::new(4, 4, [128u8, 128, 255]);
-    let panel = render(&quad, &flat, Convention::Gl, Decoding::Right, Mode::Correct).unwrap();
+    let panel = render(
+        &quad,
+        &flat,
+        Convention::Gl,
+        Decoding::Right,
+        Interpolation::Smooth,
+    )
+    .unwrap();
     let n0 = decode([128, 128, 255], 255).unwrap();
     let frame = normals::demo::quad_frame(&quad);
     let expected = frame.to_frame(n0).unwrap();

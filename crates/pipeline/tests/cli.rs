@@ -1,6 +1,6 @@
 //! The binary as a student runs it.
 
-use scenes::check::{BAD_QUAD_INPUTS, assert_refuses, assert_writes_raw_panel};
+use command::check::{BAD_QUAD_INPUTS, assert_refuses, assert_writes_raw_panel};
 use std::path::Path;
 
 const BIN: &str = env!("CARGO_BIN_EXE_pipeline");

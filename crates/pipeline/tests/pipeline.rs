@@ -6,7 +6,6 @@ use clipping::ClipVertex;
 use glam::{DVec4, Vec2};
 use pipeline::{Framebuffer, draw};
 use rational::Interpolation;
-use scenes::comparison::Mode;
 use scenes::{Floor, Quad, Viewport};
 
 /// How many pixels two uv buffers disagree on (bit for bit).
@@ -40,7 +39,7 @@ fn the_quad_through_the_pipeline_is_rationals_quad_bit_for_bit() {
             checks: 3,
         },
     ] {
-        for mode in [Mode::Affine, Mode::Correct] {
+        for mode in [Interpolation::NoPerspective, Interpolation::Smooth] {
             let scene = q.scene();
             let n = differ(
                 &pipeline::demo::render(&scene, mode).unwrap(),
@@ -69,23 +68,23 @@ fn a_quad_leaving_the_screen_is_clipped_like_the_floor() {
         checks: 3,
     };
     let scene = q.scene();
-    let correct = pipeline::demo::render(&scene, Mode::Correct).unwrap();
+    let correct = pipeline::demo::render(&scene, Interpolation::Smooth).unwrap();
     assert_eq!(
         differ(
             &correct,
-            &rational::demo::render(&scene, Mode::Correct).unwrap()
+            &rational::demo::render(&scene, Interpolation::Smooth).unwrap()
         ),
         0
     );
-    for mode in [Mode::Affine, Mode::Correct] {
+    for mode in [Interpolation::NoPerspective, Interpolation::Smooth] {
         let n = differ(
             &pipeline::demo::render(&scene, mode).unwrap(),
             &clipping::demo::render(&scene, mode).unwrap(),
         );
         assert_eq!(n, 0, "{mode:?}: {n} pixels differ from clipping's");
     }
-    let piped = pipeline::demo::render(&scene, Mode::Affine).unwrap();
-    let unclipped = rational::demo::render(&scene, Mode::Affine).unwrap();
+    let piped = pipeline::demo::render(&scene, Interpolation::NoPerspective).unwrap();
+    let unclipped = rational::demo::render(&scene, Interpolation::NoPerspective).unwrap();
     let mut covered = 0;
     for (a, b) in piped.pixels().iter().zip(unclipped.pixels()) {
         let (Some(a), Some(b)) = (a, b) else {
@@ -122,7 +121,7 @@ fn the_floor_through_the_pipeline_is_clippings_floor_bit_for_bit() {
             checks: 600,
         },
     ] {
-        for mode in [Mode::Affine, Mode::Correct] {
+        for mode in [Interpolation::NoPerspective, Interpolation::Smooth] {
             let scene = f.scene();
             let n = differ(
                 &pipeline::demo::render(&scene, mode).unwrap(),

@@ -2,31 +2,20 @@
 //! clipping): project, rasterize, and interpolate the texture coordinates
 //! `noperspective` (wrong) or `smooth` (correct).
 
-use crate::{Interpolation, TriangleVaryings};
+use crate::TriangleVaryings;
 use barycentric::{Fragment, rasterize};
-use canvas::{Picture, UvBuffer};
+use canvas::UvBuffer;
 use glam::Vec2;
-use scenes::cli::Request;
-pub use scenes::comparison::{DrawError, Mode};
-use scenes::comparison::{Labels, draw, quad_title};
-use scenes::{NeedsClipping, Scene};
-
-/// The interpolation each panel uses.
-pub fn interpolation(mode: Mode) -> Interpolation {
-    match mode {
-        Mode::Affine => Interpolation::NoPerspective,
-        Mode::Correct => Interpolation::Smooth,
-    }
-}
+use scenes::comparison::UvComparison;
+use scenes::{Interpolation, NeedsClipping, Offer, Scene, SceneName};
 
 /// Calls `fragment(i, j, uv)` for every pixel of `scene` that a triangle
 /// covers, with the texture coordinates interpolated as `mode` says.
 pub fn fill(
     scene: &Scene,
-    mode: Mode,
+    mode: Interpolation,
     mut fragment: impl FnMut(u32, u32, Vec2),
 ) -> Result<(), NeedsClipping> {
-    let how = interpolation(mode);
     for &tri in &scene.triangles {
         let projected = scene.project_unclipped(tri)?;
         let uv = tri.map(|k| scene.tex_coords[k].as_dvec2().to_array());
@@ -37,7 +26,7 @@ pub fn fill(
             projected.map(|v| v.window),
             scene.viewport,
             |f: Fragment| {
-                fragment(f.i, f.j, Vec2::from_array(varyings.at(how, f.weights)));
+                fragment(f.i, f.j, Vec2::from_array(varyings.at(mode, f.weights)));
             },
         );
     }
@@ -45,23 +34,26 @@ pub fn fill(
 }
 
 /// The texture coordinates seen at every pixel of `scene`.
-pub fn render(scene: &Scene, mode: Mode) -> Result<UvBuffer, NeedsClipping> {
+pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
     let vp = scene.viewport;
     let mut buffer = UvBuffer::new(vp.width, vp.height, None);
     fill(scene, mode, |i, j, uv| buffer.set(i, j, Some(uv)))?;
     Ok(buffer)
 }
 
-/// The picture a request asks for: one raw panel, or the labelled figure.
-pub fn comparison(request: &Request) -> Result<Picture, DrawError> {
-    let labels = Labels {
-        affine: "noperspective: linear in window coordinates (wrong)",
-        correct: "smooth: (v/w) / (1/w) (correct)",
-    };
-    draw(
-        request,
-        render,
-        labels,
-        &quad_title(request, "quad, as OpenGL draws it"),
-    )
-}
+/// What `cargo run -p rational` draws: [`render`]'s panels, coloured as
+/// `SCENES.md` says.
+pub const COMPARISON: UvComparison = UvComparison {
+    offer: Offer {
+        binary: "rational",
+        about: "The tilted checkerboard: noperspective (wrong) or smooth, v = (v/w)/(1/w) (correct)",
+        scenes: &[SceneName::Quad],
+    },
+    render,
+    what: "quad, as OpenGL draws it",
+    labels: [
+        "noperspective: linear in window coordinates (wrong)",
+        "smooth: (v/w) / (1/w) (correct)",
+    ],
+    before: None,
+};

@@ -1,6 +1,7 @@
 //! A triangle's varyings, ready to be interpolated either way.
 
 use crate::{internal, noperspective, smooth};
+pub use scenes::Interpolation;
 
 /// The internal variables of one vertex (slide 25): `v/w` for each of its
 /// `N` varyings, and `1/w`.
@@ -10,17 +11,6 @@ pub struct Internal<const N: usize> {
     pub v_over_w: [f64; N],
     /// `1/w`.
     pub inv_w: f64,
-}
-
-/// How a varying is interpolated across a triangle: GLSL's qualifiers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Interpolation {
-    /// `smooth` (the default): rational-linear, `v = (v/w) / (1/w)`,
-    /// equal to the interpolant that is affine in object coordinates.
-    Smooth,
-    /// `noperspective`: linear in window coordinates (the wrong picture
-    /// for texture coordinates).
-    NoPerspective,
 }
 
 /// A triangle's `N` varyings at its three vertices, with the internal

@@ -8,10 +8,10 @@ use clipping::ClipVertex;
 use cubemap::CubeMap;
 use glam::{DMat3, DMat4, DVec3, Mat4, Vec3};
 use pipeline::{Framebuffer, draw};
-use scenes::cli::{Material, Panel, Request, SceneRequest};
-pub use scenes::comparison::Mode;
-use scenes::{NeedsClipping, Quad, Viewport, perspective};
-use std::fmt;
+use scenes::{
+    Comparison, DrawError, Interpolation, Material, NeedsClipping, Offer, Quad, SceneName,
+    SceneRequest, View, Viewport, perspective,
+};
 
 /// The direction the fragment shader looks the environment up in, in eye
 /// space, for the unit direction `w` from the surface to the eye and the
@@ -73,7 +73,7 @@ pub fn render(
     env: &CubeMap,
     material: Material,
     eta: f64,
-    mode: Mode,
+    mode: Interpolation,
 ) -> Result<Raster<[u8; 3]>, NeedsClipping> {
     render_with(quad, env, material, eta, mode, CubeMap::sample_nearest)
 }
@@ -84,7 +84,7 @@ pub fn render_with(
     env: &CubeMap,
     material: Material,
     eta: f64,
-    mode: Mode,
+    mode: Interpolation,
     sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]> + Copy,
 ) -> Result<Raster<[u8; 3]>, NeedsClipping> {
     let mut fb = Framebuffer::new(quad.scene().viewport, BACKGROUND);
@@ -102,7 +102,7 @@ pub fn draw_with<P: Copy>(
     env: &CubeMap,
     material: Material,
     eta: f64,
-    mode: Mode,
+    mode: Interpolation,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
 ) -> Result<(), NeedsClipping> {
     draw_viewed(fb, quad, env, material, eta, mode, DMat3::IDENTITY, sample)
@@ -127,7 +127,7 @@ pub fn render_viewed(
         env,
         material,
         eta,
-        Mode::Correct,
+        Interpolation::Smooth,
         view,
         CubeMap::sample_nearest,
     )?;
@@ -141,7 +141,7 @@ fn draw_viewed<P: Copy>(
     env: &CubeMap,
     material: Material,
     eta: f64,
-    mode: Mode,
+    mode: Interpolation,
     view: DMat3,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
 ) -> Result<(), NeedsClipping> {
@@ -156,7 +156,7 @@ fn draw_viewed<P: Copy>(
         .as_dvec3();
     draw(
         fb,
-        rational::demo::interpolation(mode),
+        mode,
         &scene.positions,
         &scene.triangles,
         |p| {
@@ -242,50 +242,69 @@ pub fn sphere(
     fb.color
 }
 
-/// Why the mirror scene could not be drawn.
-#[derive(Clone, Debug, PartialEq)]
-pub struct MirrorError(pub String);
+/// What `cargo run -p reflection` draws: the `mirror` scene, through
+/// [`render`].
+pub struct MirrorComparison;
 
-impl fmt::Display for MirrorError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
+/// The crate's comparison.
+pub const COMPARISON: MirrorComparison = MirrorComparison;
+
+/// The `mirror` view's quad, material and `eta`.
+type Mirror<'a> = (&'a Quad, Material, f32);
+
+impl MirrorComparison {
+    /// The view's quad, material and `eta`, and its cube map, read now.
+    fn mirror(view: &View) -> Result<(Mirror<'_>, CubeMap), DrawError> {
+        let SceneRequest::Mirror(quad, material, eta, path) = &view.scene else {
+            return Err(DrawError::Unsupported(view.scene.name()));
+        };
+        let env = cubemap::demo::map_for_exposed(path.as_deref(), view.exposure)
+            .map_err(|e| DrawError::Refused(e.to_string()))?;
+        Ok(((quad, *material, *eta), env))
     }
 }
 
-impl std::error::Error for MirrorError {}
-
-/// The picture a request asks for: a raw panel, or the labelled figure.
-pub fn comparison(request: &Request) -> Result<Picture, MirrorError> {
-    let SceneRequest::Mirror(quad, material, eta, path) = &request.scene else {
-        return Err(MirrorError(
-            "this binary draws only the mirror scene".into(),
-        ));
-    };
-    let env = cubemap::demo::map_for_exposed(path.as_deref(), request.exposure)
-        .map_err(|e| MirrorError(e.to_string()))?;
-    let panel = |mode| {
-        render(quad, &env, *material, *eta as f64, mode).map_err(|e| MirrorError(e.to_string()))
-    };
-    Ok(match request.panel {
-        Panel::Affine => Picture::from(&panel(Mode::Affine)?),
-        Panel::Correct => Picture::from(&panel(Mode::Correct)?),
-        Panel::Both => {
-            let what = match material {
-                Material::Mirror => "a mirror".to_string(),
-                Material::Glass => format!("glass, eta {eta}"),
-            };
-            let title = format!(
-                "the quad as {what}: tilt {} deg, fov {} deg",
-                quad.tilt_deg, quad.fov_deg
-            );
-            let (a, c) = (panel(Mode::Affine)?, panel(Mode::Correct)?);
-            Picture::Rgb8(canvas::figure(
-                &title,
-                &[
-                    ("position noperspective (wrong)", &a),
-                    ("position smooth (correct)", &c),
-                ],
-            ))
+impl Comparison for MirrorComparison {
+    fn offer(&self) -> Offer {
+        Offer {
+            binary: "reflection",
+            about: "The quad as a mirror or glass in a cube map: B(w) = 2 (w . n) n - w, or refract(-w, n, eta)",
+            scenes: &[SceneName::Mirror],
         }
-    })
+    }
+
+    fn panel(&self, view: &View, interpolation: Interpolation) -> Result<Picture, DrawError> {
+        let ((quad, material, eta), env) = Self::mirror(view)?;
+        Ok(Picture::from(&render(
+            quad,
+            &env,
+            material,
+            eta as f64,
+            interpolation,
+        )?))
+    }
+
+    fn figure(&self, view: &View) -> Result<Picture, DrawError> {
+        let ((quad, material, eta), env) = Self::mirror(view)?;
+        let what = match material {
+            Material::Mirror => "a mirror".to_string(),
+            Material::Glass => format!("glass, eta {eta}"),
+        };
+        let title = format!(
+            "the quad as {what}: tilt {} deg, fov {} deg",
+            quad.tilt_deg, quad.fov_deg
+        );
+        let panel = |i| render(quad, &env, material, eta as f64, i);
+        let (a, c) = (
+            panel(Interpolation::NoPerspective)?,
+            panel(Interpolation::Smooth)?,
+        );
+        Ok(Picture::Rgb8(canvas::figure(
+            &title,
+            &[
+                ("position noperspective (wrong)", &a),
+                ("position smooth (correct)", &c),
+            ],
+        )))
+    }
 }

@@ -4,19 +4,13 @@
 
 mod probe_command;
 
-use scenes::cli::{self, Offer, SceneName};
 use std::process::ExitCode;
 
-const OFFER: Offer = Offer {
-    binary: "reflection",
-    about: "The quad as a mirror or glass in a cube map: B(w) = 2 (w . n) n - w, or refract(-w, n, eta)",
-    scenes: &[SceneName::Mirror],
-};
-
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    if args.first().map(String::as_str) == Some("probe") {
-        return match probe_command::run(args[1..].to_vec()) {
+    if std::env::args_os().nth(1).is_some_and(|a| a == "probe") {
+        let args = std::env::args_os().skip(2);
+        let args: Vec<String> = args.map(|a| a.to_string_lossy().into_owned()).collect();
+        return match probe_command::run(args) {
             Ok(paths) => {
                 for p in paths {
                     println!("{}", p.display());
@@ -30,7 +24,5 @@ fn main() -> ExitCode {
             }
         };
     }
-    let request = cli::parse_or_exit(&OFFER);
-    let picture = reflection::demo::comparison(&request);
-    cli::write(&OFFER, &request, picture)
+    command::run(&reflection::demo::COMPARISON)
 }

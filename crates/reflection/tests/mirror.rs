@@ -8,9 +8,10 @@
 use canvas::BACKGROUND;
 use cubemap::CubeMap;
 use glam::DVec3;
-use reflection::demo::{Mode, render};
+use reflection::demo::render;
+use scenes::Interpolation;
+use scenes::Material;
 use scenes::Quad;
-use scenes::cli::Material;
 
 fn traced(
     quad: &Quad,
@@ -95,7 +96,7 @@ fn the_correct_panel_is_the_traced_ray_in_a_map_not_made_here() {
             0.8,
         ),
     ] {
-        let panel = render(&quad, &env, material, eta, Mode::Correct).unwrap();
+        let panel = render(&quad, &env, material, eta, Interpolation::Smooth).unwrap();
         let (mut differ, mut covered) = (0, 0);
         for j in 0..quad.height {
             for i in 0..quad.width {
@@ -151,7 +152,7 @@ fn the_correct_panel_is_the_traced_ray() {
             1.0,
         ),
     ] {
-        let panel = render(&quad, &env, material, eta, Mode::Correct).unwrap();
+        let panel = render(&quad, &env, material, eta, Interpolation::Smooth).unwrap();
         let (mut differ, mut covered) = (0, 0);
         for j in 0..quad.height {
             for i in 0..quad.width {
@@ -193,7 +194,14 @@ fn the_affine_panel_blends_q_in_window_coordinates() {
     let m = scene.model_view.as_dmat4();
     let (s, c) = (quad.tilt_deg as f64).to_radians().sin_cos();
     let n = DVec3::new(0.0, s, c);
-    let panel = render(&quad, &env, Material::Mirror, 1.0, Mode::Affine).unwrap();
+    let panel = render(
+        &quad,
+        &env,
+        Material::Mirror,
+        1.0,
+        Interpolation::NoPerspective,
+    )
+    .unwrap();
     let (mut differ, mut covered) = (0, 0);
     for j in 0..quad.height {
         for i in 0..quad.width {
@@ -255,7 +263,7 @@ fn a_turned_camera_sees_the_world_in_the_mirror() {
         let eye_to_world = view.transpose();
         let panel =
             reflection::demo::render_viewed(&quad, &env, Material::Mirror, 1.0, view).unwrap();
-        let unturned = render(&quad, &env, Material::Mirror, 1.0, Mode::Correct).unwrap();
+        let unturned = render(&quad, &env, Material::Mirror, 1.0, Interpolation::Smooth).unwrap();
         let (w, h) = (quad.width as f64, quad.height as f64);
         let t = ((quad.fov_deg as f64).to_radians() / 2.0).tan();
         let (s, c) = (quad.tilt_deg as f64).to_radians().sin_cos();

@@ -1,37 +1,50 @@
-//! The affine-versus-correct comparison that every concept crate draws:
-//! its render function in, the panel or figure a request asks for out.
+//! The one seam between a concept crate and the programs that show its
+//! comparison: a [`Comparison`] says what it draws ([`Offer`]: its name
+//! and scenes, from which the command line knows its flags), draws one
+//! raw panel of a [`View`] with one [`Interpolation`], and draws the
+//! labelled figure. Each concept crate's `demo::COMPARISON` is one; its
+//! `main.rs`, `ch15`'s figure list and the tests all go through it.
+//!
+//! The crates that render texture coordinates (`quad`, `floor`) share
+//! [`UvComparison`]: their render function in, `SCENES.md`'s panels out.
 
-use crate::cli::{Panel, Request, SceneRequest, Shade};
-use crate::{NeedsClipping, Scene};
+use crate::{
+    NeedsClipping, Scene, SceneName, SceneRequest, Shade, View, vocabulary::Interpolation,
+};
 use canvas::{Picture, Raster, UvBuffer, shade_checker, shade_uv};
 use std::fmt;
 
-/// The two panels of a comparison.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Mode {
-    /// Varyings interpolated linearly in window coordinates: wrong.
-    Affine,
-    /// Varyings affine in object coordinates: correct.
-    Correct,
+/// What a comparison draws: its name, which scenes (the first is its
+/// default), and one line saying what it shows.
+#[derive(Clone, Copy, Debug)]
+pub struct Offer {
+    /// The binary's name, used in messages and in default output names.
+    pub binary: &'static str,
+    /// One line for `--help`.
+    pub about: &'static str,
+    /// The scenes it draws; the first is the default.
+    pub scenes: &'static [SceneName],
 }
 
-/// Why a comparison could not be drawn.
+/// Why a view cannot be drawn: the one error of every comparison.
 #[derive(Clone, Debug, PartialEq)]
 pub enum DrawError {
-    /// A vertex lies outside the near or far plane and the binary does not clip.
+    /// A vertex lies outside the near or far plane and the crate does not clip.
     NeedsClipping(NeedsClipping),
-    /// The binary does not draw the scene asked for.
-    Unsupported(&'static str),
-    /// The `--texture` file could not be read (the one-line reason).
-    Texture(String),
+    /// The comparison does not draw this scene.
+    Unsupported(SceneName),
+    /// A file or a parameter of the view cannot be used (the one-line reason).
+    Refused(String),
 }
 
 impl fmt::Display for DrawError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             DrawError::NeedsClipping(e) => e.fmt(f),
-            DrawError::Unsupported(what) => write!(f, "this binary does not draw {what}"),
-            DrawError::Texture(why) => f.write_str(why),
+            DrawError::Unsupported(scene) => {
+                write!(f, "this binary does not draw the {} scene", scene.name())
+            }
+            DrawError::Refused(why) => f.write_str(why),
         }
     }
 }
@@ -44,24 +57,76 @@ impl From<NeedsClipping> for DrawError {
     }
 }
 
-/// A function that renders a scene's texture coordinates in one mode.
-pub type Render = fn(&Scene, Mode) -> Result<UvBuffer, NeedsClipping>;
-
-/// The labels of a figure's two panels.
-#[derive(Clone, Copy, Debug)]
-pub struct Labels {
-    /// Over the affine panel.
-    pub affine: &'static str,
-    /// Over the correct panel.
-    pub correct: &'static str,
+/// A concept crate's comparison, as every program uses it.
+pub trait Comparison: Sync {
+    /// What it draws.
+    fn offer(&self) -> Offer;
+    /// One raw panel of `view` as `SCENES.md` defines it, its varyings
+    /// interpolated as `interpolation` says.
+    fn panel(&self, view: &View, interpolation: Interpolation) -> Result<Picture, DrawError>;
+    /// The labelled figure: the wrong panel, the right one, and whatever
+    /// else the crate's lesson shows beside them.
+    fn figure(&self, view: &View) -> Result<Picture, DrawError>;
 }
 
-/// The scene of a `quad` or `floor` request.
-pub fn uv_scene(request: &Request) -> Result<Scene, DrawError> {
-    match &request.scene {
+/// A function that renders a scene's texture coordinates in one mode.
+pub type Render = fn(&Scene, Interpolation) -> Result<UvBuffer, NeedsClipping>;
+
+/// Panels a figure shows before its two: each with its label, drawn from
+/// the scene, coloured by the view's [`Shading`] where they show uv.
+pub type Before = fn(&Scene, &Shading) -> Vec<(&'static str, Raster<[u8; 3]>)>;
+
+/// The comparison of a crate that renders texture coordinates: the
+/// `quad` and `floor` scenes, coloured as `SCENES.md` says.
+#[derive(Clone, Copy)]
+pub struct UvComparison {
+    /// What it draws.
+    pub offer: Offer,
+    /// The crate's own step: a scene's texture coordinates at every pixel.
+    pub render: Render,
+    /// The start of the figure's title.
+    pub what: &'static str,
+    /// The labels of the wrong and the right panel.
+    pub labels: [&'static str; 2],
+    /// Panels the figure shows first (the lesson's earlier steps).
+    pub before: Option<Before>,
+}
+
+impl Comparison for UvComparison {
+    fn offer(&self) -> Offer {
+        self.offer
+    }
+
+    fn panel(&self, view: &View, interpolation: Interpolation) -> Result<Picture, DrawError> {
+        let scene = uv_scene(view)?;
+        let shading = Shading::for_view(view, &scene)?;
+        Ok(shading.raw(&(self.render)(&scene, interpolation)?))
+    }
+
+    fn figure(&self, view: &View) -> Result<Picture, DrawError> {
+        let scene = uv_scene(view)?;
+        let shading = Shading::for_view(view, &scene)?;
+        let mut panels = self.before.map_or(Vec::new(), |b| b(&scene, &shading));
+        for (label, interpolation) in self.labels.into_iter().zip(Interpolation::BOTH) {
+            panels.push((
+                label,
+                shading.display(&(self.render)(&scene, interpolation)?),
+            ));
+        }
+        let labelled: Vec<_> = panels.iter().map(|(l, r)| (*l, r)).collect();
+        Ok(Picture::Rgb8(canvas::figure(
+            &quad_title(view, self.what),
+            &labelled,
+        )))
+    }
+}
+
+/// The scene of a `quad` or `floor` view.
+pub fn uv_scene(view: &View) -> Result<Scene, DrawError> {
+    match &view.scene {
         SceneRequest::Quad(q) => Ok(q.scene()),
         SceneRequest::Floor(f) => Ok(f.scene()),
-        _ => Err(DrawError::Unsupported("that scene")),
+        other => Err(DrawError::Unsupported(other.name())),
     }
 }
 
@@ -77,17 +142,6 @@ pub enum Surface {
 }
 
 impl Surface {
-    /// The surface `request` asks for on `scene`: its `--texture`, read
-    /// now, or the scene's checkerboard.
-    pub fn for_request(request: &Request, scene: &Scene) -> Result<Self, DrawError> {
-        match &request.texture {
-            Some(path) => canvas::read_texture(path, "texture")
-                .map(Surface::Texture)
-                .map_err(DrawError::Texture),
-            None => Ok(Surface::Checks(scene.checks)),
-        }
-    }
-
     /// Each covered pixel of `uv` coloured by the surface there, the rest
     /// [`canvas::BACKGROUND`].
     pub fn shade(&self, uv: &UvBuffer) -> Raster<[u8; 3]> {
@@ -98,66 +152,69 @@ impl Surface {
     }
 }
 
-/// What `request` asks for, drawn by `render`: a raw panel (8-bit checker
-/// colours, or the texture's, or the 16-bit uv image of `SCENES.md`), or
-/// the labelled figure.
-pub fn draw(
-    request: &Request,
-    render: Render,
-    labels: Labels,
-    title: &str,
-) -> Result<Picture, DrawError> {
-    let scene = uv_scene(request)?;
-    let surface = Surface::for_request(request, &scene)?;
-    match request.panel {
-        Panel::Affine => Ok(raw_on(
-            &render(&scene, Mode::Affine)?,
-            request.shade,
-            &surface,
-        )),
-        Panel::Correct => Ok(raw_on(
-            &render(&scene, Mode::Correct)?,
-            request.shade,
-            &surface,
-        )),
-        Panel::Both => {
-            let affine = display_on(&render(&scene, Mode::Affine)?, request.shade, &surface);
-            let correct = display_on(&render(&scene, Mode::Correct)?, request.shade, &surface);
-            let panels = [(labels.affine, &affine), (labels.correct, &correct)];
-            Ok(Picture::Rgb8(canvas::figure(title, &panels)))
+/// How a view colours texture coordinates: its [`Shade`] on its [`Surface`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shading {
+    /// Checker (the surface's colours) or the uv image.
+    pub shade: Shade,
+    /// The checkerboard or the view's texture.
+    pub surface: Surface,
+}
+
+impl Shading {
+    /// The shading `view` asks for on `scene`: its `--texture`, read now,
+    /// or the scene's checkerboard.
+    pub fn for_view(view: &View, scene: &Scene) -> Result<Self, DrawError> {
+        let surface = match &view.texture {
+            Some(path) => canvas::read_texture(path, "texture")
+                .map(Surface::Texture)
+                .map_err(DrawError::Refused)?,
+            None => Surface::Checks(scene.checks),
+        };
+        Ok(Shading {
+            shade: view.shade,
+            surface,
+        })
+    }
+
+    /// A raw panel: 8-bit colours, or the 16-bit uv image of `SCENES.md`.
+    pub fn raw(&self, uv: &UvBuffer) -> Picture {
+        match self.shade {
+            Shade::Uv => Picture::from(&shade_uv(uv)),
+            _ => Picture::from(&self.surface.shade(uv)),
+        }
+    }
+
+    /// A panel for a figure (the uv image reduced to 8 bits).
+    pub fn display(&self, uv: &UvBuffer) -> Raster<[u8; 3]> {
+        match self.shade {
+            Shade::Uv => shade_uv(uv).map(|p| p.map(|c| (c >> 8) as u8)),
+            _ => self.surface.shade(uv),
         }
     }
 }
 
-/// A raw panel: the uv buffer shaded as `SCENES.md` says.
+/// A raw panel of the checkerboard of `checks` squares: [`Shading::raw`].
 pub fn raw(uv: &UvBuffer, shade: Shade, checks: u32) -> Picture {
-    raw_on(uv, shade, &Surface::Checks(checks))
-}
-
-/// [`raw`] on `surface`.
-pub fn raw_on(uv: &UvBuffer, shade: Shade, surface: &Surface) -> Picture {
-    match shade {
-        Shade::Uv => Picture::from(&shade_uv(uv)),
-        _ => Picture::from(&surface.shade(uv)),
+    Shading {
+        shade,
+        surface: Surface::Checks(checks),
     }
+    .raw(uv)
 }
 
-/// The uv buffer shaded for a figure (the uv image reduced to 8 bits).
+/// A figure's panel of the checkerboard of `checks` squares: [`Shading::display`].
 pub fn display(uv: &UvBuffer, shade: Shade, checks: u32) -> Raster<[u8; 3]> {
-    display_on(uv, shade, &Surface::Checks(checks))
-}
-
-/// [`display`] on `surface`.
-pub fn display_on(uv: &UvBuffer, shade: Shade, surface: &Surface) -> Raster<[u8; 3]> {
-    match shade {
-        Shade::Uv => shade_uv(uv).map(|p| p.map(|c| (c >> 8) as u8)),
-        _ => surface.shade(uv),
+    Shading {
+        shade,
+        surface: Surface::Checks(checks),
     }
+    .display(uv)
 }
 
-/// The title of a figure of the `quad` scene.
-pub fn quad_title(request: &Request, what: &str) -> String {
-    match &request.scene {
+/// The title of a figure of the `quad` or `floor` scene.
+pub fn quad_title(view: &View, what: &str) -> String {
+    match &view.scene {
         SceneRequest::Quad(q) => format!(
             "{what}: tilt {} deg, fov {} deg, distance {}",
             q.tilt_deg, q.fov_deg, q.distance

@@ -1,6 +1,6 @@
-//! # scenes: the canonical scenes and the shared command line
+//! # scenes: the canonical scenes and the lecture's vocabulary
 //!
-//! Support for every comparison binary. Each scene of `SCENES.md` is built
+//! Support for every comparison. Each scene of `SCENES.md` is built
 //! here, once, with OpenGL's conventions, so that a picture drawn by one
 //! crate can be compared pixel for pixel with the same picture drawn by any
 //! other crate (or by OpenGL given the same numbers):
@@ -19,15 +19,25 @@
 //! their texture coordinates, the triangles, the model-view matrix, `P`
 //! and the viewport.
 //!
-//! [`cli`] is the one command-line parser of `SCENES.md`'s table; every
-//! comparison binary calls it with an [`cli::Offer`] saying which scenes and
-//! shadings it draws.
+//! [`vocabulary`] holds the lecture's words, each written once
+//! ([`Interpolation`], [`SceneName`], [`Shade`], [`Material`],
+//! [`Convention`]) and a [`View`], which is all of them with the files a
+//! scene reads. [`comparison`] is the one seam between a concept crate and
+//! the programs: the [`Comparison`] interface each crate's demonstration
+//! offers, and the one error, [`DrawError`].
+//!
+//! Floor: ground (support). It depends on `canvas` only; every concept
+//! crate depends on it. The command line, the binaries' `main` and their
+//! test harness are the `command` crate's, on the top floor.
 
-pub mod check;
-pub mod cli;
 pub mod comparison;
 mod scene;
+pub mod vocabulary;
 
+pub use comparison::{Comparison, DrawError, Offer};
 pub use scene::{
     FAR, Floor, NEAR, NeedsClipping, Projected, Quad, Scene, Skybox, Viewport, perspective,
+};
+pub use vocabulary::{
+    Convention, GLASS_ETA, Interpolation, Material, SceneName, SceneRequest, Shade, View,
 };

@@ -3,7 +3,7 @@
 
 use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame, RgbaImage};
-use scenes::cli::{Offer, SceneName, parse};
+use scenes::{Comparison, Quad, SceneRequest, View};
 use std::path::Path;
 
 /// The file name of the animation under `out/ch15/`.
@@ -21,19 +21,16 @@ pub fn write(path: &Path) -> Result<(), String> {
         .set_repeat(Repeat::Infinite)
         .map_err(|e| e.to_string())?;
     for k in 0..=20 {
-        let tilt = format!("{}", 4 * k);
-        let offer = Offer {
-            binary: "affine",
-            about: "",
-            scenes: &[SceneName::Quad],
+        let quad = Quad {
+            width: 256,
+            height: 256,
+            tilt_deg: (4 * k) as f32,
+            ..Quad::default()
         };
-        let request = parse(
-            &offer,
-            ["--width", "256", "--height", "256", "--tilt", &tilt],
-        )
-        .map_err(|e| e.to_string())?;
-        let canvas::Picture::Rgb8(rgb) =
-            affine::demo::comparison(&request).map_err(|e| e.to_string())?
+        let view = View::of(SceneRequest::Quad(quad));
+        let canvas::Picture::Rgb8(rgb) = affine::demo::COMPARISON
+            .figure(&view)
+            .map_err(|e| e.to_string())?
         else {
             return Err("the figure is 8-bit".into());
         };

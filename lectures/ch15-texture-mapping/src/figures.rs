@@ -3,8 +3,9 @@
 use crate::{filtering, history, plots, scanline, slides};
 use base64::Engine;
 use canvas::Picture;
-use scenes::cli::{Offer, Request, SceneName, parse};
-use scenes::comparison::DrawError;
+use scenes::{
+    Comparison, Convention, Floor, GLASS_ETA, Material, Quad, SceneRequest, Shade, Skybox, View,
+};
 use std::path::Path;
 
 /// One figure of the lecture.
@@ -32,7 +33,7 @@ pub const FIGURES: &[Figure] = &[
         name: "slides-07-09-wrong-and-right.png",
         command: Some("cargo run -p affine"),
         caption: "The tilted checkerboard with u, v affine in window coordinates, u = λ0 u0 + λ1 u1 + λ2 u2 with the window weights (bent), and affine in object coordinates (foreshortened).",
-        draw: || compare("affine", affine::demo::comparison, &[]),
+        draw: || figure_of(&affine::demo::COMPARISON, quad(512)),
     },
     Figure {
         name: "slides-07-09-the-varyings-as-colour.png",
@@ -50,7 +51,7 @@ pub const FIGURES: &[Figure] = &[
         name: "slides-12-17-through-the-rasterizer.png",
         command: Some("cargo run -p barycentric"),
         caption: "The same comparison through the rasterizer: v = Σ λ_k v_k blended with the window barycentric weights (wrong), or with the 3D barycentric coordinates of the point seen through each pixel (correct).",
-        draw: || compare("barycentric", barycentric::demo::comparison, &[]),
+        draw: || figure_of(&barycentric::demo::COMPARISON, quad(512)),
     },
     Figure {
         name: "slides-14-15-affine-functions-in-3d.png",
@@ -74,7 +75,7 @@ pub const FIGURES: &[Figure] = &[
         name: "slides-24-30-noperspective-and-smooth.png",
         command: Some("cargo run -p rational"),
         caption: "As OpenGL draws it: the texture coordinates declared noperspective (wrong) or smooth, v = (v/w) / (1/w) (correct).",
-        draw: || compare("rational", rational::demo::comparison, &[]),
+        draw: || figure_of(&rational::demo::COMPARISON, quad(512)),
     },
     Figure {
         name: "slides-24-30-error-of-the-affine-mode.png",
@@ -92,7 +93,7 @@ pub const FIGURES: &[Figure] = &[
         name: "slide-24-the-floor-clipped-before-the-divide.png",
         command: Some("cargo run -p clipping"),
         caption: "The floor runs behind the eye. Divided before clipping (x_n = x_c / w_c with w_c < 0), its near corners land mirrored and the floor is lost; clipped in clip space first, against -w <= x, y, z <= w, it reaches the horizon, wrong with noperspective and right with smooth.",
-        draw: || compare_floor("clipping", clipping::demo::comparison, &[]),
+        draw: || figure_of(&clipping::demo::COMPARISON, floor(512)),
     },
     Figure {
         name: "slide-24-beyond-the-slides-filtering-at-grazing-angles.png",
@@ -104,13 +105,7 @@ pub const FIGURES: &[Figure] = &[
         name: "slides-24-30-the-pipeline-stage-by-stage.png",
         command: Some("cargo run -p pipeline -- --scene floor"),
         caption: "The floor through the whole pipeline, gl_Position = P V p, clipped to -w <= x, y, z <= w, divided (x_n = x_c / w_c) and put in the window: eye space from above with the view volume and what clipping keeps, the clipped pieces in NDC, the pixels each piece covers, and the final panels, v = (v/w) / (1/w) on the right.",
-        draw: || {
-            compare_floor(
-                "pipeline",
-                pipeline::demo::comparison,
-                &["--scene", "floor"],
-            )
-        },
+        draw: || figure_of(&pipeline::demo::COMPARISON, floor(512)),
     },
     Figure {
         name: "slides-32-33-a-normal-map.png",
@@ -122,7 +117,7 @@ pub const FIGURES: &[Figure] = &[
         name: "slides-32-33-the-lit-relief-and-two-mistakes.png",
         command: Some("cargo run -p normals -- --tilt 40 --distance 1.9 --checks 4"),
         caption: "The normal-mapped quad lit by one light, seen close (tilt 40 deg, distance 1.9, 4 x 4 tiles) so that each bevel is tens of pixels wide: noperspective (wrong) and smooth (correct) texture coordinates, and the two mistakes: decoding without 2 rgb - 1 (everything dim and tilted), and the green channel read in the wrong convention, which lights the bevels facing up and down the wrong way round (bumps turn into dents).",
-        draw: || compare_bumps(&["--tilt", "40", "--distance", "1.9", "--checks", "4"]),
+        draw: || figure_of(&normals::demo::COMPARISON, bumps_close(512)),
     },
     Figure {
         name: "slides-34-36-a-light-probe.png",
@@ -140,27 +135,13 @@ pub const FIGURES: &[Figure] = &[
         name: "slides-37-39-the-skybox.png",
         command: Some("cargo run -p cubemap"),
         caption: "Looking around inside the cube map, textureCube(env, p) with the cube's position p as the varying: interpolated noperspective, p bends the cube's edges; smooth shows each pixel its own ray. (OpenGL's cube-map table is left-handed, so from inside a right-handed scene the labels read mirrored.)",
-        draw: || {
-            draw_with(
-                "cubemap",
-                &[SceneName::Skybox],
-                cubemap::demo::comparison,
-                &[],
-            )
-        },
+        draw: || figure_of(&cubemap::demo::COMPARISON, skybox(512)),
     },
     Figure {
         name: "slides-40-42-the-mirror.png",
         command: Some("cargo run -p reflection"),
         caption: "The quad as a mirror: each fragment looks the cube map up in the bounced direction B(w) = 2 (w . n) n - w, turned from eye to world coordinates.",
-        draw: || {
-            draw_with(
-                "reflection",
-                &[SceneName::Mirror],
-                reflection::demo::comparison,
-                &[],
-            )
-        },
+        draw: || figure_of(&reflection::demo::COMPARISON, mirror(Material::Mirror)),
     },
     Figure {
         name: "slide-42-the-camera-turned.png",
@@ -172,14 +153,7 @@ pub const FIGURES: &[Figure] = &[
         name: "slide-43-glass.png",
         command: Some("cargo run -p reflection -- --material glass"),
         caption: "The quad as glass: the direction is refract(-w, n, eta), bent by Snell's law, or B(w) where total internal reflection leaves no refracted ray.",
-        draw: || {
-            draw_with(
-                "reflection",
-                &[SceneName::Mirror],
-                reflection::demo::comparison,
-                &["--material", "glass"],
-            )
-        },
+        draw: || figure_of(&reflection::demo::COMPARISON, mirror(Material::Glass)),
     },
     Figure {
         name: "slides-40-43-a-sphere-as-mirror-and-glass.png",
@@ -339,8 +313,7 @@ fn index_html() -> String {
 /// README, and each crate's `doc/figure.md`, a PNG inlined as a data URI so
 /// that `cargo doc` shows it offline.
 pub fn write_doc_figures(root: &Path) -> Result<(), String> {
-    let small = ["--width", "256", "--height", "256"];
-    let comparison = compare("affine", affine::demo::comparison, &small)?;
+    let comparison = figure_of(&affine::demo::COMPARISON, quad(256))?;
     let docs = root.join("docs");
     std::fs::create_dir_all(&docs).map_err(|e| e.to_string())?;
     let readme_png = docs.join("affine.png");
@@ -348,47 +321,27 @@ pub fn write_doc_figures(root: &Path) -> Result<(), String> {
     say!("{}", readme_png.display());
     let alt = "The tilted checkerboard: affine in window coordinates (left, bent) and in object coordinates (right)";
     inline(&comparison, alt, &root.join("crates/affine/doc/figure.md"))?;
-    let through = compare("barycentric", barycentric::demo::comparison, &small)?;
+    let through = figure_of(&barycentric::demo::COMPARISON, quad(256))?;
     let alt = "The tilted checkerboard through the rasterizer: window weights (left) and 3D barycentric coordinates (right)";
     inline(
         &through,
         alt,
         &root.join("crates/barycentric/doc/figure.md"),
     )?;
-    let opengl = compare("rational", rational::demo::comparison, &small)?;
+    let opengl = figure_of(&rational::demo::COMPARISON, quad(256))?;
     let alt = "The tilted checkerboard as OpenGL draws it: noperspective (left) and smooth (right)";
     inline(&opengl, alt, &root.join("crates/rational/doc/figure.md"))?;
-    let floor = compare_floor("clipping", clipping::demo::comparison, &small)?;
+    let clipped = figure_of(&clipping::demo::COMPARISON, floor(256))?;
     let alt = "The floor: divided before clipping (left), clipped with noperspective (middle) and smooth (right)";
-    inline(&floor, alt, &root.join("crates/clipping/doc/figure.md"))?;
-    let stages = compare_floor(
-        "pipeline",
-        pipeline::demo::comparison,
-        &["--scene", "floor", "--width", "200", "--height", "200"],
-    )?;
+    inline(&clipped, alt, &root.join("crates/clipping/doc/figure.md"))?;
+    let stages = figure_of(&pipeline::demo::COMPARISON, floor(200))?;
     let alt = "The floor through the pipeline, stage by stage";
     inline(&stages, alt, &root.join("crates/pipeline/doc/figure.md"))?;
     // Seen close and 320 px a panel: the two mistakes must be visible here too.
-    let bumps = compare_bumps(&[
-        "--width",
-        "320",
-        "--height",
-        "320",
-        "--tilt",
-        "40",
-        "--distance",
-        "1.9",
-        "--checks",
-        "4",
-    ])?;
+    let bumps = figure_of(&normals::demo::COMPARISON, bumps_close(320))?;
     let alt = "The normal-mapped quad, lit: noperspective, smooth, and the two mistakes";
     inline(&bumps, alt, &root.join("crates/normals/doc/figure.md"))?;
-    let sky = draw_with(
-        "cubemap",
-        &[SceneName::Skybox],
-        cubemap::demo::comparison,
-        &small,
-    )?;
+    let sky = figure_of(&cubemap::demo::COMPARISON, skybox(256))?;
     let alt = "Looking around inside a cube map: noperspective (left) and smooth (right)";
     inline(&sky, alt, &root.join("crates/cubemap/doc/figure.md"))?;
     let mirror = plots::spheres_sized(200)?;
@@ -410,77 +363,67 @@ fn inline(picture: &Picture, alt: &str, path: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// A comparison binary's picture for the command line `args`, exactly as
-/// `cargo run -p <binary> -- <args>` draws it.
-fn compare(
-    binary: &'static str,
-    comparison: Comparison<DrawError>,
-    args: &[&str],
-) -> Result<Picture, String> {
-    draw_with(binary, &[SceneName::Quad], comparison, args)
-}
-
-/// [`compare`] for the binaries whose default scene is the floor.
-fn compare_floor(
-    binary: &'static str,
-    comparison: Comparison<DrawError>,
-    args: &[&str],
-) -> Result<Picture, String> {
-    draw_with(
-        binary,
-        &[SceneName::Floor, SceneName::Quad],
-        comparison,
-        args,
-    )
-}
-
-/// [`compare`] for the `bumps` scene.
-fn compare_bumps(args: &[&str]) -> Result<Picture, String> {
-    draw_with(
-        "normals",
-        &[SceneName::Bumps],
-        normals::demo::comparison,
-        args,
-    )
-}
-
-/// A concept crate's comparison function.
-type Comparison<E> = fn(&Request) -> Result<Picture, E>;
-
-fn draw_with<E: std::fmt::Display>(
-    binary: &'static str,
-    scenes: &'static [SceneName],
-    comparison: Comparison<E>,
-    args: &[&str],
-) -> Result<Picture, String> {
-    let offer = Offer {
-        binary,
-        about: "",
-        scenes,
-    };
-    let mut args: Vec<String> = args.iter().map(|a| a.to_string()).collect();
-    // `ch15 figure NN --texture PATH`: the comparisons of quad and floor
-    // (in checker colours) draw the student's picture instead.
-    let chosen = args
-        .windows(2)
-        .find(|w| w[0] == "--scene")
-        .map(|w| w[1].clone())
-        .unwrap_or_else(|| {
-            if scenes[0] == SceneName::Floor {
-                "floor"
-            } else {
-                "quad"
-            }
-            .to_string()
-        });
-    let textured = matches!(chosen.as_str(), "quad" | "floor")
-        && matches!(scenes[0], SceneName::Quad | SceneName::Floor)
-        && !args.iter().any(|a| a == "uv");
-    if let (Some(path), true) = (TEXTURE.get(), textured) {
-        args.extend(["--texture".to_string(), path.display().to_string()]);
+/// The figure `comparison` draws of `view`, exactly as its binary draws
+/// it for the same flags; `ch15 figure NN --texture PATH` puts the
+/// student's picture on the quad and the floor (in checker colours).
+fn figure_of(comparison: &dyn Comparison, mut view: View) -> Result<Picture, String> {
+    let uv_scene = matches!(view.scene, SceneRequest::Quad(_) | SceneRequest::Floor(_));
+    if uv_scene && view.shade != Shade::Uv {
+        view.texture = TEXTURE.get().cloned();
     }
-    let request = parse(&offer, &args).map_err(|e| e.to_string())?;
-    comparison(&request).map_err(|e| e.to_string())
+    comparison.figure(&view).map_err(|e| e.to_string())
+}
+
+/// The `quad` scene, `SCENES.md`'s defaults, `side x side` panels.
+fn quad(side: u32) -> View {
+    View::of(SceneRequest::Quad(Quad {
+        width: side,
+        height: side,
+        ..Quad::default()
+    }))
+}
+
+/// The `floor` scene, `SCENES.md`'s defaults, `side x side` panels.
+fn floor(side: u32) -> View {
+    View::of(SceneRequest::Floor(Floor {
+        width: side,
+        height: side,
+        ..Floor::default()
+    }))
+}
+
+/// The `skybox` scene with the procedural cube map.
+fn skybox(side: u32) -> View {
+    let sky = Skybox {
+        width: side,
+        height: side,
+        ..Skybox::default()
+    };
+    View::of(SceneRequest::Skybox(sky, None))
+}
+
+/// The `mirror` scene of `material` in the procedural cube map.
+fn mirror(material: Material) -> View {
+    View::of(SceneRequest::Mirror(
+        Quad::default(),
+        material,
+        GLASS_ETA,
+        None,
+    ))
+}
+
+/// `bumps` seen close, `--tilt 40 --distance 1.9 --checks 4`, so that each
+/// bevel is tens of pixels wide.
+fn bumps_close(side: u32) -> View {
+    let quad = Quad {
+        width: side,
+        height: side,
+        tilt_deg: 40.0,
+        distance: 1.9,
+        checks: 4,
+        ..Quad::default()
+    };
+    View::of(SceneRequest::Bumps(quad, None, Convention::Gl))
 }
 
 /// `ch15 figure NN --texture PATH`: the picture the quad and floor

@@ -8,7 +8,7 @@
 use canvas::{BACKGROUND, Mipmap, Picture, Raster, figure, lod};
 use glam::Vec2;
 use scenes::Floor;
-use scenes::comparison::Mode;
+use scenes::Interpolation;
 
 const TITLE: &str = "beyond the slides: the floor sampled three ways from a 1024 x 1024 checkerboard texture of 64 checks; below each, the 64 rows under its horizon (the middle quarter), enlarged 4 x";
 
@@ -39,7 +39,8 @@ fn sampled_three_ways() -> Result<[Raster<[u8; 3]>; 3], String> {
         checks: 64,
         ..Floor::default()
     };
-    let uv = clipping::demo::render(&floor.scene(), Mode::Correct).map_err(|e| e.to_string())?;
+    let uv =
+        clipping::demo::render(&floor.scene(), Interpolation::Smooth).map_err(|e| e.to_string())?;
     let map = Mipmap::checkerboard(1024, floor.checks);
     let shade = |f: &dyn Fn(u32, u32, Vec2) -> [f32; 3]| -> Raster<[u8; 3]> {
         let mut out = Raster::new(floor.width, floor.height, BACKGROUND);

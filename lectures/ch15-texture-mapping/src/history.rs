@@ -13,7 +13,7 @@ use crate::plots::line;
 use canvas::tiny_skia::{Color, Pixmap};
 use canvas::{Picture, Raster, UvBuffer, draw_text, figure, from_pixmap, shade_checker};
 use glam::{DVec2, Vec2, Vec3};
-use scenes::comparison::Mode;
+use scenes::Interpolation;
 use scenes::{Quad, Scene};
 
 /// The quad turned about the vertical axis instead of tipped back, so that
@@ -99,13 +99,14 @@ pub fn error(a: &UvBuffer, correct: &UvBuffer) -> (f64, f64) {
 pub fn historical_fixes() -> Result<Picture, String> {
     let quad = Quad::default();
     let base = turned(&quad);
-    let correct = rational::demo::render(&base, Mode::Correct).map_err(|e| e.to_string())?;
+    let correct =
+        rational::demo::render(&base, Interpolation::Smooth).map_err(|e| e.to_string())?;
     let ks = [1usize, 2, 4, 8, 16, 32];
     let ls = [64usize, 32, 16, 8, 4, 2];
     let sub: Vec<(f64, f64)> = ks
         .iter()
         .map(|&k| {
-            rational::demo::render(&subdivided(&base, k), Mode::Affine)
+            rational::demo::render(&subdivided(&base, k), Interpolation::NoPerspective)
                 .map(|uv| error(&uv, &correct))
         })
         .collect::<Result<_, _>>()
@@ -125,8 +126,8 @@ pub fn historical_fixes() -> Result<Picture, String> {
         &span,
     )?;
     // The pictures at the coarsest settings, where the error still shows.
-    let two =
-        rational::demo::render(&subdivided(&base, 2), Mode::Affine).map_err(|e| e.to_string())?;
+    let two = rational::demo::render(&subdivided(&base, 2), Interpolation::NoPerspective)
+        .map_err(|e| e.to_string())?;
     let sixty_four = spans(&correct, 64);
     let (two_error, span_error) = (error(&two, &correct).0, error(&sixty_four, &correct).0);
     let two = shade_checker(&two, quad.checks);
@@ -217,10 +218,11 @@ mod tests {
     #[test]
     fn errors_fall_as_the_square() {
         let base = turned(&Quad::default());
-        let correct = rational::demo::render(&base, Mode::Correct).unwrap();
+        let correct = rational::demo::render(&base, Interpolation::Smooth).unwrap();
         let sub = |k: usize| {
             error(
-                &rational::demo::render(&subdivided(&base, k), Mode::Affine).unwrap(),
+                &rational::demo::render(&subdivided(&base, k), Interpolation::NoPerspective)
+                    .unwrap(),
                 &correct,
             )
             .0

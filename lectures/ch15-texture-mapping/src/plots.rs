@@ -215,9 +215,9 @@ pub fn normal_map() -> Result<Picture, String> {
     let eye = normals::demo::render(
         &quad,
         &map,
-        scenes::cli::Convention::Gl,
+        scenes::Convention::Gl,
         normals::demo::Decoding::Right,
-        scenes::comparison::Mode::Correct,
+        scenes::Interpolation::Smooth,
     )
     .map_err(|e| e.to_string())?
     .map(|p| p.map_or(canvas::BACKGROUND, |(n, _)| normals::demo::normal_colour(n)));
@@ -298,7 +298,7 @@ pub fn spheres() -> Result<Picture, String> {
 /// its direction turned back by `V⁻¹` (right) or not (wrong).
 pub fn camera_turned() -> Result<Picture, String> {
     use glam::DMat3;
-    use scenes::cli::Material;
+    use scenes::Material;
     let env = cubemap::CubeMap::procedural(256);
     let quad = scenes::Quad {
         tilt_deg: 35.0,
@@ -321,7 +321,7 @@ pub fn camera_turned() -> Result<Picture, String> {
 
 /// [`spheres`] with panels of `size` pixels.
 pub fn spheres_sized(size: u32) -> Result<Picture, String> {
-    use scenes::cli::Material;
+    use scenes::Material;
     let env = cubemap::CubeMap::procedural(256);
     let mirror = reflection::demo::sphere(&env, Material::Mirror, 1.0, size, size);
     let glass = reflection::demo::sphere(&env, Material::Glass, 1.0 / 1.5, size, size);
@@ -381,9 +381,9 @@ mod tests {
         let eye = normals::demo::render(
             &quad,
             &map,
-            scenes::cli::Convention::Gl,
+            scenes::Convention::Gl,
             normals::demo::Decoding::Right,
-            scenes::comparison::Mode::Correct,
+            scenes::Interpolation::Smooth,
         )
         .unwrap()
         .map(|p| p.map_or(canvas::BACKGROUND, |(n, _)| normals::demo::normal_colour(n)));

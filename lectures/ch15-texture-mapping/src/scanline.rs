@@ -5,8 +5,8 @@ use crate::plots::{line, mix};
 use canvas::tiny_skia::Pixmap;
 use canvas::{BACKGROUND, Picture, Raster, draw_label, draw_text, figure, from_pixmap};
 use glam::{DVec2, Vec2};
+use scenes::Interpolation;
 use scenes::Quad;
-use scenes::comparison::Mode;
 
 /// The texture coordinate `v`, `1/w` and `v/w` along the centre column of
 /// the default quad, plotted against the window height `y_w`: `v` affine
@@ -111,8 +111,10 @@ pub fn along_a_column() -> Result<Picture, String> {
 fn column_samples() -> Result<Vec<Sample>, String> {
     let quad = Quad::default();
     let scene = quad.scene();
-    let affine = rational::demo::render(&scene, Mode::Affine).map_err(|e| e.to_string())?;
-    let correct = rational::demo::render(&scene, Mode::Correct).map_err(|e| e.to_string())?;
+    let affine =
+        rational::demo::render(&scene, Interpolation::NoPerspective).map_err(|e| e.to_string())?;
+    let correct =
+        rational::demo::render(&scene, Interpolation::Smooth).map_err(|e| e.to_string())?;
     let i = quad.width / 2;
     let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
     let pm = scene.clip_from_object().as_dmat4();
@@ -157,8 +159,10 @@ struct Sample {
 /// uv_correct`, where both cover the pixel.
 pub fn affine_error(quad: &Quad) -> Result<Raster<Option<Vec2>>, String> {
     let scene = quad.scene();
-    let affine = rational::demo::render(&scene, Mode::Affine).map_err(|e| e.to_string())?;
-    let correct = rational::demo::render(&scene, Mode::Correct).map_err(|e| e.to_string())?;
+    let affine =
+        rational::demo::render(&scene, Interpolation::NoPerspective).map_err(|e| e.to_string())?;
+    let correct =
+        rational::demo::render(&scene, Interpolation::Smooth).map_err(|e| e.to_string())?;
     let mut error = Raster::new(quad.width, quad.height, None);
     for j in 0..quad.height {
         for i in 0..quad.width {

@@ -6,8 +6,8 @@ use crate::plots::{line, mix};
 use canvas::tiny_skia::{Color, Pixmap};
 use canvas::{BACKGROUND, Picture, Raster, draw_label, draw_text, figure, from_pixmap};
 use glam::{DVec2, DVec3};
+use scenes::Interpolation;
 use scenes::Quad;
-use scenes::comparison::Mode;
 
 /// The point light of figure 01, in eye space: 0.9 above the quad, over
 /// a point left of and below its centre, so that the shading visibly
@@ -39,7 +39,8 @@ pub fn light_at(quad: &Quad, uv: glam::Vec2) -> f64 {
 /// as diffuse colour lit by [`light_at`].
 pub fn glued_panels() -> Result<[Raster<[u8; 3]>; 2], String> {
     let quad = Quad::default();
-    let uv = affine::demo::render(&quad.scene(), Mode::Correct).map_err(|e| e.to_string())?;
+    let uv =
+        affine::demo::render(&quad.scene(), Interpolation::Smooth).map_err(|e| e.to_string())?;
     let fetched = uv.map(|t| t.map_or(BACKGROUND, |t| canvas::checker(t, quad.checks)));
     let lit = uv.map(|t| {
         t.map_or(BACKGROUND, |t| {
@@ -74,7 +75,7 @@ pub fn varying_panels() -> Result<[Raster<[u8; 3]>; 2], String> {
     let quad = Quad::default();
     let scene = quad.scene();
     let n = quad.checks as f32;
-    let panel = |mode: Mode| -> Result<Raster<[u8; 3]>, String> {
+    let panel = |mode: Interpolation| -> Result<Raster<[u8; 3]>, String> {
         let uv = affine::demo::render(&scene, mode).map_err(|e| e.to_string())?;
         let cell = |i: u32, j: u32| {
             uv.get(i, j)
@@ -93,7 +94,10 @@ pub fn varying_panels() -> Result<[Raster<[u8; 3]>; 2], String> {
         }
         Ok(out)
     };
-    Ok([panel(Mode::Affine)?, panel(Mode::Correct)?])
+    Ok([
+        panel(Interpolation::NoPerspective)?,
+        panel(Interpolation::Smooth)?,
+    ])
 }
 
 /// Slides 7-9: the varyings themselves as colour, with the checks' edges.
@@ -262,7 +266,7 @@ fn plot_lines(
 /// the pixel sees.
 fn window_field(quad: &Quad) -> Result<Raster<Option<(f64, f64)>>, String> {
     let scene = quad.scene();
-    let uv = rational::demo::render(&scene, Mode::Correct).map_err(|e| e.to_string())?;
+    let uv = rational::demo::render(&scene, Interpolation::Smooth).map_err(|e| e.to_string())?;
     let pm = scene.clip_from_object().as_dmat4();
     let object_from_ndc = pm.inverse();
     let object = [0, 1, 2].map(|k| scene.positions[k].as_dvec3());
@@ -422,7 +426,7 @@ mod tests {
     fn the_line_u_one_half_bends_only_in_the_affine_panel() {
         let quad = Quad::default();
         let scene = quad.scene();
-        let drift = |mode: Mode| {
+        let drift = |mode: Interpolation| {
             let uv = affine::demo::render(&scene, mode).unwrap();
             let centre = quad.width as f64 / 2.0;
             (0..quad.height)
@@ -430,8 +434,16 @@ mod tests {
                 .map(|i| (i as f64 - centre).abs())
                 .fold(0f64, f64::max)
         };
-        assert!(drift(Mode::Correct) <= 1.0, "{}", drift(Mode::Correct));
-        assert!(drift(Mode::Affine) > 5.0, "{}", drift(Mode::Affine));
+        assert!(
+            drift(Interpolation::Smooth) <= 1.0,
+            "{}",
+            drift(Interpolation::Smooth)
+        );
+        assert!(
+            drift(Interpolation::NoPerspective) > 5.0,
+            "{}",
+            drift(Interpolation::NoPerspective)
+        );
         let [affine, correct] = varying_panels().unwrap();
         let white =
             |r: &Raster<[u8; 3]>| r.pixels().iter().filter(|p| **p == [255, 255, 255]).count();

@@ -2,7 +2,7 @@
 //! 1024 x 768, on one core, as the viewer draws it (overlay and packing
 //! into the window's buffer included). 60 fps needs a frame under 16.7 ms.
 
-use scenes::cli::{SceneName, Shade};
+use scenes::{SceneName, Shade};
 use viewer::frame::{self, Assets};
 use viewer::{Filter, Panel, State, overlay};
 

@@ -4,7 +4,7 @@
 //! without a window and inlined as a PNG so the docs show it offline.
 
 use base64::Engine;
-use scenes::cli::SceneName;
+use scenes::SceneName;
 use std::process::ExitCode;
 use viewer::frame::{self, Assets};
 use viewer::{Panel, State, overlay};

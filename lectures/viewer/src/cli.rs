@@ -3,7 +3,9 @@
 //! viewer's own `--panel` values and `--filter`.
 
 use crate::state::{DEFAULT_SIZE, Filter, Panel, State};
-use scenes::cli::{self, CliError, Offer, SceneName, SceneRequest};
+use command as cli;
+use command::CliError;
+use scenes::{Offer, SceneName, SceneRequest};
 
 /// What the viewer offers to the shared parser: every scene.
 pub const OFFER: Offer = Offer {
@@ -85,17 +87,17 @@ pub fn parse<S: AsRef<str>>(args: &[S]) -> Result<State, CliError> {
         filter: filter.unwrap_or(Filter::Nearest),
         ..State::default()
     };
-    let shade = request.shade;
-    state.texture = request.texture.clone();
-    state.exposure = request.exposure;
-    let size = match &request.scene {
+    let shade = request.view.shade;
+    state.texture = request.view.texture.clone();
+    state.exposure = request.view.exposure;
+    let size = match &request.view.scene {
         SceneRequest::Floor(f) => (f.width, f.height),
         SceneRequest::Skybox(s, _) => (s.width, s.height),
         SceneRequest::Quad(q) | SceneRequest::Mirror(q, ..) | SceneRequest::Bumps(q, ..) => {
             (q.width, q.height)
         }
     };
-    match request.scene {
+    match request.view.scene {
         SceneRequest::Quad(q) => {
             state.quad = q;
             state.shade = shade;

@@ -6,7 +6,7 @@
 //! reason goes to the overlay.
 
 use crate::{Assets, State};
-use scenes::cli::SceneName;
+use scenes::SceneName;
 use std::path::Path;
 
 /// Whether `path` names an environment rather than a 2D texture.

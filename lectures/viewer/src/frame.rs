@@ -9,9 +9,10 @@ use cubemap::CubeMap;
 use glam::{DVec3, Vec2, Vec3};
 use normals::demo::Decoding;
 use pipeline::{Framebuffer, Scissor};
+use scenes::Interpolation;
 use scenes::Viewport;
-use scenes::cli::{SceneName, Shade};
-use scenes::comparison::{Mode, display, raw};
+use scenes::comparison::{display, raw};
+use scenes::{SceneName, Shade};
 
 /// The textures the scenes read, loaded once.
 pub struct Assets {
@@ -83,8 +84,8 @@ pub const ONE_PANEL_ONLY: [u8; 3] = [220, 0, 220];
 /// The picture for `state`, in window coordinates (row 0 at the bottom).
 pub fn render(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
     match state.panel {
-        Panel::Affine => colour(state, assets, Mode::Affine),
-        Panel::Correct => colour(state, assets, Mode::Correct),
+        Panel::Affine => colour(state, assets, Interpolation::NoPerspective),
+        Panel::Correct => colour(state, assets, Interpolation::Smooth),
         Panel::Split => split(state, assets),
         Panel::Difference => difference(state, assets),
     }
@@ -95,8 +96,8 @@ pub fn render(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String>
 /// picture on screen.
 pub fn picture(state: &State, assets: &Assets) -> Result<Picture, String> {
     let mode = match state.panel {
-        Panel::Affine => Some(Mode::Affine),
-        Panel::Correct => Some(Mode::Correct),
+        Panel::Affine => Some(Interpolation::NoPerspective),
+        Panel::Correct => Some(Interpolation::Smooth),
         _ => None,
     };
     match (mode, state.shade()) {
@@ -106,7 +107,11 @@ pub fn picture(state: &State, assets: &Assets) -> Result<Picture, String> {
 }
 
 /// One panel in colour: the scene in `mode`, shaded and filtered as `state` says.
-pub fn colour(state: &State, assets: &Assets, mode: Mode) -> Result<Raster<[u8; 3]>, String> {
+pub fn colour(
+    state: &State,
+    assets: &Assets,
+    mode: Interpolation,
+) -> Result<Raster<[u8; 3]>, String> {
     let bilinear = state.filter() == Filter::Bilinear;
     match state.scene {
         SceneName::Quad | SceneName::Floor => {
@@ -155,7 +160,7 @@ pub fn split(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> 
                 width: half,
                 height,
             },
-            Mode::Affine,
+            Interpolation::NoPerspective,
         ),
         (
             Scissor {
@@ -164,7 +169,7 @@ pub fn split(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> 
                 width: width - half,
                 height,
             },
-            Mode::Correct,
+            Interpolation::Smooth,
         ),
     ];
     let bilinear = state.filter() == Filter::Bilinear;
@@ -268,7 +273,7 @@ fn bumps_colour(state: &State, normals: &Raster<Option<(DVec3, Vec2)>>) -> Raste
 
 /// The texture coordinates at every pixel (`quad`, `floor`, `bumps`),
 /// through the pipeline; the cube-map scenes have none.
-pub fn uv(state: &State, assets: &Assets, mode: Mode) -> Result<UvBuffer, String> {
+pub fn uv(state: &State, assets: &Assets, mode: Interpolation) -> Result<UvBuffer, String> {
     match state.scene {
         SceneName::Quad => Ok(pipeline::demo::render(&state.quad.scene(), mode).map_err(s)?),
         SceneName::Floor => Ok(pipeline::demo::render(&state.floor.scene(), mode).map_err(s)?),
@@ -286,7 +291,7 @@ fn s(e: impl std::fmt::Display) -> String {
 fn bumps(
     state: &State,
     assets: &Assets,
-    mode: Mode,
+    mode: Interpolation,
 ) -> Result<Raster<Option<(DVec3, Vec2)>>, String> {
     normals::demo::render(
         &state.quad,
@@ -362,8 +367,8 @@ pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, Str
     let mut out = Raster::new(width, height, BACKGROUND);
     match state.scene {
         SceneName::Skybox | SceneName::Mirror => {
-            let a = directions(state, assets, Mode::Affine)?;
-            let c = directions(state, assets, Mode::Correct)?;
+            let a = directions(state, assets, Interpolation::NoPerspective)?;
+            let c = directions(state, assets, Interpolation::Smooth)?;
             for j in 0..height {
                 let row = a.row(j).iter().zip(c.row(j));
                 for (pixel, (p, q)) in out.row_mut(j).iter_mut().zip(row) {
@@ -381,8 +386,8 @@ pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, Str
                 Surface::Checks(c) => c as f32,
                 Surface::Texture(t) => t.width().max(t.height()) as f32,
             };
-            let a = uv(state, assets, Mode::Affine)?;
-            let c = uv(state, assets, Mode::Correct)?;
+            let a = uv(state, assets, Interpolation::NoPerspective)?;
+            let c = uv(state, assets, Interpolation::Smooth)?;
             for j in 0..height {
                 let row = a.row(j).iter().zip(c.row(j));
                 for (pixel, (p, q)) in out.row_mut(j).iter_mut().zip(row) {
@@ -404,7 +409,7 @@ pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, Str
 pub fn directions(
     state: &State,
     assets: &Assets,
-    mode: Mode,
+    mode: Interpolation,
 ) -> Result<Raster<Option<Vec3>>, String> {
     let (width, height) = state.size();
     let mut fb = Framebuffer::new(Viewport { width, height }, None);

@@ -2,7 +2,7 @@
 //! [`State`]. Nothing here needs a window, so all of it is tested.
 
 use crate::state::{Panel, State};
-use scenes::cli::{Convention, Material, SceneName, Shade};
+use scenes::{Convention, Material, SceneName, Shade};
 use winit::event::MouseScrollDelta;
 use winit::keyboard::{Key as WinitKey, NamedKey};
 
@@ -109,7 +109,7 @@ pub fn apply(state: &mut State, input: Input) -> Action {
             Action::Redraw
         }
         Input::Resize { width, height } => {
-            let max = scenes::cli::MAX_SIZE;
+            let max = command::MAX_SIZE;
             if width == 0 || height == 0 {
                 return Action::Nothing; // minimised: nothing to draw
             }

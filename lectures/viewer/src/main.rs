@@ -2,7 +2,7 @@
 //! from the library (`viewer::frame`); this file only connects winit's
 //! events to `viewer::apply` and the frame to softbuffer.
 
-use scenes::cli::CliError;
+use command::CliError;
 use std::num::NonZeroU32;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;

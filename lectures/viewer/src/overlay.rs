@@ -5,7 +5,7 @@
 use crate::input::KEYS;
 use crate::state::{Panel, State, name_of_filter, name_of_shade};
 use canvas::Raster;
-use scenes::cli::{Convention, Material, SceneName};
+use scenes::{Convention, Material, SceneName};
 
 /// The frame time above which the overlay says 60 fps is not kept, in ms.
 pub const FRAME_BUDGET_MS: f64 = 1000.0 / 60.0;

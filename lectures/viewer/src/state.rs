@@ -1,7 +1,7 @@
 //! What the viewer shows: every number that decides the picture, and the
 //! command lines that draw the same picture again.
 
-use scenes::cli::{Convention, Material, SceneName, Shade};
+use scenes::{Convention, Material, SceneName, Shade};
 use scenes::{Floor, Quad, Skybox};
 use std::path::PathBuf;
 
@@ -92,7 +92,7 @@ impl Default for State {
                 ..Skybox::default()
             },
             material: Material::Mirror,
-            eta: 0.6667,
+            eta: scenes::GLASS_ETA,
             convention: Convention::Gl,
             panel: Panel::Correct,
             shade: Shade::Checker,

@@ -3,7 +3,8 @@
 //! binary given the command line the viewer prints for it.
 
 use canvas::Picture;
-use scenes::cli::{self, Convention, Material, Offer, SceneName, Shade};
+use command as cli;
+use scenes::{Comparison, Convention, Material, SceneName, Shade};
 use viewer::frame::{self, Assets};
 use viewer::{Filter, Input, Key, Panel, State, apply};
 
@@ -13,26 +14,16 @@ fn binary_picture(state: &State) -> Picture {
     let (binary, args) = state
         .binary_args()
         .expect("one panel, nearest: a binary draws it");
-    let scenes: &'static [SceneName] = match binary {
-        "pipeline" => &[SceneName::Quad, SceneName::Floor],
-        "cubemap" => &[SceneName::Skybox],
-        "reflection" => &[SceneName::Mirror],
-        "normals" => &[SceneName::Bumps],
+    let comparison: &dyn Comparison = match binary {
+        "pipeline" => &pipeline::demo::COMPARISON,
+        "cubemap" => &cubemap::demo::COMPARISON,
+        "reflection" => &reflection::demo::COMPARISON,
+        "normals" => &normals::demo::COMPARISON,
         other => panic!("unknown binary {other}"),
     };
-    let offer = Offer {
-        binary,
-        about: "",
-        scenes,
-    };
-    let request = cli::parse(&offer, &args).unwrap_or_else(|e| panic!("{binary} {args:?}: {e}"));
-    match binary {
-        "pipeline" => pipeline::demo::comparison(&request).map_err(|e| e.to_string()),
-        "cubemap" => cubemap::demo::comparison(&request).map_err(|e| e.to_string()),
-        "reflection" => reflection::demo::comparison(&request).map_err(|e| e.to_string()),
-        _ => normals::demo::comparison(&request).map_err(|e| e.to_string()),
-    }
-    .expect("the binary draws it")
+    let request =
+        cli::parse(&comparison.offer(), &args).unwrap_or_else(|e| panic!("{binary} {args:?}: {e}"));
+    cli::draw(comparison, &request).expect("the binary draws it")
 }
 
 fn small(scene: SceneName) -> State {
@@ -167,9 +158,8 @@ fn split_is_affine_on_the_left_and_correct_on_the_right_in_every_scene() {
         let assets = Assets::load(&state).expect("procedural textures");
         let split = frame::render(&state, &assets).expect("drawn");
         let affine =
-            frame::colour(&state, &assets, scenes::comparison::Mode::Affine).expect("drawn");
-        let correct =
-            frame::colour(&state, &assets, scenes::comparison::Mode::Correct).expect("drawn");
+            frame::colour(&state, &assets, scenes::Interpolation::NoPerspective).expect("drawn");
+        let correct = frame::colour(&state, &assets, scenes::Interpolation::Smooth).expect("drawn");
         let half = split.width() / 2;
         assert_ne!(affine, correct, "{scene:?}: the two panels differ");
         for j in 0..split.height() {

@@ -1,7 +1,7 @@
 //! Input handling: every event the window can send, mapped to a state
 //! change (or to saving, or quitting), without a window.
 
-use scenes::cli::{SceneName, Shade};
+use scenes::{SceneName, Shade};
 use viewer::input::{FOV_RANGE, KEYS, MAX_TILT, key_from_winit, repeats, scroll_lines};
 use viewer::{Action, Filter, Input, Key, Panel, Pointer, State, apply};
 use winit::dpi::PhysicalPosition;
@@ -251,7 +251,7 @@ fn resizing_resizes_every_scene_and_ignores_a_minimised_window() {
             height: 480,
         },
     );
-    assert_eq!(state.size().0, scenes::cli::MAX_SIZE);
+    assert_eq!(state.size().0, command::MAX_SIZE);
 }
 
 #[test]

@@ -220,13 +220,10 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
     // What the printed command line draws is the saved PNG.
     let args = args_of(&same);
     assert!(same.contains("-p pipeline"), "{same}");
-    let offer = scenes::cli::Offer {
-        binary: "pipeline",
-        about: "",
-        scenes: &[scenes::cli::SceneName::Quad, scenes::cli::SceneName::Floor],
-    };
-    let request = scenes::cli::parse(&offer, &args).expect("the printed flags parse");
-    let drawn = pipeline::demo::comparison(&request).expect("drawn");
+    let comparison = &pipeline::demo::COMPARISON;
+    let request = command::parse(&scenes::Comparison::offer(comparison), &args)
+        .expect("the printed flags parse");
+    let drawn = command::draw(comparison, &request).expect("drawn");
     assert!(
         drawn == canvas::Picture::Rgb8(png.clone()),
         "{same} draws another picture"

@@ -6,8 +6,11 @@
 //! of one line; [`parse_or_exit`] prints it and ends the program with status 2
 //! before anything is drawn or written.
 
-use crate::{Floor, Quad, Skybox};
 use clap::{CommandFactory, FromArgMatches, Parser, ValueEnum};
+use scenes::{
+    Convention, Floor, GLASS_ETA, Interpolation, Material, Offer, Quad, SceneName, SceneRequest,
+    Shade, Skybox, View,
+};
 use std::fmt;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -16,21 +19,6 @@ use std::process::ExitCode;
 pub const MAX_SIZE: u32 = 8192;
 /// Largest number of checker squares along a side.
 pub const MAX_CHECKS: u32 = 4096;
-
-/// The canonical scenes of `SCENES.md`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum SceneName {
-    /// The tilted checkerboard (slides 7-9).
-    Quad,
-    /// The ground plane that runs behind the eye (clipping).
-    Floor,
-    /// Looking around inside a cube map (slides 37-39).
-    Skybox,
-    /// The quad as a mirror or glass in a cube map (slides 34, 40-43).
-    Mirror,
-    /// The quad with a normal map (slides 32-33).
-    Bumps,
-}
 
 /// Which panel to write.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -43,79 +31,24 @@ pub enum Panel {
     Both,
 }
 
-/// How a raw panel is coloured.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Shade {
-    /// The checkerboard's light and dark squares.
-    Checker,
-    /// The 16-bit image `R = round(u 65535)`, `G = round(v 65535)`.
-    Uv,
-    /// `bumps`: the eye-space normal as `round((n / 2 + 0.5) 255)`.
-    Normal,
-    /// `bumps`: the binary's own lighting.
-    Lit,
-}
-
-/// `mirror`: what the quad is made of.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Material {
-    /// Reflects: the direction `B(w) = 2 (w . n) n - w`.
-    Mirror,
-    /// Refracts: GLSL's `refract(-w, n, eta)`.
-    Glass,
-}
-
-/// `bumps`: how the normal map stores `y`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Convention {
-    /// OpenGL and glTF: green stores `+y` (up).
-    Gl,
-    /// DirectX: green stores `-y`.
-    Dx,
-}
-
-/// What a binary draws: its name, which scenes (the first is its default)
-/// and which shadings it offers.
-#[derive(Clone, Copy, Debug)]
-pub struct Offer {
-    /// The binary's name, used in messages and in default output names.
-    pub binary: &'static str,
-    /// One line for `--help`.
-    pub about: &'static str,
-    /// The scenes it draws; the first is the default.
-    pub scenes: &'static [SceneName],
-}
-
-/// The scene asked for, with every parameter that applies to it.
-#[derive(Clone, Debug, PartialEq)]
-pub enum SceneRequest {
-    /// `quad`.
-    Quad(Quad),
-    /// `floor`.
-    Floor(Floor),
-    /// `skybox`, with a folder of six faces or `None` for the procedural map.
-    Skybox(Skybox, Option<PathBuf>),
-    /// `mirror`: the quad's geometry, its material, `eta`, and the cube map.
-    Mirror(Quad, Material, f32, Option<PathBuf>),
-    /// `bumps`: the quad's geometry, a normal map file, its convention.
-    Bumps(Quad, Option<PathBuf>, Convention),
+impl Panel {
+    /// The interpolation of a raw panel; `None` for the figure.
+    pub fn interpolation(self) -> Option<Interpolation> {
+        match self {
+            Panel::Affine => Some(Interpolation::NoPerspective),
+            Panel::Correct => Some(Interpolation::Smooth),
+            Panel::Both => None,
+        }
+    }
 }
 
 /// A parsed, validated command line.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Request {
-    /// The scene and its parameters.
-    pub scene: SceneRequest,
+    /// What to draw.
+    pub view: View,
     /// Which panel.
     pub panel: Panel,
-    /// Which shading.
-    pub shade: Shade,
-    /// `quad`, `floor`: the 2D texture the checker shading samples in place
-    /// of the checkerboard.
-    pub texture: Option<PathBuf>,
-    /// `skybox`, `mirror`: the exposure in stops of an HDR cube map
-    /// (its light times `2^exposure` before the tone map).
-    pub exposure: f32,
     /// Where the PNG goes.
     pub out: PathBuf,
     /// Whether `out` is the binary's own default (under `out/`, which may be created).
@@ -146,32 +79,32 @@ struct Flags {
     /// Which scene
     #[arg(long, value_enum)]
     scene: Option<SceneName>,
-    /// Width of one panel in pixels [default: 512]
+    /// Width of one panel in pixels
     #[arg(long)]
     width: Option<u32>,
-    /// Height of one panel in pixels [default: 512]
+    /// Height of one panel in pixels
     #[arg(long)]
     height: Option<u32>,
-    /// quad, mirror, bumps: degrees the top edge tips away, in (-90, 90) [default: 60]
-    #[arg(long, allow_negative_numbers = true)]
+    /// quad, mirror, bumps: degrees the top edge tips away, in (-90, 90)
+    #[arg(long, allow_hyphen_values = true)]
     tilt: Option<f32>,
-    /// quad, mirror, bumps: distance from the eye to the quad's centre [default: 3]
-    #[arg(long, allow_negative_numbers = true)]
+    /// quad, mirror, bumps: distance from the eye to the quad's centre
+    #[arg(long, allow_hyphen_values = true)]
     distance: Option<f32>,
-    /// floor, skybox: degrees the view looks down, in [-90, 90] [default: 20]
-    #[arg(long, allow_negative_numbers = true)]
+    /// floor, skybox: degrees the view looks down, in [-90, 90]
+    #[arg(long, allow_hyphen_values = true)]
     pitch: Option<f32>,
-    /// floor: half the side of the floor [default: 50]
-    #[arg(long, allow_negative_numbers = true)]
+    /// floor: half the side of the floor
+    #[arg(long, allow_hyphen_values = true)]
     extent: Option<f32>,
-    /// Vertical field of view in degrees, in (0, 180) [default: 60; skybox: 90]
-    #[arg(long, allow_negative_numbers = true)]
+    /// Vertical field of view in degrees, in (0, 180)
+    #[arg(long, allow_hyphen_values = true)]
     fov: Option<f32>,
-    /// quad, floor, bumps: squares along each side of the texture [default: 8; floor: 100]
+    /// quad, floor, bumps: squares along each side of the texture
     #[arg(long)]
     checks: Option<u32>,
-    /// skybox: degrees the view turns right [default: 30]
-    #[arg(long, allow_negative_numbers = true)]
+    /// skybox: degrees the view turns right
+    #[arg(long, allow_hyphen_values = true)]
     yaw: Option<f32>,
     /// skybox, mirror: a folder with px.png nx.png py.png ny.png pz.png nz.png [default: procedural]
     #[arg(long)]
@@ -179,8 +112,8 @@ struct Flags {
     /// mirror: what the quad is made of [default: mirror]
     #[arg(long, value_enum)]
     material: Option<Material>,
-    /// mirror: ratio of refractive indices for glass [default: 0.6667]
-    #[arg(long, allow_negative_numbers = true)]
+    /// mirror: ratio of refractive indices for glass
+    #[arg(long, allow_hyphen_values = true)]
     eta: Option<f32>,
     /// bumps: a tangent-space normal map (PNG) [default: procedural]
     #[arg(long)]
@@ -189,7 +122,7 @@ struct Flags {
     #[arg(long)]
     texture: Option<PathBuf>,
     /// skybox, mirror: an HDR cube map's (Radiance .hdr) light times 2^EV, then Reinhard's x / (1 + x) and sRGB [default: 0]
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     exposure: Option<f32>,
     /// bumps: how the normal map stores y [default: gl]
     #[arg(long, value_enum)]
@@ -224,6 +157,33 @@ fn applies(flag: &str, scene: SceneName) -> bool {
     }
 }
 
+/// Each flag's default as its help states it, from the scenes' own
+/// `Default` values (the one source of every default).
+fn defaults() -> Vec<(&'static str, String)> {
+    let (q, f, sky) = (Quad::default(), Floor::default(), Skybox::default());
+    vec![
+        ("width", q.width.to_string()),
+        ("height", q.height.to_string()),
+        ("tilt", q.tilt_deg.to_string()),
+        ("distance", q.distance.to_string()),
+        ("pitch", either(f.pitch_deg, "skybox", sky.pitch_deg)),
+        ("extent", f.extent.to_string()),
+        ("fov", either(q.fov_deg, "skybox", sky.fov_deg)),
+        ("checks", either(q.checks, "floor", f.checks)),
+        ("yaw", sky.yaw_deg.to_string()),
+        ("eta", GLASS_ETA.to_string()),
+    ]
+}
+
+/// `a`, or `a; scene: b` where that scene's default differs.
+fn either<T: PartialEq + fmt::Display>(a: T, scene: &str, b: T) -> String {
+    if a == b {
+        a.to_string()
+    } else {
+        format!("{a}; {scene}: {b}")
+    }
+}
+
 /// Reads `args` (without the program name) against `offer`.
 pub fn parse<I, S>(offer: &Offer, args: I) -> Result<Request, CliError>
 where
@@ -241,6 +201,21 @@ where
     for flag in &hidden {
         cmd = cmd.mut_arg(flag.replace('-', "_"), |a| a.hide(true));
     }
+    for (flag, default) in defaults() {
+        cmd = cmd.mut_arg(flag, |a| {
+            let help = format!("{} [default: {default}]", a.get_help().unwrap_or_default());
+            a.help(help)
+        });
+    }
+    // `--scene` takes only the scenes this binary draws (its help lists them).
+    let scenes = offer.scenes;
+    let names: Vec<&'static str> = scenes.iter().map(|s| s.name()).collect();
+    cmd = cmd.mut_arg("scene", move |a| {
+        a.value_parser(clap::builder::TypedValueParser::map(
+            clap::builder::PossibleValuesParser::new(names),
+            |n: String| SceneName::from_str(&n, false).expect("a possible value"),
+        ))
+    });
     let argv =
         std::iter::once(std::ffi::OsString::from(bin)).chain(args.into_iter().map(Into::into));
     let matches = cmd.try_get_matches_from(argv).map_err(|e| match e.kind() {
@@ -308,12 +283,15 @@ impl Request {
     }
 }
 
+/// The first line of clap's message, and the values it lists, if any.
 fn first_line(text: &str) -> String {
-    let line = text
-        .lines()
-        .find(|l| !l.trim().is_empty())
-        .unwrap_or("bad arguments");
-    line.trim_start_matches("error: ").to_string()
+    let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty());
+    let line = lines.next().unwrap_or("bad arguments");
+    let line = line.trim_start_matches("error: ").to_string();
+    match lines.find(|l| l.starts_with("[possible values:")) {
+        Some(values) => format!("{line} {values}"),
+        None => line,
+    }
 }
 
 fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
@@ -351,10 +329,11 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
 
     let width = size("width", f.width)?;
     let height = size("height", f.height)?;
-    let fov_default = if scene == SceneName::Skybox {
-        90.0
-    } else {
-        60.0
+    let (q, fl, sky) = (Quad::default(), Floor::default(), Skybox::default());
+    let fov_default = match scene {
+        SceneName::Skybox => sky.fov_deg,
+        SceneName::Floor => fl.fov_deg,
+        _ => q.fov_deg,
     };
     let fov = ranged(
         "fov",
@@ -364,37 +343,41 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
     )?;
     let tilt = ranged(
         "tilt",
-        f.tilt.unwrap_or(60.0),
+        f.tilt.unwrap_or(q.tilt_deg),
         |x| x.abs() < 90.0,
         "lie strictly between -90 and 90 degrees",
     )?;
     let distance = ranged(
         "distance",
-        f.distance.unwrap_or(3.0),
+        f.distance.unwrap_or(q.distance),
         |x| x > 0.0 && x <= 1000.0,
         "lie in (0, 1000]",
     )?;
     let pitch = ranged(
         "pitch",
-        f.pitch.unwrap_or(20.0),
+        f.pitch.unwrap_or(if scene == SceneName::Skybox {
+            sky.pitch_deg
+        } else {
+            fl.pitch_deg
+        }),
         |x| x.abs() <= 90.0,
         "lie in [-90, 90] degrees",
     )?;
     let extent = ranged(
         "extent",
-        f.extent.unwrap_or(50.0),
+        f.extent.unwrap_or(fl.extent),
         |x| x > 0.0 && x <= 1e6,
         "lie in (0, 1e6]",
     )?;
     let yaw = ranged(
         "yaw",
-        f.yaw.unwrap_or(30.0),
+        f.yaw.unwrap_or(sky.yaw_deg),
         |x| x.abs() <= 3600.0,
         "lie in [-3600, 3600] degrees",
     )?;
     let eta = ranged(
         "eta",
-        f.eta.unwrap_or(0.6667),
+        f.eta.unwrap_or(GLASS_ETA),
         |x| x > 0.0 && x <= 10.0,
         "lie in (0, 10]",
     )?;
@@ -404,17 +387,16 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
         |x| x.abs() <= 20.0,
         "lie in [-20, 20] stops",
     )?;
-    let checks_default = if scene == SceneName::Floor { 100 } else { 8 };
+    let checks_default = if scene == SceneName::Floor {
+        fl.checks
+    } else {
+        q.checks
+    };
     let checks = f.checks.unwrap_or(checks_default);
     if checks == 0 || checks > MAX_CHECKS {
         return Err(format!("--checks {checks}: must lie in 1..={MAX_CHECKS}"));
     }
-    let shade_default = if scene == SceneName::Bumps {
-        Shade::Lit
-    } else {
-        Shade::Checker
-    };
-    let shade = f.shade.unwrap_or(shade_default);
+    let shade = f.shade.unwrap_or(Shade::default_for(scene));
     if f.texture.is_some() && shade == Shade::Uv {
         return Err("--texture: the uv shading shows no texture (use --shade checker)".into());
     }
@@ -471,11 +453,13 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
         None => (default_out_path(offer, scene, panel, shade), true),
     };
     Ok(Request {
-        scene: scene_request,
+        view: View {
+            scene: scene_request,
+            shade,
+            texture: f.texture.clone(),
+            exposure,
+        },
         panel,
-        shade,
-        texture: f.texture.clone(),
-        exposure,
         out,
         default_out,
     })
@@ -500,7 +484,7 @@ fn default_out_path(offer: &Offer, scene: SceneName, panel: Panel, shade: Shade)
 }
 
 fn size(flag: &str, value: Option<u32>) -> Result<u32, String> {
-    let v = value.unwrap_or(512);
+    let v = value.unwrap_or(Quad::default().width);
     if v == 0 || v > MAX_SIZE {
         return Err(format!("--{flag} {v}: must lie in 1..={MAX_SIZE} pixels"));
     }
@@ -516,22 +500,11 @@ fn ranged(flag: &str, v: f32, ok: impl Fn(f32) -> bool, what: &str) -> Result<f3
 }
 
 fn name(s: SceneName) -> &'static str {
-    match s {
-        SceneName::Quad => "quad",
-        SceneName::Floor => "floor",
-        SceneName::Skybox => "skybox",
-        SceneName::Mirror => "mirror",
-        SceneName::Bumps => "bumps",
-    }
+    s.name()
 }
 
 fn shade_name(s: Shade) -> &'static str {
-    match s {
-        Shade::Checker => "checker",
-        Shade::Uv => "uv",
-        Shade::Normal => "normal",
-        Shade::Lit => "lit",
-    }
+    s.name()
 }
 
 #[cfg(test)]
@@ -554,8 +527,8 @@ mod tests {
     #[test]
     fn defaults_are_those_of_scenes_md() {
         let r = parse(&QUAD_ONLY, Vec::<&str>::new()).unwrap();
-        assert_eq!(r.scene, SceneRequest::Quad(Quad::default()));
-        assert_eq!((r.panel, r.shade), (Panel::Both, Shade::Checker));
+        assert_eq!(r.view.scene, SceneRequest::Quad(Quad::default()));
+        assert_eq!((r.panel, r.view.shade), (Panel::Both, Shade::Checker));
         assert_eq!(r.out, PathBuf::from("out/demo.png"));
         assert!(r.default_out);
     }
@@ -567,7 +540,7 @@ mod tests {
             "affine", "--shade", "uv", "--out", "x.png",
         ];
         let r = parse(&QUAD_ONLY, args).unwrap();
-        let SceneRequest::Quad(q) = r.scene else {
+        let SceneRequest::Quad(q) = r.view.scene else {
             panic!()
         };
         assert_eq!(
@@ -575,7 +548,7 @@ mod tests {
             (333, 217, -30.0, 90.0)
         );
         assert_eq!(
-            (r.panel, r.shade, r.default_out),
+            (r.panel, r.view.shade, r.default_out),
             (Panel::Affine, Shade::Uv, false)
         );
     }
@@ -635,11 +608,78 @@ mod tests {
             ["--scene", "floor", "--pitch", "-10", "--shade", "uv"],
         )
         .unwrap();
-        let SceneRequest::Floor(f) = r.scene else {
+        let SceneRequest::Floor(f) = r.view.scene else {
             panic!()
         };
         assert_eq!((f.pitch_deg, f.checks), (-10.0, 100));
         assert_eq!(r.out, PathBuf::from("out/two-floor-uv.png"));
         assert!(parse(&offer, ["--scene", "floor", "--tilt", "3"]).is_err());
+    }
+
+    #[test]
+    fn negative_numbers_in_any_spelling_are_values() {
+        for (flag, value, expected) in [
+            ("--tilt", "-.5", -0.5),
+            ("--tilt", "-1e-3", -1e-3),
+            ("--tilt", "-0", 0.0),
+        ] {
+            let r = parse(&QUAD_ONLY, [flag, value]).unwrap_or_else(|e| panic!("{value}: {e}"));
+            let SceneRequest::Quad(q) = r.view.scene else {
+                panic!()
+            };
+            assert_eq!(q.tilt_deg, expected, "{value}");
+        }
+        let floor = Offer {
+            binary: "f",
+            about: "",
+            scenes: &[SceneName::Floor],
+        };
+        let r = parse(&floor, ["--pitch", "-1e1"]).unwrap();
+        let SceneRequest::Floor(f) = r.view.scene else {
+            panic!()
+        };
+        assert_eq!(f.pitch_deg, -10.0);
+    }
+
+    #[test]
+    fn scene_lists_and_takes_only_the_offered_scenes() {
+        let offer = Offer {
+            binary: "two",
+            about: "",
+            scenes: &[SceneName::Quad, SceneName::Floor],
+        };
+        let CliError::Help(help) = parse(&offer, ["--help"]).unwrap_err() else {
+            panic!()
+        };
+        assert!(help.contains("[possible values: quad, floor]"), "{help}");
+        let CliError::Invalid(line) = parse(&offer, ["--scene", "skybox"]).unwrap_err() else {
+            panic!()
+        };
+        assert!(
+            line.contains("skybox") && line.contains("quad, floor") && !line.contains('\n'),
+            "{line}"
+        );
+    }
+
+    #[test]
+    fn help_states_the_defaults_the_scenes_have() {
+        let CliError::Help(help) = parse(&QUAD_ONLY, ["--help"]).unwrap_err() else {
+            panic!()
+        };
+        let q = Quad::default();
+        for (flag, default) in [
+            ("--tilt", q.tilt_deg.to_string()),
+            ("--distance", q.distance.to_string()),
+            ("--width", q.width.to_string()),
+        ] {
+            let at = help.find(flag).expect(flag);
+            let text = &help[at..];
+            let end = text[2..].find("--").map_or(text.len(), |k| k + 2);
+            assert!(
+                text[..end].contains(&format!("[default: {default}")),
+                "{flag}: {}",
+                &text[..end]
+            );
+        }
     }
 }

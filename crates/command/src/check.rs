@@ -26,7 +26,7 @@ pub const BAD_QUAD_INPUTS: &[&[&str]] = &[
 
 /// A fresh, empty scratch folder for one test.
 pub fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("scenes-check-{}-{name}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("command-check-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("temp folder");
     dir
@@ -110,9 +110,9 @@ pub fn assert_refuses(binary: &Path, cases: &[&[&str]]) {
 /// - the diagonal shared by the two triangles leaves no hole where it
 ///   passes exactly through pixel centres (tilt 0, square panel);
 /// - a quad reaching the near plane is refused, naming the clipping crate.
-pub fn assert_comparison_facts(render: crate::comparison::Render) {
-    use crate::Quad;
-    use crate::comparison::Mode;
+pub fn assert_comparison_facts(render: scenes::comparison::Render) {
+    use scenes::Interpolation::{NoPerspective, Smooth};
+    use scenes::Quad;
     let quad = |width, height, tilt_deg, fov_deg| Quad {
         width,
         height,
@@ -123,8 +123,8 @@ pub fn assert_comparison_facts(render: crate::comparison::Render) {
     for (w, h, fov) in [(512, 512, 60.0), (333, 217, 45.0), (64, 200, 100.0)] {
         let scene = quad(w, h, 0.0, fov).scene();
         let (a, c) = (
-            render(&scene, Mode::Affine).unwrap(),
-            render(&scene, Mode::Correct).unwrap(),
+            render(&scene, NoPerspective).unwrap(),
+            render(&scene, Smooth).unwrap(),
         );
         let differ = a
             .pixels()
@@ -140,8 +140,8 @@ pub fn assert_comparison_facts(render: crate::comparison::Render) {
 
     let scene = quad(333, 217, 60.0, 60.0).scene();
     let (a, c) = (
-        render(&scene, Mode::Affine).unwrap(),
-        render(&scene, Mode::Correct).unwrap(),
+        render(&scene, NoPerspective).unwrap(),
+        render(&scene, Smooth).unwrap(),
     );
     let mut max_error = 0f32;
     for (x, y) in a.pixels().iter().zip(c.pixels()) {
@@ -155,7 +155,7 @@ pub fn assert_comparison_facts(render: crate::comparison::Render) {
         "max uv error {max_error}: too small for a 60 degree tilt"
     );
 
-    let uv = render(&quad(512, 512, 0.0, 60.0).scene(), Mode::Correct).unwrap();
+    let uv = render(&quad(512, 512, 0.0, 60.0).scene(), Smooth).unwrap();
     for k in 110..402 {
         assert!(uv.get(k, k).is_some(), "hole on the diagonal at ({k}, {k})");
     }
@@ -164,7 +164,7 @@ pub fn assert_comparison_facts(render: crate::comparison::Render) {
         distance: 0.5,
         ..Quad::default()
     };
-    let err = render(&near.scene(), Mode::Correct).unwrap_err();
+    let err = render(&near.scene(), Smooth).unwrap_err();
     assert!(err.to_string().contains("clipping"), "{err}");
 }
 

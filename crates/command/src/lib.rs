@@ -1,0 +1,47 @@
+//! # command: the command line every comparison binary shares
+//!
+//! Support, top floor: the concept crates' binaries, `ch15` and the viewer
+//! use it; no concept *library* does (a concept crate lists it for its
+//! `main.rs` alone, and its tests for `check`).
+//!
+//! - [`parse`] reads `SCENES.md`'s flag table against a binary's
+//!   [`Offer`](scenes::Offer) and gives a [`Request`]: the
+//!   [`View`](scenes::View) to draw, the panel, the file;
+//! - [`run`] is a comparison binary's whole `main`: parse, draw through
+//!   the crate's [`Comparison`], write, or say why not in one line with
+//!   exit status 2;
+//! - `check` (feature `testing`) is what every binary's tests assert
+//!   of it, run as a student runs it.
+//!
+//! A concept crate's `main.rs` is therefore one line,
+//! `command::run(&crate::demo::COMPARISON)`.
+
+#[cfg(feature = "testing")]
+pub mod check;
+mod flags;
+
+pub use flags::{
+    CliError, MAX_CHECKS, MAX_SIZE, Panel, Request, fail, parse, parse_or_exit, write,
+};
+use scenes::Comparison;
+use std::process::ExitCode;
+
+/// A comparison binary's `main`: the request the process's arguments make
+/// for `comparison`'s offer, its panel or figure drawn, the PNG written
+/// and its path printed; on any error one line and exit status 2.
+pub fn run(comparison: &dyn Comparison) -> ExitCode {
+    let offer = comparison.offer();
+    let request = parse_or_exit(&offer);
+    write(&offer, &request, draw(comparison, &request))
+}
+
+/// What `request` asks of `comparison`: one raw panel, or the figure.
+pub fn draw(
+    comparison: &dyn Comparison,
+    request: &Request,
+) -> Result<canvas::Picture, scenes::DrawError> {
+    match request.panel.interpolation() {
+        Some(interpolation) => comparison.panel(&request.view, interpolation),
+        None => comparison.figure(&request.view),
+    }
+}
