@@ -1,5 +1,7 @@
 //! # affine: functions that are affine, and their interpolants (slides 10-17)
 //!
+//! *Floor 1 (the first concept). Uses `canvas` and `scenes`; `barycentric` builds on it.*
+//!
 //! ## The claim
 //!
 //! A texture coordinate glued to the three vertices of a triangle has to be

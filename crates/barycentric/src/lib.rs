@@ -1,5 +1,7 @@
 //! # barycentric: barycentric coordinates and the rasterizer (slides 12-17)
 //!
+//! *Floor 2. Uses `affine` (its weights are affine functions); `rational` builds on it.*
+//!
 //! ## Three affine functions that are 1 at one vertex
 //!
 //! Of all the affine functions over a triangle `p0 p1 p2`, three are

@@ -181,10 +181,7 @@ impl Edges {
             let alpha = self.a[k] * ONE as i128;
             let beta = self.a[k] * HALF as i128 + self.b[k] * y as i128 + self.c[k];
             match alpha.signum() {
-                1 => {
-                    first = first
-                        .max((-beta).div_euclid(alpha) + i128::from((-beta).rem_euclid(alpha) != 0))
-                }
+                1 => first = first.max(ceil_div(-beta, alpha)),
                 -1 => end = end.min(beta.div_euclid(-alpha) + 1),
                 _ if beta < 0 => return None,
                 _ => {}
@@ -208,6 +205,11 @@ fn snap(window: [DVec3; 3]) -> Option<[[i64; 2]; 3]> {
     Some(out)
 }
 
+/// `⌈a / b⌉` for `b > 0`, exactly (`i128::div_ceil` is not stable).
+fn ceil_div(a: i128, b: i128) -> i128 {
+    a.div_euclid(b) + i128::from(a.rem_euclid(b) != 0)
+}
+
 /// The columns `i0..i1` and rows `j0..j1` whose centres lie in the
 /// triangle's bounding box, clamped to the viewport.
 fn pixel_box(p: [[i64; 2]; 3], viewport: Viewport) -> Option<(u32, u32, u32, u32)> {
@@ -215,7 +217,7 @@ fn pixel_box(p: [[i64; 2]; 3], viewport: Viewport) -> Option<(u32, u32, u32, u32
         let lo = p.iter().map(|q| q[axis]).min().expect("three vertices");
         let hi = p.iter().map(|q| q[axis]).max().expect("three vertices");
         // centre k * ONE + HALF lies in [lo, hi] for ceil((lo - HALF) / ONE) <= k <= floor((hi - HALF) / ONE)
-        let first = (lo - HALF).div_euclid(ONE) + i64::from((lo - HALF).rem_euclid(ONE) != 0);
+        let first = ceil_div(i128::from(lo - HALF), i128::from(ONE)) as i64;
         let last = (hi - HALF).div_euclid(ONE);
         let clamp = |k: i64| k.clamp(0, n as i64) as u32;
         (clamp(first), clamp(last + 1))

@@ -1,5 +1,7 @@
 //! # canvas: where a panel is drawn
 //!
+//! *Floor: ground (support). Uses no crate of the workspace; every other crate uses it.*
+//!
 //! Support for every other crate of the workspace; nothing here is the
 //! lecture's subject. It holds
 //!

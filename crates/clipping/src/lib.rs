@@ -1,5 +1,7 @@
 //! # clipping: clipping in clip space (slide 24)
 //!
+//! *Floor 4. Uses `rational`'s varyings and `barycentric`'s rasterizer; `pipeline` builds on it.*
+//!
 //! ## Why before the divide
 //!
 //! A vertex behind the eye has `w_c < 0`. Divide by it and it lands on the

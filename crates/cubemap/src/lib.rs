@@ -1,5 +1,7 @@
 //! # cubemap: cube maps (slides 37-39)
 //!
+//! *Floor 6 (beside `normals`). Draws through `pipeline`; `reflection` looks its maps up.*
+//!
 //! ## Six textures around the scene
 //!
 //! The environment far from an object (sky, room, horizon) can be stored

@@ -1,5 +1,7 @@
 //! # judge: how the exercises are judged (support, ground floor)
 //!
+//! *Floor: ground (support). Uses no crate of the workspace; each concept crate's exercise mode and its `tests/exercises.rs` use it.*
+//!
 //! Every concept crate's `tests/exercises.rs` judges its student file
 //! through this crate. Three rules make a judgement a lesson rather than a
 //! stack trace:

@@ -1,5 +1,7 @@
 //! # normals: normal maps (slides 32-33)
 //!
+//! *Floor 6 (beside `cubemap`). Draws through `pipeline`.*
+//!
 //! ## A texture that stores directions
 //!
 //! A texel's three channels need not be a colour. In a **normal map** they

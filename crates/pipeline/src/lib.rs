@@ -1,5 +1,7 @@
 //! # pipeline: the varying-variable pipeline, assembled (slides 24-30)
 //!
+//! *Floor 5. Assembles `clipping`, `rational` and `barycentric`; `normals` and `cubemap` draw through it.*
+//!
 //! The earlier crates each taught one step; here they run in OpenGL's
 //! order, as one function, [`draw`]:
 //!

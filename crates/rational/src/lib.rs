@@ -1,5 +1,7 @@
 //! # rational: rational-linear interpolation (slides 18-30)
 //!
+//! *Floor 3. Uses `barycentric`'s rasterizer and weights; `clipping` builds on it.*
+//!
 //! ## The claim
 //!
 //! A varying `v` that is affine in object coordinates is *not* affine in

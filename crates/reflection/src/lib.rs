@@ -1,5 +1,7 @@
 //! # reflection: mirrors, glass and light probes (slides 34-43)
 //!
+//! *Floor 7, the last concept. Uses `cubemap` and `pipeline`; `ch15` and the viewer use every floor.*
+//!
 //! ## The bounce
 //!
 //! A perfect mirror shows, at each point, what lies in one direction: the

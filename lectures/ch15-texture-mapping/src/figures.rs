@@ -245,15 +245,22 @@ pub fn write_one(dir: &Path, number: &str) -> Result<(), String> {
     let k: usize = number
         .parse()
         .ok()
-        .filter(|k| (1..=FIGURES.len()).contains(k))
+        .filter(|k| (1..=FIGURES.len() + 1).contains(k))
         .ok_or_else(|| {
             format!(
                 "no figure {number}; they run from 01 to {:02}",
-                FIGURES.len()
+                FIGURES.len() + 1
             )
         })?;
-    let figure = &FIGURES[k - 1];
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    if k == FIGURES.len() + 1 {
+        // The last is the animation, as `ch15` numbers it.
+        let gif = dir.join(format!("{k:02}-{}", crate::animation::NAME));
+        crate::animation::write(&gif)?;
+        say!("{}", gif.display());
+        return Ok(());
+    }
+    let figure = &FIGURES[k - 1];
     let path = dir.join(figure.file(k));
     (figure.draw)()?.save(&path).map_err(|e| e.to_string())?;
     say!("{}", path.display());

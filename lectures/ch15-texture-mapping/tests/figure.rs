@@ -39,3 +39,30 @@ fn a_figure_takes_a_texture() {
     assert_eq!(String::from_utf8_lossy(&r.stderr).lines().count(), 1);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// Every number `ch15` gives a figure, the animation's (the last) too,
+/// makes that figure alone; the number after it is one line, exit 2.
+#[test]
+fn the_last_number_is_the_animation() {
+    let dir = std::env::temp_dir().join(format!("ch15-figure-last-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = |n: &str| {
+        Command::new(BIN)
+            .args(["figure", n])
+            .current_dir(&dir)
+            .output()
+            .unwrap()
+    };
+    let r = run("24");
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let path = String::from_utf8(r.stdout).unwrap();
+    assert!(path.trim().ends_with(".gif"), "{path}");
+    assert!(dir.join(path.trim()).is_file());
+    let r = run("25");
+    assert_eq!(r.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(stderr.contains("01 to 24"), "{stderr}");
+    let _ = std::fs::remove_dir_all(dir);
+}

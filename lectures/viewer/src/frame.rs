@@ -112,7 +112,7 @@ pub fn colour(
     assets: &Assets,
     mode: Interpolation,
 ) -> Result<Raster<[u8; 3]>, String> {
-    let bilinear = state.filter() == Filter::Bilinear;
+    let sampler = cube_sampler(state);
     match state.scene {
         SceneName::Quad | SceneName::Floor => {
             let (surface, texture) = checker(state, assets);
@@ -124,19 +124,15 @@ pub fn colour(
                 texture,
             ))
         }
-        SceneName::Skybox => Ok(if bilinear {
-            cubemap::demo::render_with(&state.skybox, &assets.cube, mode, CubeMap::sample_bilinear)
-        } else {
-            cubemap::demo::render(&state.skybox, &assets.cube, mode)
-        }),
+        SceneName::Skybox => Ok(cubemap::demo::render_with(
+            &state.skybox,
+            &assets.cube,
+            mode,
+            sampler,
+        )),
         SceneName::Mirror => {
             let (q, env, m, eta) = (&state.quad, &assets.cube, state.material, state.eta as f64);
-            if bilinear {
-                reflection::demo::render_with(q, env, m, eta, mode, CubeMap::sample_bilinear)
-            } else {
-                reflection::demo::render(q, env, m, eta, mode)
-            }
-            .map_err(|e| e.to_string())
+            reflection::demo::render_with(q, env, m, eta, mode, sampler).map_err(message)
         }
         SceneName::Bumps => Ok(bumps_colour(state, &bumps(state, assets, mode)?)),
     }
@@ -172,7 +168,7 @@ pub fn split(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> 
             Interpolation::Smooth,
         ),
     ];
-    let bilinear = state.filter() == Filter::Bilinear;
+    let sampler = cube_sampler(state);
     match state.scene {
         SceneName::Quad | SceneName::Floor => {
             let scene = match state.scene {
@@ -197,12 +193,7 @@ pub fn split(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> 
             let mut fb = Framebuffer::new(viewport, BACKGROUND);
             for (scissor, mode) in passes {
                 fb.scissor = scissor;
-                let (sky, map) = (&state.skybox, &assets.cube);
-                if bilinear {
-                    cubemap::demo::draw_with(&mut fb, sky, map, mode, CubeMap::sample_bilinear);
-                } else {
-                    cubemap::demo::draw_with(&mut fb, sky, map, mode, CubeMap::sample_nearest);
-                }
+                cubemap::demo::draw_with(&mut fb, &state.skybox, &assets.cube, mode, sampler);
             }
             Ok(fb.color)
         }
@@ -211,28 +202,8 @@ pub fn split(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> 
             let (q, env, m, eta) = (&state.quad, &assets.cube, state.material, state.eta as f64);
             for (scissor, mode) in passes {
                 fb.scissor = scissor;
-                if bilinear {
-                    reflection::demo::draw_with(
-                        &mut fb,
-                        q,
-                        env,
-                        m,
-                        eta,
-                        mode,
-                        CubeMap::sample_bilinear,
-                    )
-                } else {
-                    reflection::demo::draw_with(
-                        &mut fb,
-                        q,
-                        env,
-                        m,
-                        eta,
-                        mode,
-                        CubeMap::sample_nearest,
-                    )
-                }
-                .map_err(s)?;
+                reflection::demo::draw_with(&mut fb, q, env, m, eta, mode, sampler)
+                    .map_err(message)?;
             }
             Ok(fb.color)
         }
@@ -249,7 +220,7 @@ pub fn split(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> 
                     Decoding::Right,
                     mode,
                 )
-                .map_err(s)?;
+                .map_err(message)?;
             }
             Ok(bumps_colour(state, &fb.color))
         }
@@ -275,8 +246,10 @@ fn bumps_colour(state: &State, normals: &Raster<Option<(DVec3, Vec2)>>) -> Raste
 /// through the pipeline; the cube-map scenes have none.
 pub fn uv(state: &State, assets: &Assets, mode: Interpolation) -> Result<UvBuffer, String> {
     match state.scene {
-        SceneName::Quad => Ok(pipeline::demo::render(&state.quad.scene(), mode).map_err(s)?),
-        SceneName::Floor => Ok(pipeline::demo::render(&state.floor.scene(), mode).map_err(s)?),
+        SceneName::Quad => Ok(pipeline::demo::render(&state.quad.scene(), mode).map_err(message)?),
+        SceneName::Floor => {
+            Ok(pipeline::demo::render(&state.floor.scene(), mode).map_err(message)?)
+        }
         SceneName::Bumps => Ok(bumps(state, assets, mode)?.map(|p| p.map(|(_, uv)| uv))),
         SceneName::Skybox | SceneName::Mirror => {
             Err("this scene has no texture coordinates".into())
@@ -284,7 +257,17 @@ pub fn uv(state: &State, assets: &Assets, mode: Interpolation) -> Result<UvBuffe
     }
 }
 
-fn s(e: impl std::fmt::Display) -> String {
+/// How the cube-map scenes read their map: bilinear where `state` asks
+/// for it, else nearest (`SCENES.md`; a cube map has no mipmap here).
+fn cube_sampler(state: &State) -> fn(&CubeMap, DVec3) -> Option<[u8; 3]> {
+    match state.filter() {
+        Filter::Bilinear => CubeMap::sample_bilinear,
+        Filter::Nearest | Filter::Mipmapped => CubeMap::sample_nearest,
+    }
+}
+
+/// An error's one-line message.
+fn message(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
 
@@ -300,7 +283,7 @@ fn bumps(
         Decoding::Right,
         mode,
     )
-    .map_err(s)
+    .map_err(message)
 }
 
 fn checker<'a>(state: &State, assets: &'a Assets) -> (Surface<'a>, &'a Mipmap) {
@@ -421,7 +404,7 @@ pub fn directions(
         }
         SceneName::Mirror => {
             let (q, env, m, eta) = (&state.quad, &assets.cube, state.material, state.eta as f64);
-            reflection::demo::draw_with(&mut fb, q, env, m, eta, mode, keep).map_err(s)?
+            reflection::demo::draw_with(&mut fb, q, env, m, eta, mode, keep).map_err(message)?
         }
         _ => return Err("this scene reads no cube map".into()),
     }
