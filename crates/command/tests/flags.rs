@@ -1,0 +1,176 @@
+//! The shared command line, read against an offer: defaults, values,
+//! refusals, help.
+
+use command::{CliError, Panel, parse};
+use scenes::{Offer, Quad, SceneName, SceneRequest, Shade};
+use std::path::PathBuf;
+
+const QUAD_ONLY: Offer = Offer {
+    binary: "demo",
+    about: "test",
+    scenes: &[SceneName::Quad],
+};
+
+fn invalid(args: &[&str]) -> String {
+    match parse(&QUAD_ONLY, args) {
+        Err(CliError::Invalid(line)) => line,
+        other => panic!("{args:?} gave {other:?}"),
+    }
+}
+
+#[test]
+fn defaults_are_those_of_scenes_md() {
+    let r = parse(&QUAD_ONLY, Vec::<&str>::new()).unwrap();
+    assert_eq!(r.view.scene, SceneRequest::Quad(Quad::default()));
+    assert_eq!((r.panel, r.view.shade), (Panel::Both, Shade::Checker));
+    assert_eq!(r.out, PathBuf::from("out/demo.png"));
+    assert!(r.default_out);
+}
+
+#[test]
+fn values_are_read() {
+    let args = [
+        "--width", "333", "--height", "217", "--tilt", "-30", "--fov", "90", "--panel", "affine",
+        "--shade", "uv", "--out", "x.png",
+    ];
+    let r = parse(&QUAD_ONLY, args).unwrap();
+    let SceneRequest::Quad(q) = r.view.scene else {
+        panic!()
+    };
+    assert_eq!(
+        (q.width, q.height, q.tilt_deg, q.fov_deg),
+        (333, 217, -30.0, 90.0)
+    );
+    assert_eq!(
+        (r.panel, r.view.shade, r.default_out),
+        (Panel::Affine, Shade::Uv, false)
+    );
+}
+
+#[test]
+fn every_bad_input_is_one_line() {
+    let cases: &[&[&str]] = &[
+        &["--bogus"],
+        &["--width"],
+        &["--width", "abc"],
+        &["--width", "-5"],
+        &["--width", "0"],
+        &["--width", "100000"],
+        &["--checks", "0"],
+        &["--tilt", "90"],
+        &["--tilt", "-95"],
+        &["--tilt", "NaN"],
+        &["--fov", "0"],
+        &["--fov", "180"],
+        &["--distance", "0"],
+        &["--distance", "inf"],
+        &["--panel", "sideways"],
+        &["--shade", "lit"],
+        &["--pitch", "10"],
+        &["--scene", "floor"],
+        &["--cubemap", "sky"],
+    ];
+    for args in cases {
+        let line = invalid(args);
+        assert!(
+            line.starts_with("demo: ") && !line.contains('\n'),
+            "{args:?}: {line:?}"
+        );
+    }
+}
+
+#[test]
+fn help_lists_only_what_the_binary_offers() {
+    let CliError::Help(text) = parse(&QUAD_ONLY, ["--help"]).unwrap_err() else {
+        panic!()
+    };
+    assert!(text.contains("--tilt") && text.contains("--shade"));
+    assert!(!text.contains("--pitch") && !text.contains("--cubemap") && !text.contains("--scene"));
+}
+
+#[test]
+fn a_binary_of_several_scenes_takes_their_flags() {
+    let offer = Offer {
+        binary: "two",
+        about: "",
+        scenes: &[SceneName::Quad, SceneName::Floor],
+    };
+    let r = parse(
+        &offer,
+        ["--scene", "floor", "--pitch", "-10", "--shade", "uv"],
+    )
+    .unwrap();
+    let SceneRequest::Floor(f) = r.view.scene else {
+        panic!()
+    };
+    assert_eq!((f.pitch_deg, f.checks), (-10.0, 100));
+    assert_eq!(r.out, PathBuf::from("out/two-floor-uv.png"));
+    assert!(parse(&offer, ["--scene", "floor", "--tilt", "3"]).is_err());
+}
+
+#[test]
+fn negative_numbers_in_any_spelling_are_values() {
+    for (flag, value, expected) in [
+        ("--tilt", "-.5", -0.5),
+        ("--tilt", "-1e-3", -1e-3),
+        ("--tilt", "-0", 0.0),
+    ] {
+        let r = parse(&QUAD_ONLY, [flag, value]).unwrap_or_else(|e| panic!("{value}: {e}"));
+        let SceneRequest::Quad(q) = r.view.scene else {
+            panic!()
+        };
+        assert_eq!(q.tilt_deg, expected, "{value}");
+    }
+    let floor = Offer {
+        binary: "f",
+        about: "",
+        scenes: &[SceneName::Floor],
+    };
+    let r = parse(&floor, ["--pitch", "-1e1"]).unwrap();
+    let SceneRequest::Floor(f) = r.view.scene else {
+        panic!()
+    };
+    assert_eq!(f.pitch_deg, -10.0);
+}
+
+#[test]
+fn scene_lists_and_takes_only_the_offered_scenes() {
+    let offer = Offer {
+        binary: "two",
+        about: "",
+        scenes: &[SceneName::Quad, SceneName::Floor],
+    };
+    let CliError::Help(help) = parse(&offer, ["--help"]).unwrap_err() else {
+        panic!()
+    };
+    assert!(help.contains("[possible values: quad, floor]"), "{help}");
+    let CliError::Invalid(line) = parse(&offer, ["--scene", "skybox"]).unwrap_err() else {
+        panic!()
+    };
+    assert!(
+        line.contains("skybox") && line.contains("quad, floor") && !line.contains('\n'),
+        "{line}"
+    );
+}
+
+#[test]
+fn help_states_the_defaults_the_scenes_have() {
+    let CliError::Help(help) = parse(&QUAD_ONLY, ["--help"]).unwrap_err() else {
+        panic!()
+    };
+    let q = Quad::default();
+    for (flag, default) in [
+        ("--tilt", q.tilt_deg.to_string()),
+        ("--distance", q.distance.to_string()),
+        ("--width", q.width.to_string()),
+    ] {
+        let at = help.find(flag).expect(flag);
+        let text = &help[at..];
+        let end = text[2..].find("--").map_or(text.len(), |k| k + 2);
+        assert!(
+            text[..end].contains(&format!("[default: {default}")),
+            "{flag}: {}",
+            &text[..end]
+        );
+    }
+}
