@@ -83,8 +83,15 @@ impl Picture {
         if !dir.is_dir() {
             return Err(fail(format!("the folder {} does not exist", dir.display())));
         }
+        // The temporary name is `.NAME.XXXXXX.tmp`, NAME cut to 200 bytes so
+        // that an `--out` name of up to 255 bytes (the usual limit) fits.
+        let name = name.to_string_lossy();
+        let mut cut = name.len().min(200);
+        while !name.is_char_boundary(cut) {
+            cut -= 1;
+        }
         let mut tmp = tempfile::Builder::new()
-            .prefix(&format!(".{}.", name.to_string_lossy()))
+            .prefix(&format!(".{}.", &name[..cut]))
             .suffix(".tmp")
             .tempfile_in(dir)
             .map_err(|e| fail(e.to_string()))?;
@@ -141,5 +148,24 @@ mod tests {
             .collect();
         assert_eq!(names, ["ok.png"]);
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// A file name of 255 bytes (the usual limit) is written: the
+    /// temporary name beside it must not be longer than the file system takes.
+    #[test]
+    fn the_longest_file_name_is_written() {
+        let dir = std::env::temp_dir().join(format!("canvas-long-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for name in ["a".repeat(251) + ".png", "é".repeat(125) + "x.png"] {
+            assert_eq!(name.len(), 255);
+            let path = dir.join(&name);
+            Picture::from(&Raster::new(2, 2, [9u8; 3]))
+                .save(&path)
+                .unwrap();
+            assert!(path.is_file());
+        }
+        let left = std::fs::read_dir(&dir).unwrap().count();
+        assert_eq!(left, 2, "a temporary file was left");
+        let _ = std::fs::remove_dir_all(dir);
     }
 }
