@@ -174,3 +174,18 @@ fn help_states_the_defaults_the_scenes_have() {
         );
     }
 }
+
+/// The names the lecture's vocabulary gives itself (in messages, default
+/// file names) are the names the command line takes.
+#[test]
+fn names_on_the_command_line_are_the_vocabulary_s() {
+    use clap::ValueEnum;
+    for scene in SceneName::value_variants() {
+        let value = scene.to_possible_value().expect("a value");
+        assert_eq!(value.get_name(), scene.name());
+    }
+    for shade in Shade::value_variants() {
+        let value = shade.to_possible_value().expect("a value");
+        assert_eq!(value.get_name(), shade.name());
+    }
+}
