@@ -189,3 +189,16 @@ fn names_on_the_command_line_are_the_vocabulary_s() {
         assert_eq!(value.get_name(), shade.name());
     }
 }
+
+/// The same for the materials and the normal-map conventions.
+#[test]
+fn material_and_convention_names_are_the_command_line_s() {
+    use clap::ValueEnum;
+    use scenes::{Convention, Material};
+    for m in Material::value_variants() {
+        assert_eq!(m.to_possible_value().expect("a value").get_name(), m.name());
+    }
+    for c in Convention::value_variants() {
+        assert_eq!(c.to_possible_value().expect("a value").get_name(), c.name());
+    }
+}

@@ -5,11 +5,12 @@
 use crate::CubeMap;
 use canvas::{BACKGROUND, Picture, Raster};
 use clipping::ClipVertex;
-use glam::{DMat4, DVec3};
+use glam::{DMat4, DVec3, Vec3};
+use pipeline::live::{Live, Pass, heat_map};
 use pipeline::{Framebuffer, draw};
 use scenes::{
-    Comparison, DrawError, Interpolation, Offer, SceneName, SceneRequest, Skybox, View, Viewport,
-    perspective,
+    Comparison, DrawError, Filter, Interpolation, Offer, SceneName, SceneRequest, Skybox, View,
+    Viewport, perspective,
 };
 
 /// The side of the procedural cube map's faces.
@@ -166,5 +167,71 @@ impl Comparison for SkyboxComparison {
                 ("direction smooth (correct)", &c),
             ],
         )))
+    }
+}
+
+/// The cube map read through `filter`: bilinear (seamless) where asked
+/// for, else nearest (`SCENES.md`; a cube map has no mipmap here).
+pub fn sampler(filter: Filter) -> fn(&CubeMap, DVec3) -> Option<[u8; 3]> {
+    match filter {
+        Filter::Bilinear => CubeMap::sample_bilinear,
+        Filter::Nearest | Filter::Mipmapped => CubeMap::sample_nearest,
+    }
+}
+
+/// The unit direction a fragment looks up, kept instead of the texel (a
+/// zero direction reads nothing; f32 keeps the angle to 1e-5 degrees).
+pub fn direction(_: &CubeMap, d: DVec3) -> Option<Option<Vec3>> {
+    d.try_normalize().map(|d| Some(d.as_vec3()))
+}
+
+/// How far apart two unit directions are, in degrees, as their chord
+/// `|a - b|` (within 1% of the angle below 20 degrees).
+pub fn degrees_apart(a: Vec3, b: Vec3) -> f32 {
+    (a - b).length().to_degrees()
+}
+
+/// `skybox` live: [`draw_with`] into one frame buffer, pass after pass.
+pub struct LiveSkybox<'a> {
+    /// The camera.
+    pub sky: &'a Skybox,
+    /// The environment.
+    pub map: &'a CubeMap,
+}
+
+impl Live for LiveSkybox<'_> {
+    fn viewport(&self) -> Viewport {
+        Viewport {
+            width: self.sky.width,
+            height: self.sky.height,
+        }
+    }
+
+    fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
+        let mut fb = Framebuffer::new(self.viewport(), BACKGROUND);
+        for pass in passes {
+            fb.scissor = pass.scissor;
+            draw_with(
+                &mut fb,
+                self.sky,
+                self.map,
+                pass.interpolation,
+                sampler(filter),
+            );
+        }
+        Ok(fb.color)
+    }
+
+    fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
+        let [a, c] = Interpolation::BOTH.map(|i| {
+            let mut fb = Framebuffer::new(self.viewport(), None);
+            draw_with(&mut fb, self.sky, self.map, i, direction);
+            fb.color
+        });
+        Ok(heat_map(&a, &c, degrees_apart))
+    }
+
+    fn uv(&self, _: Interpolation) -> Option<Result<canvas::UvBuffer, DrawError>> {
+        None
     }
 }

@@ -5,10 +5,11 @@ use crate::{TangentFrame, bevelled_tiles, decode, flip_green, read_normal_map, s
 use canvas::{Picture, Raster, UvBuffer, checker, shade_uv};
 use clipping::ClipVertex;
 use glam::{DVec3, Mat4, Vec2, Vec3};
+use pipeline::live::{Live, Pass, heat_map};
 use pipeline::{Framebuffer, draw};
 use scenes::{
-    Comparison, Convention, DrawError, Interpolation, NeedsClipping, Offer, Quad, SceneName,
-    SceneRequest, Shade, View,
+    Comparison, Convention, DrawError, Filter, Interpolation, NeedsClipping, Offer, Quad,
+    SceneName, SceneRequest, Shade, View, Viewport,
 };
 
 /// Texels a checker square in the procedural map.
@@ -206,17 +207,27 @@ impl<'a> Bumps<'a> {
 
     /// Each pixel coloured as the view's shading says.
     fn colour(&self, normals: &Raster<Option<(DVec3, Vec2)>>) -> Raster<[u8; 3]> {
-        let checks = self.quad.checks;
-        normals.map(|p| match p {
-            None => canvas::BACKGROUND,
-            Some((n, uv)) => match self.shade {
-                Shade::Normal => normal_colour(n),
-                Shade::Checker => checker(uv, checks),
-                Shade::Uv => canvas::uv_rgb16(uv).map(|c| (c >> 8) as u8),
-                Shade::Lit => lit_colour(n, uv, checks),
-            },
-        })
+        colour(normals, self.shade, self.quad.checks)
     }
+}
+
+/// `bumps`' normals and texture coordinates coloured by `shade`: lit, the
+/// normal image, the checkerboard of `checks` squares, or the uv image in
+/// 8 bits.
+pub fn colour(
+    normals: &Raster<Option<(DVec3, Vec2)>>,
+    shade: Shade,
+    checks: u32,
+) -> Raster<[u8; 3]> {
+    normals.map(|p| match p {
+        None => canvas::BACKGROUND,
+        Some((n, uv)) => match shade {
+            Shade::Normal => normal_colour(n),
+            Shade::Checker => checker(uv, checks),
+            Shade::Uv => canvas::uv_rgb16(uv).map(|c| (c >> 8) as u8),
+            Shade::Lit => lit_colour(n, uv, checks),
+        },
+    })
 }
 
 impl Comparison for BumpsComparison {
@@ -272,4 +283,68 @@ impl Comparison for BumpsComparison {
 
 fn uvs(panel: &Raster<Option<(DVec3, Vec2)>>) -> UvBuffer {
     panel.map(|p| p.map(|(_, uv)| uv))
+}
+
+/// `bumps` live: [`draw_normals`] into one frame buffer, pass after pass,
+/// then [`colour`].
+pub struct LiveBumps<'a> {
+    /// The quad's geometry, camera and checks.
+    pub quad: &'a Quad,
+    /// The tangent-space normal map.
+    pub map: &'a Raster<[u8; 3]>,
+    /// How the map stores `y`.
+    pub convention: Convention,
+    /// Lit, the normal image, the checkerboard or the uv image.
+    pub shade: Shade,
+}
+
+impl Live for LiveBumps<'_> {
+    fn viewport(&self) -> Viewport {
+        self.quad.scene().viewport
+    }
+
+    /// The normal map is read nearest whatever `filter` says (it is a map
+    /// of directions: blending them would need renormalising).
+    fn frame(&self, passes: &[Pass], _: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
+        let mut fb = Framebuffer::new(self.viewport(), None);
+        for pass in passes {
+            fb.scissor = pass.scissor;
+            let (quad, map, convention) = (self.quad, self.map, self.convention);
+            draw_normals(
+                &mut fb,
+                quad,
+                map,
+                convention,
+                Decoding::Right,
+                pass.interpolation,
+            )?;
+        }
+        Ok(colour(&fb.color, self.shade, self.quad.checks))
+    }
+
+    fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
+        let (a, c) = (
+            self.uvs(Interpolation::NoPerspective)?,
+            self.uvs(Interpolation::Smooth)?,
+        );
+        let checks = self.quad.checks as f32;
+        Ok(heat_map(&a, &c, |p, q| (p - q).length() * checks))
+    }
+
+    fn uv(&self, interpolation: Interpolation) -> Option<Result<UvBuffer, DrawError>> {
+        Some(self.uvs(interpolation))
+    }
+}
+
+impl LiveBumps<'_> {
+    fn uvs(&self, interpolation: Interpolation) -> Result<UvBuffer, DrawError> {
+        let (quad, map, convention) = (self.quad, self.map, self.convention);
+        Ok(uvs(&render(
+            quad,
+            map,
+            convention,
+            Decoding::Right,
+            interpolation,
+        )?))
+    }
 }

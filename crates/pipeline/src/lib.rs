@@ -38,11 +38,16 @@
 //! clipped pieces in normalized device coordinates; the pixels each piece
 //! covers in the window; and the final `noperspective` and `smooth` panels.
 //!
+//! [`live`] is the same drawing for a window, frame after frame: the
+//! texture read through a filter, several scissored passes into one frame
+//! buffer; the viewer draws every scene through it.
+//!
 //! This crate has no exercises of its own: it is the assembly of the
 //! earlier crates' exercises. With their `exercise` features on, it runs
 //! on your functions.
 
 pub mod demo;
+pub mod live;
 mod stages;
 mod stages_figure;
 

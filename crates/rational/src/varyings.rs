@@ -37,6 +37,7 @@ impl<const N: usize> TriangleVaryings<N> {
     }
 
     /// The varyings at a pixel with window barycentric weights `weights`.
+    #[inline] // called once a pixel from the rasterizer's loop in another crate
     pub fn at(&self, mode: Interpolation, weights: [f64; 3]) -> [f32; N] {
         match mode {
             Interpolation::Smooth => smooth(weights, &self.internal),

@@ -7,9 +7,10 @@ use canvas::{BACKGROUND, Picture, Raster};
 use clipping::ClipVertex;
 use cubemap::CubeMap;
 use glam::{DMat3, DMat4, DVec3, Mat4, Vec3};
+use pipeline::live::{Live, Pass, heat_map};
 use pipeline::{Framebuffer, draw};
 use scenes::{
-    Comparison, DrawError, Interpolation, Material, NeedsClipping, Offer, Quad, SceneName,
+    Comparison, DrawError, Filter, Interpolation, Material, NeedsClipping, Offer, Quad, SceneName,
     SceneRequest, View, Viewport, perspective,
 };
 
@@ -306,5 +307,68 @@ impl Comparison for MirrorComparison {
                 ("position smooth (correct)", &c),
             ],
         )))
+    }
+}
+
+/// `mirror` live: [`draw_with`] into one frame buffer, pass after pass.
+pub struct LiveMirror<'a> {
+    /// The quad's geometry and camera.
+    pub quad: &'a Quad,
+    /// The environment.
+    pub env: &'a CubeMap,
+    /// Mirror or glass.
+    pub material: Material,
+    /// Glass's ratio of refractive indices.
+    pub eta: f64,
+}
+
+impl Live for LiveMirror<'_> {
+    fn viewport(&self) -> Viewport {
+        self.quad.scene().viewport
+    }
+
+    fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
+        let mut fb = Framebuffer::new(self.viewport(), BACKGROUND);
+        let (quad, env, material, eta) = (self.quad, self.env, self.material, self.eta);
+        for pass in passes {
+            fb.scissor = pass.scissor;
+            let sample = cubemap::demo::sampler(filter);
+            draw_with(
+                &mut fb,
+                quad,
+                env,
+                material,
+                eta,
+                pass.interpolation,
+                sample,
+            )?;
+        }
+        Ok(fb.color)
+    }
+
+    fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
+        let (quad, env, material, eta) = (self.quad, self.env, self.material, self.eta);
+        let lookups = |i| -> Result<Raster<Option<Vec3>>, DrawError> {
+            let mut fb = Framebuffer::new(self.viewport(), None);
+            draw_with(
+                &mut fb,
+                quad,
+                env,
+                material,
+                eta,
+                i,
+                cubemap::demo::direction,
+            )?;
+            Ok(fb.color)
+        };
+        let (a, c) = (
+            lookups(Interpolation::NoPerspective)?,
+            lookups(Interpolation::Smooth)?,
+        );
+        Ok(heat_map(&a, &c, cubemap::demo::degrees_apart))
+    }
+
+    fn uv(&self, _: Interpolation) -> Option<Result<canvas::UvBuffer, DrawError>> {
+        None
     }
 }

@@ -39,5 +39,5 @@ pub use scene::{
     FAR, Floor, NEAR, NeedsClipping, Projected, Quad, Scene, Skybox, Viewport, perspective,
 };
 pub use vocabulary::{
-    Convention, GLASS_ETA, Interpolation, Material, SceneName, SceneRequest, Shade, View,
+    Convention, Filter, GLASS_ETA, Interpolation, Material, SceneName, SceneRequest, Shade, View,
 };

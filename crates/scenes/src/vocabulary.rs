@@ -90,6 +90,30 @@ impl Shade {
     }
 }
 
+/// How the fragment shader reads its texture (`SCENES.md`: nearest,
+/// unless a program offers the others; the viewer does).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Filter {
+    /// The texel the point falls in (`SCENES.md`; what every binary draws).
+    Nearest,
+    /// The four texel centres around the point, blended by distance.
+    Bilinear,
+    /// Trilinear from a mipmap, the level chosen from the uv differences
+    /// between neighbouring pixels (the checkerboard only).
+    Mipmapped,
+}
+
+impl Filter {
+    /// Its name (on the viewer's command line and in its overlay).
+    pub fn name(self) -> &'static str {
+        match self {
+            Filter::Nearest => "nearest",
+            Filter::Bilinear => "bilinear",
+            Filter::Mipmapped => "mipmapped",
+        }
+    }
+}
+
 /// `mirror`: what the quad is made of.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
@@ -98,6 +122,16 @@ pub enum Material {
     Mirror,
     /// Refracts: GLSL's `refract(-w, n, eta)`.
     Glass,
+}
+
+impl Material {
+    /// Its name in `SCENES.md` (and on the command line).
+    pub fn name(self) -> &'static str {
+        match self {
+            Material::Mirror => "mirror",
+            Material::Glass => "glass",
+        }
+    }
 }
 
 /// `eta` of glass when none is given: air to glass, `1 / 1.5` (`SCENES.md`).
@@ -111,6 +145,16 @@ pub enum Convention {
     Gl,
     /// DirectX: green stores `-y`.
     Dx,
+}
+
+impl Convention {
+    /// Its name in `SCENES.md` (and on the command line).
+    pub fn name(self) -> &'static str {
+        match self {
+            Convention::Gl => "gl",
+            Convention::Dx => "dx",
+        }
+    }
 }
 
 /// One of the scenes with every parameter that applies to it, and the

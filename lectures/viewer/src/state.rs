@@ -18,17 +18,7 @@ pub enum Panel {
     Difference,
 }
 
-/// How the fragment shader reads its texture.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Filter {
-    /// The texel the point falls in (`SCENES.md`; what every binary draws).
-    Nearest,
-    /// The four texel centres around the point, blended by distance.
-    Bilinear,
-    /// Trilinear from a mipmap, the level chosen from the uv differences
-    /// between neighbouring pixels (the checkerboard only).
-    Mipmapped,
-}
+pub use scenes::Filter;
 
 /// Every number the picture depends on. The frame is a pure function of
 /// a `State` and the textures ([`crate::Assets`]).
@@ -278,13 +268,7 @@ pub fn binary_of(scene: SceneName) -> &'static str {
 
 /// `scene`'s name on the command line.
 pub fn name_of_scene(scene: SceneName) -> &'static str {
-    match scene {
-        SceneName::Quad => "quad",
-        SceneName::Floor => "floor",
-        SceneName::Skybox => "skybox",
-        SceneName::Mirror => "mirror",
-        SceneName::Bumps => "bumps",
-    }
+    scene.name()
 }
 
 /// `panel`'s name on the command line.
@@ -299,35 +283,20 @@ pub fn name_of_panel(panel: Panel) -> &'static str {
 
 /// `filter`'s name on the command line.
 pub fn name_of_filter(filter: Filter) -> &'static str {
-    match filter {
-        Filter::Nearest => "nearest",
-        Filter::Bilinear => "bilinear",
-        Filter::Mipmapped => "mipmapped",
-    }
+    filter.name()
 }
 
 /// `shade`'s name on the command line.
 pub fn name_of_shade(shade: Shade) -> &'static str {
-    match shade {
-        Shade::Checker => "checker",
-        Shade::Uv => "uv",
-        Shade::Normal => "normal",
-        Shade::Lit => "lit",
-    }
+    shade.name()
 }
 
 fn name_of_material(material: Material) -> &'static str {
-    match material {
-        Material::Mirror => "mirror",
-        Material::Glass => "glass",
-    }
+    material.name()
 }
 
 fn name_of_convention(convention: Convention) -> &'static str {
-    match convention {
-        Convention::Gl => "gl",
-        Convention::Dx => "dx",
-    }
+    convention.name()
 }
 
 /// `args` as one line a shell reads back as the same words.

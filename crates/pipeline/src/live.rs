@@ -1,0 +1,242 @@
+//! A scene drawn live: the interface the viewer draws every scene
+//! through, offered by each crate whose scene goes through the pipeline
+//! (`quad` and `floor` here, `bumps` in `normals`, `skybox` in `cubemap`,
+//! `mirror` in `reflection`).
+//!
+//! What a window needs beyond a comparison binary's [`scenes::Comparison`]:
+//! the texture read through a [`Filter`], several passes into one frame
+//! buffer, each with its scissor rectangle (two passes draw the split view,
+//! as OpenGL draws two viewports' worth with `glScissor`), and where each
+//! pixel reads its texture, to compare the two modes' reads.
+
+use crate::{Framebuffer, Scissor, demo};
+use canvas::{BACKGROUND, Mipmap, Raster, UvBuffer, lod};
+use scenes::{DrawError, Filter, Interpolation, Scene, Shade, Viewport};
+
+/// One pass: the pixels of `scissor`, the varyings interpolated as
+/// `interpolation` says.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pass {
+    /// The pixels this pass may write.
+    pub scissor: Scissor,
+    /// How its varyings are interpolated.
+    pub interpolation: Interpolation,
+}
+
+impl Pass {
+    /// One pass over the whole of `viewport`.
+    pub fn whole(viewport: Viewport, interpolation: Interpolation) -> Pass {
+        Pass {
+            scissor: Scissor {
+                x: 0,
+                y: 0,
+                width: viewport.width,
+                height: viewport.height,
+            },
+            interpolation,
+        }
+    }
+
+    /// The split view: `noperspective` on the left half, `smooth` on the right.
+    pub fn split(viewport: Viewport) -> [Pass; 2] {
+        let (width, height) = (viewport.width, viewport.height);
+        let half = width / 2;
+        [
+            Pass {
+                scissor: Scissor {
+                    x: 0,
+                    y: 0,
+                    width: half,
+                    height,
+                },
+                interpolation: Interpolation::NoPerspective,
+            },
+            Pass {
+                scissor: Scissor {
+                    x: half,
+                    y: 0,
+                    width: width - half,
+                    height,
+                },
+                interpolation: Interpolation::Smooth,
+            },
+        ]
+    }
+}
+
+/// A scene, its textures loaded, ready to draw frame after frame.
+pub trait Live {
+    /// The frame buffer's size.
+    fn viewport(&self) -> Viewport;
+
+    /// `passes` drawn in order into one frame buffer, each within its
+    /// scissor rectangle (the depth test across them), and coloured, the
+    /// texture read through `filter`.
+    fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError>;
+
+    /// The heat map of how far apart the two modes' texture reads are at
+    /// each pixel ([`heat_map`]): in checks (or texels of a texture) for
+    /// texture coordinates, in degrees for the directions a cube map is
+    /// looked up in.
+    fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError>;
+
+    /// The texture coordinates at every pixel; `None` for a scene that has
+    /// none (the cube-map scenes).
+    fn uv(&self, interpolation: Interpolation) -> Option<Result<UvBuffer, DrawError>>;
+}
+
+/// What nearest sampling reads: the checkerboard's rule, or a file's texels.
+#[derive(Clone, Copy, Debug)]
+pub enum Nearest<'a> {
+    /// `SCENES.md`'s checkerboard of this many squares.
+    Checks(u32),
+    /// A texture read from a file (row 0 at the bottom).
+    Texels(&'a Raster<[u8; 3]>),
+}
+
+/// A 2D texture as the filters read it: its nearest rule and its mipmap.
+#[derive(Clone, Copy)]
+pub struct Texture<'a> {
+    /// What nearest sampling reads.
+    pub nearest: Nearest<'a>,
+    /// What bilinear and mipmapped sampling read.
+    pub mipmap: &'a Mipmap,
+}
+
+impl Texture<'_> {
+    /// The texture's squares (or texels) along a side: the heat map's unit.
+    pub fn unit(&self) -> f32 {
+        match self.nearest {
+            Nearest::Checks(c) => c as f32,
+            Nearest::Texels(t) => t.width().max(t.height()) as f32,
+        }
+    }
+
+    /// Texture coordinates shaded: the texture read through `filter`
+    /// (nearest is `SCENES.md`'s `floor(u checks) + floor(v checks)`), or
+    /// the uv image reduced to 8 bits.
+    pub fn shade(&self, uv: &UvBuffer, shade: Shade, filter: Filter) -> Raster<[u8; 3]> {
+        // Rounded by adding a half and truncating: the channels are >= 0 (no libm call per pixel).
+        let texel = |[r, g, b]: [f32; 3]| [r, g, b].map(|x| (x.clamp(0.0, 255.0) + 0.5) as u8);
+        let mipmap = self.mipmap;
+        match (shade, filter) {
+            (Shade::Checker, Filter::Bilinear) => uv.map(|t| match t {
+                Some(t) => texel(mipmap.bilinear(0, t)),
+                None => BACKGROUND,
+            }),
+            (Shade::Checker, Filter::Mipmapped) => {
+                let mut out = Raster::new(uv.width(), uv.height(), BACKGROUND);
+                for j in 0..uv.height() {
+                    for i in 0..uv.width() {
+                        if let (Some(t), Some(level)) = (uv.get(i, j), lod(uv, i, j, mipmap.size()))
+                        {
+                            out.set(i, j, texel(mipmap.trilinear(level, t)));
+                        }
+                    }
+                }
+                out
+            }
+            (Shade::Checker, Filter::Nearest) => match self.nearest {
+                Nearest::Checks(checks) => scenes::comparison::display(uv, shade, checks),
+                Nearest::Texels(t) => canvas::shade_texture(uv, t),
+            },
+            _ => scenes::comparison::display(uv, shade, 0),
+        }
+    }
+}
+
+/// `quad` or `floor` live: its texture coordinates through the pipeline
+/// ([`demo::draw_uv`]), then the texture read.
+pub struct LiveUv<'a> {
+    /// The scene.
+    pub scene: Scene,
+    /// Checker colours or the uv image.
+    pub shade: Shade,
+    /// The checkerboard or the student's picture.
+    pub texture: Texture<'a>,
+}
+
+impl Live for LiveUv<'_> {
+    fn viewport(&self) -> Viewport {
+        self.scene.viewport
+    }
+
+    fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
+        let mut fb = Framebuffer::new(self.scene.viewport, None);
+        for pass in passes {
+            fb.scissor = pass.scissor;
+            demo::draw_uv(&mut fb, &self.scene, pass.interpolation);
+        }
+        Ok(self.texture.shade(&fb.color, self.shade, filter))
+    }
+
+    fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
+        let [a, c] = Interpolation::BOTH.map(|i| demo::render(&self.scene, i));
+        let unit = self.texture.unit();
+        Ok(heat_map(&a?, &c?, |p, q| (p - q).length() * unit))
+    }
+
+    fn uv(&self, interpolation: Interpolation) -> Option<Result<UvBuffer, DrawError>> {
+        Some(demo::render(&self.scene, interpolation).map_err(DrawError::from))
+    }
+}
+
+/// The heat map's scale, one decade a colour: black up to 1/100 apart, red
+/// at 1/10, yellow at 1, white from 10 up; in checks for texture
+/// coordinates (the quad parts by about a check, the floor by tens), in
+/// degrees for directions (a texel of the procedural cube map is about a
+/// third of a degree).
+pub const HEAT_DECADES: [f32; 4] = [0.01, 0.1, 1.0, 10.0];
+/// A pixel covered in one panel and not in the other.
+pub const ONE_PANEL_ONLY: [u8; 3] = [220, 0, 220];
+
+/// The heat map of two panels' texture reads `a` and `c`: each pixel
+/// where both read coloured by how far apart they are (`apart`, on the
+/// decades of [`HEAT_DECADES`]), [`ONE_PANEL_ONLY`] where one panel covers
+/// it and the other does not, the background elsewhere.
+pub fn heat_map<T: Copy>(
+    a: &Raster<Option<T>>,
+    c: &Raster<Option<T>>,
+    apart: impl Fn(T, T) -> f32,
+) -> Raster<[u8; 3]> {
+    let mut out = Raster::new(a.width(), a.height(), BACKGROUND);
+    for j in 0..a.height() {
+        let row = a.row(j).iter().zip(c.row(j));
+        for (pixel, (p, q)) in out.row_mut(j).iter_mut().zip(row) {
+            *pixel = match (p, q) {
+                (Some(p), Some(q)) => heat(decades(apart(*p, *q))),
+                (None, None) => continue,
+                _ => ONE_PANEL_ONLY,
+            };
+        }
+    }
+    out
+}
+
+/// Where `x` falls on the heat map's scale: 0 up to the first of
+/// [`HEAT_DECADES`], 1 from the last on, a third a decade, linear within
+/// each (no logarithm per pixel).
+pub fn decades(x: f32) -> f32 {
+    for k in 0..3 {
+        let (lo, hi) = (HEAT_DECADES[k], HEAT_DECADES[k + 1]);
+        if x < hi {
+            return (k as f32 + ((x - lo) / (hi - lo)).max(0.0)) / 3.0;
+        }
+    }
+    1.0
+}
+
+/// The heat map's colour for `t` (0: black, then red, yellow, and white from 1 up).
+pub fn heat(t: f32) -> [u8; 3] {
+    const STOPS: [[f32; 3]; 4] = [
+        [0.0, 0.0, 0.0],
+        [190.0, 20.0, 30.0],
+        [255.0, 200.0, 0.0],
+        [255.0, 255.0, 255.0],
+    ];
+    let x = t.clamp(0.0, 1.0) * 3.0;
+    let k = (x as usize).min(2);
+    let f = x - k as f32;
+    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    [0, 1, 2].map(|c| (a[c] + f * (b[c] - a[c])).round() as u8)
+}
