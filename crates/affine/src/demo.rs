@@ -21,7 +21,7 @@ use crate::{AffineFunction2, eval_row, interpolant_2d, interpolant_on_triangle, 
 use canvas::UvBuffer;
 use glam::DVec2;
 use scenes::comparison::UvComparison;
-use scenes::{Interpolation, NeedsClipping, Offer, Scene, SceneName};
+use scenes::{Interpolation, Memory, NeedsClipping, Offer, Scene, SceneName};
 
 /// The texture coordinates seen at every pixel of `scene`, interpolated as
 /// `mode` says; `None` where no triangle covers the pixel centre.
@@ -90,6 +90,10 @@ pub const COMPARISON: UvComparison = UvComparison {
         binary: "affine",
         about: "The tilted checkerboard: u, v affine in window coordinates (wrong) or in object coordinates (correct)",
         scenes: &[SceneName::Quad],
+        memory: Memory {
+            panel: 21,
+            figure: 26,
+        },
     },
     render,
     what: "quad",

@@ -15,7 +15,7 @@ use affine::seen_through;
 use canvas::UvBuffer;
 use glam::DVec2;
 use scenes::comparison::UvComparison;
-use scenes::{Interpolation, NeedsClipping, Offer, Scene, SceneName};
+use scenes::{Interpolation, Memory, NeedsClipping, Offer, Scene, SceneName};
 
 /// The texture coordinates seen at every pixel of `scene`.
 pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
@@ -52,6 +52,10 @@ pub const COMPARISON: UvComparison = UvComparison {
         binary: "barycentric",
         about: "The tilted checkerboard through the rasterizer: window weights (wrong) or 3D barycentric coordinates (correct)",
         scenes: &[SceneName::Quad],
+        memory: Memory {
+            panel: 21,
+            figure: 26,
+        },
     },
     render,
     what: "quad through the rasterizer",

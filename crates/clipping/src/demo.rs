@@ -15,7 +15,7 @@ use canvas::UvBuffer;
 use glam::{DVec3, DVec4, Vec2};
 use rational::TriangleVaryings;
 use scenes::comparison::{Shading, UvComparison};
-use scenes::{Interpolation, NeedsClipping, Offer, Scene, SceneName};
+use scenes::{Interpolation, Memory, NeedsClipping, Offer, Scene, SceneName};
 
 /// The scene's triangles after the vertex shader: clip coordinates
 /// `P V p` and the texture coordinates as the two varyings.
@@ -85,6 +85,10 @@ pub const COMPARISON: UvComparison = UvComparison {
         binary: "clipping",
         about: "The floor that runs behind the eye: clipped in clip space before the divide",
         scenes: &[SceneName::Floor],
+        memory: Memory {
+            panel: 21,
+            figure: 35,
+        },
     },
     render,
     what: "clip space, then the divide",

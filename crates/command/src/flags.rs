@@ -17,6 +17,13 @@ use std::process::ExitCode;
 
 /// Largest panel side accepted, in pixels.
 pub const MAX_SIZE: u32 = 8192;
+/// The most memory a request may take at its peak, in bytes.
+pub const MAX_REQUEST_BYTES: u64 = 2_000_000_000;
+/// What a request's inputs may take of that: a texture decoded within
+/// [`canvas::MAX_TEXTURE_BYTES`] and its 8-bit copy, a normal map, six
+/// cube faces.
+pub const INPUT_BYTES: u64 = 750_000_000;
+
 /// Largest number of checker squares along a side.
 pub const MAX_CHECKS: u32 = 4096;
 
@@ -224,7 +231,39 @@ where
     })?;
     let flags = Flags::from_arg_matches(&matches)
         .map_err(|e| CliError::Invalid(format!("{bin}: {}", first_line(&e.to_string()))))?;
-    request(offer, &flags).map_err(|m| CliError::Invalid(format!("{bin}: {m}")))
+    let request = request(offer, &flags).map_err(|m| CliError::Invalid(format!("{bin}: {m}")))?;
+    within_memory(offer, &request).map_err(|m| CliError::Invalid(format!("{bin}: {m}")))?;
+    Ok(request)
+}
+
+/// Refuses, before anything is drawn, a request whose panels would take
+/// more than [`MAX_REQUEST_BYTES`] with its inputs: the offer's measured
+/// bytes a pixel times the panel's pixels, plus [`INPUT_BYTES`].
+fn within_memory(offer: &Offer, request: &Request) -> Result<(), String> {
+    let (width, height) = request.view.scene.size();
+    let figure = request.panel == Panel::Both;
+    let per_pixel = u64::from(if figure {
+        offer.memory.figure
+    } else {
+        offer.memory.panel
+    });
+    let need = u64::from(width) * u64::from(height) * per_pixel;
+    let budget = MAX_REQUEST_BYTES - INPUT_BYTES;
+    if need <= budget {
+        return Ok(());
+    }
+    let side = ((budget / per_pixel) as f64).sqrt() as u64;
+    let panel = if figure && offer.memory.panel < offer.memory.figure {
+        " (or draw one --panel)"
+    } else {
+        ""
+    };
+    Err(format!(
+        "--width {width} --height {height}: the {} would need about {:.1} GB ({per_pixel} bytes a pixel), and a request may take {:.1} GB with its inputs: lower --width and --height to about {side} x {side}{panel}",
+        if figure { "figure" } else { "panel" },
+        (need + INPUT_BYTES) as f64 / 1e9,
+        MAX_REQUEST_BYTES as f64 / 1e9,
+    ))
 }
 
 /// [`parse`] on the process's arguments; on an error prints its one line

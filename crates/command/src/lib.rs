@@ -21,7 +21,8 @@ pub mod check;
 mod flags;
 
 pub use flags::{
-    CliError, MAX_CHECKS, MAX_SIZE, Panel, Request, fail, parse, parse_or_exit, write,
+    CliError, INPUT_BYTES, MAX_CHECKS, MAX_REQUEST_BYTES, MAX_SIZE, Panel, Request, fail, parse,
+    parse_or_exit, write,
 };
 use scenes::Comparison;
 use std::process::ExitCode;

@@ -2,13 +2,20 @@
 //! refusals, help.
 
 use command::{CliError, Panel, parse};
-use scenes::{Offer, Quad, SceneName, SceneRequest, Shade};
+use scenes::{Memory, Offer, Quad, SceneName, SceneRequest, Shade};
 use std::path::PathBuf;
+
+/// What the quad binaries measure.
+const MEMORY: Memory = Memory {
+    panel: 21,
+    figure: 26,
+};
 
 const QUAD_ONLY: Offer = Offer {
     binary: "demo",
     about: "test",
     scenes: &[SceneName::Quad],
+    memory: MEMORY,
 };
 
 fn invalid(args: &[&str]) -> String {
@@ -94,6 +101,7 @@ fn a_binary_of_several_scenes_takes_their_flags() {
         binary: "two",
         about: "",
         scenes: &[SceneName::Quad, SceneName::Floor],
+        memory: MEMORY,
     };
     let r = parse(
         &offer,
@@ -125,6 +133,7 @@ fn negative_numbers_in_any_spelling_are_values() {
         binary: "f",
         about: "",
         scenes: &[SceneName::Floor],
+        memory: MEMORY,
     };
     let r = parse(&floor, ["--pitch", "-1e1"]).unwrap();
     let SceneRequest::Floor(f) = r.view.scene else {
@@ -139,6 +148,7 @@ fn scene_lists_and_takes_only_the_offered_scenes() {
         binary: "two",
         about: "",
         scenes: &[SceneName::Quad, SceneName::Floor],
+        memory: MEMORY,
     };
     let CliError::Help(help) = parse(&offer, ["--help"]).unwrap_err() else {
         panic!()
@@ -201,4 +211,35 @@ fn material_and_convention_names_are_the_command_line_s() {
     for c in Convention::value_variants() {
         assert_eq!(c.to_possible_value().expect("a value").get_name(), c.name());
     }
+}
+
+/// A request past the memory rule is one line naming the flags to lower
+/// and a size that fits, before anything is drawn; that size is accepted.
+#[test]
+fn a_request_too_large_for_memory_is_refused_first() {
+    let CliError::Invalid(line) =
+        parse(&QUAD_ONLY, ["--width", "8192", "--height", "8192"]).unwrap_err()
+    else {
+        panic!()
+    };
+    assert!(!line.contains('\n'), "{line}");
+    assert!(line.contains("--width") && line.contains("GB"), "{line}");
+    let side: u32 = line
+        .rsplit("about ")
+        .next()
+        .and_then(|t| t.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no size in {line}"));
+    let fits = side.to_string();
+    assert!(parse(&QUAD_ONLY, ["--width", &fits, "--height", &fits]).is_ok());
+    let over = (side + 64).to_string();
+    assert!(parse(&QUAD_ONLY, ["--width", &over, "--height", &over]).is_err());
+    // One raw panel takes less, and fits at that size.
+    assert!(
+        parse(
+            &QUAD_ONLY,
+            ["--width", &over, "--height", &over, "--panel", "correct"]
+        )
+        .is_ok()
+    );
 }

@@ -9,8 +9,8 @@ use glam::{DMat4, DVec3, Vec3};
 use pipeline::live::{Live, Pass, heat_map};
 use pipeline::{Framebuffer, draw};
 use scenes::{
-    Comparison, DrawError, Filter, Interpolation, Offer, SceneName, SceneRequest, Skybox, View,
-    Viewport, perspective,
+    Comparison, DrawError, Filter, Interpolation, Memory, Offer, SceneName, SceneRequest, Skybox,
+    View, Viewport, perspective,
 };
 
 /// The side of the procedural cube map's faces.
@@ -145,6 +145,10 @@ impl Comparison for SkyboxComparison {
             binary: "cubemap",
             about: "The skybox: the eye inside a cube map, the direction varying noperspective (wrong) or smooth (correct)",
             scenes: &[SceneName::Skybox],
+            memory: Memory {
+                panel: 14,
+                figure: 27,
+            },
         }
     }
 

@@ -8,7 +8,7 @@ use glam::{DVec3, Mat4, Vec2, Vec3};
 use pipeline::live::{Live, Pass, heat_map};
 use pipeline::{Framebuffer, draw};
 use scenes::{
-    Comparison, Convention, DrawError, Filter, Interpolation, NeedsClipping, Offer, Quad,
+    Comparison, Convention, DrawError, Filter, Interpolation, Memory, NeedsClipping, Offer, Quad,
     SceneName, SceneRequest, Shade, View, Viewport,
 };
 
@@ -236,6 +236,10 @@ impl Comparison for BumpsComparison {
             binary: "normals",
             about: "The tilted quad with a normal map: n = 2 rgb - 1, in the quad's tangent frame, lit",
             scenes: &[SceneName::Bumps],
+            memory: Memory {
+                panel: 54,
+                figure: 64,
+            },
         }
     }
 

@@ -9,7 +9,7 @@ use canvas::UvBuffer;
 use clipping::ClipVertex;
 use glam::Vec2;
 use scenes::comparison::{Shading, UvComparison};
-use scenes::{Interpolation, NeedsClipping, Offer, Scene, SceneName};
+use scenes::{Interpolation, Memory, NeedsClipping, Offer, Scene, SceneName};
 
 /// The texture coordinates seen at every pixel, through the pipeline.
 pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
@@ -50,6 +50,10 @@ pub const COMPARISON: UvComparison = UvComparison {
         binary: "pipeline",
         about: "The quad or the floor through OpenGL's pipeline: vertex shader, clipping, divide, viewport, rasterizer, interpolation, fragment shader, depth test",
         scenes: &[SceneName::Quad, SceneName::Floor],
+        memory: Memory {
+            panel: 23,
+            figure: 64,
+        },
     },
     render,
     what: "the pipeline",

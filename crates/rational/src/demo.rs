@@ -7,7 +7,7 @@ use barycentric::{Fragment, rasterize};
 use canvas::UvBuffer;
 use glam::Vec2;
 use scenes::comparison::UvComparison;
-use scenes::{Interpolation, NeedsClipping, Offer, Scene, SceneName};
+use scenes::{Interpolation, Memory, NeedsClipping, Offer, Scene, SceneName};
 
 /// Calls `fragment(i, j, uv)` for every pixel of `scene` that a triangle
 /// covers, with the texture coordinates interpolated as `mode` says.
@@ -48,6 +48,10 @@ pub const COMPARISON: UvComparison = UvComparison {
         binary: "rational",
         about: "The tilted checkerboard: noperspective (wrong) or smooth, v = (v/w)/(1/w) (correct)",
         scenes: &[SceneName::Quad],
+        memory: Memory {
+            panel: 21,
+            figure: 26,
+        },
     },
     render,
     what: "quad, as OpenGL draws it",

@@ -10,8 +10,8 @@ use glam::{DMat3, DMat4, DVec3, Mat4, Vec3};
 use pipeline::live::{Live, Pass, heat_map};
 use pipeline::{Framebuffer, draw};
 use scenes::{
-    Comparison, DrawError, Filter, Interpolation, Material, NeedsClipping, Offer, Quad, SceneName,
-    SceneRequest, View, Viewport, perspective,
+    Comparison, DrawError, Filter, Interpolation, Material, Memory, NeedsClipping, Offer, Quad,
+    SceneName, SceneRequest, View, Viewport, perspective,
 };
 
 /// The direction the fragment shader looks the environment up in, in eye
@@ -271,6 +271,10 @@ impl Comparison for MirrorComparison {
             binary: "reflection",
             about: "The quad as a mirror or glass in a cube map: B(w) = 2 (w . n) n - w, or refract(-w, n, eta)",
             scenes: &[SceneName::Mirror],
+            memory: Memory {
+                panel: 14,
+                figure: 27,
+            },
         }
     }
 

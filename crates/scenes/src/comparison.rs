@@ -24,6 +24,20 @@ pub struct Offer {
     pub about: &'static str,
     /// The scenes it draws; the first is the default.
     pub scenes: &'static [SceneName],
+    /// What drawing one takes, a pixel of a panel.
+    pub memory: Memory,
+}
+
+/// The peak memory a comparison takes, in bytes a pixel of one panel
+/// (its buffers, the figure around it and the PNG encoder; measured with
+/// `/usr/bin/time` at 1024, 2048 and 4096 pixels a side and rounded up),
+/// so that a request too large is refused before anything is allocated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Memory {
+    /// One raw panel.
+    pub panel: u32,
+    /// The labelled figure.
+    pub figure: u32,
 }
 
 /// Why a view cannot be drawn: the one error of every comparison.

@@ -34,7 +34,7 @@ pub mod comparison;
 mod scene;
 pub mod vocabulary;
 
-pub use comparison::{Comparison, DrawError, Offer};
+pub use comparison::{Comparison, DrawError, Memory, Offer};
 pub use scene::{
     FAR, Floor, NEAR, NeedsClipping, Projected, Quad, Scene, Skybox, Viewport, perspective,
 };

@@ -174,6 +174,17 @@ pub enum SceneRequest {
 }
 
 impl SceneRequest {
+    /// The panel's size in pixels, `(width, height)`.
+    pub fn size(&self) -> (u32, u32) {
+        match self {
+            SceneRequest::Quad(q) | SceneRequest::Mirror(q, ..) | SceneRequest::Bumps(q, ..) => {
+                (q.width, q.height)
+            }
+            SceneRequest::Floor(f) => (f.width, f.height),
+            SceneRequest::Skybox(s, _) => (s.width, s.height),
+        }
+    }
+
     /// Which scene it is.
     pub fn name(&self) -> SceneName {
         match self {
