@@ -11,12 +11,18 @@ pub const NAME: &str = "slides-07-09-beyond-the-slides-the-quad-tilting.gif";
 
 /// Writes the animation: 21 frames, tilt 0° to 80° in steps of 4°, each
 /// the `affine` figure at 256 x 256 panels; written to a temporary file
-/// and renamed, like every PNG here.
+/// (exclusive, unpredictable name) and renamed, like every PNG here.
 pub fn write(path: &Path) -> Result<(), String> {
-    let tmp = path.with_extension("gif.tmp");
-    let file =
-        std::fs::File::create(&tmp).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
-    let mut encoder = GifEncoder::new_with_speed(file, 30);
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    // Created exclusively under an unpredictable name, removed on any error.
+    let tmp = tempfile::Builder::new()
+        .prefix(".ch15-gif-")
+        .tempfile_in(dir)
+        .map_err(|e| format!("cannot write in {}: {e}", dir.display()))?;
+    let mut encoder = GifEncoder::new_with_speed(tmp.as_file(), 30);
     encoder
         .set_repeat(Repeat::Infinite)
         .map_err(|e| e.to_string())?;
@@ -44,5 +50,7 @@ pub fn write(path: &Path) -> Result<(), String> {
             .map_err(|e| e.to_string())?;
     }
     drop(encoder);
-    std::fs::rename(&tmp, path).map_err(|e| format!("cannot write {}: {e}", path.display()))
+    tmp.persist(path)
+        .map(drop)
+        .map_err(|e| format!("cannot write {}: {}", path.display(), e.error))
 }

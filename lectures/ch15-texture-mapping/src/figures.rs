@@ -178,27 +178,72 @@ impl Figure {
     }
 }
 
-/// Writes every figure under `dir`, printing each path as it is written.
+/// The file in `out/ch15/` that lists what `ch15` wrote there, one name
+/// a line: the next run removes those names and no others.
+pub const MANIFEST: &str = ".ch15-wrote";
+
+/// Writes every figure under `dir`, all or nothing: the new set is drawn
+/// into a fresh folder inside `dir` first, so an error leaves the old set
+/// whole; then the files the last run wrote ([`MANIFEST`]) are removed,
+/// the new ones moved in, and each path printed. Files `ch15` did not
+/// write are never touched.
 pub fn write_all(dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    remove_stale(dir);
+    let staging = tempfile::Builder::new()
+        .prefix(".ch15-new-")
+        .tempdir_in(dir)
+        .map_err(|e| format!("cannot write in {}: {e}", dir.display()))?;
+    let mut names = Vec::new();
     for (k, figure) in FIGURES.iter().enumerate() {
-        let path = dir.join(figure.file(k + 1));
-        (figure.draw)()?.save(&path).map_err(|e| e.to_string())?;
+        let name = figure.file(k + 1);
+        (figure.draw)()?
+            .save(&staging.path().join(&name))
+            .map_err(|e| e.to_string())?;
+        names.push(name);
+    }
+    let gif = format!("{:02}-{}", FIGURES.len() + 1, crate::animation::NAME);
+    crate::animation::write(&staging.path().join(&gif))?;
+    names.push(gif);
+    std::fs::write(staging.path().join("index.html"), index_html())
+        .map_err(|e| format!("cannot write index.html in {}: {e}", dir.display()))?;
+    names.push("index.html".to_string());
+    for old in wrote_before(dir) {
+        if !names.contains(&old) {
+            let _ = std::fs::remove_file(dir.join(old));
+        }
+    }
+    for name in &names {
+        let path = dir.join(name);
+        std::fs::rename(staging.path().join(name), &path)
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         say!("{}", path.display());
     }
-    let gif = dir.join(format!(
-        "{:02}-{}",
-        FIGURES.len() + 1,
-        crate::animation::NAME
-    ));
-    crate::animation::write(&gif)?;
-    say!("{}", gif.display());
-    let index = dir.join("index.html");
-    std::fs::write(&index, index_html())
-        .map_err(|e| format!("cannot write {}: {e}", index.display()))?;
-    say!("{}", index.display());
-    Ok(())
+    record(dir, &names)
+}
+
+/// The names the last run wrote in `dir`, from its [`MANIFEST`]; only
+/// plain names (no folder, no `..`), so a planted manifest removes
+/// nothing outside `dir`.
+fn wrote_before(dir: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(dir.join(MANIFEST)).unwrap_or_default();
+    text.lines()
+        .filter(|n| !n.is_empty() && !n.contains('/') && !n.contains('\\') && !n.starts_with('.'))
+        .map(str::to_string)
+        .collect()
+}
+
+/// Writes the [`MANIFEST`]: `names`, and what the last run wrote that is
+/// still there (a figure written alone, `ch15 figure NN`).
+fn record(dir: &Path, names: &[String]) -> Result<(), String> {
+    let mut all: Vec<String> = names.to_vec();
+    for old in wrote_before(dir) {
+        if !all.contains(&old) && dir.join(&old).is_file() {
+            all.push(old);
+        }
+    }
+    let path = dir.join(MANIFEST);
+    std::fs::write(&path, all.join("\n") + "\n")
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 /// `05-slide-22-along-one-column.png` as `5. Slide 22: along one column`,
@@ -255,33 +300,17 @@ pub fn write_one(dir: &Path, number: &str) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     if k == FIGURES.len() + 1 {
         // The last is the animation, as `ch15` numbers it.
-        let gif = dir.join(format!("{k:02}-{}", crate::animation::NAME));
+        let name = format!("{k:02}-{}", crate::animation::NAME);
+        let gif = dir.join(&name);
         crate::animation::write(&gif)?;
         say!("{}", gif.display());
-        return Ok(());
+        return record(dir, &[name]);
     }
     let figure = &FIGURES[k - 1];
     let path = dir.join(figure.file(k));
     (figure.draw)()?.save(&path).map_err(|e| e.to_string())?;
     say!("{}", path.display());
-    Ok(())
-}
-
-/// Removes numbered figures (`NN-...png`, `NN-...gif`) left by an older
-/// version of the lecture, so `out/ch15/` holds exactly this one's.
-fn remove_stale(dir: &Path) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for entry in entries.flatten() {
-        let name = entry.file_name().to_string_lossy().to_string();
-        let b = name.as_bytes(); // bytes: a name may start with any character
-        let numbered =
-            b.len() > 3 && b[0].is_ascii_digit() && b[1].is_ascii_digit() && b[2] == b'-';
-        if numbered && (name.ends_with(".png") || name.ends_with(".gif")) {
-            let _ = std::fs::remove_file(entry.path());
-        }
-    }
+    record(dir, &[figure.file(k)])
 }
 
 /// A page that shows the figures in order, each under its caption.
@@ -453,22 +482,18 @@ mod tests {
         );
     }
 
-    /// Clearing old figures reads names as bytes: one that starts with a
-    /// character of several bytes is left alone, not a panic.
+    /// The manifest names only what ch15 wrote: a name with a folder in
+    /// it, or a hidden one, is not taken from it.
     #[test]
-    fn stale_figures_go_and_other_files_stay() {
-        let dir = std::env::temp_dir().join(format!("ch15-stale-{}", std::process::id()));
+    fn the_manifest_names_plain_files_only() {
+        let dir = std::env::temp_dir().join(format!("ch15-manifest-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
-        for name in ["07-old.png", "é1-mine.png", "ü.png", "notes.txt"] {
-            std::fs::write(dir.join(name), "x").unwrap();
-        }
-        remove_stale(&dir);
-        let mut left: Vec<String> = std::fs::read_dir(&dir)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect();
-        left.sort();
-        assert_eq!(left, ["notes.txt", "é1-mine.png", "ü.png"]);
+        std::fs::write(
+            dir.join(MANIFEST),
+            "07-old.png\n../outside.png\n/etc/passwd\n.hidden\né1-mine.png\n",
+        )
+        .unwrap();
+        assert_eq!(wrote_before(&dir), ["07-old.png", "é1-mine.png"]);
         let _ = std::fs::remove_dir_all(dir);
     }
 }

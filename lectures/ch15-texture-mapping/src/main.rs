@@ -46,7 +46,11 @@ struct Args {
 #[derive(Subcommand)]
 enum Command {
     /// Write every figure under out/ch15/ (the default)
-    Figures,
+    Figures {
+        /// A picture (PNG or JPEG) for the quad and the floor in place of the checkerboard
+        #[arg(long)]
+        texture: Option<std::path::PathBuf>,
+    },
     /// Rewrite the small figures committed for the README and the crate docs
     DocFigures,
     /// List every exercise with its status (runs each crate's tests on your files)
@@ -112,8 +116,13 @@ fn main() -> ExitCode {
     // `CH15_ROOT`: another workspace's student files (the runner's own tests).
     let root =
         std::env::var_os("CH15_ROOT").map_or_else(|| Path::new(ROOT).to_path_buf(), Into::into);
-    let result = match args.command.unwrap_or(Command::Figures) {
-        Command::Figures => figures::write_all(Path::new("out/ch15")),
+    let result = match args.command.unwrap_or(Command::Figures { texture: None }) {
+        Command::Figures { texture } => {
+            if let Some(path) = texture {
+                let _ = figures::TEXTURE.set(path);
+            }
+            figures::write_all(Path::new("out/ch15"))
+        }
         Command::Figure { number, texture } => {
             if let Some(path) = texture {
                 let _ = figures::TEXTURE.set(path);

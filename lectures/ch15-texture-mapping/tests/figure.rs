@@ -66,3 +66,76 @@ fn the_last_number_is_the_animation() {
     assert!(stderr.contains("01 to 24"), "{stderr}");
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// `ch15` writes its set all or nothing: a run that fails half-way (here
+/// on an unreadable `--texture`, at the second figure) leaves the last
+/// set exactly as it was and nothing of its own; a file the student put
+/// in `out/ch15/` is never removed, and figures that are no longer made
+/// are (the manifest names what `ch15` wrote).
+#[test]
+fn the_figure_set_is_written_all_or_nothing() {
+    let dir = std::env::temp_dir().join(format!("ch15-set-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let figures = dir.join("out/ch15");
+    std::fs::create_dir_all(&figures).unwrap();
+    std::fs::write(figures.join("07-mine.png"), "the student's").unwrap();
+    let ch15 = |args: &[&str]| {
+        Command::new(BIN)
+            .args(args)
+            .current_dir(&dir)
+            .output()
+            .unwrap()
+    };
+    let listing = || {
+        let mut all: Vec<(String, Vec<u8>)> = std::fs::read_dir(&figures)
+            .unwrap()
+            .map(|e| {
+                let e = e.unwrap();
+                (
+                    e.file_name().to_string_lossy().into_owned(),
+                    std::fs::read(e.path()).unwrap(),
+                )
+            })
+            .collect();
+        all.sort();
+        all
+    };
+    let first = ch15(&["figures"]);
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    // A figure an older ch15 wrote and this one does not make.
+    std::fs::write(figures.join("99-gone.png"), "old").unwrap();
+    let manifest = figures.join(".ch15-wrote");
+    let mut names = std::fs::read_to_string(&manifest).unwrap();
+    names.push_str("99-gone.png\n");
+    std::fs::write(&manifest, names).unwrap();
+    let before = listing();
+
+    let failed = ch15(&["figures", "--texture", "missing.png"]);
+    assert_eq!(failed.status.code(), Some(2));
+    assert_eq!(String::from_utf8_lossy(&failed.stderr).lines().count(), 1);
+    assert!(failed.stdout.is_empty(), "a failed run printed paths");
+    assert!(listing() == before, "a failed run changed the figure set");
+
+    let again = ch15(&["figures"]);
+    assert!(again.status.success());
+    let after: Vec<String> = listing().into_iter().map(|(n, _)| n).collect();
+    assert!(
+        after.contains(&"07-mine.png".to_string()),
+        "the student's file went"
+    );
+    assert!(
+        !after.contains(&"99-gone.png".to_string()),
+        "a stale figure stayed"
+    );
+    assert!(
+        !after
+            .iter()
+            .any(|n| n.starts_with(".ch15-new") || n.starts_with(".ch15-gif")),
+        "a temporary was left: {after:?}"
+    );
+    let _ = std::fs::remove_dir_all(dir);
+}
