@@ -165,3 +165,81 @@ fn a_texture_file_takes_the_checkerboards_place() {
         ],
     );
 }
+
+/// Temporaries a killed run left beside `--out` (older than
+/// `canvas::unfinished::STALE_AFTER`) are removed by the next run; a
+/// fresh one (another writer's, still going), a name of another pattern
+/// and a link are not.
+#[test]
+fn stale_temporaries_of_its_own_pattern_go() {
+    let dir = scratch("stale");
+    let hour_ago = std::time::SystemTime::now() - std::time::Duration::from_secs(3600);
+    let plant = |name: &str, old: bool| {
+        let path = dir.join(name);
+        std::fs::write(&path, "half a PNG").unwrap();
+        if old {
+            let file = std::fs::File::options().write(true).open(&path).unwrap();
+            file.set_modified(hour_ago).unwrap();
+        }
+        path
+    };
+    let stale = plant(".x.png.a1B2c3.tmp", true);
+    let fresh = plant(".x.png.d4E5f6.tmp", false);
+    let other = plant(".x.png.toolong7.tmp", true);
+    let target = plant("keep.txt", false);
+    let link = dir.join(".x.png.g7H8i9.tmp");
+    std::os::unix::fs::symlink(&target, &link).unwrap();
+    let o = run(&dir, &["--width", "16", "--height", "16", "--out", "x.png"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(!stale.exists(), "a stale temporary stayed");
+    assert!(fresh.exists() && other.exists(), "a file not stale went");
+    assert!(
+        link.symlink_metadata().is_ok() && target.exists(),
+        "the link or its target went"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+/// Stopped by Ctrl-C (SIGINT) or `kill` (SIGTERM) while the PNG is being
+/// written, the binary removes its temporary file and exits with 130.
+#[test]
+fn a_signal_leaves_no_temporary_file() {
+    for signal in ["-INT", "-TERM"] {
+        let dir = scratch(&format!("signal{signal}"));
+        let mut child = std::process::Command::new(BIN)
+            .args(["--width", "2400", "--height", "2400", "--out", "x.png"])
+            .current_dir(&dir)
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let writing = || {
+            std::fs::read_dir(&dir)
+                .unwrap()
+                .flatten()
+                .any(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+        };
+        let start = std::time::Instant::now();
+        while !writing() && start.elapsed().as_secs() < 60 {
+            if child.try_wait().unwrap().is_some() {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        assert!(writing(), "{signal}: never saw the temporary file");
+        let killed = std::process::Command::new("kill")
+            .args([signal, &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(killed.success());
+        let status = child.wait().unwrap();
+        assert_eq!(status.code(), Some(130), "{signal}: {status:?}");
+        let left: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .flatten()
+            .map(|e| e.file_name())
+            .collect();
+        assert!(left.is_empty(), "{signal}: left {left:?}");
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+}

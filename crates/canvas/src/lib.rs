@@ -26,6 +26,7 @@ mod png;
 mod raster;
 mod read;
 mod texture;
+pub mod unfinished;
 
 pub use figure::{draw_label, draw_text, figure, from_pixmap, text_width, to_pixmap};
 pub use mipmap::{Mipmap, lod};

@@ -90,11 +90,14 @@ impl Picture {
         while !name.is_char_boundary(cut) {
             cut -= 1;
         }
+        let prefix = format!(".{}.", &name[..cut]);
+        crate::unfinished::remove_stale(dir, &prefix, ".tmp");
         let mut tmp = tempfile::Builder::new()
-            .prefix(&format!(".{}.", &name[..cut]))
+            .prefix(&prefix)
             .suffix(".tmp")
             .tempfile_in(dir)
             .map_err(|e| fail(e.to_string()))?;
+        let _listed = crate::unfinished::Unfinished::new(tmp.path());
         let mut writer = std::io::BufWriter::new(tmp.as_file_mut());
         let written = match self {
             Picture::Rgb8(i) => i.write_to(&mut writer, image::ImageFormat::Png),

@@ -9,7 +9,8 @@
 //!   [`View`](scenes::View) to draw, the panel, the file;
 //! - [`run`] is a comparison binary's whole `main`: parse, draw through
 //!   the crate's [`Comparison`], write, or say why not in one line with
-//!   exit status 2;
+//!   exit status 2 (stopped by a signal, it removes its unfinished file
+//!   and exits with 130);
 //! - `check` (feature `testing`) is what every binary's tests assert
 //!   of it, run as a student runs it.
 //!
@@ -31,6 +32,7 @@ use std::process::ExitCode;
 /// for `comparison`'s offer, its panel or figure drawn, the PNG written
 /// and its path printed; on any error one line and exit status 2.
 pub fn run(comparison: &dyn Comparison) -> ExitCode {
+    remove_unfinished_on_signal();
     let offer = comparison.offer();
     let request = parse_or_exit(&offer);
     write(&offer, &request, draw(comparison, &request))
@@ -45,4 +47,14 @@ pub fn draw(
         Some(interpolation) => comparison.panel(&request.view, interpolation),
         None => comparison.figure(&request.view),
     }
+}
+
+/// On Ctrl-C, SIGTERM or SIGHUP: the file being written is removed
+/// ([`canvas::unfinished`]), then the program exits with status 130.
+pub fn remove_unfinished_on_signal() {
+    // Err only if a handler is set already: that one is in charge.
+    let _ = ctrlc::set_handler(|| {
+        canvas::unfinished::remove_unfinished();
+        std::process::exit(130);
+    });
 }

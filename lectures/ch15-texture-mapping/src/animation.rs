@@ -22,6 +22,7 @@ pub fn write(path: &Path) -> Result<(), String> {
         .prefix(".ch15-gif-")
         .tempfile_in(dir)
         .map_err(|e| format!("cannot write in {}: {e}", dir.display()))?;
+    let _listed = canvas::unfinished::Unfinished::new(tmp.path());
     let mut encoder = GifEncoder::new_with_speed(tmp.as_file(), 30);
     encoder
         .set_repeat(Repeat::Infinite)

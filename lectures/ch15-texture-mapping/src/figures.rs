@@ -189,10 +189,14 @@ pub const MANIFEST: &str = ".ch15-wrote";
 /// write are never touched.
 pub fn write_all(dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    // What a killed run left (Ctrl-C and SIGTERM remove their own).
+    canvas::unfinished::remove_stale(dir, ".ch15-new-", "");
+    canvas::unfinished::remove_stale(dir, ".ch15-gif-", "");
     let staging = tempfile::Builder::new()
         .prefix(".ch15-new-")
         .tempdir_in(dir)
         .map_err(|e| format!("cannot write in {}: {e}", dir.display()))?;
+    let _listed = canvas::unfinished::Unfinished::new(staging.path());
     let mut names = Vec::new();
     for (k, figure) in FIGURES.iter().enumerate() {
         let name = figure.file(k + 1);

@@ -116,7 +116,16 @@ fn main() -> ExitCode {
     // `CH15_ROOT`: another workspace's student files (the runner's own tests).
     let root =
         std::env::var_os("CH15_ROOT").map_or_else(|| Path::new(ROOT).to_path_buf(), Into::into);
-    let result = match args.command.unwrap_or(Command::Figures { texture: None }) {
+    let command = args.command.unwrap_or(Command::Figures { texture: None });
+    if matches!(
+        command,
+        Command::Figures { .. } | Command::Figure { .. } | Command::DocFigures
+    ) {
+        // Stopped half-way, a run leaves none of its temporaries (the
+        // watch mode sets its own handler).
+        command::remove_unfinished_on_signal();
+    }
+    let result = match command {
         Command::Figures { texture } => {
             if let Some(path) = texture {
                 let _ = figures::TEXTURE.set(path);

@@ -139,3 +139,47 @@ fn the_figure_set_is_written_all_or_nothing() {
     );
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// Stopped by Ctrl-C half-way, `ch15` removes its unfinished set (the
+/// folder it draws into) and exits with 130.
+#[test]
+fn ctrl_c_leaves_no_unfinished_set() {
+    let dir = std::env::temp_dir().join(format!("ch15-sigint-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let figures = dir.join("out/ch15");
+    std::fs::create_dir_all(&figures).unwrap();
+    let mut child = Command::new(BIN)
+        .arg("figures")
+        .current_dir(&dir)
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let ours = || -> Vec<String> {
+        std::fs::read_dir(&figures)
+            .unwrap()
+            .flatten()
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .filter(|n| {
+                n.starts_with(".ch15-new") || n.starts_with(".ch15-gif") || n.ends_with(".tmp")
+            })
+            .collect()
+    };
+    let start = std::time::Instant::now();
+    while ours().is_empty() && start.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert!(!ours().is_empty(), "never saw the set being drawn");
+    std::thread::sleep(std::time::Duration::from_millis(100)); // a figure or two in
+    let pid = child.id().to_string();
+    assert!(
+        Command::new("kill")
+            .args(["-INT", &pid])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130), "{status:?}");
+    assert!(ours().is_empty(), "left {:?}", ours());
+    let _ = std::fs::remove_dir_all(dir);
+}
