@@ -243,3 +243,21 @@ fn a_signal_leaves_no_temporary_file() {
         std::fs::remove_dir_all(dir).unwrap();
     }
 }
+
+/// A path with a newline in it (or a quote) is quoted in the message,
+/// which stays one line.
+#[test]
+fn paths_in_messages_are_quoted() {
+    let dir = scratch("quoted");
+    for args in [
+        ["--texture", "no\nsuch \"photo\".png"],
+        ["--out", "no\nsuch/folder/x.png"],
+    ] {
+        let o = run(&dir, &args);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+        assert!(stderr.contains("\\n"), "{args:?}: not quoted: {stderr}");
+    }
+    std::fs::remove_dir_all(dir).unwrap();
+}

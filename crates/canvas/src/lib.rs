@@ -41,3 +41,10 @@ pub use texture::{
     shade_texture, shade_uv, uv_rgb16,
 };
 pub use tiny_skia;
+
+/// A path as messages show it: quoted, with a newline, a quote or a
+/// byte that is not UTF-8 escaped, so that a message stays one line and
+/// says exactly which file (`"out/x.png"`).
+pub fn quoted(path: &std::path::Path) -> String {
+    format!("{path:?}")
+}

@@ -24,7 +24,12 @@ pub struct SaveError {
 
 impl fmt::Display for SaveError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "cannot write {}: {}", self.path.display(), self.reason)
+        write!(
+            f,
+            "cannot write {}: {}",
+            crate::quoted(&self.path),
+            self.reason
+        )
     }
 }
 
@@ -81,7 +86,10 @@ impl Picture {
             _ => Path::new("."),
         };
         if !dir.is_dir() {
-            return Err(fail(format!("the folder {} does not exist", dir.display())));
+            return Err(fail(format!(
+                "the folder {} does not exist",
+                crate::quoted(dir)
+            )));
         }
         // The temporary name is `.NAME.XXXXXX.tmp`, NAME cut to 200 bytes so
         // that an `--out` name of up to 255 bytes (the usual limit) fits.

@@ -1,6 +1,12 @@
 //! 2D textures read from files (`SCENES.md`, "Textures read from files"):
 //! PNG or JPEG, RGB or RGBA (alpha ignored), rows flipped so that row 0 is
 //! the file's bottom row, as OpenGL programs upload them.
+//!
+//! `SCENES.md` says textures are 8-bit RGB. Every other layout a PNG can
+//! hold is converted, not refused, as `glTexImage2D` converts on upload:
+//! grey is copied to the three channels, a palette is looked up, alpha is
+//! dropped, and 16 bits a channel become 8 by `round(c / 257)`. Radiance
+//! `.hdr` is tone-mapped ([`rgb8`]).
 
 use crate::Raster;
 use std::path::Path;
@@ -22,13 +28,13 @@ pub fn read_texture(path: &Path, what: &str) -> Result<Raster<[u8; 3]>, String> 
 /// [`read_texture`], an HDR file's light times `2^ev` before the
 /// [`tone_map`] (`ev` other than 0 for an 8-bit file is an error).
 pub fn read_texture_exposed(path: &Path, what: &str, ev: f32) -> Result<Raster<[u8; 3]>, String> {
-    let fail = |why: String| format!("cannot read {what} {}: {why}", path.display());
+    let fail = |why: String| format!("cannot read {what} {}: {why}", crate::quoted(path));
     let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
     if !meta.is_file() {
         return Err(fail("not a regular file".into()));
     }
     let file = std::fs::File::open(path).map_err(|e| fail(e.to_string()))?;
-    let name = path.display().to_string();
+    let name = crate::quoted(path);
     decode_exposed(std::io::BufReader::new(file), &name, what, ev)
 }
 

@@ -316,7 +316,7 @@ impl Request {
     pub fn prepare_out(&self) -> Result<&std::path::Path, String> {
         if let (true, Some(dir)) = (self.default_out, self.out.parent()) {
             std::fs::create_dir_all(dir)
-                .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+                .map_err(|e| format!("cannot create {}: {e}", canvas::quoted(dir)))?;
         }
         Ok(&self.out)
     }

@@ -187,7 +187,7 @@ impl CubeMap {
         if !dir.is_dir() {
             return Err(CubeMapError(format!(
                 "cube map folder {} does not exist",
-                dir.display()
+                canvas::quoted(dir)
             )));
         }
         let mut faces = Vec::with_capacity(6);
@@ -204,7 +204,7 @@ impl CubeMap {
         }
         let faces: [RgbImage; 6] = faces.try_into().expect("six faces");
         CubeMap::new(faces)
-            .map_err(|e| CubeMapError(format!("cube map {}: {}", dir.display(), e.0)))
+            .map_err(|e| CubeMapError(format!("cube map {}: {}", canvas::quoted(dir), e.0)))
     }
 
     /// A horizontal cross image, 4 x 3 faces: `-x +z +x -z` in the middle
@@ -284,13 +284,13 @@ pub fn read_image_exposed(path: &Path, ev: f32) -> Result<RgbImage, CubeMapError
 /// [`read_image_exposed`], refusing a header that claims more than
 /// `max_w x max_h` pixels.
 fn read_limited(path: &Path, ev: f32, max_w: u32, max_h: u32) -> Result<RgbImage, CubeMapError> {
-    let fail = |why: String| CubeMapError(format!("cannot read {}: {why}", path.display()));
+    let fail = |why: String| CubeMapError(format!("cannot read {}: {why}", canvas::quoted(path)));
     let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
     if !meta.is_file() {
         return Err(fail("not a regular file".into()));
     }
     let file = std::fs::File::open(path).map_err(|e| fail(e.to_string()))?;
-    let name = path.display().to_string();
+    let name = canvas::quoted(path);
     decode_limited(std::io::BufReader::new(file), &name, ev, max_w, max_h)
 }
 

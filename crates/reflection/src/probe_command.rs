@@ -71,14 +71,14 @@ fn ball(path: &Path, given: Option<Circle>, ev: f32) -> Result<(image::RgbImage,
         None => Circle::find(&photo).ok_or_else(|| {
             format!(
                 "{}: no ball found against a plain background; give --circle X,Y,R",
-                path.display()
+                canvas::quoted(path)
             )
         })?,
     };
     if !circle.fits(&photo) {
         return Err(format!(
             "{}: the circle {},{},{} does not lie inside the {}x{} photograph",
-            path.display(),
+            canvas::quoted(path),
             circle.x,
             circle.y,
             circle.r,
@@ -140,7 +140,7 @@ pub fn run(args: Vec<String>) -> Result<Vec<PathBuf>, String> {
         }
     };
     std::fs::create_dir_all(&a.out)
-        .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
+        .map_err(|e| format!("cannot create {}: {e}", canvas::quoted(&a.out)))?;
     let mut written = Vec::new();
     for f in cubemap::Face::ALL {
         let path = a.out.join(f.file_name());

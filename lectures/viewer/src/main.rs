@@ -223,7 +223,8 @@ fn save(state: &State, assets: &Assets) -> String {
 
 /// The first `view-NNN.png` under `dir` that does not exist yet (made if missing).
 fn free_path(dir: &Path) -> Result<PathBuf, String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    std::fs::create_dir_all(dir)
+        .map_err(|e| format!("cannot create {}: {e}", canvas::quoted(dir)))?;
     (1..10_000)
         .map(|n| dir.join(format!("view-{n:03}.png")))
         .find(|p| !p.exists())
