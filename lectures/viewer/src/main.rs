@@ -37,6 +37,8 @@ struct App {
     last_present_ms: f64,
     message: Option<String>,
     error: Option<String>,
+    /// The viewer itself asked to stop (its window then goes, normally).
+    closing: bool,
 }
 
 impl App {
@@ -107,7 +109,10 @@ impl App {
         match apply(&mut self.state, input) {
             Action::Nothing => return,
             Action::Redraw => self.message = None,
-            Action::Quit => return event_loop.exit(),
+            Action::Quit => {
+                self.closing = true;
+                return event_loop.exit();
+            }
             Action::Save => self.message = Some(save(&self.state, &self.assets)),
             Action::Reload => match Assets::load(&self.state) {
                 Ok(assets) => (self.assets, self.message) = (assets, None),
@@ -135,7 +140,14 @@ impl ApplicationHandler for App {
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
         match event {
-            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::CloseRequested => {
+                self.closing = true;
+                event_loop.exit();
+            }
+            WindowEvent::Destroyed if !self.closing => {
+                self.error = Some("the window was destroyed by another program".into());
+                event_loop.exit();
+            }
             WindowEvent::RedrawRequested => {
                 if let Err(e) = self.redraw() {
                     self.error = Some(e);
@@ -250,8 +262,32 @@ fn keep_freed_memory() {
 #[cfg(not(all(target_os = "linux", target_env = "gnu")))]
 fn keep_freed_memory() {}
 
+/// When the connection to the X server is lost (the server gone, the
+/// viewer killed by `xkill`), Xlib calls this and would exit 1 with its
+/// own lines: one line, `viewer: ...`, and exit status 2 instead.
+#[cfg(target_os = "linux")]
+fn on_lost_connection() {
+    unsafe extern "C" fn lost(_: *mut x11_dl::xlib::Display) -> std::os::raw::c_int {
+        // Xlib must not be called again; exit without unwinding into C.
+        eprintln!("viewer: the connection to the X server was lost");
+        std::process::exit(2)
+    }
+    if let Ok(xlib) = x11_dl::xlib::Xlib::open() {
+        // SAFETY: sets Xlib's process-wide I/O error handler to a function
+        // that never returns into Xlib; no display is open yet.
+        unsafe { (xlib.XSetIOErrorHandler)(Some(lost)) };
+        // Kept loaded: unloaded, libX11 would forget the handler before
+        // winit loads it again.
+        std::mem::forget(xlib);
+    }
+}
+
+#[cfg(not(target_os = "linux"))]
+fn on_lost_connection() {}
+
 fn main() -> ExitCode {
     keep_freed_memory();
+    on_lost_connection();
     // A window system library that fails by panicking, or an exercise not
     // written yet (`--features rational/exercise`: its `todo!`), still ends
     // the viewer with one line and status 2.
@@ -312,6 +348,7 @@ fn main() -> ExitCode {
         last_present_ms: 0.0,
         message: None,
         error: None,
+        closing: false,
     };
     if let Err(e) = event_loop.run_app(&mut app) {
         return fail(format!("the window's event loop failed: {e}"));

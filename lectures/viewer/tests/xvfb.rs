@@ -307,3 +307,82 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
     assert!(status.success(), "{status}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Losing the window to another program (`xdotool windowclose`), being
+/// killed from the X server (`xkill`, `xdotool windowkill`) and losing the
+/// server itself each end the viewer with one line, `viewer: ...`, and
+/// exit status 2 (Xlib alone would print its own lines and exit 1, and a
+/// destroyed window left the viewer running without one).
+#[test]
+#[ignore = "opens a real window: needs Xvfb and xdotool (.ci/xvfb-smoke)"]
+fn a_lost_window_or_display_is_one_line_and_exit_2() {
+    for how in ["windowclose", "windowkill", "the server"] {
+        let n = free_display();
+        let display = format!(":{n}");
+        let mut xvfb = Killed(
+            Command::new("Xvfb")
+                .args([
+                    display.as_str(),
+                    "-screen",
+                    "0",
+                    "1280x1024x24",
+                    "-nolisten",
+                    "tcp",
+                ])
+                .stdout(Stdio::null())
+                .stderr(Stdio::null())
+                .spawn()
+                .expect("Xvfb runs (Debian package xvfb)"),
+        );
+        let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
+        wait_for("Xvfb", Duration::from_secs(20), || socket.exists());
+        let mut viewer = Killed(
+            Command::new(env!("CARGO_BIN_EXE_viewer"))
+                .args(["--scene", "quad"])
+                .env("DISPLAY", &display)
+                .env_remove("WAYLAND_DISPLAY")
+                .stdout(Stdio::null())
+                .stderr(Stdio::piped())
+                .spawn()
+                .expect("the viewer starts"),
+        );
+        let window = xdotool(
+            &display,
+            &["search", "--sync", "--name", "texture mapping: the viewer"],
+        );
+        let window = window.lines().next().expect("one window").to_string();
+        std::thread::sleep(Duration::from_millis(500)); // the first frame
+        match how {
+            "the server" => {
+                let _ = xvfb.0.kill();
+                let _ = xvfb.0.wait();
+            }
+            _ => {
+                xdotool(&display, &[how, &window]);
+            }
+        }
+        let start = Instant::now();
+        let status = loop {
+            if let Some(s) = viewer.0.try_wait().expect("waits") {
+                break s;
+            }
+            assert!(
+                start.elapsed() < Duration::from_secs(10),
+                "{how}: the viewer keeps running"
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        };
+        let mut stderr = String::new();
+        use std::io::Read;
+        viewer
+            .0
+            .stderr
+            .take()
+            .expect("piped")
+            .read_to_string(&mut stderr)
+            .expect("read");
+        assert_eq!(status.code(), Some(2), "{how}: {status} {stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{how}: {stderr}");
+        assert!(stderr.starts_with("viewer: "), "{how}: {stderr}");
+    }
+}
