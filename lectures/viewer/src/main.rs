@@ -275,10 +275,8 @@ fn on_lost_connection() {
     if let Ok(xlib) = x11_dl::xlib::Xlib::open() {
         // SAFETY: sets Xlib's process-wide I/O error handler to a function
         // that never returns into Xlib; no display is open yet.
+        // (x11-dl never unloads libX11, so winit's copy keeps the handler.)
         unsafe { (xlib.XSetIOErrorHandler)(Some(lost)) };
-        // Kept loaded: unloaded, libX11 would forget the handler before
-        // winit loads it again.
-        std::mem::forget(xlib);
     }
 }
 
