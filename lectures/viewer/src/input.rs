@@ -113,7 +113,8 @@ pub fn apply(state: &mut State, input: Input) -> Action {
             if width == 0 || height == 0 {
                 return Action::Nothing; // minimised: nothing to draw
             }
-            state.resize(width.min(max), height.min(max));
+            let (width, height) = within_memory(width.min(max), height.min(max));
+            state.resize(width, height);
             Action::Redraw
         }
         Input::Key(key) => press(state, key),
@@ -339,4 +340,19 @@ impl Pointer {
     pub fn left(&mut self) {
         self.last = None;
     }
+}
+
+/// A window's size scaled down, if need be, so that its heaviest view
+/// stays within the memory a request may take (`command::MAX_REQUEST_BYTES`
+/// less its inputs, at [`crate::cli::VIEW_BYTES_PER_PIXEL`]); the rest of
+/// the window stays black.
+pub fn within_memory(width: u32, height: u32) -> (u32, u32) {
+    let budget = (command::MAX_REQUEST_BYTES - command::INPUT_BYTES) as f64;
+    let need = width as f64 * height as f64 * f64::from(crate::cli::VIEW_BYTES_PER_PIXEL);
+    if need <= budget {
+        return (width, height);
+    }
+    let k = (budget / need).sqrt();
+    let scaled = |n: u32| ((n as f64 * k).floor() as u32).max(1);
+    (scaled(width), scaled(height))
 }

@@ -252,6 +252,18 @@ fn resizing_resizes_every_scene_and_ignores_a_minimised_window() {
         },
     );
     assert_eq!(state.size().0, command::MAX_SIZE);
+    // A window too large for memory draws a smaller picture in its corner.
+    apply(
+        &mut state,
+        Input::Resize {
+            width: 8000,
+            height: 8000,
+        },
+    );
+    let (w, h) = state.size();
+    let bytes = u64::from(w) * u64::from(h) * u64::from(viewer::cli::VIEW_BYTES_PER_PIXEL);
+    assert!(w == h && w < 8000, "{w} x {h}");
+    assert!(bytes + command::INPUT_BYTES <= command::MAX_REQUEST_BYTES);
 }
 
 #[test]
