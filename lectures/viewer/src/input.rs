@@ -343,7 +343,7 @@ impl Pointer {
 }
 
 /// A window's size scaled down, if need be, so that its heaviest view
-/// stays within the memory a request may take (`command::MAX_REQUEST_BYTES`
+/// stays within the memory a request may take ([`command::MAX_REQUEST_BYTES`]
 /// less its inputs, at [`crate::cli::VIEW_BYTES_PER_PIXEL`]); the rest of
 /// the window stays black.
 pub fn within_memory(width: u32, height: u32) -> (u32, u32) {
