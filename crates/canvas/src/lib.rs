@@ -33,8 +33,8 @@ pub use mipmap::{Mipmap, lod};
 pub use png::{Picture, SaveError};
 pub use raster::Raster;
 pub use read::{
-    MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE, decode_texture, read_texture, read_texture_exposed, rgb8,
-    tone_map, untone,
+    MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE, decode_texture, decode_texture_exposed, max_alloc,
+    read_texture, read_texture_exposed, rgb8, tone_map, untone,
 };
 pub use texture::{
     BACKGROUND, DARK, LIGHT, UV_BACKGROUND, UvBuffer, checker, sample_nearest, shade_checker,

@@ -6,7 +6,7 @@
 //! hold is converted, not refused, as `glTexImage2D` converts on upload:
 //! grey is copied to the three channels, a palette is looked up, alpha is
 //! dropped, and 16 bits a channel become 8 by `round(c / 257)`. Radiance
-//! `.hdr` is tone-mapped ([`rgb8`]).
+//! `.hdr` and OpenEXR `.exr` are tone-mapped ([`rgb8`]).
 
 use crate::Raster;
 use std::path::Path;
@@ -47,6 +47,16 @@ pub fn decode_texture<R: std::io::BufRead + std::io::Seek>(
     decode_exposed(source, name, what, 0.0)
 }
 
+/// [`read_texture_exposed`] from any reader (`name` is for messages).
+pub fn decode_texture_exposed<R: std::io::BufRead + std::io::Seek>(
+    source: R,
+    name: &str,
+    what: &str,
+    ev: f32,
+) -> Result<Raster<[u8; 3]>, String> {
+    decode_exposed(source, name, what, ev)
+}
+
 fn decode_exposed<R: std::io::BufRead + std::io::Seek>(
     source: R,
     name: &str,
@@ -60,7 +70,7 @@ fn decode_exposed<R: std::io::BufRead + std::io::Seek>(
     let mut limits = image::Limits::default();
     limits.max_image_width = Some(MAX_TEXTURE_SIDE);
     limits.max_image_height = Some(MAX_TEXTURE_SIDE);
-    limits.max_alloc = Some(MAX_TEXTURE_BYTES);
+    limits.max_alloc = Some(max_alloc(reader.format()));
     reader.limits(limits);
     let decoded = reader.decode().map_err(|e| fail(e.to_string()))?;
     let image = rgb8(decoded, ev).map_err(fail)?;
@@ -72,8 +82,18 @@ fn decode_exposed<R: std::io::BufRead + std::io::Seek>(
     Ok(out)
 }
 
+/// What a decoder may allocate for an image of `format`: for OpenEXR half
+/// of [`MAX_TEXTURE_BYTES`], since its decoder holds a second buffer of
+/// the image's size while it fills the first.
+pub fn max_alloc(format: Option<image::ImageFormat>) -> u64 {
+    match format {
+        Some(image::ImageFormat::OpenExr) => MAX_TEXTURE_BYTES / 2,
+        _ => MAX_TEXTURE_BYTES,
+    }
+}
+
 /// An image in 8 bits a channel: as it is if it has 8 or 16 bits, or, for
-/// high dynamic range (Radiance `.hdr`: linear floats), exposed by `2^ev`
+/// high dynamic range (Radiance `.hdr`, OpenEXR `.exr`: linear floats), exposed by `2^ev`
 /// and [`tone_map`]ped. `ev` other than 0 for an image that is not HDR is
 /// an error: there is no linear light to expose.
 pub fn rgb8(image: image::DynamicImage, ev: f32) -> Result<image::RgbImage, String> {

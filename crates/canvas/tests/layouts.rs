@@ -95,3 +95,53 @@ fn other_layouts_are_converted_to_8_bit_rgb() {
     }
     assert_eq!(decoded(&paletted([9, 150, 240])), [9, 150, 240]);
 }
+
+fn exr_of(pixels: &[[f32; 3]]) -> Vec<u8> {
+    let image = image::Rgb32FImage::from_fn(pixels.len() as u32, 1, |x, _| {
+        image::Rgb(pixels[x as usize])
+    });
+    let mut bytes = Vec::new();
+    image::DynamicImage::ImageRgb32F(image)
+        .write_to(
+            &mut std::io::Cursor::new(&mut bytes),
+            image::ImageFormat::OpenExr,
+        )
+        .expect("encoded");
+    bytes
+}
+
+/// OpenEXR is high dynamic range as Radiance `.hdr` is: its linear values
+/// go through `canvas::tone_map` at the exposure asked for, exactly.
+#[test]
+fn openexr_is_tone_mapped() {
+    let light = [[0.5f32, 1.0, 4.0], [0.0, 0.25, 2.0], [16.0, 0.01, 1.0]];
+    let file = exr_of(&light);
+    for ev in [0.0f32, 1.0, -2.0] {
+        let t =
+            canvas::decode_texture_exposed(std::io::Cursor::new(file.clone()), "t", "texture", ev)
+                .expect("an OpenEXR texture");
+        for (i, l) in light.iter().enumerate() {
+            assert_eq!(
+                t.get(i as u32, 0),
+                canvas::tone_map(*l, ev),
+                "ev {ev}, texel {i}"
+            );
+        }
+    }
+}
+
+/// A cut OpenEXR file, or one wider than `MAX_TEXTURE_SIDE`, is an error
+/// (one line), not a panic.
+#[test]
+fn a_bad_openexr_file_is_an_error() {
+    let file = exr_of(&[[1.0, 2.0, 3.0]; 4]);
+    for cut in [8, file.len() / 2, file.len() - 3] {
+        let e = canvas::decode_texture(std::io::Cursor::new(file[..cut].to_vec()), "t", "texture")
+            .expect_err("a cut file");
+        assert!(!e.contains('\n'), "{e}");
+    }
+    let wide = exr_of(&vec![[0.5; 3]; canvas::MAX_TEXTURE_SIDE as usize + 1]);
+    let e =
+        canvas::decode_texture(std::io::Cursor::new(wide), "t", "texture").expect_err("too wide");
+    assert!(!e.contains('\n'), "{e}");
+}

@@ -128,7 +128,7 @@ struct Flags {
     /// quad, floor: a 2D texture (PNG or JPEG) in place of the checkerboard [default: the checkerboard]
     #[arg(long)]
     texture: Option<PathBuf>,
-    /// skybox, mirror: an HDR cube map's (Radiance .hdr) light times 2^EV, then Reinhard's x / (1 + x) and sRGB [default: 0]
+    /// skybox, mirror: an HDR cube map's (Radiance .hdr, OpenEXR .exr) light times 2^EV, then Reinhard's x / (1 + x) and sRGB [default: 0]
     #[arg(long, allow_hyphen_values = true)]
     exposure: Option<f32>,
     /// bumps: how the normal map stores y [default: gl]

@@ -182,7 +182,7 @@ impl CubeMap {
     }
 
     /// [`read_folder`](Self::read_folder), each face `px.png` or, where
-    /// there is none, `px.hdr` (Radiance, exposed by `2^ev` and tone-mapped).
+    /// there is none, `px.hdr` (Radiance) or `px.exr` (OpenEXR), exposed by `2^ev` and tone-mapped.
     pub fn read_folder_exposed(dir: &Path, ev: f32) -> Result<Self, CubeMapError> {
         if !dir.is_dir() {
             return Err(CubeMapError(format!(
@@ -193,11 +193,11 @@ impl CubeMap {
         let mut faces = Vec::with_capacity(6);
         for f in Face::ALL {
             let png = dir.join(f.file_name());
-            let hdr = png.with_extension("hdr");
-            let file = if !png.exists() && hdr.exists() {
-                hdr
-            } else {
-                png
+            // No PNG: the face in high dynamic range, Radiance or OpenEXR.
+            let hdr = ["hdr", "exr"].map(|e| png.with_extension(e));
+            let file = match hdr.into_iter().find(|f| f.exists()) {
+                Some(f) if !png.exists() => f,
+                _ => png,
             };
             // A face alone: at most MAX_FACE a side, refused before decoding.
             faces.push(read_limited(&file, ev, MAX_FACE, MAX_FACE)?);
@@ -269,7 +269,7 @@ impl CubeMap {
 
 /// An 8-bit image from a file, refused before decoding when its header
 /// claims more than [`MAX_FACE`] pixels a side; an HDR one (Radiance
-/// `.hdr`) tone-mapped at exposure 0 ([`read_image_exposed`]).
+/// `.hdr`, OpenEXR `.exr`) tone-mapped at exposure 0 ([`read_image_exposed`]).
 pub fn read_image(path: &Path) -> Result<RgbImage, CubeMapError> {
     read_image_exposed(path, 0.0)
 }
@@ -325,7 +325,7 @@ fn decode_limited<R: std::io::BufRead + std::io::Seek>(
     let mut limits = image::Limits::default();
     limits.max_image_width = Some(max_w);
     limits.max_image_height = Some(max_h);
-    limits.max_alloc = Some(512 * 1024 * 1024);
+    limits.max_alloc = Some(canvas::max_alloc(reader.format()));
     reader.limits(limits);
     canvas::rgb8(reader.decode().map_err(|e| fail(e.to_string()))?, ev).map_err(fail)
 }

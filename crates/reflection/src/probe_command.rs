@@ -37,7 +37,7 @@ struct Args {
     /// Side of each cube face in texels, 1 to 2048
     #[arg(long, default_value_t = 256)]
     size: u32,
-    /// An HDR photograph's (Radiance .hdr) light times 2^EV, then Reinhard's x / (1 + x) and sRGB
+    /// An HDR photograph's (Radiance .hdr, OpenEXR .exr) light times 2^EV, then Reinhard's x / (1 + x) and sRGB
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     exposure: f32,
 }

@@ -1,4 +1,5 @@
-//! A file dropped on the window: an environment (a Radiance `.hdr`, a
+//! A file dropped on the window: an environment (a Radiance `.hdr` or
+//! OpenEXR `.exr` cross, a
 //! horizontal cross, 4 x 3 faces, or a folder of six faces) becomes the
 //! cube map of `skybox` and `mirror`; any other picture (PNG or JPEG)
 //! becomes the texture of `quad` and `floor`. The view switches to a scene
@@ -16,7 +17,7 @@ fn is_environment(path: &Path) -> bool {
     }
     if path
         .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("hdr"))
+        .is_some_and(|e| e.eq_ignore_ascii_case("hdr") || e.eq_ignore_ascii_case("exr"))
     {
         return true;
     }
