@@ -487,6 +487,14 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
         ),
     };
     let panel = f.panel.unwrap_or(Panel::Both);
+    if let Some(out) = &f.out
+        && out.to_string_lossy().contains(['\n', '\r'])
+    {
+        return Err(format!(
+            "--out {}: a path with a line break cannot be printed one a line",
+            canvas::quoted(out)
+        ));
+    }
     let (out, default_out) = match &f.out {
         Some(p) => (p.clone(), false),
         None => (default_out_path(offer, scene, panel, shade), true),

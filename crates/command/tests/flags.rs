@@ -243,3 +243,18 @@ fn a_request_too_large_for_memory_is_refused_first() {
         .is_ok()
     );
 }
+
+/// The binaries print the path they wrote, one a line: an `--out` with a
+/// line break in it is refused, in one line.
+#[test]
+fn an_out_path_with_a_line_break_is_refused() {
+    for out in ["a\nb.png", "x\r.png"] {
+        let CliError::Invalid(line) = parse(&QUAD_ONLY, ["--out", out]).unwrap_err() else {
+            panic!()
+        };
+        assert!(
+            !line.contains('\n') && line.contains("line break"),
+            "{line}"
+        );
+    }
+}
