@@ -259,7 +259,7 @@ fn within_memory(offer: &Offer, request: &Request) -> Result<(), String> {
         ""
     };
     Err(format!(
-        "--width {width} --height {height}: the {} would need about {:.1} GB ({per_pixel} bytes a pixel), and a request may take {:.1} GB with its inputs: lower --width and --height to about {side} x {side}{panel}",
+        "--width {width} --height {height}: the {} would need about {:.2} GB with its inputs ({per_pixel} bytes a pixel), more than the {} GB a request may take: lower --width and --height to about {side} x {side}{panel}",
         if figure { "figure" } else { "panel" },
         (need + INPUT_BYTES) as f64 / 1e9,
         MAX_REQUEST_BYTES as f64 / 1e9,
