@@ -326,6 +326,19 @@ pub struct LiveMirror<'a> {
     pub eta: f64,
 }
 
+impl LiveMirror<'_> {
+    /// [`draw_with`] of this mirror into `fb`.
+    fn pass<P: Copy>(
+        &self,
+        fb: &mut Framebuffer<P>,
+        interpolation: Interpolation,
+        sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
+    ) -> Result<(), NeedsClipping> {
+        let (quad, env, material, eta) = (self.quad, self.env, self.material, self.eta);
+        draw_with(fb, quad, env, material, eta, interpolation, sample)
+    }
+}
+
 impl Live for LiveMirror<'_> {
     fn viewport(&self) -> Viewport {
         self.quad.scene().viewport
@@ -333,36 +346,17 @@ impl Live for LiveMirror<'_> {
 
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
         let mut fb = Framebuffer::new(self.viewport(), BACKGROUND);
-        let (quad, env, material, eta) = (self.quad, self.env, self.material, self.eta);
         for pass in passes {
             fb.scissor = pass.scissor;
-            let sample = cubemap::demo::sampler(filter);
-            draw_with(
-                &mut fb,
-                quad,
-                env,
-                material,
-                eta,
-                pass.interpolation,
-                sample,
-            )?;
+            self.pass(&mut fb, pass.interpolation, cubemap::demo::sampler(filter))?;
         }
         Ok(fb.color)
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let (quad, env, material, eta) = (self.quad, self.env, self.material, self.eta);
         let lookups = |i| -> Result<Raster<Option<Vec3>>, DrawError> {
             let mut fb = Framebuffer::new(self.viewport(), None);
-            draw_with(
-                &mut fb,
-                quad,
-                env,
-                material,
-                eta,
-                i,
-                cubemap::demo::direction,
-            )?;
+            self.pass(&mut fb, i, cubemap::demo::direction)?;
             Ok(fb.color)
         };
         let (a, c) = (

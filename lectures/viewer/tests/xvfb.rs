@@ -38,6 +38,23 @@ fn free_display() -> u32 {
     }
 }
 
+/// An X server of its own for one test, and its display name.
+fn xvfb() -> (Killed, String) {
+    let n = free_display();
+    let display = format!(":{n}");
+    let server = Killed(
+        Command::new("Xvfb")
+            .args([&display, "-screen", "0", "1280x1024x24", "-nolisten", "tcp"])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("Xvfb runs (Debian package xvfb)"),
+    );
+    let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
+    wait_for("Xvfb", Duration::from_secs(20), || socket.exists());
+    (server, display)
+}
+
 fn wait_for(what: &str, timeout: Duration, mut ready: impl FnMut() -> bool) {
     let start = Instant::now();
     while !ready() {
@@ -156,25 +173,7 @@ fn read_xwd(bytes: &[u8]) -> (u32, u32, Vec<[u8; 3]>) {
 #[test]
 #[ignore = "opens a real window: needs Xvfb, xdotool, xwd (.ci/xvfb-smoke)"]
 fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
-    let n = free_display();
-    let display = format!(":{n}");
-    let _xvfb = Killed(
-        Command::new("Xvfb")
-            .args([
-                display.as_str(),
-                "-screen",
-                "0",
-                "1280x1024x24",
-                "-nolisten",
-                "tcp",
-            ])
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("Xvfb runs (Debian package xvfb)"),
-    );
-    let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
-    wait_for("Xvfb", Duration::from_secs(20), || socket.exists());
+    let (_xvfb, display) = xvfb();
 
     let dir = std::env::temp_dir().join(format!("viewer-xvfb-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -324,25 +323,7 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
 #[ignore = "opens a real window: needs Xvfb and xdotool (.ci/xvfb-smoke)"]
 fn a_lost_window_or_display_is_one_line_and_exit_2() {
     for how in ["windowclose", "windowkill", "the server"] {
-        let n = free_display();
-        let display = format!(":{n}");
-        let mut xvfb = Killed(
-            Command::new("Xvfb")
-                .args([
-                    display.as_str(),
-                    "-screen",
-                    "0",
-                    "1280x1024x24",
-                    "-nolisten",
-                    "tcp",
-                ])
-                .stdout(Stdio::null())
-                .stderr(Stdio::null())
-                .spawn()
-                .expect("Xvfb runs (Debian package xvfb)"),
-        );
-        let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
-        wait_for("Xvfb", Duration::from_secs(20), || socket.exists());
+        let (mut xvfb, display) = xvfb();
         let mut viewer = Killed(
             Command::new(env!("CARGO_BIN_EXE_viewer"))
                 .args(["--scene", "quad"])
