@@ -94,6 +94,7 @@ pub const COMPARISON: UvComparison = UvComparison {
             panel: 21,
             figure: 26,
         },
+        inspects: false,
     },
     render,
     what: "quad",
@@ -102,6 +103,7 @@ pub const COMPARISON: UvComparison = UvComparison {
         "affine in object coordinates (correct)",
     ],
     before: None,
+    inspect: None,
 };
 
 /// The three edge functions of a triangle in window coordinates, oriented

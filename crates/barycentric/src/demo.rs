@@ -56,6 +56,7 @@ pub const COMPARISON: UvComparison = UvComparison {
             panel: 21,
             figure: 26,
         },
+        inspects: false,
     },
     render,
     what: "quad through the rasterizer",
@@ -64,4 +65,5 @@ pub const COMPARISON: UvComparison = UvComparison {
         "3D barycentric coordinates of the point seen (correct)",
     ],
     before: None,
+    inspect: None,
 };

@@ -89,6 +89,7 @@ pub const COMPARISON: UvComparison = UvComparison {
             panel: 21,
             figure: 35,
         },
+        inspects: false,
     },
     render,
     what: "clip space, then the divide",
@@ -97,6 +98,7 @@ pub const COMPARISON: UvComparison = UvComparison {
         "clipped, smooth (correct)",
     ],
     before: Some(divided_first),
+    inspect: None,
 };
 
 /// The figure's first panel: the floor divided before clipping (wrong).

@@ -60,6 +60,10 @@ pub struct Request {
     pub out: PathBuf,
     /// Whether `out` is the binary's own default (under `out/`, which may be created).
     pub default_out: bool,
+    /// `--inspect X,Y`: the pixel to inspect, instead of drawing.
+    pub inspect: Option<(u32, u32)>,
+    /// `--json`: the inspection as JSON.
+    pub json: bool,
 }
 
 /// Why a command line was refused, or `--help`.
@@ -143,12 +147,19 @@ struct Flags {
     /// Where the PNG goes [default: out/<binary>.png]
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Print the lecture's variables at pixel X,Y (column from the left, row from the bottom) in both panels, instead of drawing
+    #[arg(long, value_name = "X,Y")]
+    inspect: Option<String>,
+    /// With --inspect: one line of JSON
+    #[arg(long)]
+    json: bool,
 }
 
 /// Which flags each scene uses (besides `--scene`, the sizes, `--panel` and `--out`).
 fn applies(flag: &str, scene: SceneName) -> bool {
     use SceneName::*;
     match flag {
+        "inspect" | "json" => false, // only where the offer inspects (parse)
         "tilt" | "distance" => matches!(scene, Quad | Mirror | Bumps),
         "pitch" => matches!(scene, Floor | Skybox),
         "extent" => scene == Floor,
@@ -204,6 +215,7 @@ where
         .get_arguments()
         .filter_map(|a| a.get_long().map(str::to_string))
         .filter(|f| !offered(f) || (f == "scene" && offer.scenes.len() < 2))
+        .filter(|f| !offer.inspects || (f != "inspect" && f != "json"))
         .collect();
     for flag in &hidden {
         cmd = cmd.mut_arg(flag.replace('-', "_"), |a| a.hide(true));
@@ -495,6 +507,10 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
             canvas::quoted(out)
         ));
     }
+    let inspect = pixel(f.inspect.as_deref(), width, height)?;
+    if f.json && inspect.is_none() {
+        return Err("--json: only with --inspect X,Y".into());
+    }
     let (out, default_out) = match &f.out {
         Some(p) => (p.clone(), false),
         None => (default_out_path(offer, scene, panel, shade), true),
@@ -509,7 +525,30 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
         panel,
         out,
         default_out,
+        inspect,
+        json: f.json,
     })
+}
+
+/// `--inspect X,Y`: a pixel of the `width x height` panel.
+fn pixel(value: Option<&str>, width: u32, height: u32) -> Result<Option<(u32, u32)>, String> {
+    let Some(value) = value else {
+        return Ok(None);
+    };
+    let at = value
+        .split_once(',')
+        .and_then(|(x, y)| Some((x.trim().parse::<u32>().ok()?, y.trim().parse::<u32>().ok()?)));
+    match at {
+        Some((x, y)) if x < width && y < height => Ok(Some((x, y))),
+        Some((x, y)) => Err(format!(
+            "--inspect {x},{y}: the panel is {width} x {height} pixels (columns 0 to {}, rows 0 to {})",
+            width - 1,
+            height - 1
+        )),
+        None => Err(format!(
+            "--inspect {value:?}: give a pixel as X,Y (column from the left, row from the bottom)"
+        )),
+    }
 }
 
 fn default_out_path(offer: &Offer, scene: SceneName, panel: Panel, shade: Shade) -> PathBuf {

@@ -35,7 +35,32 @@ pub fn run(comparison: &dyn Comparison) -> ExitCode {
     remove_unfinished_on_signal();
     let offer = comparison.offer();
     let request = parse_or_exit(&offer);
+    if let Some(at) = request.inspect {
+        return inspect(comparison, &request, at);
+    }
     write(&offer, &request, draw(comparison, &request))
+}
+
+/// `--inspect X,Y`: the comparison's inspector printed, or one line and
+/// exit status 2 where it has none.
+fn inspect(comparison: &dyn Comparison, request: &Request, at: (u32, u32)) -> ExitCode {
+    let binary = comparison.offer().binary;
+    match comparison.inspect(&request.view, at, request.json) {
+        Some(Ok(text)) => {
+            use std::io::Write;
+            let _ = write!(
+                std::io::stdout(),
+                "{}",
+                text.trim_end_matches('\n').to_string() + "\n"
+            );
+            ExitCode::SUCCESS
+        }
+        Some(Err(e)) => fail(binary, e),
+        None => fail(
+            binary,
+            "--inspect: this binary has no pixel inspector yet (cargo run -p pipeline -- --inspect X,Y has)",
+        ),
+    }
 }
 
 /// What `request` asks of `comparison`: one raw panel, or the figure.

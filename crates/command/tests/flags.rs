@@ -16,6 +16,7 @@ const QUAD_ONLY: Offer = Offer {
     about: "test",
     scenes: &[SceneName::Quad],
     memory: MEMORY,
+    inspects: false,
 };
 
 fn invalid(args: &[&str]) -> String {
@@ -102,6 +103,7 @@ fn a_binary_of_several_scenes_takes_their_flags() {
         about: "",
         scenes: &[SceneName::Quad, SceneName::Floor],
         memory: MEMORY,
+        inspects: false,
     };
     let r = parse(
         &offer,
@@ -134,6 +136,7 @@ fn negative_numbers_in_any_spelling_are_values() {
         about: "",
         scenes: &[SceneName::Floor],
         memory: MEMORY,
+        inspects: false,
     };
     let r = parse(&floor, ["--pitch", "-1e1"]).unwrap();
     let SceneRequest::Floor(f) = r.view.scene else {
@@ -149,6 +152,7 @@ fn scene_lists_and_takes_only_the_offered_scenes() {
         about: "",
         scenes: &[SceneName::Quad, SceneName::Floor],
         memory: MEMORY,
+        inspects: false,
     };
     let CliError::Help(help) = parse(&offer, ["--help"]).unwrap_err() else {
         panic!()

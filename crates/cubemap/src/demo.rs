@@ -149,6 +149,7 @@ impl Comparison for SkyboxComparison {
                 panel: 14,
                 figure: 27,
             },
+            inspects: false,
         }
     }
 

@@ -240,6 +240,7 @@ impl Comparison for BumpsComparison {
                 panel: 54,
                 figure: 64,
             },
+            inspects: false,
         }
     }
 

@@ -3,7 +3,7 @@
 //! P M p` passing the texture coordinates on as a varying, and a fragment
 //! shader that outputs them.
 
-use crate::{Framebuffer, draw};
+use crate::Framebuffer;
 use canvas::Raster;
 use canvas::UvBuffer;
 use clipping::ClipVertex;
@@ -20,6 +20,17 @@ pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipp
 
 /// [`render`] into `framebuffer` (its scissor rectangle, its depth test).
 pub fn draw_uv(framebuffer: &mut Framebuffer<Option<Vec2>>, scene: &Scene, mode: Interpolation) {
+    draw_uv_observed(framebuffer, scene, mode, |_| {});
+}
+
+/// [`draw_uv`], calling `observe` at each fragment it writes
+/// ([`crate::draw_observed`]; the pixel inspector's source).
+pub fn draw_uv_observed(
+    framebuffer: &mut Framebuffer<Option<Vec2>>,
+    scene: &Scene,
+    mode: Interpolation,
+    observe: impl FnMut(&crate::Seen<2>),
+) {
     let pm = scene.clip_from_object().as_dmat4();
     let vertices: Vec<(glam::Vec3, Vec2)> = scene
         .positions
@@ -33,13 +44,14 @@ pub fn draw_uv(framebuffer: &mut Framebuffer<Option<Vec2>>, scene: &Scene, mode:
     };
     let fragment_shader = |varying_uv: [f32; 2]| Some(Some(Vec2::from_array(varying_uv)));
     let interpolation = mode;
-    draw(
+    crate::draw_observed(
         framebuffer,
         interpolation,
         &vertices,
         &scene.triangles,
         vertex_shader,
         fragment_shader,
+        observe,
     );
 }
 
@@ -54,11 +66,13 @@ pub const COMPARISON: UvComparison = UvComparison {
             panel: 23,
             figure: 64,
         },
+        inspects: true,
     },
     render,
     what: "the pipeline",
     labels: ["noperspective (wrong)", "smooth (correct)"],
     before: Some(stages),
+    inspect: Some(crate::inspect::report),
 };
 
 /// The figure's first panels: the stages, from eye space to the window.

@@ -38,6 +38,29 @@
 //! clipped pieces in normalized device coordinates; the pixels each piece
 //! covers in the window; and the final `noperspective` and `smooth` panels.
 //!
+//! ## One pixel, inspected
+//!
+//! `cargo run -p pipeline -- --inspect 256,256` prints what the pipeline
+//! held at the centre pixel of the default quad ([`inspect`]; `--json`
+//! for a program). Its window weights are `λ = (0.352561, 0.645259,
+//! 0.002180)`; `noperspective` blends the vertices' `(u, v)` with them
+//! and gets `(0.645259, 0.647439)`. `smooth` blends `1/w` at the vertices,
+//! `(0.468609, 0.258664, 0.258664)`, into `1/w = 0.332682`, and `(u/w,
+//! v/w)` into `(0.166905, 0.167469)`; their quotient is `(u, v) =
+//! (0.501695, 0.503390)`: almost the middle of the checkerboard, where the
+//! eye looks. The affine answer is 0.2 of the board away, 1.6 checks:
+//! that is the bend of slides 7-9 at this pixel (slides 28-29).
+//!
+//! ```
+//! use scenes::Interpolation::{NoPerspective, Smooth};
+//! let quad = scenes::Quad::default().scene();
+//! let smooth = pipeline::inspect::seen(&quad, Smooth, (256, 256)).unwrap();
+//! let affine = pipeline::inspect::seen(&quad, NoPerspective, (256, 256)).unwrap();
+//! let near = |a: [f32; 2], b: [f32; 2]| (a[0] - b[0]).abs() < 1e-6 && (a[1] - b[1]).abs() < 1e-6;
+//! assert!(near(smooth.value, [0.501695, 0.503390]));
+//! assert!(near(affine.value, [0.645259, 0.647439]));
+//! ```
+//!
 //! [`live`] is the same drawing for a window, frame after frame: the
 //! texture read through a filter, several scissored passes into one frame
 //! buffer; the viewer draws every scene through it.
@@ -47,9 +70,10 @@
 //! on your functions.
 
 pub mod demo;
+pub mod inspect;
 pub mod live;
 mod stages;
 mod stages_figure;
 
 pub use barycentric::Scissor;
-pub use stages::{Framebuffer, divide, draw};
+pub use stages::{Framebuffer, Seen, divide, draw, draw_observed};

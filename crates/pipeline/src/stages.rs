@@ -69,20 +69,68 @@ pub fn draw<V, P: Copy, const N: usize>(
     vertices: &[V],
     triangles: &[[usize; 3]],
     vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    fragment_shader: impl FnMut([f32; N]) -> Option<P>,
+) {
+    draw_observed(
+        framebuffer,
+        interpolation,
+        vertices,
+        triangles,
+        vertex_shader,
+        fragment_shader,
+        |_| {},
+    );
+}
+
+/// What the pipeline holds at a fragment it writes: every stage's values,
+/// as [`draw`] computes them (the pixel inspector shows them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seen<const N: usize> {
+    /// Which triangle of the list.
+    pub triangle: usize,
+    /// Which piece of its clipped polygon's fan, from 0.
+    pub piece: usize,
+    /// How many pieces clipping made of it.
+    pub pieces: usize,
+    /// The piece's vertices after clipping: clip coordinates and varyings.
+    pub clip: [ClipVertex<N>; 3],
+    /// Their normalized device coordinates, `clip.xyz / clip.w`.
+    pub ndc: [DVec3; 3],
+    /// Their window coordinates.
+    pub window: [DVec3; 3],
+    /// The pixel, its window weights and `z_w`.
+    pub fragment: Fragment,
+    /// The piece's varyings with their `v/w` and `1/w`.
+    pub varyings: TriangleVaryings<N>,
+    /// The varyings interpolated at the pixel, as the fragment shader got them.
+    pub value: [f32; N],
+}
+
+/// [`draw`], calling `observe` with what the pipeline holds at each
+/// fragment it writes (after the depth test and the fragment shader).
+pub fn draw_observed<V, P: Copy, const N: usize>(
+    framebuffer: &mut Framebuffer<P>,
+    interpolation: Interpolation,
+    vertices: &[V],
+    triangles: &[[usize; 3]],
+    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
     mut fragment_shader: impl FnMut([f32; N]) -> Option<P>,
+    mut observe: impl FnMut(&Seen<N>),
 ) {
     let viewport = Viewport {
         width: framebuffer.color.width(),
         height: framebuffer.color.height(),
     };
     let shaded: Vec<ClipVertex<N>> = vertices.iter().map(vertex_shader).collect();
-    for tri in triangles {
+    for (t, tri) in triangles.iter().enumerate() {
         let (Some(&a), Some(&b), Some(&c)) =
             (shaded.get(tri[0]), shaded.get(tri[1]), shaded.get(tri[2]))
         else {
             continue; // an index past the end names no vertex
         };
-        for piece in clip_triangle_for([a, b, c], interpolation).fan() {
+        let polygon = clip_triangle_for([a, b, c], interpolation);
+        let pieces = polygon.fan().count();
+        for (k, piece) in polygon.fan().enumerate() {
             let (Some(n0), Some(n1), Some(n2)) = (
                 divide(piece[0].clip),
                 divide(piece[1].clip),
@@ -102,9 +150,21 @@ pub fn draw<V, P: Copy, const N: usize>(
                 if z_w >= framebuffer.depth.get(f.i, f.j) {
                     return; // the depth test "less" fails
                 }
-                if let Some(colour) = fragment_shader(varyings.at(interpolation, f.weights)) {
+                let value = varyings.at(interpolation, f.weights);
+                if let Some(colour) = fragment_shader(value) {
                     framebuffer.color.set(f.i, f.j, colour);
                     framebuffer.depth.set(f.i, f.j, z_w);
+                    observe(&Seen {
+                        triangle: t,
+                        piece: k,
+                        pieces,
+                        clip: piece,
+                        ndc: [n0, n1, n2],
+                        window,
+                        fragment: f,
+                        varyings,
+                        value,
+                    });
                 }
             });
         }

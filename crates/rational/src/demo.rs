@@ -52,6 +52,7 @@ pub const COMPARISON: UvComparison = UvComparison {
             panel: 21,
             figure: 26,
         },
+        inspects: false,
     },
     render,
     what: "quad, as OpenGL draws it",
@@ -60,4 +61,5 @@ pub const COMPARISON: UvComparison = UvComparison {
         "smooth: (v/w) / (1/w) (correct)",
     ],
     before: None,
+    inspect: None,
 };

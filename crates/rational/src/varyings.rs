@@ -36,6 +36,16 @@ impl<const N: usize> TriangleVaryings<N> {
         Some(TriangleVaryings { varyings, internal })
     }
 
+    /// The varyings `v_k` at the three vertices.
+    pub fn vertices(&self) -> &[[f64; N]; 3] {
+        &self.varyings
+    }
+
+    /// The internal variables `v_k / w_k` and `1 / w_k` of the three vertices (slide 25).
+    pub fn internal(&self) -> &[Internal<N>; 3] {
+        &self.internal
+    }
+
     /// The varyings at a pixel with window barycentric weights `weights`.
     #[inline] // called once a pixel from the rasterizer's loop in another crate
     pub fn at(&self, mode: Interpolation, weights: [f64; 3]) -> [f32; N] {

@@ -275,6 +275,7 @@ impl Comparison for MirrorComparison {
                 panel: 14,
                 figure: 27,
             },
+            inspects: false,
         }
     }
 

@@ -26,6 +26,8 @@ pub struct Offer {
     pub scenes: &'static [SceneName],
     /// What drawing one takes, a pixel of a panel.
     pub memory: Memory,
+    /// Whether it has a pixel inspector (`--inspect X,Y`).
+    pub inspects: bool,
 }
 
 /// The peak memory a comparison takes, in bytes a pixel of one panel
@@ -81,10 +83,25 @@ pub trait Comparison: Sync {
     /// The labelled figure: the wrong panel, the right one, and whatever
     /// else the crate's lesson shows beside them.
     fn figure(&self, view: &View) -> Result<Picture, DrawError>;
+    /// The lecture's variables at pixel `(i, j)` in both modes, as text
+    /// (or one line of JSON); `None` where this comparison has no
+    /// inspector yet.
+    fn inspect(
+        &self,
+        _view: &View,
+        _pixel: (u32, u32),
+        _json: bool,
+    ) -> Option<Result<String, DrawError>> {
+        None
+    }
 }
 
 /// A function that renders a scene's texture coordinates in one mode.
 pub type Render = fn(&Scene, Interpolation) -> Result<UvBuffer, NeedsClipping>;
+
+/// A pixel inspector for the uv scenes: the scene, its shading (for the
+/// texture's size), the pixel, JSON or text.
+pub type Inspect = fn(&Scene, &Shading, (u32, u32), bool) -> String;
 
 /// Panels a figure shows before its two: each with its label, drawn from
 /// the scene, coloured by the view's [`Shading`] where they show uv.
@@ -104,6 +121,8 @@ pub struct UvComparison {
     pub labels: [&'static str; 2],
     /// Panels the figure shows first (the lesson's earlier steps).
     pub before: Option<Before>,
+    /// Its pixel inspector, where it has one.
+    pub inspect: Option<Inspect>,
 }
 
 impl Comparison for UvComparison {
@@ -133,6 +152,19 @@ impl Comparison for UvComparison {
             &labelled,
         )))
     }
+
+    fn inspect(
+        &self,
+        view: &View,
+        pixel: (u32, u32),
+        json: bool,
+    ) -> Option<Result<String, DrawError>> {
+        let inspect = self.inspect?;
+        Some(uv_scene(view).and_then(|scene| {
+            let shading = Shading::for_view(view, &scene)?;
+            Ok(inspect(&scene, &shading, pixel, json))
+        }))
+    }
 }
 
 /// The scene of a `quad` or `floor` view.
@@ -156,6 +188,15 @@ pub enum Surface {
 }
 
 impl Surface {
+    /// Its size in texels (the checkerboard: its squares a side), the
+    /// unit of a texel's address.
+    pub fn texels(&self) -> (u32, u32) {
+        match self {
+            Surface::Checks(c) => (*c, *c),
+            Surface::Texture(t) => (t.width(), t.height()),
+        }
+    }
+
     /// Each covered pixel of `uv` coloured by the surface there, the rest
     /// [`canvas::BACKGROUND`].
     pub fn shade(&self, uv: &UvBuffer) -> Raster<[u8; 3]> {

@@ -22,6 +22,7 @@ pub const OFFER: Offer = Offer {
         panel: VIEW_BYTES_PER_PIXEL,
         figure: VIEW_BYTES_PER_PIXEL,
     },
+    inspects: false,
 };
 
 /// The viewer's peak memory, bytes a pixel of its window, over every
