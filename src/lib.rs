@@ -1,5 +1,7 @@
 //! # Texture mapping: the lecture as a workspace
 //!
+//! *Floor: top. The umbrella: re-exports every crate, and owns the workspace-wide tests in `tests/`.*
+//!
 //! Chapter 15 of Gortler, *Foundations of 3D Computer Graphics*: texture
 //! coordinates glued to a triangle's vertices must be interpolated as
 //! functions that are affine in object coordinates, which OpenGL does by

@@ -1,5 +1,7 @@
 //! `cargo run --release -p ch15`: every figure of the lecture, in slide order.
 //!
+//! *Floor: top. Draws the figures through each crate's `demo::COMPARISON` and its plots; runs the exercises.*
+//!
 //! ```text
 //! cargo run --release -p ch15                  # all figures, under out/ch15/
 //! cargo run --release -p ch15 -- doc-figures   # the figures the README and the docs embed

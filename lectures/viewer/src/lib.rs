@@ -1,5 +1,7 @@
 //! # The viewer: the lecture's scenes under your hands
 //!
+//! *Floor: top. Draws every scene through the crates' `pipeline::live::Live`; reads its flags with `command`.*
+//!
 //! ```text
 //! cargo run --release -p viewer                      # the tilted quad, correct
 //! cargo run --release -p viewer -- --scene floor --panel split
