@@ -1,6 +1,6 @@
 //! # The viewer: the lecture's scenes under your hands
 //!
-//! *Floor: top. Draws every scene through the crates' `pipeline::live::Live`; reads its flags with `command`.*
+//! *Floor: top. Draws every scene through the crates' [`pipeline::live::Live`]; reads its flags with `command`.*
 //!
 //! ```text
 //! cargo run --release -p viewer                      # the tilted quad, correct
