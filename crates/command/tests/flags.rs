@@ -11,6 +11,15 @@ const MEMORY: Memory = Memory {
     figure: 26,
 };
 
+/// A binary of two scenes.
+const QUAD_AND_FLOOR: Offer = Offer {
+    binary: "two",
+    about: "",
+    scenes: &[SceneName::Quad, SceneName::Floor],
+    memory: MEMORY,
+    inspects: false,
+};
+
 const QUAD_ONLY: Offer = Offer {
     binary: "demo",
     about: "test",
@@ -98,13 +107,7 @@ fn help_lists_only_what_the_binary_offers() {
 
 #[test]
 fn a_binary_of_several_scenes_takes_their_flags() {
-    let offer = Offer {
-        binary: "two",
-        about: "",
-        scenes: &[SceneName::Quad, SceneName::Floor],
-        memory: MEMORY,
-        inspects: false,
-    };
+    let offer = QUAD_AND_FLOOR;
     let r = parse(
         &offer,
         ["--scene", "floor", "--pitch", "-10", "--shade", "uv"],
@@ -147,13 +150,7 @@ fn negative_numbers_in_any_spelling_are_values() {
 
 #[test]
 fn scene_lists_and_takes_only_the_offered_scenes() {
-    let offer = Offer {
-        binary: "two",
-        about: "",
-        scenes: &[SceneName::Quad, SceneName::Floor],
-        memory: MEMORY,
-        inspects: false,
-    };
+    let offer = QUAD_AND_FLOOR;
     let CliError::Help(help) = parse(&offer, ["--help"]).unwrap_err() else {
         panic!()
     };

@@ -38,6 +38,18 @@ fn free_display() -> u32 {
     }
 }
 
+/// How the viewer exited, within 10 s (else the test fails: `what`).
+fn exit_of(viewer: &mut Killed, what: &str) -> std::process::ExitStatus {
+    let start = Instant::now();
+    loop {
+        if let Some(status) = viewer.0.try_wait().expect("waits") {
+            return status;
+        }
+        assert!(start.elapsed() < Duration::from_secs(10), "{what}");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
 /// An X server of its own for one test, and its display name.
 fn xvfb() -> (Killed, String) {
     let n = free_display();
@@ -299,17 +311,7 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
     );
 
     xdotool(&display, &["key", "q"]);
-    let start = Instant::now();
-    let status = loop {
-        if let Some(s) = viewer.0.try_wait().expect("waits") {
-            break s;
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(10),
-            "q closes the window"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    };
+    let status = exit_of(&mut viewer, "q closes the window");
     assert!(status.success(), "{status}");
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -349,17 +351,7 @@ fn a_lost_window_or_display_is_one_line_and_exit_2() {
                 xdotool(&display, &[how, &window]);
             }
         }
-        let start = Instant::now();
-        let status = loop {
-            if let Some(s) = viewer.0.try_wait().expect("waits") {
-                break s;
-            }
-            assert!(
-                start.elapsed() < Duration::from_secs(10),
-                "{how}: the viewer keeps running"
-            );
-            std::thread::sleep(Duration::from_millis(50));
-        };
+        let status = exit_of(&mut viewer, &format!("{how}: the viewer stops"));
         let mut stderr = String::new();
         use std::io::Read;
         viewer
