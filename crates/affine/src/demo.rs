@@ -17,22 +17,62 @@
 //! This binary does not clip: a quad that reaches the near or far plane is
 //! refused (the `clipping` crate handles it).
 
-use crate::{AffineFunction2, eval_row, interpolant_2d, interpolant_on_triangle, seen_through};
+use crate::{
+    AffineFunction2, AffineFunction3, eval_row, interpolant_2d, interpolant_on_triangle,
+    seen_through,
+};
 use canvas::UvBuffer;
-use glam::DVec2;
+use glam::{DVec2, DVec3, Vec2};
 use scenes::comparison::UvComparison;
 use scenes::{Interpolation, Memory, NeedsClipping, Offer, Scene, SceneName};
+
+/// What [`render`] holds at a pixel it writes (the pixel inspector shows
+/// it): the triangle, the affine functions it evaluates, and the value.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seen {
+    /// Which triangle of the scene.
+    pub triangle: usize,
+    /// The pixel: column, row.
+    pub at: (u32, u32),
+    /// The triangle's vertices in window coordinates `(x_w, y_w)`.
+    pub window: [DVec2; 3],
+    /// Its vertices in object coordinates.
+    pub object: [DVec3; 3],
+    /// `(u, v)` at its vertices.
+    pub uv: [DVec2; 3],
+    /// `u` and `v` as affine functions of window `(x, y)` (the wrong way).
+    pub in_window: [AffineFunction2; 2],
+    /// `u` and `v` as affine functions of object `(x, y, z)` (the right way).
+    pub in_object: [AffineFunction3; 2],
+    /// `smooth`: the object point seen through the pixel centre.
+    pub seen_point: Option<DVec3>,
+    /// `(u, v)` written at the pixel.
+    pub value: [f32; 2],
+}
 
 /// The texture coordinates seen at every pixel of `scene`, interpolated as
 /// `mode` says; `None` where no triangle covers the pixel centre.
 pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
     let vp = scene.viewport;
-    let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
     let mut buffer = UvBuffer::new(vp.width, vp.height, None);
+    render_seen(scene, mode, |s| {
+        buffer.set(s.at.0, s.at.1, Some(Vec2::from_array(s.value)))
+    })?;
+    Ok(buffer)
+}
+
+/// [`render`], handing `observe` what it holds at each pixel it writes.
+pub fn render_seen(
+    scene: &Scene,
+    mode: Interpolation,
+    mut observe: impl FnMut(&Seen),
+) -> Result<(), NeedsClipping> {
+    let vp = scene.viewport;
+    let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
     let mut row_u = vec![0.0; vp.width as usize];
     let mut row_v = vec![0.0; vp.width as usize];
 
-    for tri in &scene.triangles {
+    for (triangle, tri) in scene.triangles.iter().enumerate() {
         let object = tri.map(|k| scene.positions[k].as_dvec3());
         let uv = tri.map(|k| scene.tex_coords[k].as_dvec2());
         let window = scene.project_unclipped(*tri)?.map(|v| v.window.truncate());
@@ -69,18 +109,30 @@ pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipp
                     continue;
                 }
                 let k = (i - i0) as usize;
-                let seen = match mode {
-                    Interpolation::NoPerspective => Some(DVec2::new(row_u[k], row_v[k])),
-                    Interpolation::Smooth => seen_through(object_from_ndc, object, vp.ndc(centre))
-                        .map(|p| DVec2::new(u_object.eval(p), v_object.eval(p))),
+                let (seen_point, seen) = match mode {
+                    Interpolation::NoPerspective => (None, Some(DVec2::new(row_u[k], row_v[k]))),
+                    Interpolation::Smooth => {
+                        let p = seen_through(object_from_ndc, object, vp.ndc(centre));
+                        (p, p.map(|p| DVec2::new(u_object.eval(p), v_object.eval(p))))
+                    }
                 };
                 if let Some(t) = seen {
-                    buffer.set(i, j, Some(t.as_vec2()));
+                    observe(&Seen {
+                        triangle,
+                        at: (i, j),
+                        window,
+                        object,
+                        uv,
+                        in_window: [u_window, v_window],
+                        in_object: [u_object, v_object],
+                        seen_point,
+                        value: t.as_vec2().to_array(),
+                    });
                 }
             }
         }
     }
-    Ok(buffer)
+    Ok(())
 }
 
 /// What `cargo run -p affine` draws: [`render`]'s panels, coloured as
@@ -94,7 +146,7 @@ pub const COMPARISON: UvComparison = UvComparison {
             panel: 21,
             figure: 26,
         },
-        inspects: false,
+        inspects: true,
     },
     render,
     what: "quad",
@@ -103,7 +155,7 @@ pub const COMPARISON: UvComparison = UvComparison {
         "affine in object coordinates (correct)",
     ],
     before: None,
-    inspect: None,
+    inspect: Some(crate::inspect::panel),
 };
 
 /// The three edge functions of a triangle in window coordinates, oriented

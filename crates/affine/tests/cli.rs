@@ -261,3 +261,9 @@ fn paths_in_messages_are_quoted() {
     }
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// `--inspect X,Y` (and `--json`): the lecture's variables at one pixel.
+#[test]
+fn inspects_a_pixel() {
+    command::check::assert_inspects(std::path::Path::new(env!("CARGO_BIN_EXE_affine")), &[]);
+}

@@ -13,36 +13,81 @@
 use crate::{Fragment, barycentric_3d, rasterize};
 use affine::seen_through;
 use canvas::UvBuffer;
-use glam::DVec2;
+use glam::{DVec2, DVec3, Vec2};
 use scenes::comparison::UvComparison;
 use scenes::{Interpolation, Memory, NeedsClipping, Offer, Scene, SceneName};
+
+/// What [`render`] holds at a pixel it writes (the pixel inspector shows
+/// it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seen {
+    /// Which triangle of the scene.
+    pub triangle: usize,
+    /// Its vertices in window coordinates.
+    pub window: [DVec3; 3],
+    /// Its vertices in object coordinates.
+    pub object: [DVec3; 3],
+    /// `(u, v)` at its vertices.
+    pub uv: [DVec2; 3],
+    /// The pixel and its window weights `λ`.
+    pub fragment: Fragment,
+    /// `smooth`: the object point `p` seen through the pixel centre.
+    pub seen_point: Option<DVec3>,
+    /// The weights blended: `λ` (`noperspective`) or `β` (`smooth`).
+    pub weights: [f64; 3],
+    /// `(u, v)` written at the pixel.
+    pub value: [f32; 2],
+}
 
 /// The texture coordinates seen at every pixel of `scene`.
 pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
     let vp = scene.viewport;
-    let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
     let mut buffer = UvBuffer::new(vp.width, vp.height, None);
-    for &tri in &scene.triangles {
+    render_seen(scene, mode, |s| {
+        let f = s.fragment;
+        buffer.set(f.i, f.j, Some(Vec2::from_array(s.value)));
+    })?;
+    Ok(buffer)
+}
+
+/// [`render`], handing `observe` what it holds at each pixel it writes.
+pub fn render_seen(
+    scene: &Scene,
+    mode: Interpolation,
+    mut observe: impl FnMut(&Seen),
+) -> Result<(), NeedsClipping> {
+    let vp = scene.viewport;
+    let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
+    for (triangle, &tri) in scene.triangles.iter().enumerate() {
         let projected = scene.project_unclipped(tri)?;
         let object = tri.map(|k| scene.positions[k].as_dvec3());
         let uv = tri.map(|k| scene.tex_coords[k].as_dvec2());
         let blend = |w: [f64; 3]| w[0] * uv[0] + w[1] * uv[1] + w[2] * uv[2];
-        rasterize(projected.map(|v| v.window), vp, |f: Fragment| {
-            let seen = match mode {
-                Interpolation::NoPerspective => Some(blend(f.weights)),
+        let window = projected.map(|v| v.window);
+        rasterize(window, vp, |f: Fragment| {
+            let (seen_point, weights) = match mode {
+                Interpolation::NoPerspective => (None, Some(f.weights)),
                 Interpolation::Smooth => {
                     let centre = DVec2::new(f.i as f64 + 0.5, f.j as f64 + 0.5);
-                    seen_through(object_from_ndc, object, vp.ndc(centre))
-                        .and_then(|p| barycentric_3d(object, p))
-                        .map(blend)
+                    let p = seen_through(object_from_ndc, object, vp.ndc(centre));
+                    (p, p.and_then(|p| barycentric_3d(object, p)))
                 }
             };
-            if let Some(t) = seen {
-                buffer.set(f.i, f.j, Some(t.as_vec2()));
+            if let Some(weights) = weights {
+                observe(&Seen {
+                    triangle,
+                    window,
+                    object,
+                    uv,
+                    fragment: f,
+                    seen_point,
+                    weights,
+                    value: blend(weights).as_vec2().to_array(),
+                });
             }
         });
     }
-    Ok(buffer)
+    Ok(())
 }
 
 /// What `cargo run -p barycentric` draws: [`render`]'s panels, coloured as
@@ -56,7 +101,7 @@ pub const COMPARISON: UvComparison = UvComparison {
             panel: 21,
             figure: 26,
         },
-        inspects: false,
+        inspects: true,
     },
     render,
     what: "quad through the rasterizer",
@@ -65,5 +110,5 @@ pub const COMPARISON: UvComparison = UvComparison {
         "3D barycentric coordinates of the point seen (correct)",
     ],
     before: None,
-    inspect: None,
+    inspect: Some(crate::inspect::panel),
 };

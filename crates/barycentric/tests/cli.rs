@@ -33,3 +33,9 @@ fn raw_panels_have_exactly_the_panel_size() {
 fn the_comparison_shows_what_the_lecture_says() {
     command::check::assert_comparison_facts(barycentric::demo::render);
 }
+
+/// `--inspect X,Y` (and `--json`): the lecture's variables at one pixel.
+#[test]
+fn inspects_a_pixel() {
+    command::check::assert_inspects(std::path::Path::new(env!("CARGO_BIN_EXE_barycentric")), &[]);
+}

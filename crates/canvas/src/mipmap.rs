@@ -117,16 +117,39 @@ fn floor(x: f32) -> i32 {
 /// pixel step covers, from the differences of `uv` to the neighbouring
 /// pixels (a GPU takes them over 2 x 2 pixel quads).
 pub fn lod(uv: &UvBuffer, i: u32, j: u32, size: u32) -> Option<f32> {
+    let (dx, dy) = uv_steps(uv, i, j)?;
+    Some(level_of_detail(dx, dy, size))
+}
+
+/// The steps of `uv` from pixel `(i, j)` to its neighbour across, `dx`,
+/// and up, `dy` (forward, or backward at the panel's edge or where the
+/// neighbour is not covered: only their lengths count); zero where
+/// neither neighbour is covered. `None` where `(i, j)` itself is not.
+pub fn uv_steps(uv: &UvBuffer, i: u32, j: u32) -> Option<(Vec2, Vec2)> {
     let here = uv.get(i, j)?;
-    let step = |di: i32, dj: i32| -> Option<Vec2> {
+    let at = |di: i32, dj: i32| -> Option<Vec2> {
         let (a, b) = (i as i32 + di, j as i32 + dj);
         if a < 0 || b < 0 || a >= uv.width() as i32 || b >= uv.height() as i32 {
             return None;
         }
-        uv.get(a as u32, b as u32).map(|t| t - here) // forward or backward: only its length counts
+        uv.get(a as u32, b as u32)
     };
-    let dx = step(1, 0).or_else(|| step(-1, 0)).unwrap_or(Vec2::ZERO);
-    let dy = step(0, 1).or_else(|| step(0, -1)).unwrap_or(Vec2::ZERO);
+    Some(steps(here, [at(1, 0), at(-1, 0)], [at(0, 1), at(0, -1)]))
+}
+
+/// [`uv_steps`] from `uv` at the pixel and at its neighbours `across`
+/// (right, left) and `up` (above, below); `None`: outside the panel or
+/// not covered.
+pub fn steps(here: Vec2, across: [Option<Vec2>; 2], up: [Option<Vec2>; 2]) -> (Vec2, Vec2) {
+    let step = |[forward, backward]: [Option<Vec2>; 2]| {
+        forward.or(backward).map_or(Vec2::ZERO, |t| t - here)
+    };
+    (step(across), step(up))
+}
+
+/// `λ = max(0, log2(ρ))` with `ρ = max(|dx|, |dy|) size`: the mipmap
+/// level for uv steps `dx`, `dy` on a texture `size` texels a side.
+pub fn level_of_detail(dx: Vec2, dy: Vec2, size: u32) -> f32 {
     let rho = dx.length().max(dy.length()) * size as f32;
-    Some(rho.max(1e-6).log2().max(0.0))
+    rho.max(1e-6).log2().max(0.0)
 }

@@ -58,6 +58,21 @@ impl Picture {
         }
     }
 
+    /// The channels of pixel `(i, j)`, column from the left and row from
+    /// the bottom (`SCENES.md`), as the file holds them (8 or 16 bits);
+    /// `None` outside the picture.
+    pub fn channels(&self, i: u32, j: u32) -> Option<[u16; 3]> {
+        let (w, h) = self.dimensions();
+        if i >= w || j >= h {
+            return None;
+        }
+        let y = h - 1 - j;
+        Some(match self {
+            Picture::Rgb8(p) => p.get_pixel(i, y).0.map(u16::from),
+            Picture::Rgb16(p) => p.get_pixel(i, y).0,
+        })
+    }
+
     /// Writes the picture as a PNG at `path`: first to a temporary file in
     /// the same folder, created exclusively under an unpredictable name
     /// (`.NAME.XXXXXX.tmp`, never through a link planted there), then

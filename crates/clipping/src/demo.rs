@@ -34,28 +34,65 @@ pub fn window(scene: &Scene, clip: DVec4) -> DVec3 {
     scene.viewport.window(clip.truncate() / clip.w)
 }
 
+/// What [`render`] holds at a pixel it writes (the pixel inspector shows
+/// it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seen {
+    /// Which triangle of the scene.
+    pub triangle: usize,
+    /// Which piece of its clipped polygon's fan, from 0.
+    pub piece: usize,
+    /// How many pieces clipping made of it.
+    pub pieces: usize,
+    /// The piece's vertices after clipping: clip coordinates and `(u, v)`.
+    pub clip: [ClipVertex<2>; 3],
+    /// Their window coordinates.
+    pub window: [DVec3; 3],
+    /// The pixel and its window weights.
+    pub fragment: Fragment,
+    /// The piece's `(u, v)` with their `v/w` and `1/w`.
+    pub varyings: TriangleVaryings<2>,
+    /// `(u, v)` written at the pixel.
+    pub value: [f32; 2],
+}
+
 /// The texture coordinates seen at every pixel: clipped, then drawn.
 pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
     let vp = scene.viewport;
-    let how = mode;
     let mut buffer = UvBuffer::new(vp.width, vp.height, None);
-    for triangle in clip_triangles(scene) {
-        for fan in clip_triangle_for(triangle, how).fan() {
+    render_seen(scene, mode, |s| {
+        buffer.set(s.fragment.i, s.fragment.j, Some(Vec2::from_array(s.value)));
+    });
+    Ok(buffer)
+}
+
+/// [`render`], handing `observe` what it holds at each pixel it writes.
+pub fn render_seen(scene: &Scene, mode: Interpolation, mut observe: impl FnMut(&Seen)) {
+    let vp = scene.viewport;
+    for (t, triangle) in clip_triangles(scene).enumerate() {
+        let polygon = clip_triangle_for(triangle, mode);
+        let pieces = polygon.fan().count();
+        for (piece, fan) in polygon.fan().enumerate() {
             let Some(varyings) =
                 TriangleVaryings::new(fan.map(|v| v.varyings), fan.map(|v| v.clip.w))
             else {
                 continue; // a sliver at the eye, w = 0: nothing to see
             };
-            rasterize(fan.map(|v| window(scene, v.clip)), vp, |f: Fragment| {
-                buffer.set(
-                    f.i,
-                    f.j,
-                    Some(Vec2::from_array(varyings.at(how, f.weights))),
-                );
+            let window = fan.map(|v| window(scene, v.clip));
+            rasterize(window, vp, |f: Fragment| {
+                observe(&Seen {
+                    triangle: t,
+                    piece,
+                    pieces,
+                    clip: fan,
+                    window,
+                    fragment: f,
+                    varyings,
+                    value: varyings.at(mode, f.weights),
+                });
             });
         }
     }
-    Ok(buffer)
 }
 
 /// The wrong order: every vertex divided by its `w`, negative or not, and
@@ -89,7 +126,7 @@ pub const COMPARISON: UvComparison = UvComparison {
             panel: 21,
             figure: 35,
         },
-        inspects: false,
+        inspects: true,
     },
     render,
     what: "clip space, then the divide",
@@ -98,7 +135,7 @@ pub const COMPARISON: UvComparison = UvComparison {
         "clipped, smooth (correct)",
     ],
     before: Some(divided_first),
-    inspect: None,
+    inspect: Some(crate::inspect::panel),
 };
 
 /// The figure's first panel: the floor divided before clipping (wrong).

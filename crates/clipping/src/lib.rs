@@ -97,6 +97,7 @@ mod judged;
 #[cfg(all(feature = "exercise", not(doctest)))]
 pub use judged::{clip_against, intersect, signed_distance};
 pub mod demo;
+pub mod inspect;
 mod polygon;
 
 pub use polygon::{ClipVertex, MAX_VERTICES, Plane, Polygon};

@@ -232,3 +232,77 @@ pub fn claimed_png(width: u32, height: u32) -> Vec<u8> {
     png.extend(crc32(&ihdr).to_be_bytes());
     png
 }
+
+/// Asserts what `SCENES.md`'s `--inspect X,Y` asks of `binary` (with
+/// `args`, on a 64 x 48 panel): at the centre pixel, text naming the
+/// pixel and both panels, and with `--json` one line of JSON for both;
+/// at the corner `(0, 0)` either the values or, where nothing covers it,
+/// a panel that says so; a pixel outside the panel, and `--json` without
+/// `--inspect`, one line and exit status 2; and never a file written.
+pub fn assert_inspects(binary: &Path, args: &[&str]) {
+    let dir = scratch(&format!(
+        "inspect-{}",
+        binary.file_name().unwrap_or_default().to_string_lossy()
+    ));
+    let with = |more: &[&str]| {
+        let mut all: Vec<&str> = args.to_vec();
+        all.extend(["--width", "64", "--height", "48"]);
+        all.extend(more);
+        run(binary, &dir, &all)
+    };
+    let text = with(&["--inspect", "32,24"]);
+    let out = String::from_utf8_lossy(&text.stdout);
+    assert!(
+        text.status.success(),
+        "{out}{}",
+        String::from_utf8_lossy(&text.stderr)
+    );
+    assert!(
+        out.starts_with("pixel (32, 24): its centre is (32.5, 24.5)"),
+        "{out}"
+    );
+    assert!(
+        out.contains("(wrong)") || out.contains("wrong panel") || out.contains("affine panel"),
+        "{out}"
+    );
+    assert!(
+        out.contains("(correct)") || out.contains("correct panel"),
+        "{out}"
+    );
+    assert!(out.contains("colour"), "no colour line:\n{out}");
+    let json = with(&["--inspect", "32,24", "--json"]);
+    let line = String::from_utf8_lossy(&json.stdout);
+    assert!(json.status.success() && line.lines().count() == 1, "{line}");
+    assert!(
+        line.starts_with("{\"pixel\":[32,24],\"noperspective\":"),
+        "{line}"
+    );
+    assert!(line.contains(",\"smooth\":"), "{line}");
+    assert_eq!(
+        line.matches('{').count(),
+        line.matches('}').count(),
+        "{line}"
+    );
+    assert!(!line.contains("NaN") && !line.contains("inf"), "{line}");
+    let corner = with(&["--inspect", "0,0"]);
+    assert!(corner.status.success());
+    let out = String::from_utf8_lossy(&corner.stdout);
+    assert!(
+        out.contains("no triangle covers this pixel") || out.contains("colour"),
+        "{out}"
+    );
+    for bad in [
+        &["--inspect", "64,0"][..],
+        &["--inspect", "0,48"],
+        &["--inspect", "1;2"],
+        &["--json"],
+    ] {
+        let r = with(bad);
+        assert_eq!(r.status.code(), Some(2), "{bad:?}");
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(err.lines().count(), 1, "{bad:?}: {err}");
+    }
+    let written: Vec<_> = std::fs::read_dir(&dir).expect("scratch").collect();
+    assert!(written.is_empty(), "--inspect wrote {written:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

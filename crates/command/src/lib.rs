@@ -45,14 +45,15 @@ pub fn run(comparison: &dyn Comparison) -> ExitCode {
 /// exit status 2 where it has none.
 fn inspect(comparison: &dyn Comparison, request: &Request, at: (u32, u32)) -> ExitCode {
     let binary = comparison.offer().binary;
-    match comparison.inspect(&request.view, at, request.json) {
-        Some(Ok(text)) => {
+    match comparison.inspect(&request.view, at) {
+        Some(Ok(inspection)) => {
             use std::io::Write;
-            let _ = write!(
-                std::io::stdout(),
-                "{}",
-                text.trim_end_matches('\n').to_string() + "\n"
-            );
+            let text = if request.json {
+                inspection.json() + "\n"
+            } else {
+                inspection.text()
+            };
+            let _ = write!(std::io::stdout(), "{text}");
             ExitCode::SUCCESS
         }
         Some(Err(e)) => fail(binary, e),

@@ -7,7 +7,7 @@ use canvas::{BACKGROUND, Picture, Raster};
 use clipping::ClipVertex;
 use glam::{DMat4, DVec3, Vec3};
 use pipeline::live::{Live, Pass, heat_map};
-use pipeline::{Framebuffer, draw};
+use pipeline::{Framebuffer, Seen, draw_observed};
 use scenes::{
     Comparison, DrawError, Filter, Interpolation, Memory, Offer, SceneName, SceneRequest, Skybox,
     View, Viewport, perspective,
@@ -83,9 +83,23 @@ pub fn draw_with<P: Copy>(
     mode: Interpolation,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
 ) {
+    draw_observed_with(fb, sky, map, mode, sample, |_| {});
+}
+
+/// [`draw_with`], handing `observe` what the pipeline holds at each
+/// fragment it writes ([`pipeline::draw_observed`]; the pixel inspector's
+/// source).
+pub fn draw_observed_with<P: Copy>(
+    fb: &mut Framebuffer<P>,
+    sky: &Skybox,
+    map: &CubeMap,
+    mode: Interpolation,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
+    observe: impl FnMut(&Seen<3>),
+) {
     let (corners, triangles) = cube();
     let pv = clip_from_world(sky);
-    draw(
+    draw_observed(
         fb,
         mode,
         &corners,
@@ -95,6 +109,7 @@ pub fn draw_with<P: Copy>(
             varyings: p.to_array(),
         },
         |p| sample(map, DVec3::from_array(p.map(f64::from))),
+        observe,
     );
 }
 
@@ -149,13 +164,21 @@ impl Comparison for SkyboxComparison {
                 panel: 14,
                 figure: 27,
             },
-            inspects: false,
+            inspects: true,
         }
     }
 
     fn panel(&self, view: &View, interpolation: Interpolation) -> Result<Picture, DrawError> {
         let (sky, map) = Self::skybox(view)?;
         Ok(Picture::from(&render(sky, &map, interpolation)))
+    }
+
+    fn inspect(
+        &self,
+        view: &View,
+        at: (u32, u32),
+    ) -> Option<Result<scenes::inspection::Inspection, DrawError>> {
+        Some(Self::skybox(view).map(|(sky, map)| crate::inspect::inspection(sky, &map, at)))
     }
 
     fn figure(&self, view: &View) -> Result<Picture, DrawError> {
@@ -238,5 +261,13 @@ impl Live for LiveSkybox<'_> {
 
     fn uv(&self, _: Interpolation) -> Option<Result<canvas::UvBuffer, DrawError>> {
         None
+    }
+
+    fn inspect(
+        &self,
+        at: (u32, u32),
+        _: Filter,
+    ) -> Result<scenes::inspection::Inspection, DrawError> {
+        Ok(crate::inspect::inspection(self.sky, self.map, at))
     }
 }

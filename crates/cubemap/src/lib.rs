@@ -64,6 +64,7 @@
 
 pub mod demo;
 mod face;
+pub mod inspect;
 // The reference solution. Exercise mode keeps it compiled: while one
 // exercise is judged, the others are the reference's (`judge::yours`).
 // Only `cargo test --doc` leaves it out there, so that its examples do

@@ -187,3 +187,9 @@ fn an_hdr_cross_draws_as_its_tone_mapped_colours() {
         ],
     );
 }
+
+/// `--inspect X,Y` (and `--json`): the lecture's variables at one pixel.
+#[test]
+fn inspects_a_pixel() {
+    command::check::assert_inspects(std::path::Path::new(env!("CARGO_BIN_EXE_cubemap")), &[]);
+}

@@ -6,7 +6,7 @@ use canvas::{Picture, Raster, UvBuffer, checker, shade_uv};
 use clipping::ClipVertex;
 use glam::{DVec3, Mat4, Vec2, Vec3};
 use pipeline::live::{Live, Pass, heat_map};
-use pipeline::{Framebuffer, draw};
+use pipeline::{Framebuffer, Seen, draw_observed};
 use scenes::{
     Comparison, Convention, DrawError, Filter, Interpolation, Memory, NeedsClipping, Offer, Quad,
     SceneName, SceneRequest, Shade, View, Viewport,
@@ -87,6 +87,21 @@ pub fn draw_normals(
     decoding: Decoding,
     mode: Interpolation,
 ) -> Result<(), NeedsClipping> {
+    draw_normals_observed(fb, quad, map, convention, decoding, mode, |_| {})
+}
+
+/// [`draw_normals`], handing `observe` what the pipeline holds at each
+/// fragment it writes ([`pipeline::draw_observed`]; the pixel inspector's
+/// source).
+pub fn draw_normals_observed(
+    fb: &mut Framebuffer<Option<(DVec3, Vec2)>>,
+    quad: &Quad,
+    map: &Raster<[u8; 3]>,
+    convention: Convention,
+    decoding: Decoding,
+    mode: Interpolation,
+    observe: impl FnMut(&Seen<2>),
+) -> Result<(), NeedsClipping> {
     let scene = quad.scene();
     for &tri in &scene.triangles {
         scene.project_unclipped(tri)?; // the scene is defined only in front of the near plane
@@ -99,7 +114,7 @@ pub fn draw_normals(
         .copied()
         .zip(scene.tex_coords.iter().copied())
         .collect();
-    draw(
+    draw_observed(
         fb,
         mode,
         &vertices,
@@ -112,6 +127,7 @@ pub fn draw_normals(
             let uv = Vec2::from_array(varying_uv);
             Some(Some((normal_at(map, &frame, uv, convention, decoding), uv)))
         },
+        observe,
     );
     Ok(())
 }
@@ -240,7 +256,7 @@ impl Comparison for BumpsComparison {
                 panel: 54,
                 figure: 64,
             },
-            inspects: false,
+            inspects: true,
         }
     }
 
@@ -253,6 +269,17 @@ impl Comparison for BumpsComparison {
             Shade::Uv => Picture::from(&shade_uv(&uvs(&normals))),
             _ => Picture::from(&bumps.colour(&normals)),
         })
+    }
+
+    fn inspect(
+        &self,
+        view: &View,
+        at: (u32, u32),
+    ) -> Option<Result<scenes::inspection::Inspection, DrawError>> {
+        Some(Bumps::of(view).and_then(|b| {
+            crate::inspect::inspection(b.quad, &b.map, b.convention, b.shade, at)
+                .map_err(DrawError::from)
+        }))
     }
 
     /// The two interpolation modes, and beside them the two mistakes.
@@ -338,6 +365,15 @@ impl Live for LiveBumps<'_> {
 
     fn uv(&self, interpolation: Interpolation) -> Option<Result<UvBuffer, DrawError>> {
         Some(self.uvs(interpolation))
+    }
+
+    fn inspect(
+        &self,
+        at: (u32, u32),
+        _: Filter,
+    ) -> Result<scenes::inspection::Inspection, DrawError> {
+        crate::inspect::inspection(self.quad, self.map, self.convention, self.shade, at)
+            .map_err(DrawError::from)
     }
 }
 

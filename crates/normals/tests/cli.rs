@@ -88,3 +88,9 @@ fn a_users_normal_map_is_read() {
     );
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// `--inspect X,Y` (and `--json`): the lecture's variables at one pixel.
+#[test]
+fn inspects_a_pixel() {
+    command::check::assert_inspects(std::path::Path::new(env!("CARGO_BIN_EXE_normals")), &[]);
+}

@@ -72,7 +72,7 @@ pub const COMPARISON: UvComparison = UvComparison {
     what: "the pipeline",
     labels: ["noperspective (wrong)", "smooth (correct)"],
     before: Some(stages),
-    inspect: Some(crate::inspect::report),
+    inspect: Some(crate::inspect::panel),
 };
 
 /// The figure's first panels: the stages, from eye space to the window.

@@ -9,8 +9,10 @@
 //! as OpenGL draws two viewports' worth with `glScissor`), and where each
 //! pixel reads its texture, to compare the two modes' reads.
 
-use crate::{Framebuffer, Scissor, demo};
+use crate::{Framebuffer, Scissor, demo, inspect};
 use canvas::{BACKGROUND, Mipmap, Raster, UvBuffer, lod};
+use glam::Vec2;
+use scenes::inspection::{Inspection, Line, Value};
 use scenes::{DrawError, Filter, Interpolation, Scene, Shade, Viewport};
 
 /// One pass: the pixels of `scissor`, the varyings interpolated as
@@ -83,6 +85,11 @@ pub trait Live {
     /// The texture coordinates at every pixel; `None` for a scene that has
     /// none (the cube-map scenes).
     fn uv(&self, interpolation: Interpolation) -> Option<Result<UvBuffer, DrawError>>;
+
+    /// The lecture's variables at pixel `at` of both panels, as the
+    /// scene's pixel inspector reports them (its comparison binary's
+    /// `--inspect`), with what `filter` adds (the mipmap's level).
+    fn inspect(&self, at: (u32, u32), filter: Filter) -> Result<Inspection, DrawError>;
 }
 
 /// What nearest sampling reads: the checkerboard's rule, or a file's texels.
@@ -109,6 +116,14 @@ impl Texture<'_> {
         match self.nearest {
             Nearest::Checks(c) => c as f32,
             Nearest::Texels(t) => t.width().max(t.height()) as f32,
+        }
+    }
+
+    /// Its size in texels (the checkerboard: squares a side).
+    pub fn texels(&self) -> (u32, u32) {
+        match self.nearest {
+            Nearest::Checks(c) => (c, c),
+            Nearest::Texels(t) => (t.width(), t.height()),
         }
     }
 
@@ -178,6 +193,58 @@ impl Live for LiveUv<'_> {
 
     fn uv(&self, interpolation: Interpolation) -> Option<Result<UvBuffer, DrawError>> {
         Some(demo::render(&self.scene, interpolation).map_err(DrawError::from))
+    }
+
+    fn inspect(&self, at: (u32, u32), filter: Filter) -> Result<Inspection, DrawError> {
+        let mut inspection = inspect::inspection(&self.scene, self.texture.texels(), at);
+        if filter == Filter::Mipmapped {
+            for section in &mut inspection.sections {
+                let mode = match section.key {
+                    "noperspective" => Interpolation::NoPerspective,
+                    _ => Interpolation::Smooth,
+                };
+                if let Some(lines) = &mut section.lines {
+                    lines.extend(self.mip_lines(mode, at));
+                }
+            }
+        }
+        Ok(inspection)
+    }
+}
+
+impl LiveUv<'_> {
+    /// The mipmap's level at `(i, j)` in `mode`, from the pipeline's
+    /// `(u, v)` there and at the neighbouring pixels ([`canvas::steps`],
+    /// [`canvas::level_of_detail`], as the mipmapped filter takes them).
+    fn mip_lines(&self, mode: Interpolation, (i, j): (u32, u32)) -> Vec<Line> {
+        let vp = self.scene.viewport;
+        let uv = |i: i64, j: i64| {
+            let inside = (0..vp.width as i64).contains(&i) && (0..vp.height as i64).contains(&j);
+            inside
+                .then(|| inspect::seen(&self.scene, mode, (i as u32, j as u32)))
+                .flatten()
+                .map(|s| Vec2::from_array(s.value))
+        };
+        let (i, j) = (i64::from(i), i64::from(j));
+        let Some(here) = uv(i, j) else {
+            return vec![];
+        };
+        let (dx, dy) = canvas::steps(
+            here,
+            [uv(i + 1, j), uv(i - 1, j)],
+            [uv(i, j + 1), uv(i, j - 1)],
+        );
+        let size = self.texture.mipmap.size();
+        let step = |v: Vec2| Value::Numbers(vec![v.x.into(), v.y.into()]);
+        vec![
+            Line::new("uv_dx", "(Δu, Δv) to the pixel across", step(dx)),
+            Line::new("uv_dy", "(Δu, Δv) to the pixel above", step(dy)),
+            Line::new(
+                "mip_level",
+                format!("mip level λ = log2(max(|Δx|, |Δy|) {size})"),
+                Value::Number(canvas::level_of_detail(dx, dy, size).into()),
+            ),
+        ]
     }
 }
 

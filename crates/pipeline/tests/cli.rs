@@ -36,3 +36,9 @@ fn both_scenes_write_raw_panels_of_the_panel_size() {
         false,
     );
 }
+
+/// `--inspect X,Y` (and `--json`): the lecture's variables at one pixel.
+#[test]
+fn inspects_a_pixel() {
+    command::check::assert_inspects(std::path::Path::new(env!("CARGO_BIN_EXE_pipeline")), &[]);
+}

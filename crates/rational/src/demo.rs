@@ -5,9 +5,29 @@
 use crate::TriangleVaryings;
 use barycentric::{Fragment, rasterize};
 use canvas::UvBuffer;
-use glam::Vec2;
+use glam::{DVec3, Vec2};
 use scenes::comparison::UvComparison;
 use scenes::{Interpolation, Memory, NeedsClipping, Offer, Scene, SceneName};
+
+/// What [`fill`] holds at a pixel it fills: the triangle, its window
+/// vertices and `w`, the pixel's window weights, the varyings with their
+/// `v/w` and `1/w`, and the interpolated `(u, v)` (the pixel inspector
+/// shows them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seen {
+    /// Which triangle of the scene.
+    pub triangle: usize,
+    /// Its vertices in window coordinates.
+    pub window: [DVec3; 3],
+    /// Their clip coordinate `w`.
+    pub w: [f64; 3],
+    /// The pixel and its window weights.
+    pub fragment: Fragment,
+    /// The texture coordinates at the vertices, with `v/w` and `1/w`.
+    pub varyings: TriangleVaryings<2>,
+    /// `(u, v)` at the pixel, interpolated as the mode says.
+    pub value: [f32; 2],
+}
 
 /// Calls `fragment(i, j, uv)` for every pixel of `scene` that a triangle
 /// covers, with the texture coordinates interpolated as `mode` says.
@@ -16,19 +36,35 @@ pub fn fill(
     mode: Interpolation,
     mut fragment: impl FnMut(u32, u32, Vec2),
 ) -> Result<(), NeedsClipping> {
-    for &tri in &scene.triangles {
+    fill_seen(scene, mode, |s| {
+        fragment(s.fragment.i, s.fragment.j, Vec2::from_array(s.value))
+    })
+}
+
+/// [`fill`], handing `observe` everything it holds at each pixel.
+pub fn fill_seen(
+    scene: &Scene,
+    mode: Interpolation,
+    mut observe: impl FnMut(&Seen),
+) -> Result<(), NeedsClipping> {
+    for (triangle, &tri) in scene.triangles.iter().enumerate() {
         let projected = scene.project_unclipped(tri)?;
         let uv = tri.map(|k| scene.tex_coords[k].as_dvec2().to_array());
-        let Some(varyings) = TriangleVaryings::new(uv, projected.map(|v| v.clip.w)) else {
+        let w = projected.map(|v| v.clip.w);
+        let Some(varyings) = TriangleVaryings::new(uv, w) else {
             continue; // unreachable once project_unclipped accepted the triangle
         };
-        rasterize(
-            projected.map(|v| v.window),
-            scene.viewport,
-            |f: Fragment| {
-                fragment(f.i, f.j, Vec2::from_array(varyings.at(mode, f.weights)));
-            },
-        );
+        let window = projected.map(|v| v.window);
+        rasterize(window, scene.viewport, |fragment: Fragment| {
+            observe(&Seen {
+                triangle,
+                window,
+                w,
+                fragment,
+                varyings,
+                value: varyings.at(mode, fragment.weights),
+            });
+        });
     }
     Ok(())
 }
@@ -52,7 +88,7 @@ pub const COMPARISON: UvComparison = UvComparison {
             panel: 21,
             figure: 26,
         },
-        inspects: false,
+        inspects: true,
     },
     render,
     what: "quad, as OpenGL draws it",
@@ -61,5 +97,5 @@ pub const COMPARISON: UvComparison = UvComparison {
         "smooth: (v/w) / (1/w) (correct)",
     ],
     before: None,
-    inspect: None,
+    inspect: Some(crate::inspect::panel),
 };

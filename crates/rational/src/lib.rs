@@ -66,6 +66,54 @@
 //! scene ([`demo`]); it refuses a quad that reaches the near plane, which
 //! needs step 2.
 //!
+//! ## One pixel, number by number (slide 28)
+//!
+//! `cargo run -p rational -- --inspect 256,256` prints what [`demo`] held
+//! when it wrote the centre pixel of the default quad ([`inspect`];
+//! `--json` for a program). Slide 28's formula at a pixel with window
+//! weights `λ`:
+//!
+//! ```text
+//! v = (Σ λ_k v_k / w_k) / (Σ λ_k / w_k)
+//! ```
+//!
+//! The pixel lies in triangle 1, whose vertices have `w = (2.133975,
+//! 3.866025, 3.866025)`: the near corner at `(u, v) = (0, 0)`, the two far
+//! ones at `(1, 1)` and `(0, 1)`. The rasterizer's window weights there are
+//! `λ = (0.352561, 0.645259, 0.002180)`.
+//!
+//! - `noperspective` blends the vertices' `(u, v)` with `λ` as they are:
+//!   `(0.645259, 0.647439)`, texel `(5, 5)` of the 8 x 8 checks.
+//! - `smooth` blends `1/w_k = (0.468609, 0.258664, 0.258664)` into `1/w =
+//!   0.332682`, and `(u_k/w_k, v_k/w_k)` into `(u/w, v/w) = (0.166905,
+//!   0.167469)`; the quotient is `(u, v) = (0.501695, 0.503390)`, texel
+//!   `(4, 4)`: the middle of the board, where the eye looks.
+//!
+//! The divide amounts to other weights, `λ_k (1/w_k) / (1/w) = (0.496610,
+//! 0.501695, 0.001695)`: the near vertex, whose `1/w` is largest, gets
+//! more than `λ` gave it (0.50 instead of 0.35). The affine answer is off
+//! by `|Δ(u, v)| = 0.203`, 1.6 checks (both squares happen to be light
+//! here; a pixel or two away they are not). The numbers are held by this
+//! doctest:
+//!
+//! ```
+//! use scenes::Interpolation::{NoPerspective, Smooth};
+//! let quad = scenes::Quad::default().scene();
+//! let wrong = rational::inspect::seen(&quad, NoPerspective, (256, 256)).unwrap().unwrap();
+//! let right = rational::inspect::seen(&quad, Smooth, (256, 256)).unwrap().unwrap();
+//! let near = |a: f64, b: f64| (a - b).abs() < 5e-7;
+//! let [l0, l1, l2] = right.fragment.weights;
+//! assert!(near(l0, 0.352561) && near(l1, 0.645259) && near(l2, 0.002180));
+//! let inv_w: f64 = (0..3).map(|k| right.fragment.weights[k] * right.varyings.internal()[k].inv_w).sum();
+//! assert!(near(inv_w, 0.332682));
+//! assert!(near(right.value[0].into(), 0.501695) && near(right.value[1].into(), 0.503390));
+//! assert!(near(wrong.value[0].into(), 0.645259) && near(wrong.value[1].into(), 0.647439));
+//! ```
+//!
+//! `pipeline --inspect` shows the same pixel after clipping as well;
+//! every comparison binary takes `--inspect X,Y`, and the viewer shows
+//! the values at a clicked pixel.
+//!
 //! ## Exercises
 //!
 //! In `src/exercise.rs`, each with its task (hints on request: `cargo run
@@ -83,6 +131,7 @@
 //! ```
 
 pub mod demo;
+pub mod inspect;
 // The reference solution. Exercise mode keeps it compiled: while one
 // exercise is judged, the others are the reference's (`judge::yours`).
 // Only `cargo test --doc` leaves it out there, so that its examples do

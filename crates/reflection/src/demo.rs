@@ -8,7 +8,7 @@ use clipping::ClipVertex;
 use cubemap::CubeMap;
 use glam::{DMat3, DMat4, DVec3, Mat4, Vec3};
 use pipeline::live::{Live, Pass, heat_map};
-use pipeline::{Framebuffer, draw};
+use pipeline::{Framebuffer, Seen, draw};
 use scenes::{
     Comparison, DrawError, Filter, Interpolation, Material, Memory, NeedsClipping, Offer, Quad,
     SceneName, SceneRequest, View, Viewport, perspective,
@@ -106,7 +106,34 @@ pub fn draw_with<P: Copy>(
     mode: Interpolation,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
 ) -> Result<(), NeedsClipping> {
-    draw_viewed(fb, quad, env, material, eta, mode, DMat3::IDENTITY, sample)
+    let identity = DMat3::IDENTITY;
+    draw_viewed(fb, quad, env, material, eta, mode, identity, sample, |_| {})
+}
+
+/// [`draw_with`] with nearest sampling, handing `observe` what the
+/// pipeline holds at each fragment it writes ([`pipeline::draw_observed`];
+/// the pixel inspector's source).
+pub fn draw_observed(
+    fb: &mut Framebuffer<[u8; 3]>,
+    quad: &Quad,
+    env: &CubeMap,
+    material: Material,
+    eta: f64,
+    mode: Interpolation,
+    observe: impl FnMut(&Seen<3>),
+) -> Result<(), NeedsClipping> {
+    let (identity, nearest) = (DMat3::IDENTITY, CubeMap::sample_nearest);
+    draw_viewed(
+        fb, quad, env, material, eta, mode, identity, nearest, observe,
+    )
+}
+
+/// The constant normal of the `mirror` scene's quad, `n = R (0, 0, 1)`
+/// with `R = rotation_x(-tilt)`, in eye space.
+pub fn quad_normal(quad: &Quad) -> DVec3 {
+    Mat4::from_rotation_x(-quad.tilt_deg.to_radians())
+        .transform_vector3(Vec3::Z)
+        .as_dvec3()
 }
 
 /// The `mirror` scene seen by a camera turned by the rotation `view`
@@ -131,11 +158,12 @@ pub fn render_viewed(
         Interpolation::Smooth,
         view,
         CubeMap::sample_nearest,
+        |_| {},
     )?;
     Ok(fb.color)
 }
 
-#[allow(clippy::too_many_arguments)] // the scene's numbers, the camera, and the texture read
+#[allow(clippy::too_many_arguments)] // the scene's numbers, the camera, the texture read and the observer
 fn draw_viewed<P: Copy>(
     fb: &mut Framebuffer<P>,
     quad: &Quad,
@@ -145,6 +173,7 @@ fn draw_viewed<P: Copy>(
     mode: Interpolation,
     view: DMat3,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
+    observe: impl FnMut(&Seen<3>),
 ) -> Result<(), NeedsClipping> {
     let scene = quad.scene();
     for &tri in &scene.triangles {
@@ -152,10 +181,8 @@ fn draw_viewed<P: Copy>(
     }
     let m = scene.model_view.as_dmat4();
     let pm = scene.clip_from_object().as_dmat4();
-    let n = Mat4::from_rotation_x(-quad.tilt_deg.to_radians())
-        .transform_vector3(Vec3::Z)
-        .as_dvec3();
-    draw(
+    let n = quad_normal(quad);
+    pipeline::draw_observed(
         fb,
         mode,
         &scene.positions,
@@ -178,6 +205,7 @@ fn draw_viewed<P: Copy>(
                 eta,
             )
         },
+        observe,
     );
     Ok(())
 }
@@ -275,7 +303,7 @@ impl Comparison for MirrorComparison {
                 panel: 14,
                 figure: 27,
             },
-            inspects: false,
+            inspects: true,
         }
     }
 
@@ -288,6 +316,17 @@ impl Comparison for MirrorComparison {
             eta as f64,
             interpolation,
         )?))
+    }
+
+    fn inspect(
+        &self,
+        view: &View,
+        at: (u32, u32),
+    ) -> Option<Result<scenes::inspection::Inspection, DrawError>> {
+        Some(Self::mirror(view).and_then(|((quad, material, eta), env)| {
+            crate::inspect::inspection(quad, &env, material, eta as f64, at)
+                .map_err(DrawError::from)
+        }))
     }
 
     fn figure(&self, view: &View) -> Result<Picture, DrawError> {
@@ -369,5 +408,14 @@ impl Live for LiveMirror<'_> {
 
     fn uv(&self, _: Interpolation) -> Option<Result<canvas::UvBuffer, DrawError>> {
         None
+    }
+
+    fn inspect(
+        &self,
+        at: (u32, u32),
+        _: Filter,
+    ) -> Result<scenes::inspection::Inspection, DrawError> {
+        crate::inspect::inspection(self.quad, self.env, self.material, self.eta, at)
+            .map_err(DrawError::from)
     }
 }

@@ -136,6 +136,7 @@ mod judged;
 #[cfg(all(feature = "exercise", not(doctest)))]
 pub use judged::{bounce, refract};
 pub mod demo;
+pub mod inspect;
 pub mod probe;
 
 use glam::DVec3;

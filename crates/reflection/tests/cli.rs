@@ -37,3 +37,9 @@ fn raw_panels_have_exactly_the_panel_size() {
     );
     assert_writes_raw_panel(Path::new(BIN), &["--panel", "affine"], false);
 }
+
+/// `--inspect X,Y` (and `--json`): the lecture's variables at one pixel.
+#[test]
+fn inspects_a_pixel() {
+    command::check::assert_inspects(std::path::Path::new(env!("CARGO_BIN_EXE_reflection")), &[]);
+}

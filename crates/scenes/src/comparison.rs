@@ -8,6 +8,7 @@
 //! The crates that render texture coordinates (`quad`, `floor`) share
 //! [`UvComparison`]: their render function in, `SCENES.md`'s panels out.
 
+use crate::inspection::{Inspection, UvPanelAt, Value, colour_line, two_panels};
 use crate::{
     NeedsClipping, Scene, SceneName, SceneRequest, Shade, View, vocabulary::Interpolation,
 };
@@ -83,15 +84,10 @@ pub trait Comparison: Sync {
     /// The labelled figure: the wrong panel, the right one, and whatever
     /// else the crate's lesson shows beside them.
     fn figure(&self, view: &View) -> Result<Picture, DrawError>;
-    /// The lecture's variables at pixel `(i, j)` in both modes, as text
-    /// (or one line of JSON); `None` where this comparison has no
-    /// inspector yet.
-    fn inspect(
-        &self,
-        _view: &View,
-        _pixel: (u32, u32),
-        _json: bool,
-    ) -> Option<Result<String, DrawError>> {
+    /// The lecture's variables at pixel `(i, j)` of both panels, as the
+    /// code that draws them holds them there; `None` where this comparison
+    /// has no inspector.
+    fn inspect(&self, _view: &View, _pixel: (u32, u32)) -> Option<Result<Inspection, DrawError>> {
         None
     }
 }
@@ -99,9 +95,12 @@ pub trait Comparison: Sync {
 /// A function that renders a scene's texture coordinates in one mode.
 pub type Render = fn(&Scene, Interpolation) -> Result<UvBuffer, NeedsClipping>;
 
-/// A pixel inspector for the uv scenes: the scene, its shading (for the
-/// texture's size), the pixel, JSON or text.
-pub type Inspect = fn(&Scene, &Shading, (u32, u32), bool) -> String;
+/// What a uv panel's drawing holds at a pixel: for the scene drawn in the
+/// mode, at the pixel, in a texture of the given size (in texels), the
+/// lecture's variables there and the `(u, v)` written; `None` where
+/// nothing covers the pixel.
+pub type Inspect =
+    fn(&Scene, Interpolation, (u32, u32), (u32, u32)) -> Result<UvPanelAt, NeedsClipping>;
 
 /// Panels a figure shows before its two: each with its label, drawn from
 /// the scene, coloured by the view's [`Shading`] where they show uv.
@@ -153,16 +152,24 @@ impl Comparison for UvComparison {
         )))
     }
 
-    fn inspect(
-        &self,
-        view: &View,
-        pixel: (u32, u32),
-        json: bool,
-    ) -> Option<Result<String, DrawError>> {
+    fn inspect(&self, view: &View, pixel: (u32, u32)) -> Option<Result<Inspection, DrawError>> {
         let inspect = self.inspect?;
         Some(uv_scene(view).and_then(|scene| {
             let shading = Shading::for_view(view, &scene)?;
-            Ok(inspect(&scene, &shading, pixel, json))
+            let texels = shading.surface.texels();
+            let mut inspection = two_panels(pixel, self.labels, texels, |mode| {
+                inspect(&scene, mode, pixel, texels)
+            })?;
+            for lines in inspection.sections.iter_mut().flat_map(|s| &mut s.lines) {
+                let uv = lines.iter().find_map(|l| match (&*l.key, &l.value) {
+                    ("uv", Value::Numbers(uv)) => Some([uv[0] as f32, uv[1] as f32]),
+                    _ => None,
+                });
+                if let Some(uv) = uv {
+                    lines.push(colour_line(shading.colour(uv)));
+                }
+            }
+            Ok(inspection)
         }))
     }
 }
@@ -238,6 +245,14 @@ impl Shading {
             Shade::Uv => Picture::from(&shade_uv(uv)),
             _ => Picture::from(&self.surface.shade(uv)),
         }
+    }
+
+    /// The colour [`Shading::raw`] gives a pixel whose texture
+    /// coordinates are `uv` (what the pixel inspector reports).
+    pub fn colour(&self, uv: [f32; 2]) -> [u16; 3] {
+        let mut one = UvBuffer::new(1, 1, None);
+        one.set(0, 0, Some(glam::Vec2::from_array(uv)));
+        self.raw(&one).channels(0, 0).expect("a 1 x 1 picture")
     }
 
     /// A panel for a figure (the uv image reduced to 8 bits).

@@ -31,6 +31,7 @@
 //! test harness are the `command` crate's, on the top floor.
 
 pub mod comparison;
+pub mod inspection;
 mod scene;
 pub mod vocabulary;
 

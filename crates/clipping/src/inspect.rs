@@ -1,0 +1,82 @@
+//! The pixel inspector of `cargo run -p clipping -- --inspect X,Y`: at one
+//! pixel of the floor, the triangle, the piece of it clipping kept (slides
+//! 24-26), and the interpolation of slides 25-29 on that piece. Every
+//! value comes from [`crate::demo::render_seen`], the code that draws the
+//! panels.
+
+use crate::ClipVertex;
+use crate::demo::{Seen, render_seen};
+use scenes::inspection::{Line, UvPanelAt, Value};
+use scenes::{Interpolation, NeedsClipping, Scene};
+
+/// What [`crate::demo::render`] wrote last at pixel `at` in `mode`, or `None`.
+pub fn seen(scene: &Scene, mode: Interpolation, at: (u32, u32)) -> Option<Seen> {
+    let mut last = None;
+    render_seen(scene, mode, |s| {
+        if (s.fragment.i, s.fragment.j) == at {
+            last = Some(*s);
+        }
+    });
+    last
+}
+
+/// A clipped piece's lines: its triangle, which piece of how many, and
+/// its vertices in clip coordinates.
+pub fn piece_lines<const N: usize>(
+    triangle: usize,
+    piece: usize,
+    pieces: usize,
+    clip: &[ClipVertex<N>; 3],
+) -> Vec<Line> {
+    vec![
+        Line::new(
+            "triangle",
+            "triangle (its index in the scene)",
+            Value::Count(triangle as u64),
+        ),
+        Line::new(
+            "piece",
+            format!("piece after clipping (from 0, of {pieces})"),
+            Value::Count(piece as u64),
+        ),
+        Line::new(
+            "pieces",
+            "pieces clipping made of the triangle",
+            Value::Count(pieces as u64),
+        ),
+        Line::new(
+            "clip",
+            "clip (x, y, z, w) at the piece's vertices",
+            Value::Table(clip.iter().map(|v| v.clip.to_array().to_vec()).collect()),
+        ),
+    ]
+}
+
+/// One panel's lines at the fragment `s`.
+pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
+    let mut out = piece_lines(s.triangle, s.piece, s.pieces, &s.clip);
+    out.push(Line::new(
+        "window",
+        "window (x, y, z) = viewport(clip (x, y, z) / w)",
+        Value::Table(s.window.iter().map(|w| w.to_array().to_vec()).collect()),
+    ));
+    out.extend(rational::inspect::lines(
+        mode,
+        &s.varyings,
+        s.fragment.weights,
+        s.value,
+        texels,
+    ));
+    out
+}
+
+/// What the panel drawn in `mode` holds at `at`, its lines and `(u, v)`
+/// ([`scenes::comparison::Inspect`]).
+pub fn panel(
+    scene: &Scene,
+    mode: Interpolation,
+    at: (u32, u32),
+    texels: (u32, u32),
+) -> Result<UvPanelAt, NeedsClipping> {
+    Ok(seen(scene, mode, at).map(|s| (lines(mode, &s, texels), s.value)))
+}
