@@ -105,3 +105,40 @@ fn mipmapped(bencher: divan::Bencher, scene: SceneName) {
         Shade::Checker,
     );
 }
+
+/// The inspector's cost: the correct panel with a pixel pinned (the
+/// frame, then the inspection at the pixel and its panel drawn), beside
+/// `correct` without one. Mipmapped `floor` also inspects the four
+/// neighbours for the mip level.
+#[divan::bench(args = SCENES)]
+fn correct_inspected(bencher: divan::Bencher, scene: SceneName) {
+    inspected(bencher, scene, Filter::Nearest);
+}
+
+/// [`correct_inspected`], mipmapped (`quad` and `floor`).
+#[divan::bench(args = [SceneName::Quad, SceneName::Floor])]
+fn correct_mipmapped_inspected(bencher: divan::Bencher, scene: SceneName) {
+    inspected(bencher, scene, Filter::Mipmapped);
+}
+
+fn inspected(bencher: divan::Bencher, scene: SceneName, filter: Filter) {
+    let state = State {
+        scene,
+        panel: Panel::Correct,
+        filter,
+        pinned: Some((600, 300)),
+        ..State::default()
+    };
+    let assets = Assets::load(&state).expect("procedural textures");
+    let (w, h) = state.size();
+    let mut buffer = vec![0u32; (w * h) as usize];
+    bencher.bench_local(|| {
+        frame(&state, &assets, &mut buffer);
+        let shown = frame::inspect(&state, &assets, None)
+            .expect("pinned")
+            .expect("inspected");
+        let lines = shown.wrapped(&["smooth"], overlay::INSPECTOR_COLS);
+        overlay::draw_inspector(&mut buffer, (w, h), &lines, 600, 150);
+        overlay::draw_marker(&mut buffer, w, h, (600, 300));
+    });
+}

@@ -12,6 +12,7 @@ pub use pipeline::live::{HEAT_DECADES, ONE_PANEL_ONLY, decades, heat};
 use pipeline::live::{Live, LiveUv, Nearest, Pass, Texture};
 use reflection::demo::LiveMirror;
 use scenes::comparison::raw;
+use scenes::inspection::{Inspection, Line, Value};
 use scenes::{Interpolation, SceneName, Shade};
 
 /// The textures the scenes read, loaded once.
@@ -187,4 +188,43 @@ fn message(e: impl std::fmt::Display) -> String {
 /// their texture up at each pixel ([`Live::difference`]).
 pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
     live(state, assets).difference().map_err(message)
+}
+
+/// The inspector at the pinned pixel: the scene's own inspection (what
+/// its comparison binary's `--inspect` prints, with the mipmap's level
+/// where that filter is on), each colour line replaced by the colour the
+/// pixel has in `picture`, the frame on screen. `None`: nothing pinned.
+pub fn inspect(
+    state: &State,
+    assets: &Assets,
+    picture: Option<&Raster<[u8; 3]>>,
+) -> Option<Result<Inspection, String>> {
+    let at = state.pinned?;
+    let inspection = live(state, assets).inspect(at, state.filter());
+    Some(inspection.map_err(message).map(|mut inspection| {
+        let on_screen = picture.map(|p| p.get(at.0, at.1));
+        for lines in inspection.sections.iter_mut().flat_map(|s| &mut s.lines) {
+            lines.retain(|l| l.key != "colour");
+            if let Some(c) = on_screen {
+                lines.push(Line::new(
+                    "colour",
+                    "colour on screen (r, g, b)",
+                    Value::Address(c.map(u64::from).to_vec()),
+                ));
+            }
+        }
+        inspection
+    }))
+}
+
+/// The sections the inspector's panel shows at `(i, j)`: the mode the
+/// picture shows there (the split's half), both for the heat map.
+pub fn inspected_sections(state: &State, (i, _): (u32, u32)) -> &'static [&'static str] {
+    match state.panel {
+        Panel::Affine => &["noperspective"],
+        Panel::Correct => &["smooth"],
+        Panel::Split if i < state.size().0 / 2 => &["noperspective"],
+        Panel::Split => &["smooth"],
+        Panel::Difference => &["noperspective", "smooth"],
+    }
 }

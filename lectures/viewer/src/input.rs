@@ -23,6 +23,17 @@ pub enum Input {
     },
     /// A key went down.
     Key(Key),
+    /// Pin the inspector to the picture's pixel `(i, j)` (column from the
+    /// left, row from the bottom): a click there, or `i` over it. `i` over
+    /// the pixel already pinned lets it go (`toggle`).
+    Pin {
+        /// Column from the left.
+        i: u32,
+        /// Row from the bottom.
+        j: u32,
+        /// Let go if this pixel is the one pinned already.
+        toggle: bool,
+    },
     /// The window's drawable area is now `width x height` pixels.
     Resize {
         /// Pixels across.
@@ -51,6 +62,8 @@ pub enum Key {
     Escape,
     /// F1.
     F1,
+    /// Ctrl+C: copy the inspector's text.
+    Copy,
 }
 
 /// What the program around the state must do after an input.
@@ -64,6 +77,8 @@ pub enum Action {
     Save,
     /// The textures changed (the exposure): load them again, then draw.
     Reload,
+    /// Copy the pinned pixel's inspection to the clipboard.
+    Copy,
     /// Close the window.
     Quit,
 }
@@ -81,6 +96,11 @@ pub const KEYS: &[(&str, &str)] = &[
     ("f", "filter: nearest, bilinear, mipmapped"),
     ("m", "mirror: mirror or glass"),
     ("g", "bumps: green up (OpenGL) or down (DirectX)"),
+    (
+        "click, i",
+        "inspect the pixel under the pointer (i again: let go)",
+    ),
+    ("ctrl+c", "copy the inspected pixel's values"),
     ("r", "reset the camera"),
     ("s", "save PNG, print its command lines"),
     ("h F1", "this help"),
@@ -118,6 +138,15 @@ pub fn apply(state: &mut State, input: Input) -> Action {
             Action::Redraw
         }
         Input::Key(key) => press(state, key),
+        Input::Pin { i, j, toggle } => {
+            let (width, height) = state.size();
+            state.pinned = match state.pinned {
+                Some(p) if toggle && p == (i, j) => None,
+                _ if i < width && j < height => Some((i, j)),
+                p => p, // outside the picture (the window's black margin)
+            };
+            Action::Redraw
+        }
     };
     match action {
         Action::Redraw if *state == before => Action::Nothing,
@@ -165,6 +194,7 @@ fn press(state: &mut State, key: Key) -> Action {
     match key {
         Char('q') | Escape => return Action::Quit,
         Char('s') => return Action::Save,
+        Copy => return Action::Copy,
         Char('h') | F1 => state.help = !state.help,
         Char(c @ '1'..='5') => {
             state.scene = [
@@ -294,6 +324,16 @@ pub fn key_from_winit(key: &WinitKey) -> Option<Key> {
     }
 }
 
+/// The key a window's key event names while Ctrl is held: Ctrl+C copies;
+/// the rest mean nothing to the viewer (Ctrl+C must not also show the
+/// correct panel).
+pub fn key_with_ctrl(key: &WinitKey) -> Option<Key> {
+    match key {
+        WinitKey::Character(text) if text.eq_ignore_ascii_case("c") => Some(Key::Copy),
+        _ => None,
+    }
+}
+
 /// Whether holding `key` down repeats it (the arrows and the field of view do; toggles do not).
 pub fn repeats(key: Key) -> bool {
     matches!(
@@ -310,17 +350,30 @@ pub fn scroll_lines(delta: MouseScrollDelta) -> f64 {
     }
 }
 
-/// The left button and the pointer's last position: turns motion into drags.
+/// The left button and the pointer's last position: turns motion into
+/// drags, and a press and release without motion into a click.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Pointer {
     held: bool,
+    dragged: bool,
     last: Option<(f64, f64)>,
 }
 
 impl Pointer {
-    /// The left button went down (`true`) or up.
-    pub fn button(&mut self, pressed: bool) {
+    /// The left button went down (`true`) or up; released where it was
+    /// pressed, it clicked there: the position, window pixels (y down).
+    pub fn button(&mut self, pressed: bool) -> Option<(f64, f64)> {
+        let clicked = self.held && !pressed && !self.dragged;
         self.held = pressed;
+        if pressed {
+            self.dragged = false;
+        }
+        if clicked { self.last } else { None }
+    }
+
+    /// Where the pointer is, window pixels (y down), if it is in the window.
+    pub fn position(&self) -> Option<(f64, f64)> {
+        self.last
     }
 
     /// The pointer is at `(x, y)`: a drag by the motion since the last
@@ -328,12 +381,24 @@ impl Pointer {
     pub fn moved(&mut self, x: f64, y: f64) -> Option<Input> {
         let last = self.last.replace((x, y));
         match (self.held, last) {
-            (true, Some((x0, y0))) if (x, y) != (x0, y0) => Some(Input::Drag {
-                dx: x - x0,
-                dy: y - y0,
-            }),
+            (true, Some((x0, y0))) if (x, y) != (x0, y0) => {
+                self.dragged = true;
+                Some(Input::Drag {
+                    dx: x - x0,
+                    dy: y - y0,
+                })
+            }
             _ => None,
         }
+    }
+
+    /// The picture's pixel under window position `(x, y)` (y down) in a
+    /// window `height` pixels high: the picture's row 0 is the window's
+    /// bottom row.
+    pub fn pixel(x: f64, y: f64, height: u32) -> Option<(u32, u32)> {
+        let (x, y) = (x.floor(), y.floor());
+        let inside = x >= 0.0 && y >= 0.0 && y < height as f64;
+        inside.then(|| (x as u32, height - 1 - y as u32))
     }
 
     /// The pointer left the window: the next motion starts afresh.

@@ -59,6 +59,8 @@
 //! | `f` | filter: nearest, bilinear, mipmapped (trilinear) |
 //! | `m` | `mirror`: mirror or glass |
 //! | `g` | `bumps`: the normal map's green, OpenGL or DirectX |
+//! | click, `i` | inspect the pixel under the pointer (`i` over the pinned pixel lets it go) |
+//! | Ctrl+C | copy the inspected pixel's values |
 //! | `r` | reset the scene's camera |
 //! | `s` | save the picture under `out/viewer/`, print the command lines that draw it again |
 //! | `h`, F1 | the keys, over the picture |
@@ -68,6 +70,22 @@
 //! same view, and, where one exists (one panel, nearest filter), the
 //! comparison binary's command whose raw panel is the saved PNG, byte for
 //! byte.
+//!
+//! ## One pixel, inspected
+//!
+//! A click pins a pixel (it stays the same pixel while you drag, and its
+//! numbers follow): a square ring marks it, and a panel on the other half
+//! of the window shows what the scene's comparison binary prints for
+//! `--inspect X,Y` there, for the panel on screen (both for the heat map):
+//! the triangle and its piece after clipping, the vertices in clip, NDC and
+//! window coordinates, the window weights, `1/w` and `v/w` and their
+//! quotient, `(u, v)` and the texel; the direction, face and `(s, t)` of a
+//! cube-map lookup; `w`, `n` and `B(w)` or the refracted direction for the
+//! mirror; `c`, `n = 2c - 1` and the tangent frame for the bumps; with the
+//! mipmapped filter, the `(u, v)` steps to the neighbouring pixels and the
+//! mip level they give; and the colour on screen. The values come from the
+//! code that draws the frame ([`frame::inspect`]). Ctrl+C copies them
+//! with both panels (`c` alone shows the correct panel).
 //!
 //! ## On your own functions
 //!

@@ -8,10 +8,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::rc::Rc;
 use std::time::Instant;
-use viewer::input::{key_from_winit, repeats, scroll_lines};
+use viewer::input::{key_from_winit, key_with_ctrl, repeats, scroll_lines};
 use viewer::overlay::FrameTime;
 use viewer::state::shell_line;
-use viewer::{Action, Assets, Input, Pointer, State, apply, frame, overlay};
+use viewer::{Action, Assets, Input, Key, Pointer, State, apply, frame, overlay};
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
 use winit::event::{ElementState, MouseButton, WindowEvent};
@@ -39,6 +39,13 @@ struct App {
     error: Option<String>,
     /// The viewer itself asked to stop (its window then goes, normally).
     closing: bool,
+    /// Whether Ctrl is held.
+    ctrl: bool,
+    /// The pinned pixel's inspection as text, for Ctrl+C.
+    inspected: Option<String>,
+    /// The clipboard, opened at the first copy (and kept: on X11 the
+    /// copied text lives in the program that copied it).
+    clipboard: Option<arboard::Clipboard>,
 }
 
 impl App {
@@ -96,7 +103,21 @@ impl App {
             show_ms: (waited.as_secs_f64() * 1e3) + self.last_present_ms,
         };
         let status = overlay::status(&self.state, Some(time), message.as_deref());
-        overlay::draw(&mut buffer, width, height, &self.state, &status);
+        let below = overlay::draw(&mut buffer, width, height, &self.state, &status);
+        self.inspected = None;
+        if let Some(at) = self.state.pinned {
+            let lines = match frame::inspect(&self.state, &self.assets, picture.as_ref().ok()) {
+                Some(Ok(inspection)) => {
+                    self.inspected = Some(inspection.text());
+                    let sections = frame::inspected_sections(&self.state, at);
+                    inspection.wrapped(sections, overlay::INSPECTOR_COLS)
+                }
+                Some(Err(e)) => vec![format!("pixel {at:?}: {e}")],
+                None => vec![],
+            };
+            overlay::draw_inspector(&mut buffer, (width, height), &lines, at.0, below);
+            overlay::draw_marker(&mut buffer, width, height, at);
+        }
         let presenting = Instant::now();
         buffer
             .present()
@@ -114,6 +135,7 @@ impl App {
                 return event_loop.exit();
             }
             Action::Save => self.message = Some(save(&self.state, &self.assets)),
+            Action::Copy => self.message = Some(self.copy()),
             Action::Reload => match Assets::load(&self.state) {
                 Ok(assets) => (self.assets, self.message) = (assets, None),
                 Err(e) => {
@@ -125,6 +147,32 @@ impl App {
         if let Some((window, _)) = &self.window {
             window.request_redraw();
         }
+    }
+}
+
+impl App {
+    /// Ctrl+C: the pinned pixel's values to the clipboard; the overlay's line.
+    fn copy(&mut self) -> String {
+        let Some(text) = self.inspected.clone() else {
+            return "nothing to copy: click a pixel (or press i over it) to inspect it".into();
+        };
+        if self.clipboard.is_none() {
+            match arboard::Clipboard::new() {
+                Ok(c) => self.clipboard = Some(c),
+                Err(e) => return format!("cannot reach the clipboard: {e}"),
+            }
+        }
+        let clipboard = self.clipboard.as_mut().expect("opened above");
+        match clipboard.set_text(text) {
+            Ok(()) => "copied the inspected pixel's values".into(),
+            Err(e) => format!("cannot copy: {e}"),
+        }
+    }
+
+    /// The picture's pixel under window position `(x, y)`, if any.
+    fn pixel_at(&self, (x, y): (f64, f64)) -> Option<(u32, u32)> {
+        let (window, _) = self.window.as_ref()?;
+        Pointer::pixel(x, y, window.inner_size().height)
     }
 }
 
@@ -161,10 +209,22 @@ impl ApplicationHandler for App {
                     height: size.height,
                 },
             ),
+            WindowEvent::ModifiersChanged(m) => self.ctrl = m.state().control_key(),
             WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
-                if let Some(key) = key_from_winit(&event.logical_key)
-                    && (!event.repeat || repeats(key))
-                {
+                let key = if self.ctrl {
+                    key_with_ctrl(&event.logical_key)
+                } else {
+                    key_from_winit(&event.logical_key)
+                };
+                let Some(key) = key.filter(|&k| !event.repeat || repeats(k)) else {
+                    return;
+                };
+                if key == Key::Char('i') {
+                    let under = self.pointer.position().and_then(|p| self.pixel_at(p));
+                    if let Some((i, j)) = under {
+                        self.input(event_loop, Input::Pin { i, j, toggle: true });
+                    }
+                } else {
                     self.input(event_loop, Input::Key(key));
                 }
             }
@@ -172,7 +232,19 @@ impl ApplicationHandler for App {
                 state,
                 button: MouseButton::Left,
                 ..
-            } => self.pointer.button(state == ElementState::Pressed),
+            } => {
+                let clicked = self.pointer.button(state == ElementState::Pressed);
+                if let Some((i, j)) = clicked.and_then(|p| self.pixel_at(p)) {
+                    self.input(
+                        event_loop,
+                        Input::Pin {
+                            i,
+                            j,
+                            toggle: false,
+                        },
+                    );
+                }
+            }
             WindowEvent::CursorMoved { position, .. } => {
                 if let Some(drag) = self.pointer.moved(position.x, position.y) {
                     self.input(event_loop, drag);
@@ -344,6 +416,9 @@ fn main() -> ExitCode {
         window: None,
         pointer: Pointer::default(),
         last_present_ms: 0.0,
+        ctrl: false,
+        inspected: None,
+        clipboard: None,
         message: None,
         error: None,
         closing: false,

@@ -132,7 +132,7 @@ pub fn status(state: &State, time: Option<FrameTime>, message: Option<&str>) -> 
             let parts = format!("draw {:.1} + show {:.1}", t.draw_ms, t.show_ms);
             if ms > FRAME_BUDGET_MS {
                 format!(
-                    "frame {ms:.1} ms ({parts}): below 60 fps, {:.0}",
+                    "frame {ms:.1} ms ({parts}): {:.0} fps, below 60",
                     1000.0 / ms
                 )
             } else {
@@ -168,6 +168,19 @@ pub fn text_scale(width: u32, x: u32, cols: u32) -> u32 {
     if x + cols * 16 + 16 <= width { 2 } else { 1 }
 }
 
+/// The 8 x 8 glyph of `c`: ASCII, Latin-1 (`·`, `±`, `¹`) and Greek
+/// (`λ`, `Σ`, `Δ`, `η`) from the font; `?` for the rest.
+pub fn glyph(c: char) -> [u8; 8] {
+    use font8x8::legacy::{BASIC_LEGACY, GREEK_LEGACY, LATIN_LEGACY};
+    let u = c as usize;
+    match u {
+        0..=127 => BASIC_LEGACY[u],
+        0xa0..=0xff => LATIN_LEGACY[u - 0xa0],
+        0x390..=0x3c9 => GREEK_LEGACY[u - 0x390],
+        _ => BASIC_LEGACY[b'?' as usize],
+    }
+}
+
 /// Draws `lines` in a darkened box with its top-left corner at `(x, y)`
 /// (buffer pixels, y down); what falls outside the buffer is cut. Returns
 /// the box's height.
@@ -181,12 +194,21 @@ pub fn draw_box(
 ) -> u32 {
     let cols = lines.iter().map(|l| l.chars().count()).max().unwrap_or(0) as u32;
     let scale = text_scale(width, x, cols);
-    let (glyph, pad) = (8 * scale, 4 * scale);
-    let line_h = glyph + 2 * scale;
-    let (box_w, box_h) = (
-        cols * glyph + 2 * pad,
-        lines.len() as u32 * line_h + 2 * pad,
-    );
+    draw_box_scaled(buffer, width, height, (x, y, scale), lines)
+}
+
+/// [`draw_box`] with the glyphs `scale` font pixels a side.
+fn draw_box_scaled(
+    buffer: &mut [u32],
+    width: u32,
+    height: u32,
+    (x, y, scale): (u32, u32, u32),
+    lines: &[String],
+) -> u32 {
+    let cols = lines.iter().map(|l| l.chars().count()).max().unwrap_or(0) as u32;
+    let (side, pad) = (8 * scale, 4 * scale);
+    let line_h = side + 2 * scale;
+    let (box_w, box_h) = (cols * side + 2 * pad, lines.len() as u32 * line_h + 2 * pad);
     let (w, h) = (width as usize, height as usize);
     if x >= width || buffer.len() < w * h {
         return box_h;
@@ -201,11 +223,8 @@ pub fn draw_box(
     for (n, line) in lines.iter().enumerate() {
         let top = y + pad + n as u32 * line_h;
         for (k, c) in line.chars().enumerate() {
-            let bits = font8x8::legacy::BASIC_LEGACY
-                .get(c as usize)
-                .copied()
-                .unwrap_or([0; 8]);
-            let left = x + pad + k as u32 * glyph;
+            let bits = glyph(c);
+            let left = x + pad + k as u32 * side;
             for (gy, row_bits) in bits.iter().enumerate() {
                 for gx in 0..8u32 {
                     if row_bits >> gx & 1 == 0 {
@@ -227,8 +246,9 @@ pub fn draw_box(
 }
 
 /// Everything over the picture: the status box at the top left, the help
-/// box under it when asked for, the split's dividing line.
-pub fn draw(buffer: &mut [u32], width: u32, height: u32, state: &State, status: &[String]) {
+/// box under it when asked for, the split's dividing line. Returns the
+/// row below the boxes.
+pub fn draw(buffer: &mut [u32], width: u32, height: u32, state: &State, status: &[String]) -> u32 {
     if state.panel == Panel::Split && width > 2 {
         let x = (width / 2) as usize;
         for row in buffer.chunks_exact_mut(width as usize) {
@@ -237,14 +257,67 @@ pub fn draw(buffer: &mut [u32], width: u32, height: u32, state: &State, status: 
     }
     let margin = 8;
     let used = draw_box(buffer, width, height, margin, margin, status);
+    let mut below = 2 * margin + used;
     if state.help {
-        draw_box(
-            buffer,
-            width,
-            height,
-            margin,
-            2 * margin + used,
-            &help_lines(),
-        );
+        below += margin
+            + draw_box(
+                buffer,
+                width,
+                height,
+                margin,
+                2 * margin + used,
+                &help_lines(),
+            );
+    }
+    below
+}
+
+/// The inspector panel's width, in characters.
+pub const INSPECTOR_COLS: usize = 56;
+
+/// The inspector's panel: `lines` in a box at the font's own size, on
+/// the half of the window away from the pinned pixel at column `i` (so
+/// that it never hides it), below the other boxes (from row `below`). The font has no superscripts: `⁻¹` is
+/// written `^-1`.
+pub fn draw_inspector(
+    buffer: &mut [u32],
+    (width, height): (u32, u32),
+    lines: &[String],
+    i: u32,
+    below: u32,
+) {
+    let lines: Vec<String> = lines.iter().map(|l| l.replace("⁻¹", "^-1")).collect();
+    let cols = lines.iter().map(|l| l.chars().count()).max().unwrap_or(0) as u32;
+    let margin = 8;
+    let x = if i < width / 2 {
+        width.saturating_sub(cols * 8 + 8 + margin)
+    } else {
+        margin
+    };
+    draw_box_scaled(buffer, width, height, (x, below, 1), &lines);
+}
+
+/// Marks the pinned pixel `(i, j)` of the picture (row 0 at the window's
+/// bottom): a black and white square ring around it, the pixel itself
+/// left as it is.
+pub fn draw_marker(buffer: &mut [u32], width: u32, height: u32, (i, j): (u32, u32)) {
+    let (w, h) = (width as i64, height as i64);
+    if buffer.len() < (w * h) as usize || j as i64 >= h {
+        return;
+    }
+    let (cx, cy) = (i as i64, h - 1 - j as i64);
+    for dy in -5i64..=5 {
+        for dx in -5i64..=5 {
+            let ring = dx.abs().max(dy.abs());
+            let colour = match ring {
+                3 => 0x00ff_ffff,
+                4 | 5 => 0,
+                _ => continue,
+            };
+            let (x, y) = (cx + dx, cy + dy);
+            if (0..w).contains(&x) && (0..h).contains(&y) {
+                buffer[(y * w + x) as usize] = colour;
+            }
+        }
     }
 }

@@ -56,6 +56,10 @@ pub struct State {
     pub exposure: f32,
     /// Whether the help overlay is shown (not part of the picture).
     pub help: bool,
+    /// The pixel the inspector is pinned to, column from the left and row
+    /// from the bottom (`SCENES.md`); its panel is drawn over the picture,
+    /// not part of it.
+    pub pinned: Option<(u32, u32)>,
 }
 
 /// The window's size when the command line names none.
@@ -93,6 +97,7 @@ impl Default for State {
             texture: None,
             exposure: 0.0,
             help: false,
+            pinned: None,
         }
     }
 }
@@ -103,8 +108,12 @@ impl State {
         (self.quad.width, self.quad.height)
     }
 
-    /// Every scene drawn at `width x height`.
+    /// Every scene drawn at `width x height` (a pinned pixel that falls
+    /// outside is let go).
     pub fn resize(&mut self, width: u32, height: u32) {
+        if self.pinned.is_some_and(|(i, j)| i >= width || j >= height) {
+            self.pinned = None;
+        }
         (self.quad.width, self.quad.height) = (width, height);
         (self.floor.width, self.floor.height) = (width, height);
         (self.skybox.width, self.skybox.height) = (width, height);

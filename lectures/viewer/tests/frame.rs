@@ -342,3 +342,89 @@ fn dropped_files_become_the_texture_or_the_environment() {
     assert_eq!(e.lines().count(), 1, "{e}");
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// The pinned pixel's panel shows, for every scene, what the scene's
+/// comparison binary prints for `--inspect` at that pixel (the same
+/// values), with the colour each panel has on screen.
+#[test]
+fn the_inspector_shows_the_binarys_inspection_and_the_colour_on_screen() {
+    for scene in [
+        SceneName::Quad,
+        SceneName::Floor,
+        SceneName::Skybox,
+        SceneName::Mirror,
+        SceneName::Bumps,
+    ] {
+        let mut state = small(scene);
+        state.pinned = Some((70, 40));
+        let assets = Assets::load(&state).expect("procedural textures");
+        for panel in [Panel::Affine, Panel::Correct] {
+            state.panel = panel;
+            let picture = frame::render(&state, &assets).expect("drawn");
+            let shown = frame::inspect(&state, &assets, Some(&picture))
+                .expect("pinned")
+                .expect("inspected");
+            let (binary, args) = state.binary_args().expect("a binary draws it");
+            let comparison: &dyn Comparison = match binary {
+                "pipeline" => &pipeline::demo::COMPARISON,
+                "cubemap" => &cubemap::demo::COMPARISON,
+                "reflection" => &reflection::demo::COMPARISON,
+                _ => &normals::demo::COMPARISON,
+            };
+            let request = cli::parse(&comparison.offer(), &args).expect("parses");
+            let printed = comparison
+                .inspect(&request.view, (70, 40))
+                .unwrap()
+                .unwrap();
+            let key = if panel == Panel::Affine {
+                "noperspective"
+            } else {
+                "smooth"
+            };
+            let without_colour = |i: &scenes::inspection::Inspection| {
+                let mut s = i.section(key).unwrap().clone();
+                s.lines
+                    .iter_mut()
+                    .for_each(|l| l.retain(|l| l.key != "colour"));
+                s
+            };
+            assert_eq!(
+                without_colour(&shown),
+                without_colour(&printed),
+                "{scene:?}"
+            );
+            let colour = shown.value(key, "colour").expect("a colour line");
+            let at = picture.get(70, 40).map(u64::from).to_vec();
+            assert_eq!(colour, &scenes::inspection::Value::Address(at), "{scene:?}");
+        }
+    }
+}
+
+/// Mipmapped, the panel adds the uv steps to the neighbouring pixels and
+/// the level they give; far down the floor the level is high, near it low.
+#[test]
+fn mipmapped_the_inspector_shows_the_level_of_detail() {
+    let mut state = small(SceneName::Floor);
+    state.filter = Filter::Mipmapped;
+    let assets = Assets::load(&state).expect("procedural textures");
+    let mut level = |j| {
+        state.pinned = Some((75, j));
+        let i = frame::inspect(&state, &assets, None).unwrap().unwrap();
+        match i.value("smooth", "mip_level") {
+            Some(scenes::inspection::Value::Number(x)) => Some(*x),
+            _ => None,
+        }
+    };
+    let (near, far) = (level(10), level(85));
+    assert_eq!(
+        near,
+        Some(0.0),
+        "near the eye a pixel steps less than a texel"
+    );
+    assert!(far.unwrap() > 6.0, "at the horizon: {far:?}");
+    assert_eq!(level(100), None, "the sky: no triangle, no level");
+    // The filter's own level there, from the whole panel's uv.
+    let uv = pipeline::demo::render(&state.floor.scene(), scenes::Interpolation::Smooth).unwrap();
+    let filtered = canvas::lod(&uv, 75, 85, assets.floor_checker.size()).unwrap();
+    assert_eq!(far, Some(f64::from(filtered)));
+}

@@ -2,7 +2,9 @@
 //! change (or to saving, or quitting), without a window.
 
 use scenes::{SceneName, Shade};
-use viewer::input::{FOV_RANGE, KEYS, MAX_TILT, key_from_winit, repeats, scroll_lines};
+use viewer::input::{
+    FOV_RANGE, KEYS, MAX_TILT, key_from_winit, key_with_ctrl, repeats, scroll_lines,
+};
 use viewer::{Action, Filter, Input, Key, Panel, Pointer, State, apply};
 use winit::dpi::PhysicalPosition;
 use winit::event::MouseScrollDelta;
@@ -421,4 +423,70 @@ fn brackets_expose_the_environment() {
         Action::Nothing
     );
     assert_eq!(quad.exposure, 0.0);
+}
+
+/// A press and release without motion is a click where the pointer is;
+/// one with motion between is a drag, not a click.
+#[test]
+fn a_click_is_a_press_and_release_in_place() {
+    let mut p = Pointer::default();
+    assert_eq!(p.moved(40.0, 30.0), None);
+    assert_eq!(p.button(true), None);
+    assert_eq!(p.button(false), Some((40.0, 30.0)), "clicked in place");
+    assert_eq!(p.button(true), None);
+    assert!(p.moved(45.0, 30.0).is_some(), "a drag");
+    assert_eq!(p.button(false), None, "a drag is not a click");
+    assert_eq!(p.button(false), None, "a release alone is not a click");
+    // Window (x, y) with y down to the picture's (column, row from the bottom).
+    assert_eq!(Pointer::pixel(10.7, 0.2, 768), Some((10, 767)));
+    assert_eq!(Pointer::pixel(0.0, 767.9, 768), Some((0, 0)));
+    assert_eq!(Pointer::pixel(-1.0, 5.0, 768), None);
+    assert_eq!(Pointer::pixel(5.0, 768.0, 768), None);
+}
+
+/// Pinning: a click pins its pixel, `i` over the pinned pixel lets it
+/// go, a pixel outside the picture changes nothing, a resize that leaves
+/// the pixel outside lets it go; drags keep the same pixel pinned.
+#[test]
+fn pins_follow_clicks_and_stay_through_drags() {
+    let mut state = State::default();
+    let pin = |i, j, toggle| Input::Pin { i, j, toggle };
+    assert_eq!(apply(&mut state, pin(600, 367, false)), Action::Redraw);
+    assert_eq!(state.pinned, Some((600, 367)));
+    assert_eq!(
+        apply(&mut state, Input::Drag { dx: 0.0, dy: -50.0 }),
+        Action::Redraw
+    );
+    assert_eq!(
+        state.pinned,
+        Some((600, 367)),
+        "the same pixel after a drag"
+    );
+    assert_eq!(apply(&mut state, pin(600, 367, false)), Action::Nothing);
+    assert_eq!(apply(&mut state, pin(5000, 3, false)), Action::Nothing);
+    assert_eq!(state.pinned, Some((600, 367)));
+    assert_eq!(apply(&mut state, pin(600, 367, true)), Action::Redraw);
+    assert_eq!(state.pinned, None, "i over the pinned pixel lets it go");
+    apply(&mut state, pin(900, 700, true));
+    assert_eq!(state.pinned, Some((900, 700)), "i over another pins it");
+    apply(
+        &mut state,
+        Input::Resize {
+            width: 800,
+            height: 600,
+        },
+    );
+    assert_eq!(state.pinned, None, "outside the smaller picture");
+    assert_eq!(apply(&mut state, Input::Key(Key::Copy)), Action::Copy);
+}
+
+/// Ctrl+C copies (and is not also `c`, the correct panel); Ctrl with any
+/// other key means nothing.
+#[test]
+fn ctrl_c_copies() {
+    let ch = |s: &str| WinitKey::Character(SmolStr::new(s));
+    assert_eq!(key_with_ctrl(&ch("c")), Some(Key::Copy));
+    assert_eq!(key_with_ctrl(&ch("C")), Some(Key::Copy));
+    assert_eq!(key_with_ctrl(&ch("a")), None);
+    assert_eq!(key_with_ctrl(&WinitKey::Named(NamedKey::Space)), None);
 }

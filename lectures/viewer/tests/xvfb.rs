@@ -326,22 +326,7 @@ fn the_real_window_draws_takes_a_drag_and_saves_what_it_shows() {
 fn a_lost_window_or_display_is_one_line_and_exit_2() {
     for how in ["windowclose", "windowkill", "the server"] {
         let (mut xvfb, display) = xvfb();
-        let mut viewer = Killed(
-            Command::new(env!("CARGO_BIN_EXE_viewer"))
-                .args(["--scene", "quad"])
-                .env("DISPLAY", &display)
-                .env_remove("WAYLAND_DISPLAY")
-                .stdout(Stdio::null())
-                .stderr(Stdio::piped())
-                .spawn()
-                .expect("the viewer starts"),
-        );
-        let window = xdotool(
-            &display,
-            &["search", "--sync", "--name", "texture mapping: the viewer"],
-        );
-        let window = window.lines().next().expect("one window").to_string();
-        std::thread::sleep(Duration::from_millis(500)); // the first frame
+        let (mut viewer, window) = open_viewer(&display, &["--scene", "quad"], Stdio::piped());
         match how {
             "the server" => {
                 let _ = xvfb.0.kill();
@@ -365,4 +350,133 @@ fn a_lost_window_or_display_is_one_line_and_exit_2() {
         assert_eq!(stderr.lines().count(), 1, "{how}: {stderr}");
         assert!(stderr.starts_with("viewer: "), "{how}: {stderr}");
     }
+}
+
+/// The viewer started on `display` with `args` (its standard error to
+/// `stderr`), once its window is up and has drawn: it and the window's id.
+fn open_viewer(display: &str, args: &[&str], stderr: Stdio) -> (Killed, String) {
+    let viewer = Killed(
+        Command::new(env!("CARGO_BIN_EXE_viewer"))
+            .args(args)
+            .env("DISPLAY", display)
+            .env_remove("WAYLAND_DISPLAY")
+            .stdout(Stdio::null())
+            .stderr(stderr)
+            .spawn()
+            .expect("the viewer starts"),
+    );
+    let window = xdotool(
+        display,
+        &["search", "--sync", "--name", "texture mapping: the viewer"],
+    );
+    let window = window.lines().next().expect("one window").to_string();
+    std::thread::sleep(Duration::from_millis(500)); // the first frame
+    (viewer, window)
+}
+
+/// The clipboard's text, through xclip (`None` while nothing is there).
+fn clipboard(display: &str) -> Option<String> {
+    let out = Command::new("xclip")
+        .args(["-o", "-selection", "clipboard"])
+        .env("DISPLAY", display)
+        .output()
+        .expect("xclip runs (Debian package xclip)");
+    out.status
+        .success()
+        .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// The line of `text` that starts (after its indent) with `label`.
+fn line_of<'a>(text: &'a str, label: &str) -> &'a str {
+    text.lines()
+        .find(|l| l.trim_start().starts_with(label))
+        .unwrap_or_else(|| panic!("no line {label:?} in\n{text}"))
+}
+
+/// The pixel inspector in the real window: a click pins a pixel, marks it
+/// and shows its panel; Ctrl+C copies the values, which are the pipeline
+/// binary's `--inspect` at that pixel; a drag keeps the same pixel and
+/// its values change; `i` over it lets it go.
+#[test]
+#[ignore = "opens a real window: needs Xvfb, xdotool, xwd, xclip (.ci/xvfb-smoke)"]
+fn a_click_pins_a_pixel_and_ctrl_c_copies_its_values() {
+    let (_xvfb, display) = xvfb();
+    let args = ["--scene", "quad", "--tilt", "40"];
+    let (mut viewer, window) = open_viewer(&display, &args, Stdio::inherit());
+    xdotool(&display, &["windowfocus", "--sync", &window]);
+
+    // Window (600, 400), y down, is the picture's pixel (600, 767 - 400).
+    xdotool(
+        &display,
+        &["mousemove", "--window", &window, "600", "400", "click", "1"],
+    );
+    let ring = |w: u32, s: &[[u8; 3]]| {
+        let at = |x: u32, y: u32| s[(y * w + x) as usize];
+        at(603, 400) == [255; 3] && at(597, 400) == [255; 3] && at(605, 400) == [0; 3]
+    };
+    let (w, _, screen) = screen_when(&display, &window, |w, _, s| ring(w, s));
+    assert!(ring(w, &screen), "the pinned pixel is marked");
+    // The panel, on the left half (away from the pixel): its light ink.
+    let ink = (150..500u32)
+        .flat_map(|y| (8..450u32).map(move |x| (x, y)))
+        .filter(|&(x, y)| screen[(y * w + x) as usize] == [0xf0; 3])
+        .count();
+    assert!(
+        ink > 5000,
+        "the inspector's text is on screen ({ink} ink pixels)"
+    );
+
+    xdotool(&display, &["key", "ctrl+c"]);
+    let start = Instant::now();
+    let copied = loop {
+        match clipboard(&display) {
+            Some(t) if t.starts_with("pixel (600, 367)") => break t,
+            _ if start.elapsed() > Duration::from_secs(10) => panic!("nothing copied"),
+            _ => std::thread::sleep(Duration::from_millis(100)),
+        }
+    };
+    // What `pipeline --inspect 600,367` prints for this view (its main's own call).
+    let comparison = &pipeline::demo::COMPARISON;
+    let args = ["--tilt", "40", "--width", "1024", "--height", "768"];
+    let request = command::parse(&scenes::Comparison::offer(comparison), args).expect("parses");
+    let printed = scenes::Comparison::inspect(comparison, &request.view, (600, 367))
+        .expect("inspects")
+        .expect("inspected")
+        .text();
+    for label in ["(u, v) = (u/w, v/w) / (1/w)", "window weights", "1/w = "] {
+        assert_eq!(line_of(&copied, label), line_of(&printed, label), "{label}");
+    }
+
+    // A drag tilts the quad; the same pixel stays pinned, its values change.
+    drag(&display, &window, (200, 500), (200, 420), 4);
+    std::thread::sleep(Duration::from_millis(300));
+    let (w, _, screen) = screen_when(&display, &window, |w, _, s| ring(w, s));
+    assert!(ring(w, &screen), "still marked after the drag");
+    xdotool(&display, &["key", "ctrl+c"]);
+    let start = Instant::now();
+    let uv = "(u, v) = (u/w, v/w) / (1/w)";
+    let after = loop {
+        match clipboard(&display) {
+            Some(t)
+                if t.starts_with("pixel (600, 367)") && line_of(&t, uv) != line_of(&copied, uv) =>
+            {
+                break t;
+            }
+            _ if start.elapsed() > Duration::from_secs(10) => {
+                panic!("the values did not follow the drag")
+            }
+            _ => std::thread::sleep(Duration::from_millis(100)),
+        }
+    };
+    assert!(after.contains("smooth, the correct panel"), "{after}");
+
+    // `i` over the pinned pixel lets it go.
+    xdotool(&display, &["mousemove", "--window", &window, "600", "400"]);
+    xdotool(&display, &["key", "i"]);
+    let (w, _, screen) = screen_when(&display, &window, |w, _, s| !ring(w, s));
+    assert!(!ring(w, &screen), "let go: no mark");
+
+    xdotool(&display, &["key", "q"]);
+    let status = exit_of(&mut viewer, "q closes the window");
+    assert!(status.success(), "{status}");
 }
