@@ -341,12 +341,35 @@ fn index_html() -> String {
             f.caption
         );
     }
+    html += &one_pixel_html();
     let k = FIGURES.len() + 1;
     let gif = format!("{k:02}-{}", crate::animation::NAME);
     html += &format!(
         "<h2>{k}. Slides 7-9, beyond the slides: the quad tilting</h2>\n<p>The quad tilting from 0 to 80 degrees: at 0 the two panels agree; the further it tilts, the more the affine panel bends.</p>\n<p><code>cargo run --release -p ch15</code></p>\n<img src=\"{gif}\" alt=\"the quad tilting\">\n"
     );
     html
+}
+
+/// The walk through one pixel of the default quad (slide 28), as
+/// `cargo run -p rational -- --inspect 256,256` prints it: the values
+/// [`rational::demo`] held when it drew that pixel.
+fn one_pixel_html() -> String {
+    let quad = scenes::Quad::default();
+    let checks = (quad.checks, quad.checks);
+    let text = rational::inspect::inspection(&quad.scene(), checks, (256, 256))
+        .map_or_else(|e| e.to_string(), |i| i.text());
+    let escaped = text
+        .replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;");
+    format!(
+        "<h2>Slide 28 at one pixel: the centre of the quad, number by number</h2>\n         <p>What the rasterizer and the interpolation hold at pixel (256, 256) of the default quad: \
+         its window weights &lambda;, then <code>noperspective</code>, which blends the vertices' (u, v) \
+         with &lambda; as they are, and <code>smooth</code>, which blends v/w and 1/w and divides, \
+         v = (&Sigma; &lambda;<sub>k</sub> v<sub>k</sub>/w<sub>k</sub>) / (&Sigma; &lambda;<sub>k</sub>/w<sub>k</sub>). \
+         Every binary prints this for any pixel with <code>--inspect X,Y</code>; the viewer shows it at a clicked pixel.</p>\n\
+         <p><code>cargo run -p rational -- --inspect 256,256</code></p>\n<pre>{escaped}</pre>\n"
+    )
 }
 
 /// Rewrites the small figures that are committed: `docs/affine.png` for the
