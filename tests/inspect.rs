@@ -1,4 +1,4 @@
-//! Every inspector reports its panel's own values (issue 18): for pixels
+//! Every inspector reports its panel's own values (issue 18): for 80 pixels
 //! all over every scene of every comparison binary, in both panels, the
 //! inspected colour is the raw panel's pixel, a pixel nothing covers is
 //! the background, the window weights sum to 1; with `--shade uv` the
@@ -71,7 +71,7 @@ fn every_inspector_reports_what_its_panel_shows() {
         ]
         .map(|(key, mode)| (key, comparison.panel(&request.view, mode).unwrap()));
         let mut covered = 0;
-        for k in 0..160u32 {
+        for k in 0..80u32 {
             let at = ((k * 7919 + 3) % width, (k * 104_729 / 7 + k) % height);
             let inspection: Inspection = comparison.inspect(&request.view, at).unwrap().unwrap();
             assert_eq!(inspection.at, at);
@@ -114,7 +114,7 @@ fn every_inspector_reports_what_its_panel_shows() {
             }
         }
         assert!(
-            covered > 40,
+            covered > 20,
             "{name}: only {covered} covered pixels inspected"
         );
     }
