@@ -3,6 +3,8 @@
 //!
 //! - `rational_smooth`: the rasterizer with `smooth` interpolation (correct);
 //! - `rational_noperspective`: the same with `noperspective` (affine);
+//! - `lanes_smooth`, `lanes_noperspective`: the same fills four pixels a
+//!   step (`rational::lanes`, how GPUs do it);
 //! - `tiny_skia_pattern`: tiny-skia's affine pattern fill of the same
 //!   triangles, the outside reference;
 //!
@@ -69,6 +71,29 @@ fn rational_smooth(bencher: Bencher) {
 #[divan::bench]
 fn rational_noperspective(bencher: Bencher) {
     fill(bencher, Interpolation::NoPerspective);
+}
+
+fn lanes(bencher: Bencher, mode: Interpolation) {
+    let q = quad();
+    let scene = q.scene();
+    let mut target = Raster::new(SIZE, SIZE, BACKGROUND);
+    bencher
+        .counter(ItemsCount::new(covered(&q)))
+        .bench_local(|| {
+            rational::lanes::fill_checker(black_box(&scene), mode, q.checks, &mut target).unwrap();
+        });
+}
+
+/// The same fill four pixels a step ([`rational::lanes`]).
+#[divan::bench]
+fn lanes_smooth(bencher: Bencher) {
+    lanes(bencher, Interpolation::Smooth);
+}
+
+/// [`lanes_smooth`] with `noperspective`.
+#[divan::bench]
+fn lanes_noperspective(bencher: Bencher) {
+    lanes(bencher, Interpolation::NoPerspective);
 }
 
 #[divan::bench]

@@ -91,7 +91,9 @@ pub mod demo;
 pub mod inspect;
 mod raster;
 
-pub use raster::{Fragment, GUARD_BAND, SUBPIXEL_BITS, Scissor, rasterize, rasterize_scissored};
+pub use raster::{
+    Fragment, GUARD_BAND, SUBPIXEL_BITS, Scissor, Span, rasterize, rasterize_scissored, spans,
+};
 
 /// The barycentric coordinates `[λ0, λ1, λ2]` of the point `p` with
 /// respect to a triangle in the plane: [`barycentric_functions`]

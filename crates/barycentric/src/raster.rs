@@ -88,33 +88,16 @@ pub fn rasterize_scissored(
     scissor: Scissor,
     mut visit: impl FnMut(Fragment),
 ) {
-    let Some(snapped) = snap(window) else { return };
     let xy = window.map(|p| p.truncate());
     let Some(lambda) = barycentric_functions(xy) else {
-        return;
-    };
-    let Some(edges) = Edges::new(snapped) else {
-        return;
-    };
-    let Some((i0, i1, j0, j1)) = pixel_box(snapped, viewport) else {
         return;
     };
     let z = [0, 1, 2].map(|k| window[k].z);
     // The two weights λ1, λ2 and the depth, stepped; λ0 = 1 - λ1 - λ2.
     let step = [lambda[1].a, lambda[2].a];
     let z_step = lambda[1].a * (z[1] - z[0]) + lambda[2].a * (z[2] - z[0]);
-
-    let (x0, x1) = (scissor.x, scissor.x.saturating_add(scissor.width));
-    let (y0, y1) = (scissor.y, scissor.y.saturating_add(scissor.height));
-    for j in j0.max(y0)..j1.min(y1) {
-        let y = j as i64 * ONE + HALF;
-        let Some((first, end)) = edges.span(y, i0, i1) else {
-            continue;
-        };
-        let (cut, end) = (first.max(x0), end.min(x1));
-        if cut >= end {
-            continue;
-        }
+    spans(window, viewport, scissor, |span| {
+        let Span { j, first, cut, end } = span;
         let start = DVec2::new(first as f64 + 0.5, j as f64 + 0.5);
         let mut l = [lambda[1].eval(start), lambda[2].eval(start)];
         let mut z_w = z[0] + l[0] * (z[1] - z[0]) + l[1] * (z[2] - z[0]);
@@ -129,6 +112,53 @@ pub fn rasterize_scissored(
             l[0] += step[0];
             l[1] += step[1];
             z_w += z_step;
+        }
+    });
+}
+
+/// One row of pixel centres a triangle covers: row `j`, the covered
+/// columns `first..end`, of which the scissor keeps `cut..end`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Span {
+    /// The row, from the bottom.
+    pub j: u32,
+    /// The first covered column (where the row's values are plugged in).
+    pub first: u32,
+    /// The first column the scissor keeps, `>= first`.
+    pub cut: u32,
+    /// One past the last covered column kept.
+    pub end: u32,
+}
+
+/// The coverage of [`rasterize_scissored`], a row at a time, bottom to
+/// top: `visit` gets each row's [`Span`] with at least one pixel the
+/// scissor keeps. The same triangles visit nothing here as there.
+pub fn spans(
+    window: [DVec3; 3],
+    viewport: Viewport,
+    scissor: Scissor,
+    mut visit: impl FnMut(Span),
+) {
+    let Some(snapped) = snap(window) else { return };
+    if barycentric_functions(window.map(|p| p.truncate())).is_none() {
+        return;
+    }
+    let Some(edges) = Edges::new(snapped) else {
+        return;
+    };
+    let Some((i0, i1, j0, j1)) = pixel_box(snapped, viewport) else {
+        return;
+    };
+    let (x0, x1) = (scissor.x, scissor.x.saturating_add(scissor.width));
+    let (y0, y1) = (scissor.y, scissor.y.saturating_add(scissor.height));
+    for j in j0.max(y0)..j1.min(y1) {
+        let y = j as i64 * ONE + HALF;
+        let Some((first, end)) = edges.span(y, i0, i1) else {
+            continue;
+        };
+        let (cut, end) = (first.max(x0), end.min(x1));
+        if cut < end {
+            visit(Span { j, first, cut, end });
         }
     }
 }
@@ -182,7 +212,7 @@ impl Edges {
             let beta = self.a[k] * HALF as i128 + self.b[k] * y as i128 + self.c[k];
             match alpha.signum() {
                 1 => first = first.max(ceil_div(-beta, alpha)),
-                -1 => end = end.min(beta.div_euclid(-alpha) + 1),
+                -1 => end = end.min(floor_div(beta, -alpha) + 1),
                 _ if beta < 0 => return None,
                 _ => {}
             }
@@ -207,7 +237,17 @@ fn snap(window: [DVec3; 3]) -> Option<[[i64; 2]; 3]> {
 
 /// `⌈a / b⌉` for `b > 0`, exactly (`i128::div_ceil` is not stable).
 fn ceil_div(a: i128, b: i128) -> i128 {
-    a.div_euclid(b) + i128::from(a.rem_euclid(b) != 0)
+    -floor_div(-a, b)
+}
+
+/// `⌊a / b⌋` for `b > 0`, exactly: in 64 bits when both fit (a 128-bit
+/// division is a call into the runtime, several times slower, and this
+/// runs three times a row of every triangle).
+fn floor_div(a: i128, b: i128) -> i128 {
+    match (i64::try_from(a), i64::try_from(b)) {
+        (Ok(a), Ok(b)) => i128::from(a.div_euclid(b)),
+        _ => a.div_euclid(b),
+    }
 }
 
 /// The columns `i0..i1` and rows `j0..j1` whose centres lie in the

@@ -114,6 +114,17 @@
 //! every comparison binary takes `--inspect X,Y`, and the viewer shows
 //! the values at a clicked pixel.
 //!
+//! ## How real hardware does this
+//!
+//! The path above is one pixel at a time, as the slides argue it. A GPU
+//! runs the same arithmetic on many pixels at once and never blends
+//! weights: `1/w` and `v/w` are affine in window coordinates, so it sets
+//! each up once per triangle and steps it. [`lanes`] draws the
+//! checkerboard that way, four pixels a step in `f32` lanes, side by side
+//! with this path in its notes; it covers the same pixels and reads the
+//! same texels but at texel boundaries, and is about three times as fast
+//! (`BENCHMARKS.md`).
+//!
 //! ## Exercises
 //!
 //! In `src/exercise.rs`, each with its task (hints on request: `cargo run
@@ -132,6 +143,7 @@
 
 pub mod demo;
 pub mod inspect;
+pub mod lanes;
 // The reference solution. Exercise mode keeps it compiled: while one
 // exercise is judged, the others are the reference's (`judge::yours`).
 // Only `cargo test --doc` leaves it out there, so that its examples do
