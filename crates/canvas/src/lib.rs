@@ -22,6 +22,7 @@
 
 mod figure;
 mod mipmap;
+pub mod parallel;
 mod png;
 mod raster;
 mod read;

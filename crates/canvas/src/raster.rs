@@ -20,6 +20,17 @@ impl<P: Copy> Raster<P> {
         }
     }
 
+    /// A raster of the given rows, bottom row first (`pixels.len()` must
+    /// be `width height`).
+    pub(crate) fn from_rows(width: u32, height: u32, pixels: Vec<P>) -> Self {
+        assert_eq!(pixels.len(), width as usize * height as usize);
+        Raster {
+            width,
+            height,
+            pixels,
+        }
+    }
+
     /// Width in pixels.
     pub fn width(&self) -> u32 {
         self.width

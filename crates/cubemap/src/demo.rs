@@ -207,6 +207,13 @@ pub fn sampler(filter: Filter) -> fn(&CubeMap, DVec3) -> Option<[u8; 3]> {
     }
 }
 
+/// The direction a fragment would look up, kept as it is for a lookup
+/// later (deferred), where the lookup reads a texel: every lookup reads
+/// one unless [`crate::face`] has no face for the direction.
+pub fn kept(_: &CubeMap, d: DVec3) -> Option<Option<DVec3>> {
+    crate::face(d).map(|_| Some(d))
+}
+
 /// The unit direction a fragment looks up, kept instead of the texel (a
 /// zero direction reads nothing; f32 keeps the angle to 1e-5 degrees).
 pub fn direction(_: &CubeMap, d: DVec3) -> Option<Option<Vec3>> {
@@ -235,27 +242,33 @@ impl Live for LiveSkybox<'_> {
         }
     }
 
+    /// Deferred, as GPUs' deferred renderers do: the passes leave each
+    /// pixel's direction (where the lookup would not discard it), then
+    /// the lookups run once a pixel, rows on both cores: the same bytes as
+    /// looking up in the fragment shader, which is a pure function of the
+    /// direction.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
-        let mut fb = Framebuffer::new(self.viewport(), BACKGROUND);
+        let mut fb = Framebuffer::new(self.viewport(), None);
         for pass in passes {
             fb.scissor = pass.scissor;
-            draw_with(
-                &mut fb,
-                self.sky,
-                self.map,
-                pass.interpolation,
-                sampler(filter),
-            );
+            draw_with(&mut fb, self.sky, self.map, pass.interpolation, kept);
         }
-        Ok(fb.color)
+        let sample = sampler(filter);
+        Ok(fb
+            .color
+            .par_map(|_, _, d| d.and_then(|d| sample(self.map, d)).unwrap_or(BACKGROUND)))
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let [a, c] = Interpolation::BOTH.map(|i| {
+        let lookups = |i| {
             let mut fb = Framebuffer::new(self.viewport(), None);
             draw_with(&mut fb, self.sky, self.map, i, direction);
             fb.color
-        });
+        };
+        let (a, c) = canvas::parallel::join(
+            || lookups(Interpolation::NoPerspective),
+            || lookups(Interpolation::Smooth),
+        );
         Ok(heat_map(&a, &c, degrees_apart))
     }
 

@@ -102,12 +102,26 @@ pub fn draw_normals_observed(
     mode: Interpolation,
     observe: impl FnMut(&Seen<2>),
 ) -> Result<(), NeedsClipping> {
+    let frame = quad_frame(quad);
+    let shader = |uv: Vec2| Some((normal_at(map, &frame, uv, convention, decoding), uv));
+    draw_bumps(fb, quad, mode, shader, observe)
+}
+
+/// The bumps' pipeline: the quad's vertex shader (`gl_Position = P M p`,
+/// the texture coordinates as the varying), and `shader` of the
+/// interpolated `(u, v)` making each pixel.
+fn draw_bumps<P: Copy>(
+    fb: &mut Framebuffer<Option<P>>,
+    quad: &Quad,
+    mode: Interpolation,
+    shader: impl Fn(Vec2) -> Option<P>,
+    observe: impl FnMut(&Seen<2>),
+) -> Result<(), NeedsClipping> {
     let scene = quad.scene();
     for &tri in &scene.triangles {
         scene.project_unclipped(tri)?; // the scene is defined only in front of the near plane
     }
     let pm = scene.clip_from_object().as_dmat4();
-    let frame = quad_frame(quad);
     let vertices: Vec<(Vec3, Vec2)> = scene
         .positions
         .iter()
@@ -123,10 +137,7 @@ pub fn draw_normals_observed(
             clip: pm * p.as_dvec3().extend(1.0),
             varyings: uv.as_dvec2().to_array(),
         },
-        |varying_uv| {
-            let uv = Vec2::from_array(varying_uv);
-            Some(Some((normal_at(map, &frame, uv, convention, decoding), uv)))
-        },
+        |varying_uv| Some(shader(Vec2::from_array(varying_uv))),
         observe,
     );
     Ok(())
@@ -235,7 +246,12 @@ pub fn colour(
     shade: Shade,
     checks: u32,
 ) -> Raster<[u8; 3]> {
-    normals.map(|p| match p {
+    normals.map(|p| pixel_colour(p, shade, checks))
+}
+
+/// One pixel of [`colour`].
+pub fn pixel_colour(p: Option<(DVec3, Vec2)>, shade: Shade, checks: u32) -> [u8; 3] {
+    match p {
         None => canvas::BACKGROUND,
         Some((n, uv)) => match shade {
             Shade::Normal => normal_colour(n),
@@ -243,7 +259,7 @@ pub fn colour(
             Shade::Uv => canvas::uv_rgb16(uv).map(|c| (c >> 8) as u8),
             Shade::Lit => lit_colour(n, uv, checks),
         },
-    })
+    }
 }
 
 impl Comparison for BumpsComparison {
@@ -337,30 +353,34 @@ impl Live for LiveBumps<'_> {
 
     /// The normal map is read nearest whatever `filter` says (it is a map
     /// of directions: blending them would need renormalising).
+    ///
+    /// Deferred: the passes leave each pixel's `(u, v)`, then the fragment
+    /// shader (the normal map's texel, `n = 2c - 1` out of tangent space,
+    /// the shading) runs once a pixel, rows on both cores: the same bytes
+    /// as shading in the pipeline, since the shader is a pure function of
+    /// `(u, v)` and never discards.
     fn frame(&self, passes: &[Pass], _: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
         let mut fb = Framebuffer::new(self.viewport(), None);
         for pass in passes {
             fb.scissor = pass.scissor;
-            let (quad, map, convention) = (self.quad, self.map, self.convention);
-            draw_normals(
-                &mut fb,
-                quad,
-                map,
-                convention,
-                Decoding::Right,
-                pass.interpolation,
-            )?;
+            draw_bumps(&mut fb, self.quad, pass.interpolation, Some, |_| {})?;
         }
-        Ok(colour(&fb.color, self.shade, self.quad.checks))
+        let frame = quad_frame(self.quad);
+        let (map, convention, shade, checks) =
+            (self.map, self.convention, self.shade, self.quad.checks);
+        Ok(fb.color.par_map(|_, _, uv| {
+            let normal = |uv| (normal_at(map, &frame, uv, convention, Decoding::Right), uv);
+            pixel_colour(uv.map(normal), shade, checks)
+        }))
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let (a, c) = (
-            self.uvs(Interpolation::NoPerspective)?,
-            self.uvs(Interpolation::Smooth)?,
+        let (a, c) = canvas::parallel::join(
+            || self.uvs(Interpolation::NoPerspective),
+            || self.uvs(Interpolation::Smooth),
         );
         let checks = self.quad.checks as f32;
-        Ok(heat_map(&a, &c, |p, q| (p - q).length() * checks))
+        Ok(heat_map(&a?, &c?, |p, q| (p - q).length() * checks))
     }
 
     fn uv(&self, interpolation: Interpolation) -> Option<Result<UvBuffer, DrawError>> {
@@ -378,14 +398,10 @@ impl Live for LiveBumps<'_> {
 }
 
 impl LiveBumps<'_> {
+    /// The texture coordinates alone: the pipeline without the normal map.
     fn uvs(&self, interpolation: Interpolation) -> Result<UvBuffer, DrawError> {
-        let (quad, map, convention) = (self.quad, self.map, self.convention);
-        Ok(uvs(&render(
-            quad,
-            map,
-            convention,
-            Decoding::Right,
-            interpolation,
-        )?))
+        let mut fb = Framebuffer::new(self.viewport(), None);
+        draw_bumps(&mut fb, self.quad, interpolation, Some, |_| {})?;
+        Ok(fb.color)
     }
 }

@@ -135,21 +135,16 @@ impl Texture<'_> {
         let texel = |[r, g, b]: [f32; 3]| [r, g, b].map(|x| (x.clamp(0.0, 255.0) + 0.5) as u8);
         let mipmap = self.mipmap;
         match (shade, filter) {
-            (Shade::Checker, Filter::Bilinear) => uv.map(|t| match t {
+            // Rows on both cores ([`Raster::par_map`]): the same bytes.
+            (Shade::Checker, Filter::Bilinear) => uv.par_map(|_, _, t| match t {
                 Some(t) => texel(mipmap.bilinear(0, t)),
                 None => BACKGROUND,
             }),
             (Shade::Checker, Filter::Mipmapped) => {
-                let mut out = Raster::new(uv.width(), uv.height(), BACKGROUND);
-                for j in 0..uv.height() {
-                    for i in 0..uv.width() {
-                        if let (Some(t), Some(level)) = (uv.get(i, j), lod(uv, i, j, mipmap.size()))
-                        {
-                            out.set(i, j, texel(mipmap.trilinear(level, t)));
-                        }
-                    }
-                }
-                out
+                uv.par_map(|i, j, t| match (t, lod(uv, i, j, mipmap.size())) {
+                    (Some(t), Some(level)) => texel(mipmap.trilinear(level, t)),
+                    _ => BACKGROUND,
+                })
             }
             (Shade::Checker, Filter::Nearest) => match self.nearest {
                 Nearest::Checks(checks) => scenes::comparison::display(uv, shade, checks),
@@ -186,7 +181,10 @@ impl Live for LiveUv<'_> {
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let [a, c] = Interpolation::BOTH.map(|i| demo::render(&self.scene, i));
+        let (a, c) = canvas::parallel::join(
+            || demo::render(&self.scene, Interpolation::NoPerspective),
+            || demo::render(&self.scene, Interpolation::Smooth),
+        );
         let unit = self.texture.unit();
         Ok(heat_map(&a?, &c?, |p, q| (p - q).length() * unit))
     }

@@ -384,13 +384,20 @@ impl Live for LiveMirror<'_> {
         self.quad.scene().viewport
     }
 
+    /// Deferred: the passes leave each pixel's world direction (the
+    /// shader's `V⁻¹ B(w)` or refracted direction, where its lookup would
+    /// not discard it), then the lookups run once a pixel, rows on both
+    /// cores: the same bytes as looking up in the fragment shader.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
-        let mut fb = Framebuffer::new(self.viewport(), BACKGROUND);
+        let mut fb = Framebuffer::new(self.viewport(), None);
         for pass in passes {
             fb.scissor = pass.scissor;
-            self.pass(&mut fb, pass.interpolation, cubemap::demo::sampler(filter))?;
+            self.pass(&mut fb, pass.interpolation, cubemap::demo::kept)?;
         }
-        Ok(fb.color)
+        let sample = cubemap::demo::sampler(filter);
+        Ok(fb
+            .color
+            .par_map(|_, _, d| d.and_then(|d| sample(self.env, d)).unwrap_or(BACKGROUND)))
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
@@ -399,11 +406,11 @@ impl Live for LiveMirror<'_> {
             self.pass(&mut fb, i, cubemap::demo::direction)?;
             Ok(fb.color)
         };
-        let (a, c) = (
-            lookups(Interpolation::NoPerspective)?,
-            lookups(Interpolation::Smooth)?,
+        let (a, c) = canvas::parallel::join(
+            || lookups(Interpolation::NoPerspective),
+            || lookups(Interpolation::Smooth),
         );
-        Ok(heat_map(&a, &c, cubemap::demo::degrees_apart))
+        Ok(heat_map(&a?, &c?, cubemap::demo::degrees_apart))
     }
 
     fn uv(&self, _: Interpolation) -> Option<Result<canvas::UvBuffer, DrawError>> {

@@ -35,15 +35,17 @@ pub fn probe_position(d: DVec3) -> Option<DVec2> {
 /// photographer. Pixels off the ball are black; each pixel on it is the
 /// mean of 3 × 3 samples.
 pub fn photograph(env: &CubeMap, camera: DMat3, size: u32, camera_deg: f64) -> RgbImage {
+    // acos(z) < camera_deg exactly where z > cos(camera_deg): no acos a sample.
+    let camera_cos = camera_deg.to_radians().cos();
     let seen = |p: DVec2| {
         probe_direction(p).and_then(|d_camera| {
-            if d_camera.z.acos().to_degrees() < camera_deg {
+            if d_camera.z > camera_cos {
                 return Some([0, 0, 0]);
             }
             env.sample_nearest(camera * d_camera)
         })
     };
-    RgbImage::from_fn(size, size, |i, j| {
+    let pixel = |i: u32, j: u32| {
         let at = |di: f64, dj: f64| {
             DVec2::new(
                 2.0 * (i as f64 + di) / size as f64 - 1.0,
@@ -51,22 +53,26 @@ pub fn photograph(env: &CubeMap, camera: DMat3, size: u32, camera_deg: f64) -> R
             )
         };
         if seen(at(0.5, 0.5)).is_none() {
-            return image::Rgb([0, 0, 0]);
+            return [0, 0, 0];
         }
         // A pixel integrates the light it receives: here the mean of 3 x 3
         // samples on the ball. One sample would alias into speckle at the
         // rim, where the directions behind the ball are squeezed together.
-        let samples: Vec<[u8; 3]> = [1.0 / 6.0, 0.5, 5.0 / 6.0]
-            .iter()
-            .flat_map(|&dj| [1.0 / 6.0, 0.5, 5.0 / 6.0].map(|di| (di, dj)))
-            .filter_map(|(di, dj)| seen(at(di, dj)))
-            .collect();
-        let mean = |c: usize| {
-            let sum: u32 = samples.iter().map(|s| s[c] as u32).sum();
-            ((sum as f64) / samples.len() as f64).round() as u8
-        };
-        image::Rgb([mean(0), mean(1), mean(2)])
-    })
+        let (mut sum, mut count) = ([0u32; 3], 0u32);
+        for dj in [1.0 / 6.0, 0.5, 5.0 / 6.0] {
+            for di in [1.0 / 6.0, 0.5, 5.0 / 6.0] {
+                if let Some(s) = seen(at(di, dj)) {
+                    (0..3).for_each(|c| sum[c] += u32::from(s[c]));
+                    count += 1;
+                }
+            }
+        }
+        sum.map(|s| ((s as f64) / count as f64).round() as u8)
+    };
+    // Rows on every core (canvas::parallel): the same picture whatever their number.
+    let rows = canvas::Raster::new(size, size, ()).par_map(|i, j, ()| pixel(i, size - 1 - j));
+    let data = rows.rows_top_down().flatten().flatten().copied().collect();
+    RgbImage::from_raw(size, size, data).expect("size x size pixels")
 }
 
 /// Where the mirror ball is in a photograph: its centre `(x, y)` and

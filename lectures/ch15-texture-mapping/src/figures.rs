@@ -197,16 +197,26 @@ pub fn write_all(dir: &Path) -> Result<(), String> {
         .tempdir_in(dir)
         .map_err(|e| format!("cannot write in {}: {e}", dir.display()))?;
     let _listed = canvas::unfinished::Unfinished::new(staging.path());
-    let mut names = Vec::new();
-    for (k, figure) in FIGURES.iter().enumerate() {
-        let name = figure.file(k + 1);
-        (figure.draw)()?
-            .save(&staging.path().join(&name))
-            .map_err(|e| e.to_string())?;
-        names.push(name);
-    }
+    // The figures and the animation are drawn on every core, the
+    // animation first (the longest); each is the same file however many
+    // draw them, and the first error in figure order is the one reported.
     let gif = format!("{:02}-{}", FIGURES.len() + 1, crate::animation::NAME);
-    crate::animation::write(&staging.path().join(&gif))?;
+    let mut names: Vec<String> = FIGURES
+        .iter()
+        .enumerate()
+        .map(|(k, f)| f.file(k + 1))
+        .collect();
+    let mut drawn = canvas::parallel::each(FIGURES.len() + 1, |job| match job.checked_sub(1) {
+        None => crate::animation::write(&staging.path().join(&gif)),
+        Some(k) => (FIGURES[k].draw)()?
+            .save(&staging.path().join(&names[k]))
+            .map_err(|e| e.to_string()),
+    });
+    let animation = drawn.remove(0);
+    drawn
+        .into_iter()
+        .chain([animation])
+        .collect::<Result<Vec<()>, String>>()?;
     names.push(gif);
     std::fs::write(staging.path().join("index.html"), index_html())
         .map_err(|e| format!("cannot write index.html in {}: {e}", dir.display()))?;

@@ -18,7 +18,16 @@ fn frame(state: &State, assets: &Assets, buffer: &mut [u32]) {
     overlay::draw(buffer, w, h, state, &status);
 }
 
-fn bench(bencher: divan::Bencher, scene: SceneName, panel: Panel, filter: Filter, shade: Shade) {
+/// Each view on one core and on two (`THREADS`), side by side in one run.
+const THREADS: [usize; 2] = [1, 2];
+
+fn bench<const T: usize>(
+    bencher: divan::Bencher,
+    scene: SceneName,
+    panel: Panel,
+    filter: Filter,
+    shade: Shade,
+) {
     let state = State {
         scene,
         panel,
@@ -29,7 +38,9 @@ fn bench(bencher: divan::Bencher, scene: SceneName, panel: Panel, filter: Filter
     let assets = Assets::load(&state).expect("procedural textures");
     let (w, h) = state.size();
     let mut buffer = vec![0u32; (w * h) as usize];
-    bencher.bench_local(|| frame(&state, &assets, &mut buffer));
+    canvas::parallel::with_threads(T, || {
+        bencher.bench_local(|| frame(&state, &assets, &mut buffer));
+    });
 }
 
 const SCENES: [SceneName; 5] = [
@@ -40,9 +51,9 @@ const SCENES: [SceneName; 5] = [
     SceneName::Bumps,
 ];
 
-#[divan::bench(args = SCENES)]
-fn correct(bencher: divan::Bencher, scene: SceneName) {
-    bench(
+#[divan::bench(args = SCENES, consts = THREADS)]
+fn correct<const T: usize>(bencher: divan::Bencher, scene: SceneName) {
+    bench::<T>(
         bencher,
         scene,
         Panel::Correct,
@@ -51,9 +62,9 @@ fn correct(bencher: divan::Bencher, scene: SceneName) {
     );
 }
 
-#[divan::bench(args = SCENES)]
-fn affine(bencher: divan::Bencher, scene: SceneName) {
-    bench(
+#[divan::bench(args = SCENES, consts = THREADS)]
+fn affine<const T: usize>(bencher: divan::Bencher, scene: SceneName) {
+    bench::<T>(
         bencher,
         scene,
         Panel::Affine,
@@ -62,9 +73,9 @@ fn affine(bencher: divan::Bencher, scene: SceneName) {
     );
 }
 
-#[divan::bench(args = SCENES)]
-fn split(bencher: divan::Bencher, scene: SceneName) {
-    bench(
+#[divan::bench(args = SCENES, consts = THREADS)]
+fn split<const T: usize>(bencher: divan::Bencher, scene: SceneName) {
+    bench::<T>(
         bencher,
         scene,
         Panel::Split,
@@ -73,9 +84,9 @@ fn split(bencher: divan::Bencher, scene: SceneName) {
     );
 }
 
-#[divan::bench(args = SCENES)]
-fn difference(bencher: divan::Bencher, scene: SceneName) {
-    bench(
+#[divan::bench(args = SCENES, consts = THREADS)]
+fn difference<const T: usize>(bencher: divan::Bencher, scene: SceneName) {
+    bench::<T>(
         bencher,
         scene,
         Panel::Difference,
@@ -84,9 +95,9 @@ fn difference(bencher: divan::Bencher, scene: SceneName) {
     );
 }
 
-#[divan::bench(args = [SceneName::Quad, SceneName::Floor, SceneName::Skybox, SceneName::Mirror])]
-fn bilinear(bencher: divan::Bencher, scene: SceneName) {
-    bench(
+#[divan::bench(args = [SceneName::Quad, SceneName::Floor, SceneName::Skybox, SceneName::Mirror], consts = THREADS)]
+fn bilinear<const T: usize>(bencher: divan::Bencher, scene: SceneName) {
+    bench::<T>(
         bencher,
         scene,
         Panel::Correct,
@@ -95,9 +106,9 @@ fn bilinear(bencher: divan::Bencher, scene: SceneName) {
     );
 }
 
-#[divan::bench(args = [SceneName::Quad, SceneName::Floor])]
-fn mipmapped(bencher: divan::Bencher, scene: SceneName) {
-    bench(
+#[divan::bench(args = [SceneName::Quad, SceneName::Floor], consts = THREADS)]
+fn mipmapped<const T: usize>(bencher: divan::Bencher, scene: SceneName) {
+    bench::<T>(
         bencher,
         scene,
         Panel::Correct,

@@ -428,3 +428,37 @@ fn mipmapped_the_inspector_shows_the_level_of_detail() {
     let filtered = canvas::lod(&uv, 75, 85, assets.floor_checker.size()).unwrap();
     assert_eq!(far, Some(f64::from(filtered)));
 }
+
+/// Every scene, panel and filter draws the same bytes on 1, 2 and 7
+/// threads (the rows shaded on several cores, the heat map's two panels
+/// on two): the picture never depends on how many cores drew it.
+#[test]
+fn every_view_is_the_same_whatever_the_thread_count() {
+    for scene in [
+        SceneName::Quad,
+        SceneName::Floor,
+        SceneName::Skybox,
+        SceneName::Mirror,
+        SceneName::Bumps,
+    ] {
+        let mut state = small(scene);
+        let assets = Assets::load(&state).expect("procedural textures");
+        for panel in [
+            Panel::Affine,
+            Panel::Correct,
+            Panel::Split,
+            Panel::Difference,
+        ] {
+            for filter in state.filters().to_vec() {
+                (state.panel, state.filter) = (panel, filter);
+                let [one, two, seven] = [1, 2, 7].map(|n| {
+                    canvas::parallel::with_threads(n, || frame::render(&state, &assets))
+                        .expect("drawn")
+                });
+                let view = format!("{scene:?} {panel:?} {filter:?}");
+                assert!(one == two, "{view}: 1 and 2 threads differ");
+                assert!(one == seven, "{view}: 1 and 7 threads differ");
+            }
+        }
+    }
+}

@@ -1,0 +1,148 @@
+//! Both cores: a picture's rows shared out among threads.
+//!
+//! A pixel's colour here is a pure function of what the pipeline left at
+//! that pixel (its varyings, its texture coordinates), so the rows can be
+//! shaded in any order on any number of threads and the picture is the
+//! same, byte for byte. The rows are cut into bands, several per thread,
+//! which the threads take one at a time as they finish the last (a
+//! band of sky costs less than a band of mipmapped floor), with nothing but
+//! the standard library's scoped threads.
+
+use crate::Raster;
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+thread_local! {
+    static THREADS: Cell<Option<usize>> = const { Cell::new(None) };
+}
+
+/// The threads a picture is shaded on: this thread's setting
+/// ([`with_threads`]), else the machine's cores (at most 16).
+pub fn threads() -> usize {
+    THREADS
+        .with(Cell::get)
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get().min(16)))
+}
+
+/// `f` run with pictures shaded on `n` threads (at least one) on this
+/// thread: the tests' way to hold the output to the same bytes whatever
+/// the thread count.
+pub fn with_threads<R>(n: usize, f: impl FnOnce() -> R) -> R {
+    /// Puts the setting back, even when `f` panics.
+    struct Restore(Option<usize>);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            THREADS.with(|t| t.set(self.0));
+        }
+    }
+    let _restore = Restore(THREADS.with(|t| t.replace(Some(n.max(1)))));
+    f()
+}
+
+/// `a()` and `b()`, on two threads where there are two cores (a panic in
+/// either is passed on).
+pub fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B) -> (A, B) {
+    if threads() < 2 {
+        return (a(), b());
+    }
+    std::thread::scope(|s| {
+        let first = s.spawn(a);
+        let second = b();
+        match first.join() {
+            Ok(first) => (first, second),
+            Err(panic) => std::panic::resume_unwind(panic),
+        }
+    })
+}
+
+/// `f(0)`, ..., `f(jobs - 1)`, the jobs shared out among [`threads`]
+/// threads, each taking the next job as it finishes one; the results in
+/// job order (a panic in a job is passed on).
+pub fn each<T: Send>(jobs: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
+    let threads = threads().min(jobs);
+    if threads < 2 {
+        return (0..jobs).map(f).collect();
+    }
+    let next = AtomicUsize::new(0);
+    let mut done: Vec<(usize, T)> = std::thread::scope(|s| {
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
+                s.spawn(|| {
+                    let mut mine = vec![];
+                    loop {
+                        let k = next.fetch_add(1, Ordering::Relaxed);
+                        if k >= jobs {
+                            return mine;
+                        }
+                        mine.push((k, f(k)));
+                    }
+                })
+            })
+            .collect();
+        let mut all = vec![];
+        for w in workers {
+            match w.join() {
+                Ok(mine) => all.extend(mine),
+                Err(panic) => std::panic::resume_unwind(panic),
+            }
+        }
+        all
+    });
+    done.sort_by_key(|(k, _)| *k);
+    done.into_iter().map(|(_, t)| t).collect()
+}
+
+impl<P: Copy + Sync> Raster<P> {
+    /// The raster with pixel `(i, j)` made `f(i, j, p)`, its rows in
+    /// bands shaded on [`threads`] threads ([`each`]): the same raster
+    /// whatever their number.
+    pub fn par_map<Q: Copy + Send>(&self, f: impl Fn(u32, u32, P) -> Q + Sync) -> Raster<Q> {
+        let (width, height) = (self.width(), self.height());
+        let band = height.div_ceil(4 * threads() as u32).max(1);
+        let bands = height.div_ceil(band) as usize;
+        let shaded = each(bands, |b| {
+            let (j0, j1) = (b as u32 * band, ((b as u32 + 1) * band).min(height));
+            let mut pixels = Vec::with_capacity((j1 - j0) as usize * width as usize);
+            for j in j0..j1 {
+                let row = self.row(j).iter().enumerate();
+                pixels.extend(row.map(|(i, &p)| f(i as u32, j, p)));
+            }
+            pixels
+        });
+        Raster::from_rows(width, height, shaded.concat())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn par_map_is_map_on_any_number_of_threads() {
+        let source = Raster::new(37, 101, 3u32);
+        let expected = {
+            let mut r = Raster::new(37, 101, 0u64);
+            for j in 0..101 {
+                for i in 0..37 {
+                    r.set(i, j, u64::from(i + 1000 * j + source.get(i, j)));
+                }
+            }
+            r
+        };
+        for n in [1, 2, 3, 7, 64, 200] {
+            let got = with_threads(n, || source.par_map(|i, j, p| u64::from(i + 1000 * j + p)));
+            assert!(got == expected, "{n} threads");
+        }
+        assert_eq!(with_threads(5, threads), 5);
+        let one_row = Raster::new(4, 1, 1u8);
+        assert!(with_threads(4, || one_row.par_map(|_, _, p| p)) == one_row);
+    }
+
+    #[test]
+    fn join_runs_both_and_passes_a_panic_on() {
+        assert_eq!(with_threads(2, || join(|| 1, || 2)), (1, 2));
+        assert_eq!(with_threads(1, || join(|| 1, || 2)), (1, 2));
+        let caught = std::panic::catch_unwind(|| with_threads(2, || join(|| panic!("in a"), || 2)));
+        assert!(caught.is_err());
+    }
+}
