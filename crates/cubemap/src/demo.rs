@@ -214,6 +214,13 @@ pub fn kept(_: &CubeMap, d: DVec3) -> Option<Option<DVec3>> {
     crate::face(d).map(|_| Some(d))
 }
 
+/// [`kept`] for the skybox, whose direction is the varying `p` itself:
+/// kept as the `f32` the fragment shader was handed (which it widens to
+/// `f64` exactly), half the bytes a pixel.
+pub fn kept_varying(_: &CubeMap, d: DVec3) -> Option<Option<Vec3>> {
+    crate::face(d).map(|_| Some(d.as_vec3()))
+}
+
 /// The unit direction a fragment looks up, kept instead of the texel (a
 /// zero direction reads nothing; f32 keeps the angle to 1e-5 degrees).
 pub fn direction(_: &CubeMap, d: DVec3) -> Option<Option<Vec3>> {
@@ -251,12 +258,17 @@ impl Live for LiveSkybox<'_> {
         let mut fb = Framebuffer::new(self.viewport(), None);
         for pass in passes {
             fb.scissor = pass.scissor;
-            draw_with(&mut fb, self.sky, self.map, pass.interpolation, kept);
+            draw_with(
+                &mut fb,
+                self.sky,
+                self.map,
+                pass.interpolation,
+                kept_varying,
+            );
         }
         let sample = sampler(filter);
-        Ok(fb
-            .color
-            .par_map(|_, _, d| d.and_then(|d| sample(self.map, d)).unwrap_or(BACKGROUND)))
+        let shade = |p: Option<Vec3>| p.and_then(|p| sample(self.map, p.as_dvec3()));
+        Ok(fb.color.par_map(|_, _, p| shade(p).unwrap_or(BACKGROUND)))
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
