@@ -24,9 +24,12 @@ pub const BAD_QUAD_INPUTS: &[&[&str]] = &[
     &["--shade", "normal"],
 ];
 
-/// A fresh, empty scratch folder for one test.
+/// A fresh, empty scratch folder for one test, never another's (two
+/// tests of one binary may ask for the same name at once).
 pub fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("command-check-{}-{name}", std::process::id()));
+    static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!("command-check-{}-{n}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("temp folder");
     dir

@@ -14,8 +14,8 @@ use canvas::BACKGROUND;
 use glam::DVec3;
 use pipeline::Seen;
 use pipeline::inspect::{last_seen, stage_lines};
-use rational::inspect::{SECTIONS, Symbol, varying_lines};
-use scenes::inspection::{Inspection, Line, Section, Value, colour_line};
+use rational::inspect::{Symbol, varying_lines};
+use scenes::inspection::{Inspection, Line, Section, Value, colour_line, section_key};
 use scenes::{Interpolation, Skybox, Viewport};
 
 /// The direction varying `p`, the cube's object-space position.
@@ -77,11 +77,13 @@ pub fn lookup_lines(map: &CubeMap, r: DVec3) -> Vec<Line> {
 /// Both panels at `at`.
 pub fn inspection(sky: &Skybox, map: &CubeMap, at: (u32, u32)) -> Inspection {
     let mut directions = vec![];
-    let sections = SECTIONS
-        .iter()
-        .map(|&(mode, key, title)| Section {
-            key,
-            title: title.replace("affine panel", "wrong panel"),
+    let titles = pipeline::demo::COMPARISON.labels;
+    let sections = Interpolation::BOTH
+        .into_iter()
+        .zip(titles)
+        .map(|(mode, title)| Section {
+            key: section_key(mode),
+            title: title.into(),
             lines: seen(sky, map, mode, at).map(|s| {
                 directions.push(DVec3::from_array(s.value.map(f64::from)));
                 let mut out = stage_lines(&s);

@@ -14,8 +14,8 @@ use canvas::Raster;
 use glam::{DVec3, Vec2};
 use pipeline::Seen;
 use pipeline::inspect::{last_seen, stage_lines};
-use rational::inspect::{SECTIONS, UV, varying_lines};
-use scenes::inspection::{Inspection, Line, Section, Value, colour_line, texel_line};
+use rational::inspect::{UV, varying_lines};
+use scenes::inspection::{Inspection, Line, Section, Value, colour_line, section_key, texel_line};
 use scenes::{Convention, Interpolation, NeedsClipping, Quad, Shade};
 
 /// The fragment the bumps scene writes last at `at` in `mode`, or `None`.
@@ -104,7 +104,8 @@ pub fn inspection(
     at: (u32, u32),
 ) -> Result<Inspection, NeedsClipping> {
     let mut sections = vec![];
-    for &(mode, key, title) in &SECTIONS {
+    let titles = pipeline::demo::COMPARISON.labels;
+    for (mode, title) in Interpolation::BOTH.into_iter().zip(titles) {
         let lines = seen(quad, map, convention, mode, at)?.map(|s| {
             let mut out = stage_lines(&s);
             out.extend(varying_lines(
@@ -119,8 +120,8 @@ pub fn inspection(
             out
         });
         sections.push(Section {
-            key,
-            title: title.replace("affine panel", "wrong panel"),
+            key: section_key(mode),
+            title: title.into(),
             lines,
         });
     }

@@ -138,16 +138,6 @@ pub fn lines(
     out
 }
 
-/// The two sections' headings and keys, the wrong panel first.
-pub const SECTIONS: [(Interpolation, &str, &str); 2] = [
-    (
-        Interpolation::NoPerspective,
-        "noperspective",
-        "noperspective, the affine panel",
-    ),
-    (Interpolation::Smooth, "smooth", "smooth, the correct panel"),
-];
-
 /// What the panel drawn in `mode` holds at `at`, its lines and `(u, v)`
 /// ([`scenes::comparison::Inspect`]).
 pub fn panel(

@@ -16,8 +16,8 @@ use cubemap::inspect::lookup_lines;
 use glam::{DMat3, DVec3};
 use pipeline::Seen;
 use pipeline::inspect::{last_seen, stage_lines};
-use rational::inspect::{SECTIONS, Symbol, varying_lines};
-use scenes::inspection::{Inspection, Line, Section, Value};
+use rational::inspect::{Symbol, varying_lines};
+use scenes::inspection::{Inspection, Line, Section, Value, section_key};
 use scenes::{Interpolation, Material, NeedsClipping, Quad};
 
 /// The varying `q`, the quad's eye-space position.
@@ -88,7 +88,8 @@ pub fn inspection(
 ) -> Result<Inspection, NeedsClipping> {
     let mut sections = vec![];
     let mut directions = vec![];
-    for &(mode, key, title) in &SECTIONS {
+    let titles = pipeline::demo::COMPARISON.labels;
+    for (mode, title) in Interpolation::BOTH.into_iter().zip(titles) {
         let lines = seen(quad, env, material, eta, mode, at)?.map(|s| {
             let q = DVec3::from_array(s.value.map(f64::from));
             let mut out = stage_lines(&s);
@@ -108,8 +109,8 @@ pub fn inspection(
             out
         });
         sections.push(Section {
-            key,
-            title: title.replace("affine panel", "wrong panel"),
+            key: section_key(mode),
+            title: title.into(),
             lines,
         });
     }

@@ -298,6 +298,14 @@ pub fn uv_error(affine: [f32; 2], correct: [f32; 2], texels: (u32, u32)) -> Vec<
     ]
 }
 
+/// The JSON key of the panel drawn in `mode`: GLSL's word for it.
+pub fn section_key(mode: Interpolation) -> &'static str {
+    match mode {
+        Interpolation::NoPerspective => "noperspective",
+        Interpolation::Smooth => "smooth",
+    }
+}
+
 /// What a uv panel's drawing holds at a pixel: the lecture's variables
 /// there and the `(u, v)` it wrote; `None` where nothing covers it.
 pub type UvPanelAt = Option<(Vec<Line>, [f32; 2])>;
@@ -319,10 +327,7 @@ pub fn two_panels<E>(
         let seen = panel(mode)?;
         values.push(seen.as_ref().map(|(_, uv)| *uv));
         sections.push(Section {
-            key: match mode {
-                Interpolation::NoPerspective => "noperspective",
-                Interpolation::Smooth => "smooth",
-            },
+            key: section_key(mode),
             title: title.into(),
             lines: seen.map(|(lines, _)| lines),
         });
