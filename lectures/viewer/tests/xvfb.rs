@@ -468,7 +468,7 @@ fn a_click_pins_a_pixel_and_ctrl_c_copies_its_values() {
             _ => std::thread::sleep(Duration::from_millis(100)),
         }
     };
-    assert!(after.contains("smooth, the correct panel"), "{after}");
+    assert!(after.contains("smooth (correct)"), "{after}");
 
     // `i` over the pinned pixel lets it go.
     xdotool(&display, &["mousemove", "--window", &window, "600", "400"]);
