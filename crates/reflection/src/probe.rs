@@ -52,16 +52,21 @@ pub fn photograph(env: &CubeMap, camera: DMat3, size: u32, camera_deg: f64) -> R
                 1.0 - 2.0 * (j as f64 + dj) / size as f64,
             )
         };
-        if seen(at(0.5, 0.5)).is_none() {
+        let Some(centre) = seen(at(0.5, 0.5)) else {
             return [0, 0, 0];
-        }
+        };
         // A pixel integrates the light it receives: here the mean of 3 x 3
         // samples on the ball. One sample would alias into speckle at the
         // rim, where the directions behind the ball are squeezed together.
         let (mut sum, mut count) = ([0u32; 3], 0u32);
         for dj in [1.0 / 6.0, 0.5, 5.0 / 6.0] {
             for di in [1.0 / 6.0, 0.5, 5.0 / 6.0] {
-                if let Some(s) = seen(at(di, dj)) {
+                let sample = if (di, dj) == (0.5, 0.5) {
+                    Some(centre)
+                } else {
+                    seen(at(di, dj))
+                };
+                if let Some(s) = sample {
                     (0..3).for_each(|c| sum[c] += u32::from(s[c]));
                     count += 1;
                 }

@@ -27,7 +27,8 @@ pub fn write(path: &Path) -> Result<(), String> {
     encoder
         .set_repeat(Repeat::Infinite)
         .map_err(|e| e.to_string())?;
-    for k in 0..=20 {
+    // The frames drawn on every core, then encoded in order.
+    let frames = canvas::parallel::each(21, |k| {
         let quad = Quad {
             width: 256,
             height: 256,
@@ -39,15 +40,17 @@ pub fn write(path: &Path) -> Result<(), String> {
             .figure(&view)
             .map_err(|e| e.to_string())?
         else {
-            return Err("the figure is 8-bit".into());
+            return Err("the figure is 8-bit".to_string());
         };
-        let rgba = RgbaImage::from_fn(rgb.width(), rgb.height(), |x, y| {
+        Ok(RgbaImage::from_fn(rgb.width(), rgb.height(), |x, y| {
             let [r, g, b] = rgb.get_pixel(x, y).0;
             image::Rgba([r, g, b, 255])
-        });
+        }))
+    });
+    for (k, rgba) in frames.into_iter().enumerate() {
         let delay = Delay::from_numer_denom_ms(if k == 0 || k == 20 { 900 } else { 120 }, 1);
         encoder
-            .encode_frame(Frame::from_parts(rgba, 0, 0, delay))
+            .encode_frame(Frame::from_parts(rgba?, 0, 0, delay))
             .map_err(|e| e.to_string())?;
     }
     drop(encoder);
