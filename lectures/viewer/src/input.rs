@@ -96,10 +96,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("f", "filter: nearest, bilinear, mipmapped"),
     ("m", "mirror: mirror or glass"),
     ("g", "bumps: green up (OpenGL) or down (DirectX)"),
-    (
-        "click, i",
-        "inspect the pixel under the pointer (i again: let go)",
-    ),
+    ("click, i", "inspect a pixel (i again: let go)"),
     ("ctrl+c", "copy the inspected pixel's values"),
     ("r", "reset the camera"),
     ("s", "save PNG, print its command lines"),
