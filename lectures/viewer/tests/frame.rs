@@ -10,17 +10,31 @@ use viewer::{Filter, Input, Key, Panel, State, apply};
 
 /// The binary's picture for the arguments the state prints: parsed by the
 /// binary's own parser, drawn by the function its `main` calls.
-fn binary_picture(state: &State) -> Picture {
-    let (binary, args) = state
-        .binary_args()
-        .expect("one panel, nearest: a binary draws it");
-    let comparison: &dyn Comparison = match binary {
+/// Every scene the viewer shows.
+const SCENES: [SceneName; 5] = [
+    SceneName::Quad,
+    SceneName::Floor,
+    SceneName::Skybox,
+    SceneName::Mirror,
+    SceneName::Bumps,
+];
+
+/// The comparison whose binary the viewer's printed line names.
+fn comparison_of(binary: &str) -> &'static dyn Comparison {
+    match binary {
         "pipeline" => &pipeline::demo::COMPARISON,
         "cubemap" => &cubemap::demo::COMPARISON,
         "reflection" => &reflection::demo::COMPARISON,
         "normals" => &normals::demo::COMPARISON,
         other => panic!("unknown binary {other}"),
-    };
+    }
+}
+
+fn binary_picture(state: &State) -> Picture {
+    let (binary, args) = state
+        .binary_args()
+        .expect("one panel, nearest: a binary draws it");
+    let comparison = comparison_of(binary);
     let request =
         cli::parse(&comparison.offer(), &args).unwrap_or_else(|e| panic!("{binary} {args:?}: {e}"));
     cli::draw(comparison, &request).expect("the binary draws it")
@@ -348,13 +362,7 @@ fn dropped_files_become_the_texture_or_the_environment() {
 /// values), with the colour each panel has on screen.
 #[test]
 fn the_inspector_shows_the_binarys_inspection_and_the_colour_on_screen() {
-    for scene in [
-        SceneName::Quad,
-        SceneName::Floor,
-        SceneName::Skybox,
-        SceneName::Mirror,
-        SceneName::Bumps,
-    ] {
+    for scene in SCENES {
         let mut state = small(scene);
         state.pinned = Some((70, 40));
         let assets = Assets::load(&state).expect("procedural textures");
@@ -365,12 +373,7 @@ fn the_inspector_shows_the_binarys_inspection_and_the_colour_on_screen() {
                 .expect("pinned")
                 .expect("inspected");
             let (binary, args) = state.binary_args().expect("a binary draws it");
-            let comparison: &dyn Comparison = match binary {
-                "pipeline" => &pipeline::demo::COMPARISON,
-                "cubemap" => &cubemap::demo::COMPARISON,
-                "reflection" => &reflection::demo::COMPARISON,
-                _ => &normals::demo::COMPARISON,
-            };
+            let comparison = comparison_of(binary);
             let request = cli::parse(&comparison.offer(), &args).expect("parses");
             let printed = comparison
                 .inspect(&request.view, (70, 40))
@@ -434,13 +437,7 @@ fn mipmapped_the_inspector_shows_the_level_of_detail() {
 /// on two): the picture never depends on how many cores drew it.
 #[test]
 fn every_view_is_the_same_whatever_the_thread_count() {
-    for scene in [
-        SceneName::Quad,
-        SceneName::Floor,
-        SceneName::Skybox,
-        SceneName::Mirror,
-        SceneName::Bumps,
-    ] {
+    for scene in SCENES {
         let mut state = small(scene);
         let assets = Assets::load(&state).expect("procedural textures");
         for panel in [
