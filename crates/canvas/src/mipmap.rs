@@ -71,6 +71,14 @@ impl Mipmap {
 
     /// The four texel centres around `uv` on `level`, blended by distance.
     pub fn bilinear(&self, level: usize, uv: Vec2) -> [f32; 3] {
+        self.bilinear_read(level, uv, true)
+    }
+
+    /// [`Mipmap::bilinear`], with `rows` the four texels read from two
+    /// rows where all four are inside the level, else (and always without
+    /// `rows`: the tests' reference) each index clamped: the same texels.
+    #[inline]
+    fn bilinear_read(&self, level: usize, uv: Vec2, rows: bool) -> [f32; 3] {
         let t = &self.levels[level.min(self.levels.len() - 1)];
         let (x, y) = (
             uv.x * t.width() as f32 - 0.5,
@@ -80,8 +88,15 @@ impl Mipmap {
         let (fx, fy) = (x - i as f32, y - j as f32);
         let (w, h) = (t.width() as i32, t.height() as i32);
         let texels = t.pixels();
-        let at = |a: i32, b: i32| texels[(b.clamp(0, h - 1) * w + a.clamp(0, w - 1)) as usize];
-        let (p, q, r, s) = (at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1));
+        let (p, q, r, s) = if rows && i >= 0 && j >= 0 && i + 1 < w && j + 1 < h {
+            // All four centres inside: two texels of each of two rows.
+            let at = (j * w + i) as usize;
+            let (low, high) = (&texels[at..at + 2], &texels[at + w as usize..][..2]);
+            (low[0], low[1], high[0], high[1])
+        } else {
+            let at = |a: i32, b: i32| texels[(b.clamp(0, h - 1) * w + a.clamp(0, w - 1)) as usize];
+            (at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1))
+        };
         let blend = |c: usize| {
             let low = p[c] + fx * (q[c] - p[c]);
             let high = r[c] + fx * (s[c] - r[c]);
@@ -95,7 +110,11 @@ impl Mipmap {
         let lod = lod.clamp(0.0, (self.levels.len() - 1) as f32);
         let l0 = lod as usize; // lod >= 0: truncating is flooring
         let f = lod - l0 as f32;
-        let (a, b) = (self.bilinear(l0, uv), self.bilinear(l0 + 1, uv));
+        let a = self.bilinear(l0, uv);
+        if f == 0.0 {
+            return a; // a + 0 (b - a): the next level does not count
+        }
+        let b = self.bilinear(l0 + 1, uv);
         let blend = |c: usize| a[c] + f * (b[c] - a[c]);
         [blend(0), blend(1), blend(2)]
     }
@@ -137,6 +156,24 @@ pub fn uv_steps(uv: &UvBuffer, i: u32, j: u32) -> Option<(Vec2, Vec2)> {
     Some(steps(here, [at(1, 0), at(-1, 0)], [at(0, 1), at(0, -1)]))
 }
 
+/// [`uv_steps`] at every pixel of row `j`, left to right, read from the
+/// row and the rows above and below (the filter's way: no bounds check
+/// of its own per neighbour).
+pub fn row_steps(uv: &UvBuffer, j: u32) -> impl Iterator<Item = Option<(Vec2, Vec2)>> + '_ {
+    let row = uv.row(j);
+    let above = (j + 1 < uv.height()).then(|| uv.row(j + 1));
+    let below = j.checked_sub(1).map(|b| uv.row(b));
+    let at = |r: Option<&[Option<Vec2>]>, i: usize| r.and_then(|r| r[i]);
+    (0..row.len()).map(move |i| {
+        let here = row[i]?;
+        let across = [
+            row.get(i + 1).copied().flatten(),
+            i.checked_sub(1).and_then(|l| row[l]),
+        ];
+        Some(steps(here, across, [at(above, i), at(below, i)]))
+    })
+}
+
 /// [`uv_steps`] from `uv` at the pixel and at its neighbours `across`
 /// (right, left) and `up` (above, below); `None`: outside the panel or
 /// not covered.
@@ -151,5 +188,102 @@ pub fn steps(here: Vec2, across: [Option<Vec2>; 2], up: [Option<Vec2>; 2]) -> (V
 /// level for uv steps `dx`, `dy` on a texture `size` texels a side.
 pub fn level_of_detail(dx: Vec2, dy: Vec2, size: u32) -> f32 {
     let rho = dx.length().max(dy.length()) * size as f32;
+    if rho <= 1.0 {
+        return 0.0; // log2(rho) <= 0: magnified, level 0 (and no call into libm)
+    }
     rho.max(1e-6).log2().max(0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A xorshift in `[lo, hi)`: the same cases every run.
+    fn numbers(lo: f32, hi: f32) -> impl FnMut() -> f32 {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            lo + (hi - lo) * ((seed >> 40) as f32 / (1u64 << 24) as f32)
+        }
+    }
+
+    /// Texels that all differ, of an odd size, and its mipmap.
+    fn distinct() -> Mipmap {
+        let mut t = Raster::new(37, 21, [0u8; 3]);
+        for j in 0..21 {
+            for i in 0..37 {
+                t.set(i, j, [(i * 7) as u8, (j * 12) as u8, (i * j) as u8]);
+            }
+        }
+        Mipmap::from_texture(&t)
+    }
+
+    #[test]
+    fn rows_read_the_texels_clamped_reads_read() {
+        let mut x = numbers(-0.2, 1.2);
+        for mipmap in [distinct(), Mipmap::checkerboard(64, 8)] {
+            for level in 0..8 {
+                for _ in 0..20_000 {
+                    let uv = Vec2::new(x(), x());
+                    let (fast, clamped) = (
+                        mipmap.bilinear(level, uv),
+                        mipmap.bilinear_read(level, uv, false),
+                    );
+                    assert!(fast.map(f32::to_bits) == clamped.map(f32::to_bits), "{uv}");
+                }
+            }
+        }
+    }
+
+    /// Trilinear's and the level of detail's shortcuts (one level where
+    /// the blend's weight is 0; level 0 without `log2` where a pixel step
+    /// covers at most a texel) give the formulas' own bits.
+    #[test]
+    fn the_shortcuts_are_the_formulas() {
+        let mipmap = distinct();
+        let (mut x, mut lod) = (numbers(0.0, 1.0), numbers(-1.0, 8.0));
+        for k in 0..20_000 {
+            let uv = Vec2::new(x(), x());
+            let level = if k % 3 == 0 { (k % 9) as f32 } else { lod() };
+            let l = level.clamp(0.0, 5.0);
+            let (a, b) = (
+                mipmap.bilinear(l as usize, uv),
+                mipmap.bilinear(l as usize + 1, uv),
+            );
+            let formula = [0, 1, 2].map(|c| a[c] + (l - l.trunc()) * (b[c] - a[c]));
+            let got = mipmap.trilinear(level, uv);
+            assert!(
+                got.map(f32::to_bits) == formula.map(f32::to_bits),
+                "{level}"
+            );
+        }
+        let mut step = numbers(-0.02, 0.02);
+        for size in [1, 64, 1024] {
+            for _ in 0..20_000 {
+                let (dx, dy) = (Vec2::new(step(), step()), Vec2::new(step(), step()));
+                let rho = dx.length().max(dy.length()) * size as f32;
+                let formula = rho.max(1e-6).log2().max(0.0);
+                assert_eq!(level_of_detail(dx, dy, size).to_bits(), formula.to_bits());
+            }
+        }
+    }
+
+    #[test]
+    fn row_steps_are_uv_steps() {
+        let mut x = numbers(0.0, 1.0);
+        let mut uv: UvBuffer = Raster::new(23, 17, None);
+        for j in 0..17 {
+            for i in 0..23 {
+                let covered = x() < 0.7;
+                uv.set(i, j, covered.then(|| Vec2::new(x(), x())));
+            }
+        }
+        for j in 0..17 {
+            let row: Vec<_> = row_steps(&uv, j).collect();
+            let each: Vec<_> = (0..23).map(|i| uv_steps(&uv, i, j)).collect();
+            assert_eq!(row, each, "row {j}");
+        }
+    }
 }

@@ -10,6 +10,7 @@
 
 use crate::Raster;
 use std::cell::Cell;
+use std::ops::Range;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 thread_local! {
@@ -92,24 +93,64 @@ pub fn each<T: Send>(jobs: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
     done.into_iter().map(|(_, t)| t).collect()
 }
 
+/// Rows `0..height` cut into bands, bottom first: about four for each of
+/// [`threads`] threads (so one that finishes a cheap band takes another).
+pub fn bands(height: u32) -> Vec<Range<u32>> {
+    let band = height.div_ceil(4 * threads() as u32).max(1);
+    (0..height.div_ceil(band))
+        .map(|b| b * band..((b + 1) * band).min(height))
+        .collect()
+}
+
+/// A `width` x `height` raster made a band of rows at a time ([`bands`])
+/// on [`threads`] threads: `band(rows)` gives those rows' pixels, bottom
+/// row first (one that gives the wrong number of pixels is a bug: it
+/// panics).
+pub fn par_bands<Q: Copy + Send>(
+    width: u32,
+    height: u32,
+    band: impl Fn(Range<u32>) -> Vec<Q> + Sync,
+) -> Raster<Q> {
+    let Ok(raster) = try_par_bands(width, height, |rows| {
+        Ok::<_, std::convert::Infallible>(band(rows))
+    });
+    raster
+}
+
+/// [`par_bands`] for bands that may fail: the first band's error, in
+/// row order, if any fails.
+pub fn try_par_bands<Q: Copy + Send, E: Send>(
+    width: u32,
+    height: u32,
+    band: impl Fn(Range<u32>) -> Result<Vec<Q>, E> + Sync,
+) -> Result<Raster<Q>, E> {
+    let rows = bands(height);
+    let made = each(rows.len(), |b| {
+        let pixels = band(rows[b].clone())?;
+        assert_eq!(
+            pixels.len(),
+            rows[b].len() * width as usize,
+            "a band's pixels"
+        );
+        Ok(pixels)
+    });
+    let pixels: Vec<Vec<Q>> = made.into_iter().collect::<Result<_, E>>()?;
+    Ok(Raster::from_rows(width, height, pixels.concat()))
+}
+
 impl<P: Copy + Sync> Raster<P> {
     /// The raster with pixel `(i, j)` made `f(i, j, p)`, its rows in
-    /// bands shaded on [`threads`] threads ([`each`]): the same raster
-    /// whatever their number.
+    /// bands shaded on [`threads`] threads ([`par_bands`]): the same
+    /// raster whatever their number.
     pub fn par_map<Q: Copy + Send>(&self, f: impl Fn(u32, u32, P) -> Q + Sync) -> Raster<Q> {
-        let (width, height) = (self.width(), self.height());
-        let band = height.div_ceil(4 * threads() as u32).max(1);
-        let bands = height.div_ceil(band) as usize;
-        let shaded = each(bands, |b| {
-            let (j0, j1) = (b as u32 * band, ((b as u32 + 1) * band).min(height));
-            let mut pixels = Vec::with_capacity((j1 - j0) as usize * width as usize);
-            for j in j0..j1 {
+        par_bands(self.width(), self.height(), |rows| {
+            let mut pixels = Vec::with_capacity(rows.len() * self.width() as usize);
+            for j in rows {
                 let row = self.row(j).iter().enumerate();
                 pixels.extend(row.map(|(i, &p)| f(i as u32, j, p)));
             }
             pixels
-        });
-        Raster::from_rows(width, height, shaded.concat())
+        })
     }
 }
 

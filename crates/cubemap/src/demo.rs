@@ -6,7 +6,7 @@ use crate::CubeMap;
 use canvas::{BACKGROUND, Picture, Raster};
 use clipping::ClipVertex;
 use glam::{DMat4, DVec3, Vec3};
-use pipeline::live::{Live, Pass, heat_map};
+use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise};
 use pipeline::{Framebuffer, Seen, draw_observed};
 use scenes::{
     Comparison, DrawError, Filter, Interpolation, Memory, Offer, SceneName, SceneRequest, Skybox,
@@ -255,33 +255,22 @@ impl Live for LiveSkybox<'_> {
     /// looking up in the fragment shader, which is a pure function of the
     /// direction.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
-        let mut fb = Framebuffer::new(self.viewport(), None);
-        for pass in passes {
-            fb.scissor = pass.scissor;
-            draw_with(
-                &mut fb,
-                self.sky,
-                self.map,
-                pass.interpolation,
-                kept_varying,
-            );
-        }
+        let draw = |fb: &mut Framebuffer<_>, i| {
+            draw_with(fb, self.sky, self.map, i, kept_varying);
+            Ok::<_, DrawError>(())
+        };
         let sample = sampler(filter);
         let shade = |p: Option<Vec3>| p.and_then(|p| sample(self.map, p.as_dvec3()));
-        Ok(fb.color.par_map(|_, _, p| shade(p).unwrap_or(BACKGROUND)))
+        let shade = pixelwise(|p| shade(p).unwrap_or(BACKGROUND));
+        banded(self.viewport(), None, passes, 0, draw, shade)
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let lookups = |i| {
-            let mut fb = Framebuffer::new(self.viewport(), None);
-            draw_with(&mut fb, self.sky, self.map, i, direction);
-            fb.color
+        let lookups = |fb: &mut Framebuffer<_>, i| {
+            draw_with(fb, self.sky, self.map, i, direction);
+            Ok::<_, DrawError>(())
         };
-        let (a, c) = canvas::parallel::join(
-            || lookups(Interpolation::NoPerspective),
-            || lookups(Interpolation::Smooth),
-        );
-        Ok(heat_map(&a, &c, degrees_apart))
+        banded_heat_map(self.viewport(), lookups, degrees_apart)
     }
 
     fn uv(&self, _: Interpolation) -> Option<Result<canvas::UvBuffer, DrawError>> {

@@ -80,8 +80,13 @@ impl CubeMap {
     /// The texel `(i, j)` of a face (`j` from the top), clamped to the face.
     #[inline]
     pub fn texel(&self, f: Face, i: i64, j: i64) -> [u8; 3] {
-        let clamp = |k: i64| k.clamp(0, self.size as i64 - 1) as u32;
-        self.faces[f.index()].get_pixel(clamp(i), clamp(j)).0
+        let n = self.size as usize;
+        let clamp = |k: i64| k.clamp(0, n as i64 - 1) as usize;
+        // The face's bytes directly (`get_pixel` checks and converts far
+        // more than a clamped index needs; the same texel).
+        let at = 3 * (clamp(j) * n + clamp(i));
+        let texel = &self.faces[f.index()].as_raw()[at..at + 3];
+        [texel[0], texel[1], texel[2]]
     }
 
     /// `textureCube` with nearest sampling (`SCENES.md`): the face of `r`,
@@ -101,6 +106,15 @@ impl CubeMap {
     /// `(s, t)` are blended by their distances, and a centre that falls
     /// off the face is fetched from the face its direction points at.
     pub fn sample_bilinear(&self, r: DVec3) -> Option<[u8; 3]> {
+        self.bilinear(r, true)
+    }
+
+    /// [`CubeMap::sample_bilinear`], with `rows` the four texels read
+    /// from two rows of the face's bytes where all four are on it, else
+    /// (and always without `rows`: the tests' reference) fetched one at a
+    /// time: the same texels.
+    #[inline]
+    fn bilinear(&self, r: DVec3, rows: bool) -> Option<[u8; 3]> {
         let f = face(r)?;
         let (s, t) = face_coordinates(f, r);
         let n = self.size as f64;
@@ -108,29 +122,38 @@ impl CubeMap {
         // x, y >= -0.5: flooring is truncating x + 1, less one (no libm call per pixel).
         let (i0, j0) = (((x + 1.0) as i64 - 1) as f64, ((y + 1.0) as i64 - 1) as f64);
         let (fx, fy) = (x - i0, y - j0);
-        let fetch = |i: f64, j: f64| -> [f64; 3] {
-            let inside = (0.0..n).contains(&i) && (0.0..n).contains(&j);
-            let texel = if inside {
+        let blend = |[a, b, c, d]: [[u8; 3]; 4]| {
+            [0, 1, 2].map(|k| {
+                let [a, b, c, d] = [a[k], b[k], c[k], d[k]].map(f64::from);
+                let top = a + fx * (b - a);
+                let bottom = c + fx * (d - c);
+                (top + fy * (bottom - top) + 0.5) as u8 // >= 0: truncating rounds (no libm call)
+            })
+        };
+        if rows && i0 >= 0.0 && j0 >= 0.0 && i0 + 1.0 < n && j0 + 1.0 < n {
+            // All four centres on the face: two texels of each of two rows.
+            let (i, j, side) = (i0 as usize, j0 as usize, self.size as usize);
+            let bytes = self.faces[f.index()].as_raw();
+            let (low, high) = (3 * (j * side + i), 3 * ((j + 1) * side + i));
+            let (p, q) = (&bytes[low..low + 6], &bytes[high..high + 6]);
+            let texel = |r: &[u8], k: usize| [r[k], r[k + 1], r[k + 2]];
+            return Some(blend([texel(p, 0), texel(p, 3), texel(q, 0), texel(q, 3)]));
+        }
+        let fetch = |i: f64, j: f64| -> [u8; 3] {
+            if (0.0..n).contains(&i) && (0.0..n).contains(&j) {
                 self.texel(f, i as i64, j as i64)
             } else {
                 // Off the face: the neighbour face's texel in that direction.
                 let d = direction(f, (i + 0.5) / n, (j + 0.5) / n);
                 self.sample_nearest(d).unwrap_or([0; 3])
-            };
-            [texel[0] as f64, texel[1] as f64, texel[2] as f64]
+            }
         };
-        let (a, b, c, d) = (
+        Some(blend([
             fetch(i0, j0),
             fetch(i0 + 1.0, j0),
             fetch(i0, j0 + 1.0),
             fetch(i0 + 1.0, j0 + 1.0),
-        );
-        let blend = |k: usize| {
-            let top = a[k] + fx * (b[k] - a[k]);
-            let bottom = c[k] + fx * (d[k] - c[k]);
-            (top + fy * (bottom - top) + 0.5) as u8 // >= 0: truncating rounds (no libm call)
-        };
-        Some([blend(0), blend(1), blend(2)])
+        ]))
     }
 
     /// The procedural cube map: each face tinted its own colour, checkered
@@ -328,4 +351,64 @@ fn decode_limited<R: std::io::BufRead + std::io::Seek>(
     limits.max_alloc = Some(canvas::max_alloc(reader.format()));
     reader.limits(limits);
     canvas::rgb8(reader.decode().map_err(|e| fail(e.to_string()))?, ev).map_err(fail)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A cube map whose texels all differ (so a wrong texel shows).
+    fn distinct(size: u32) -> CubeMap {
+        let faces = [0u32, 1, 2, 3, 4, 5].map(|f| {
+            RgbImage::from_fn(size, size, |i, j| {
+                image::Rgb([
+                    (i * 37 + j) as u8,
+                    (j * 11 + 3 * i) as u8,
+                    (40 * f + (i ^ j)) as u8,
+                ])
+            })
+        });
+        CubeMap::new(faces).expect("square faces")
+    }
+
+    #[test]
+    fn texel_reads_the_faces_pixel_clamped() {
+        let map = distinct(5);
+        for f in Face::ALL {
+            for j in -2..8 {
+                for i in -2..8 {
+                    let (a, b) = (i.clamp(0, 4) as u32, j.clamp(0, 4) as u32);
+                    assert_eq!(map.texel(f, i, j), map.face_image(f).get_pixel(a, b).0);
+                }
+            }
+        }
+    }
+
+    /// The four texels read from two rows are the four fetched one by
+    /// one: the same bytes at 200,000 directions, many of them a texel
+    /// or less from a face's edge or corner.
+    #[test]
+    fn rows_read_the_texels_fetched_one_by_one() {
+        for size in [1, 2, 7, 64] {
+            let map = distinct(size);
+            let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+            let mut next = || {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+            };
+            for k in 0..50_000 {
+                let mut r = DVec3::new(next(), next(), next());
+                if k % 2 == 0 {
+                    r.x = r.x.signum() * r.y.abs().max(r.z.abs()) * (1.0 + next() / 64.0);
+                }
+                assert_eq!(
+                    map.sample_bilinear(r),
+                    map.bilinear(r, false),
+                    "{r} on {size}"
+                );
+            }
+        }
+    }
 }

@@ -5,7 +5,7 @@ use crate::{TangentFrame, bevelled_tiles, decode, flip_green, read_normal_map, s
 use canvas::{Picture, Raster, UvBuffer, checker, shade_uv};
 use clipping::ClipVertex;
 use glam::{DVec3, Mat4, Vec2, Vec3};
-use pipeline::live::{Live, Pass, heat_map};
+use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise};
 use pipeline::{Framebuffer, Seen, draw_observed};
 use scenes::{
     Comparison, Convention, DrawError, Filter, Interpolation, Memory, NeedsClipping, Offer, Quad,
@@ -360,27 +360,22 @@ impl Live for LiveBumps<'_> {
     /// as shading in the pipeline, since the shader is a pure function of
     /// `(u, v)` and never discards.
     fn frame(&self, passes: &[Pass], _: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
-        let mut fb = Framebuffer::new(self.viewport(), None);
-        for pass in passes {
-            fb.scissor = pass.scissor;
-            draw_bumps(&mut fb, self.quad, pass.interpolation, Some, |_| {})?;
-        }
+        let draw = |fb: &mut Framebuffer<_>, i| draw_bumps(fb, self.quad, i, Some, |_| {});
         let frame = quad_frame(self.quad);
         let (map, convention, shade, checks) =
             (self.map, self.convention, self.shade, self.quad.checks);
-        Ok(fb.color.par_map(|_, _, uv| {
+        let colour = pixelwise(|uv: Option<Vec2>| {
             let normal = |uv| (normal_at(map, &frame, uv, convention, Decoding::Right), uv);
             pixel_colour(uv.map(normal), shade, checks)
-        }))
+        });
+        Ok(banded(self.viewport(), None, passes, 0, draw, colour)?)
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let (a, c) = canvas::parallel::join(
-            || self.uvs(Interpolation::NoPerspective),
-            || self.uvs(Interpolation::Smooth),
-        );
+        let draw = |fb: &mut Framebuffer<_>, i| draw_bumps(fb, self.quad, i, Some, |_| {});
         let checks = self.quad.checks as f32;
-        Ok(heat_map(&a?, &c?, |p, q| (p - q).length() * checks))
+        let apart = |p: Vec2, q: Vec2| (p - q).length() * checks;
+        Ok(banded_heat_map(self.viewport(), draw, apart)?)
     }
 
     fn uv(&self, interpolation: Interpolation) -> Option<Result<UvBuffer, DrawError>> {

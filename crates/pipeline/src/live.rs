@@ -10,10 +10,11 @@
 //! pixel reads its texture, to compare the two modes' reads.
 
 use crate::{Framebuffer, Scissor, demo, inspect};
-use canvas::{BACKGROUND, Mipmap, Raster, UvBuffer, lod};
+use canvas::{BACKGROUND, Mipmap, Raster, UV_BACKGROUND, UvBuffer, level_of_detail, uv_rgb16};
 use glam::Vec2;
 use scenes::inspection::{Inspection, Line, Value};
 use scenes::{DrawError, Filter, Interpolation, Scene, Shade, Viewport};
+use std::ops::Range;
 
 /// One pass: the pixels of `scissor`, the varyings interpolated as
 /// `interpolation` says.
@@ -63,6 +64,54 @@ impl Pass {
                 interpolation: Interpolation::Smooth,
             },
         ]
+    }
+}
+
+/// A frame drawn a band of rows at a time on every core
+/// ([`canvas::parallel::par_bands`]): each band gets its own frame buffer
+/// ([`Framebuffer::band`], cleared to `clear`), holding `margin` more rows
+/// on either side where the window has them; `draw` runs each of
+/// `passes` into it in order, the pass's scissor cut to those rows; then
+/// `shade(color, rows)` colours the band's own rows (`rows` counted in
+/// `color`), reading the margin where a pixel's colour needs its
+/// neighbours (the mipmap's level of detail).
+///
+/// The same bytes on any number of threads: the rasterizer plugs each
+/// row's values in at the row's first covered pixel whatever the scissor
+/// keeps, and the depth test and the shaders see one pixel at a time, so
+/// a band's pixels are those rows of the whole frame. What each band
+/// repeats is the per-vertex and per-triangle work (the vertex shader,
+/// clipping, the set-up), a few hundred triangles at most here. Nothing
+/// the size of the window is written but the frame itself.
+pub fn banded<P: Copy + Send + Sync, Q: Copy + Send, E: Send>(
+    viewport: Viewport,
+    clear: P,
+    passes: &[Pass],
+    margin: u32,
+    draw: impl Fn(&mut Framebuffer<P>, Interpolation) -> Result<(), E> + Sync,
+    shade: impl Fn(&Raster<P>, Range<u32>) -> Vec<Q> + Sync,
+) -> Result<Raster<Q>, E> {
+    canvas::parallel::try_par_bands(viewport.width, viewport.height, |rows| {
+        let held = rows.start.saturating_sub(margin)..rows.end.saturating_add(margin);
+        let mut fb = Framebuffer::band(viewport, held, clear);
+        for pass in passes {
+            fb.scissor = pass.scissor;
+            draw(&mut fb, pass.interpolation)?;
+        }
+        let own = rows.start - fb.first_row..rows.end - fb.first_row;
+        Ok(shade(&fb.color, own))
+    })
+}
+
+/// The [`banded`] shading of a shader that needs nothing but the pixel:
+/// `f` at each pixel of the rows.
+pub fn pixelwise<P: Copy, Q>(f: impl Fn(P) -> Q) -> impl Fn(&Raster<P>, Range<u32>) -> Vec<Q> {
+    move |color, rows| {
+        let mut pixels = Vec::with_capacity(rows.len() * color.width() as usize);
+        for j in rows {
+            pixels.extend(color.row(j).iter().map(|&p| f(p)));
+        }
+        pixels
     }
 }
 
@@ -129,29 +178,64 @@ impl Texture<'_> {
 
     /// Texture coordinates shaded: the texture read through `filter`
     /// (nearest is `SCENES.md`'s `floor(u checks) + floor(v checks)`), or
-    /// the uv image reduced to 8 bits.
+    /// the uv image reduced to 8 bits; rows on every core.
     pub fn shade(&self, uv: &UvBuffer, shade: Shade, filter: Filter) -> Raster<[u8; 3]> {
+        canvas::parallel::par_bands(uv.width(), uv.height(), |rows| {
+            self.shade_rows(uv, rows, shade, filter)
+        })
+    }
+
+    /// [`Texture::shade`]'s rows `rows` of `uv`, left to right, bottom row
+    /// first (the mipmap's level of detail reads the rows above and
+    /// below, where `uv` has them).
+    pub fn shade_rows(
+        &self,
+        uv: &UvBuffer,
+        rows: Range<u32>,
+        shade: Shade,
+        filter: Filter,
+    ) -> Vec<[u8; 3]> {
         // Rounded by adding a half and truncating: the channels are >= 0 (no libm call per pixel).
         let texel = |[r, g, b]: [f32; 3]| [r, g, b].map(|x| (x.clamp(0.0, 255.0) + 0.5) as u8);
-        let mipmap = self.mipmap;
+        let (mipmap, size) = (self.mipmap, self.mipmap.size());
+        let mut pixels = Vec::with_capacity(rows.len() * uv.width() as usize);
+        let mut each = |f: &dyn Fn(Vec2) -> [u8; 3]| {
+            for j in rows.clone() {
+                let row = uv.row(j).iter();
+                pixels.extend(row.map(|t| t.map_or(BACKGROUND, f)));
+            }
+        };
         match (shade, filter) {
-            // Rows on both cores ([`Raster::par_map`]): the same bytes.
-            (Shade::Checker, Filter::Bilinear) => uv.par_map(|_, _, t| match t {
-                Some(t) => texel(mipmap.bilinear(0, t)),
-                None => BACKGROUND,
-            }),
+            (Shade::Checker, Filter::Bilinear) => each(&|t| texel(mipmap.bilinear(0, t))),
+            // The level of detail from each pixel's neighbours
+            // ([`canvas::lod`], read a row at a time: [`canvas::row_steps`]).
             (Shade::Checker, Filter::Mipmapped) => {
-                uv.par_map(|i, j, t| match (t, lod(uv, i, j, mipmap.size())) {
-                    (Some(t), Some(level)) => texel(mipmap.trilinear(level, t)),
-                    _ => BACKGROUND,
-                })
+                for j in rows.clone() {
+                    let row = canvas::row_steps(uv, j).zip(uv.row(j));
+                    pixels.extend(row.map(|(steps, t)| match (t, steps) {
+                        (Some(t), Some((dx, dy))) => {
+                            texel(mipmap.trilinear(level_of_detail(dx, dy, size), *t))
+                        }
+                        _ => BACKGROUND,
+                    }));
+                }
             }
             (Shade::Checker, Filter::Nearest) => match self.nearest {
-                Nearest::Checks(checks) => scenes::comparison::display(uv, shade, checks),
-                Nearest::Texels(t) => canvas::shade_texture(uv, t),
+                Nearest::Checks(checks) => each(&|t| canvas::checker(t, checks)),
+                Nearest::Texels(texture) => each(&|t| canvas::sample_nearest(texture, t)),
             },
-            _ => scenes::comparison::display(uv, shade, 0),
+            // The uv image, each 16-bit channel's high byte (`SCENES.md`).
+            (Shade::Uv, _) => {
+                for j in rows.clone() {
+                    let row = uv.row(j).iter().map(|t| t.map_or(UV_BACKGROUND, uv_rgb16));
+                    pixels.extend(row.map(|c| c.map(|c| (c >> 8) as u8)));
+                }
+            }
+            // `bumps`' shadings, which these scenes do not have: what
+            // [`scenes::comparison::display`] gives them, the light square.
+            (Shade::Normal | Shade::Lit, _) => each(&|t| canvas::checker(t, 0)),
         }
+        pixels
     }
 }
 
@@ -171,22 +255,28 @@ impl Live for LiveUv<'_> {
         self.scene.viewport
     }
 
+    /// Drawn and read in bands on every core ([`banded`]); mipmapped, each
+    /// band holds a row more on either side, for the level of detail.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
-        let mut fb = Framebuffer::new(self.scene.viewport, None);
-        for pass in passes {
-            fb.scissor = pass.scissor;
-            demo::draw_uv(&mut fb, &self.scene, pass.interpolation);
-        }
-        Ok(self.texture.shade(&fb.color, self.shade, filter))
+        let draw = |fb: &mut Framebuffer<_>, i| {
+            demo::draw_uv(fb, &self.scene, i);
+            Ok::<_, std::convert::Infallible>(())
+        };
+        let shade = |uv: &UvBuffer, rows| self.texture.shade_rows(uv, rows, self.shade, filter);
+        let margin = u32::from(filter == Filter::Mipmapped);
+        let Ok(frame) = banded(self.scene.viewport, None, passes, margin, draw, shade);
+        Ok(frame)
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let (a, c) = canvas::parallel::join(
-            || demo::render(&self.scene, Interpolation::NoPerspective),
-            || demo::render(&self.scene, Interpolation::Smooth),
-        );
+        let draw = |fb: &mut Framebuffer<_>, i| {
+            demo::draw_uv(fb, &self.scene, i);
+            Ok::<_, std::convert::Infallible>(())
+        };
         let unit = self.texture.unit();
-        Ok(heat_map(&a?, &c?, |p, q| (p - q).length() * unit))
+        let apart = |p: Vec2, q: Vec2| (p - q).length() * unit;
+        let Ok(heat) = banded_heat_map(self.scene.viewport, draw, apart);
+        Ok(heat)
     }
 
     fn uv(&self, interpolation: Interpolation) -> Option<Result<UvBuffer, DrawError>> {
@@ -267,15 +357,45 @@ pub fn heat_map<T: Copy>(
     let mut out = Raster::new(a.width(), a.height(), BACKGROUND);
     for j in 0..a.height() {
         let row = a.row(j).iter().zip(c.row(j));
-        for (pixel, (p, q)) in out.row_mut(j).iter_mut().zip(row) {
-            *pixel = match (p, q) {
-                (Some(p), Some(q)) => heat(decades(apart(*p, *q))),
-                (None, None) => continue,
-                _ => ONE_PANEL_ONLY,
-            };
+        for (pixel, (&p, &q)) in out.row_mut(j).iter_mut().zip(row) {
+            *pixel = heat_pixel(p, q, &apart);
         }
     }
     out
+}
+
+/// One pixel of [`heat_map`]: the heat of `apart(p, q)` where both panels
+/// read, [`ONE_PANEL_ONLY`] where one does, the background where neither.
+pub fn heat_pixel<T>(p: Option<T>, q: Option<T>, apart: impl Fn(T, T) -> f32) -> [u8; 3] {
+    match (p, q) {
+        (Some(p), Some(q)) => heat(decades(apart(p, q))),
+        (None, None) => BACKGROUND,
+        _ => ONE_PANEL_ONLY,
+    }
+}
+
+/// [`heat_map`] drawn in bands on every core, as [`banded`] draws a
+/// frame: each band drawn twice by `draw`, `noperspective` and `smooth`,
+/// into frame buffers of its rows, and compared pixel by pixel (the same
+/// bytes as drawing the two panels whole).
+pub fn banded_heat_map<T: Copy + Send + Sync, E: Send>(
+    viewport: Viewport,
+    draw: impl Fn(&mut Framebuffer<Option<T>>, Interpolation) -> Result<(), E> + Sync,
+    apart: impl Fn(T, T) -> f32 + Sync,
+) -> Result<Raster<[u8; 3]>, E> {
+    canvas::parallel::try_par_bands(viewport.width, viewport.height, |rows| {
+        let panel = |interpolation| -> Result<Raster<Option<T>>, E> {
+            let mut fb = Framebuffer::band(viewport, rows.clone(), None);
+            draw(&mut fb, interpolation)?;
+            Ok(fb.color)
+        };
+        let (a, c) = (
+            panel(Interpolation::NoPerspective)?,
+            panel(Interpolation::Smooth)?,
+        );
+        let pixels = a.pixels().iter().zip(c.pixels());
+        Ok(pixels.map(|(&p, &q)| heat_pixel(p, q, &apart)).collect())
+    })
 }
 
 /// Where `x` falls on the heat map's scale: 0 up to the first of
@@ -303,5 +423,29 @@ pub fn heat(t: f32) -> [u8; 3] {
     let k = (x as usize).min(2);
     let f = x - k as f32;
     let (a, b) = (STOPS[k], STOPS[k + 1]);
-    [0, 1, 2].map(|c| (a[c] + f * (b[c] - a[c])).round() as u8)
+    [0, 1, 2].map(|c| round(a[c] + f * (b[c] - a[c])))
+}
+
+/// `x.round() as u8` for `0 <= x < 256` (halves away from zero), without
+/// the call into libm `f32::round` is on a baseline x86-64 target: the
+/// whole part, and one more where the (exact) fraction is a half or more.
+fn round(x: f32) -> u8 {
+    let whole = x as u8;
+    whole.saturating_add(u8::from(x - f32::from(whole) >= 0.5))
+}
+
+#[cfg(test)]
+mod tests {
+    /// The heat map's rounding is `f32::round`'s, at every `f32` step of
+    /// 1/1024 in `[0, 256)` and at each side of every half.
+    #[test]
+    fn round_is_f32_round() {
+        let halves = (0..256).flat_map(|k| {
+            let h = k as f32 + 0.5;
+            [h, h.next_down(), h.next_up()]
+        });
+        for x in (0..256 * 1024).map(|k| k as f32 / 1024.0).chain(halves) {
+            assert_eq!(super::round(x), x.round() as u8, "{x}");
+        }
+    }
 }

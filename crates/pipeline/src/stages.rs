@@ -7,25 +7,65 @@ use glam::{DVec3, DVec4};
 use rational::{Interpolation, TriangleVaryings};
 use scenes::Viewport;
 
-/// The frame buffer: a colour per pixel and a depth per pixel.
+/// The frame buffer: a colour per pixel and a depth per pixel, of the
+/// whole window or of a band of its rows ([`Framebuffer::band`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Framebuffer<P> {
-    /// The colour buffer.
+    /// The colour buffer: its row `j` is the window's row `first_row + j`.
     pub color: Raster<P>,
     /// The z-buffer of window depths `z_w`, cleared to 1 (the far plane).
     pub depth: Raster<f64>,
     /// `glScissor`: [`draw`] writes only the pixels inside it (at first
-    /// the whole frame buffer).
+    /// every pixel the buffers hold).
     pub scissor: Scissor,
+    /// The window the buffers' pixels belong to (`glViewport`'s size):
+    /// the window coordinates [`draw`] places triangles at.
+    pub viewport: Viewport,
+    /// The window row that is the buffers' row 0 (0 but for a band).
+    pub first_row: u32,
 }
 
 impl<P: Copy> Framebuffer<P> {
     /// A frame buffer cleared to `clear` and depth 1.
     pub fn new(viewport: Viewport, clear: P) -> Self {
+        Self::band(viewport, 0..viewport.height, clear)
+    }
+
+    /// A frame buffer holding only the window's rows `rows` (bottom row
+    /// first; cut to the window), cleared: drawn into, it gets the very
+    /// pixels those rows get in a whole frame buffer, so bands drawn on
+    /// several cores make the same frame (`live::banded`).
+    pub fn band(viewport: Viewport, rows: std::ops::Range<u32>, clear: P) -> Self {
+        let end = rows.end.min(viewport.height);
+        let first_row = rows.start.min(end);
         Framebuffer {
-            color: Raster::new(viewport.width, viewport.height, clear),
-            depth: Raster::new(viewport.width, viewport.height, 1.0),
-            scissor: Scissor::all(viewport),
+            color: Raster::new(viewport.width, end - first_row, clear),
+            depth: Raster::new(viewport.width, end - first_row, 1.0),
+            scissor: Scissor {
+                x: 0,
+                y: first_row,
+                width: viewport.width,
+                height: end - first_row,
+            },
+            viewport,
+            first_row,
+        }
+    }
+
+    /// The scissor rectangle cut to the rows the buffers hold: the pixels
+    /// [`draw`] may write.
+    pub fn writable(&self) -> Scissor {
+        let (x0, y0) = (self.scissor.x, self.scissor.y.max(self.first_row));
+        let width = self.color.width().min(self.depth.width());
+        let height = self.color.height().min(self.depth.height());
+        let x1 = (self.scissor.x.saturating_add(self.scissor.width)).min(width);
+        let y1 = (self.scissor.y.saturating_add(self.scissor.height))
+            .min(self.first_row.saturating_add(height));
+        Scissor {
+            x: x0.min(x1),
+            y: y0.min(y1),
+            width: x1.saturating_sub(x0),
+            height: y1.saturating_sub(y0),
         }
     }
 
@@ -117,10 +157,11 @@ pub fn draw_observed<V, P: Copy, const N: usize>(
     mut fragment_shader: impl FnMut([f32; N]) -> Option<P>,
     mut observe: impl FnMut(&Seen<N>),
 ) {
-    let viewport = Viewport {
-        width: framebuffer.color.width(),
-        height: framebuffer.color.height(),
-    };
+    let (viewport, scissor, row0) = (
+        framebuffer.viewport,
+        framebuffer.writable(),
+        framebuffer.first_row,
+    );
     let shaded: Vec<ClipVertex<N>> = vertices.iter().map(vertex_shader).collect();
     for (t, tri) in triangles.iter().enumerate() {
         let (Some(&a), Some(&b), Some(&c)) =
@@ -144,16 +185,17 @@ pub fn draw_observed<V, P: Copy, const N: usize>(
                 continue;
             };
             let window = [n0, n1, n2].map(|n| viewport.window(n));
-            rasterize_scissored(window, viewport, framebuffer.scissor, |f: Fragment| {
+            rasterize_scissored(window, viewport, scissor, |f: Fragment| {
                 // Window depth is clamped to the depth range [0, 1], as in OpenGL.
                 let z_w = f.z_w.clamp(0.0, 1.0);
-                if z_w >= framebuffer.depth.get(f.i, f.j) {
+                let row = f.j - row0;
+                if z_w >= framebuffer.depth.get(f.i, row) {
                     return; // the depth test "less" fails
                 }
                 let value = varyings.at(interpolation, f.weights);
                 if let Some(colour) = fragment_shader(value) {
-                    framebuffer.color.set(f.i, f.j, colour);
-                    framebuffer.depth.set(f.i, f.j, z_w);
+                    framebuffer.color.set(f.i, row, colour);
+                    framebuffer.depth.set(f.i, row, z_w);
                     observe(&Seen {
                         triangle: t,
                         piece: k,

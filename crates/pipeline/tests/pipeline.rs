@@ -262,3 +262,56 @@ fn the_divide_needs_positive_w() {
     assert_eq!(pipeline::divide(DVec4::new(1.0, 2.0, 3.0, -2.0)), None);
     assert_eq!(pipeline::divide(DVec4::new(1.0, 2.0, 3.0, f64::NAN)), None);
 }
+
+/// A frame buffer holding a band of rows gets those rows of the whole
+/// frame, bit for bit, for any cut of the rows (the viewer draws bands on
+/// every core), under the split view's two scissored passes; a band
+/// past the window's top holds nothing and draws nothing.
+#[test]
+fn bands_are_the_whole_frames_rows() {
+    use pipeline::live::{Pass, banded, pixelwise};
+    for scene in [Quad::default().scene(), Floor::default().scene()] {
+        let passes = Pass::split(scene.viewport);
+        let draw = |fb: &mut Framebuffer<Option<Vec2>>, i| {
+            pipeline::demo::draw_uv(fb, &scene, i);
+        };
+        let mut whole = Framebuffer::new(scene.viewport, None);
+        for pass in &passes {
+            whole.scissor = pass.scissor;
+            draw(&mut whole, pass.interpolation);
+        }
+        let height = scene.viewport.height;
+        for cut in [1, 7, 37, 100, height] {
+            for start in (0..height).step_by(cut as usize) {
+                let mut band = Framebuffer::band(scene.viewport, start..start + cut, None);
+                for pass in &passes {
+                    band.scissor = pass.scissor;
+                    draw(&mut band, pass.interpolation);
+                }
+                for (k, j) in (start..(start + cut).min(height)).enumerate() {
+                    assert!(
+                        band.color.row(k as u32) == whole.color.row(j),
+                        "cut {cut}, row {j}"
+                    );
+                    assert!(
+                        band.depth.row(k as u32) == whole.depth.row(j),
+                        "cut {cut}, row {j}"
+                    );
+                }
+            }
+        }
+        let mut above = Framebuffer::band(scene.viewport, height + 5..height + 9, None);
+        draw(&mut above, Interpolation::Smooth);
+        assert_eq!((above.color.height(), above.writable().height), (0, 0));
+        for threads in [1, 2, 3, 7] {
+            let bands = canvas::parallel::with_threads(threads, || {
+                let draw = |fb: &mut Framebuffer<_>, i| {
+                    draw(fb, i);
+                    Ok::<_, ()>(())
+                };
+                banded(scene.viewport, None, &passes, 0, draw, pixelwise(|t| t))
+            });
+            assert!(bands == Ok(whole.color.clone()), "{threads} threads");
+        }
+    }
+}

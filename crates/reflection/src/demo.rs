@@ -7,7 +7,7 @@ use canvas::{BACKGROUND, Picture, Raster};
 use clipping::ClipVertex;
 use cubemap::CubeMap;
 use glam::{DMat3, DMat4, DVec3, Mat4, Vec3};
-use pipeline::live::{Live, Pass, heat_map};
+use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise};
 use pipeline::{Framebuffer, Seen, draw};
 use scenes::{
     Comparison, DrawError, Filter, Interpolation, Material, Memory, NeedsClipping, Offer, Quad,
@@ -389,28 +389,26 @@ impl Live for LiveMirror<'_> {
     /// not discard it), then the lookups run once a pixel, rows on both
     /// cores: the same bytes as looking up in the fragment shader.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
-        let mut fb = Framebuffer::new(self.viewport(), None);
-        for pass in passes {
-            fb.scissor = pass.scissor;
-            self.pass(&mut fb, pass.interpolation, cubemap::demo::kept)?;
-        }
+        let draw = |fb: &mut Framebuffer<_>, i| self.pass(fb, i, cubemap::demo::kept);
         let sample = cubemap::demo::sampler(filter);
-        Ok(fb
-            .color
-            .par_map(|_, _, d| d.and_then(|d| sample(self.env, d)).unwrap_or(BACKGROUND)))
+        let shade = |d: Option<DVec3>| d.and_then(|d| sample(self.env, d)).unwrap_or(BACKGROUND);
+        Ok(banded(
+            self.viewport(),
+            None,
+            passes,
+            0,
+            draw,
+            pixelwise(shade),
+        )?)
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let lookups = |i| -> Result<Raster<Option<Vec3>>, DrawError> {
-            let mut fb = Framebuffer::new(self.viewport(), None);
-            self.pass(&mut fb, i, cubemap::demo::direction)?;
-            Ok(fb.color)
-        };
-        let (a, c) = canvas::parallel::join(
-            || lookups(Interpolation::NoPerspective),
-            || lookups(Interpolation::Smooth),
-        );
-        Ok(heat_map(&a?, &c?, cubemap::demo::degrees_apart))
+        let lookups = |fb: &mut Framebuffer<_>, i| self.pass(fb, i, cubemap::demo::direction);
+        Ok(banded_heat_map(
+            self.viewport(),
+            lookups,
+            cubemap::demo::degrees_apart,
+        )?)
     }
 
     fn uv(&self, _: Interpolation) -> Option<Result<canvas::UvBuffer, DrawError>> {

@@ -1,0 +1,83 @@
+//! The viewer's frames drawn in bands on every core against the same
+//! pictures drawn whole: the heat map, the textured frame through each
+//! filter, on 1, 2 and 7 threads.
+
+use canvas::Mipmap;
+use canvas::parallel::with_threads;
+use glam::Vec2;
+use pipeline::demo;
+use pipeline::live::{Live, LiveUv, Nearest, Pass, Texture, heat_map};
+use scenes::{Filter, Floor, Interpolation, Quad, Scene, Shade};
+
+fn scenes() -> [Scene; 3] {
+    let pitched = Floor {
+        pitch_deg: 35.0,
+        ..Floor::default()
+    };
+    [
+        Quad::default().scene(),
+        Floor::default().scene(),
+        pitched.scene(),
+    ]
+}
+
+#[test]
+fn the_banded_heat_map_is_the_heat_map_of_the_whole_panels() {
+    let mipmap = Mipmap::checkerboard(64, 8);
+    for scene in scenes() {
+        let texture = Texture {
+            nearest: Nearest::Checks(scene.checks),
+            mipmap: &mipmap,
+        };
+        let live = LiveUv {
+            scene: scene.clone(),
+            shade: Shade::Checker,
+            texture,
+        };
+        let [a, c] = Interpolation::BOTH.map(|i| demo::render(&scene, i).expect("drawn"));
+        let unit = texture.unit();
+        let whole = heat_map(&a, &c, |p: Vec2, q: Vec2| (p - q).length() * unit);
+        for threads in [1, 2, 7] {
+            let banded = with_threads(threads, || live.difference()).expect("drawn");
+            assert!(banded == whole, "{threads} threads");
+        }
+    }
+}
+
+/// Every filter and shading, the frame drawn in bands (mipmapped: with a
+/// row more each side) is the whole uv buffer shaded; nearest is
+/// `SCENES.md`'s picture, the comparison binaries' `display`.
+#[test]
+fn banded_frames_are_the_whole_buffer_shaded() {
+    let mipmap = Mipmap::checkerboard(128, 8);
+    for scene in scenes() {
+        let uv = demo::render(&scene, Interpolation::Smooth).expect("drawn");
+        for shade in [Shade::Checker, Shade::Uv] {
+            let texture = Texture {
+                nearest: Nearest::Checks(scene.checks),
+                mipmap: &mipmap,
+            };
+            let display = scenes::comparison::display(&uv, shade, scene.checks);
+            assert!(
+                texture.shade(&uv, shade, Filter::Nearest) == display,
+                "{shade:?}"
+            );
+            let live = LiveUv {
+                scene: scene.clone(),
+                shade,
+                texture,
+            };
+            let passes = [Pass::whole(scene.viewport, Interpolation::Smooth)];
+            for filter in [Filter::Nearest, Filter::Bilinear, Filter::Mipmapped] {
+                let whole = texture.shade(&uv, shade, filter);
+                for threads in [1, 2, 7] {
+                    let frame = with_threads(threads, || live.frame(&passes, filter));
+                    assert!(
+                        frame.expect("drawn") == whole,
+                        "{filter:?} {threads} threads"
+                    );
+                }
+            }
+        }
+    }
+}
