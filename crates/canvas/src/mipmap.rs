@@ -70,6 +70,7 @@ impl Mipmap {
     }
 
     /// The four texel centres around `uv` on `level`, blended by distance.
+    #[inline]
     pub fn bilinear(&self, level: usize, uv: Vec2) -> [f32; 3] {
         self.bilinear_read(level, uv, true)
     }
@@ -106,6 +107,7 @@ impl Mipmap {
     }
 
     /// Trilinear: bilinear on the two levels around `lod`, blended.
+    #[inline]
     pub fn trilinear(&self, lod: f32, uv: Vec2) -> [f32; 3] {
         let lod = lod.clamp(0.0, (self.levels.len() - 1) as f32);
         let l0 = lod as usize; // lod >= 0: truncating is flooring
@@ -127,6 +129,7 @@ impl Mipmap {
 
 /// `floor(x)` as an integer, without a call into libm per texel (`x`
 /// within `i32`'s range; NaN gives 0).
+#[inline]
 fn floor(x: f32) -> i32 {
     let t = x as i32;
     t - (x < t as f32) as i32
@@ -177,6 +180,7 @@ pub fn row_steps(uv: &UvBuffer, j: u32) -> impl Iterator<Item = Option<(Vec2, Ve
 /// [`uv_steps`] from `uv` at the pixel and at its neighbours `across`
 /// (right, left) and `up` (above, below); `None`: outside the panel or
 /// not covered.
+#[inline]
 pub fn steps(here: Vec2, across: [Option<Vec2>; 2], up: [Option<Vec2>; 2]) -> (Vec2, Vec2) {
     let step = |[forward, backward]: [Option<Vec2>; 2]| {
         forward.or(backward).map_or(Vec2::ZERO, |t| t - here)
@@ -186,8 +190,10 @@ pub fn steps(here: Vec2, across: [Option<Vec2>; 2], up: [Option<Vec2>; 2]) -> (V
 
 /// `λ = max(0, log2(ρ))` with `ρ = max(|dx|, |dy|) size`: the mipmap
 /// level for uv steps `dx`, `dy` on a texture `size` texels a side.
+#[inline]
 pub fn level_of_detail(dx: Vec2, dy: Vec2, size: u32) -> f32 {
-    let rho = dx.length().max(dy.length()) * size as f32;
+    // max(|dx|, |dy|) with one square root: sqrt is monotonic, so the same bits.
+    let rho = dx.length_squared().max(dy.length_squared()).sqrt() * size as f32;
     if rho <= 1.0 {
         return 0.0; // log2(rho) <= 0: magnified, level 0 (and no call into libm)
     }

@@ -58,6 +58,12 @@ impl<P: Copy> Raster<P> {
         self.pixels[k] = p;
     }
 
+    /// Every pixel, bottom row first, each row left to right, to change
+    /// in place (pixel `(i, j)` at `j width + i`).
+    pub fn pixels_mut(&mut self) -> &mut [P] {
+        &mut self.pixels
+    }
+
     /// Row `j` (from the bottom), left to right.
     pub fn row(&self, j: u32) -> &[P] {
         let start = self.index(0, j);

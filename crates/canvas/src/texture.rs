@@ -50,6 +50,16 @@ pub fn shade_checker(uv: &UvBuffer, checks: u32) -> Raster<[u8; 3]> {
     uv.map(|p| p.map_or(BACKGROUND, |t| checker(t, checks)))
 }
 
+/// `x.round().clamp(0.0, 255.0) as u8` (halves away from zero, NaN to 0),
+/// without the call into libm that `f32::round` is on a baseline x86-64
+/// target: the whole part, and one more where the fraction (exact) is a
+/// half or more. A colour channel's last step.
+#[inline]
+pub fn round_byte(x: f32) -> u8 {
+    let whole = x as u8; // saturating: below 0 and NaN give 0, above 255 gives 255
+    whole.saturating_add(u8::from(x - f32::from(whole) >= 0.5))
+}
+
 /// Nearest sampling of a 2D texture at `(u, v)` (`SCENES.md`): texel
 /// `i = floor(u W)`, `j = floor(v H)`, each clamped to the image, row 0 at
 /// the bottom.
@@ -74,6 +84,21 @@ pub fn shade_uv(uv: &UvBuffer) -> Raster<[u16; 3]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// [`round_byte`] is `round`, clamped: at every step of 1/1024 in
+    /// `[-2, 258)`, at each side of every half, and at the odd values.
+    #[test]
+    fn round_byte_is_f32_round_clamped() {
+        let halves = (-2..258).flat_map(|k| {
+            let h = k as f32 + 0.5;
+            [h, h.next_down(), h.next_up()]
+        });
+        let odd = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 1e9, -1e9];
+        let steps = (-2 * 1024..258 * 1024).map(|k| k as f32 / 1024.0);
+        for x in steps.chain(halves).chain(odd) {
+            assert_eq!(round_byte(x), x.round().clamp(0.0, 255.0) as u8, "{x}");
+        }
+    }
 
     #[test]
     fn checker_alternates_and_starts_light() {

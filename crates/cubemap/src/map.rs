@@ -120,19 +120,22 @@ impl CubeMap {
         let n = self.size as f64;
         let (x, y) = (s * n - 0.5, t * n - 0.5);
         // x, y >= -0.5: flooring is truncating x + 1, less one (no libm call per pixel).
-        let (i0, j0) = (((x + 1.0) as i64 - 1) as f64, ((y + 1.0) as i64 - 1) as f64);
+        let (i, j) = ((x + 1.0) as i64 - 1, (y + 1.0) as i64 - 1);
+        let (i0, j0) = (i as f64, j as f64);
         let (fx, fy) = (x - i0, y - j0);
+        // Written out channel by channel: `[0, 1, 2].map` is not inlined here.
         let blend = |[a, b, c, d]: [[u8; 3]; 4]| {
-            [0, 1, 2].map(|k| {
-                let [a, b, c, d] = [a[k], b[k], c[k], d[k]].map(f64::from);
+            let channel = |k: usize| {
+                let (a, b, c, d) = (a[k] as f64, b[k] as f64, c[k] as f64, d[k] as f64);
                 let top = a + fx * (b - a);
                 let bottom = c + fx * (d - c);
                 (top + fy * (bottom - top) + 0.5) as u8 // >= 0: truncating rounds (no libm call)
-            })
+            };
+            [channel(0), channel(1), channel(2)]
         };
         if rows && i0 >= 0.0 && j0 >= 0.0 && i0 + 1.0 < n && j0 + 1.0 < n {
             // All four centres on the face: two texels of each of two rows.
-            let (i, j, side) = (i0 as usize, j0 as usize, self.size as usize);
+            let (i, j, side) = (i as usize, j as usize, self.size as usize);
             let bytes = self.faces[f.index()].as_raw();
             let (low, high) = (3 * (j * side + i), 3 * ((j + 1) * side + i));
             let (p, q) = (&bytes[low..low + 6], &bytes[high..high + 6]);

@@ -196,7 +196,8 @@ impl Texture<'_> {
         filter: Filter,
     ) -> Vec<[u8; 3]> {
         // Rounded by adding a half and truncating: the channels are >= 0 (no libm call per pixel).
-        let texel = |[r, g, b]: [f32; 3]| [r, g, b].map(|x| (x.clamp(0.0, 255.0) + 0.5) as u8);
+        let byte = |x: f32| (x.clamp(0.0, 255.0) + 0.5) as u8;
+        let texel = |[r, g, b]: [f32; 3]| [byte(r), byte(g), byte(b)];
         let (mipmap, size) = (self.mipmap, self.mipmap.size());
         let mut pixels = Vec::with_capacity(rows.len() * uv.width() as usize);
         let mut each = |f: &dyn Fn(Vec2) -> [u8; 3]| {
@@ -423,29 +424,6 @@ pub fn heat(t: f32) -> [u8; 3] {
     let k = (x as usize).min(2);
     let f = x - k as f32;
     let (a, b) = (STOPS[k], STOPS[k + 1]);
-    [0, 1, 2].map(|c| round(a[c] + f * (b[c] - a[c])))
-}
-
-/// `x.round() as u8` for `0 <= x < 256` (halves away from zero), without
-/// the call into libm `f32::round` is on a baseline x86-64 target: the
-/// whole part, and one more where the (exact) fraction is a half or more.
-fn round(x: f32) -> u8 {
-    let whole = x as u8;
-    whole.saturating_add(u8::from(x - f32::from(whole) >= 0.5))
-}
-
-#[cfg(test)]
-mod tests {
-    /// The heat map's rounding is `f32::round`'s, at every `f32` step of
-    /// 1/1024 in `[0, 256)` and at each side of every half.
-    #[test]
-    fn round_is_f32_round() {
-        let halves = (0..256).flat_map(|k| {
-            let h = k as f32 + 0.5;
-            [h, h.next_down(), h.next_up()]
-        });
-        for x in (0..256 * 1024).map(|k| k as f32 / 1024.0).chain(halves) {
-            assert_eq!(super::round(x), x.round() as u8, "{x}");
-        }
-    }
+    let channel = |c: usize| canvas::round_byte(a[c] + f * (b[c] - a[c]));
+    [channel(0), channel(1), channel(2)]
 }

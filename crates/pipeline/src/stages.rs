@@ -102,7 +102,8 @@ pub fn divide(clip: DVec4) -> Option<DVec3> {
 ///    fragment shader makes the colour, or discards the fragment
 ///    (`None`); a colour is written with its depth.
 ///
-/// Nothing is allocated per pixel.
+/// Nothing is allocated per pixel. A frame buffer whose colour and depth
+/// buffers differ in size (its fields are public) draws nothing.
 pub fn draw<V, P: Copy, const N: usize>(
     framebuffer: &mut Framebuffer<P>,
     interpolation: Interpolation,
@@ -162,6 +163,12 @@ pub fn draw_observed<V, P: Copy, const N: usize>(
         framebuffer.writable(),
         framebuffer.first_row,
     );
+    let width = framebuffer.color.width() as usize;
+    if (framebuffer.depth.width(), framebuffer.depth.height())
+        != (framebuffer.color.width(), framebuffer.color.height())
+    {
+        return; // a colour and a depth buffer of two sizes: no pixel is both
+    }
     let shaded: Vec<ClipVertex<N>> = vertices.iter().map(vertex_shader).collect();
     for (t, tri) in triangles.iter().enumerate() {
         let (Some(&a), Some(&b), Some(&c)) =
@@ -188,14 +195,15 @@ pub fn draw_observed<V, P: Copy, const N: usize>(
             rasterize_scissored(window, viewport, scissor, |f: Fragment| {
                 // Window depth is clamped to the depth range [0, 1], as in OpenGL.
                 let z_w = f.z_w.clamp(0.0, 1.0);
-                let row = f.j - row0;
-                if z_w >= framebuffer.depth.get(f.i, row) {
+                // The pixel's place in both buffers (the scissor keeps it inside them).
+                let at = (f.j - row0) as usize * width + f.i as usize;
+                if z_w >= framebuffer.depth.pixels()[at] {
                     return; // the depth test "less" fails
                 }
                 let value = varyings.at(interpolation, f.weights);
                 if let Some(colour) = fragment_shader(value) {
-                    framebuffer.color.set(f.i, row, colour);
-                    framebuffer.depth.set(f.i, row, z_w);
+                    framebuffer.color.pixels_mut()[at] = colour;
+                    framebuffer.depth.pixels_mut()[at] = z_w;
                     observe(&Seen {
                         triangle: t,
                         piece: k,

@@ -50,6 +50,13 @@ fn the_inspected_values_are_the_picture_s() {
                 covered += 1;
                 let l = s.fragment.weights;
                 assert!((l[0] + l[1] + l[2] - 1.0).abs() < 1e-12, "{l:?}");
+                assert!(
+                    s.piece < s.pieces && s.pieces >= 1,
+                    "piece {} of {}",
+                    s.piece,
+                    s.pieces
+                );
+                assert_eq!((s.fragment.i, s.fragment.j), (i, j));
                 let (a, b) = texel(s.value, (scene.checks, scene.checks));
                 let light = (a + b) % 2 == 0;
                 let expected = if light { canvas::LIGHT } else { canvas::DARK };

@@ -72,12 +72,20 @@ pub fn photograph(env: &CubeMap, camera: DMat3, size: u32, camera_deg: f64) -> R
                 }
             }
         }
-        sum.map(|s| ((s as f64) / count as f64).round() as u8)
+        sum.map(|s| mean(s, count))
     };
     // Rows on every core (canvas::parallel): the same picture whatever their number.
     let rows = canvas::Raster::new(size, size, ()).par_map(|i, j, ()| pixel(i, size - 1 - j));
     let data = rows.rows_top_down().flatten().flatten().copied().collect();
     RgbImage::from_raw(size, size, data).expect("size x size pixels")
+}
+
+/// `round(sum / count)` for a mean of at most nine 8-bit samples, in
+/// integers, halves up as `f64::round` rounds them (a quotient of such
+/// small integers is never within `f64`'s error of a half it is not
+/// exactly): no call into libm a channel.
+fn mean(sum: u32, count: u32) -> u8 {
+    ((2 * sum + count) / (2 * count.max(1))) as u8
 }
 
 /// Where the mirror ball is in a photograph: its centre `(x, y)` and
@@ -219,4 +227,18 @@ pub fn as_raster(probe: &RgbImage) -> Raster<[u8; 3]> {
         r.set(x, h - 1 - y, p.0);
     }
     r
+}
+
+#[cfg(test)]
+mod tests {
+    /// The integer mean is `f64::round`'s, for every sum of up to nine samples.
+    #[test]
+    fn mean_rounds_as_f64_round() {
+        for count in 1..=9u32 {
+            for sum in 0..=255 * count {
+                let f64_round = ((sum as f64) / count as f64).round() as u8;
+                assert_eq!(super::mean(sum, count), f64_round, "{sum} / {count}");
+            }
+        }
+    }
 }

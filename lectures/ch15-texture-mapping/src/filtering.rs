@@ -47,7 +47,8 @@ fn sampled_three_ways() -> Result<[Raster<[u8; 3]>; 3], String> {
         for j in 0..floor.height {
             for i in 0..floor.width {
                 if let Some(t) = uv.get(i, j) {
-                    out.set(i, j, f(i, j, t).map(|c| c.round().clamp(0.0, 255.0) as u8));
+                    let [r, g, b] = f(i, j, t);
+                    out.set(i, j, [r, g, b].map(canvas::round_byte));
                 }
             }
         }
