@@ -130,12 +130,16 @@ fn wrap(text: &str, max_chars: usize) -> Vec<String> {
 /// store them), to draw over; `None` for an empty raster.
 pub fn to_pixmap(raster: &Raster<[u8; 3]>) -> Option<Pixmap> {
     let mut pixmap = Pixmap::new(raster.width(), raster.height())?;
-    let rgba: Vec<u8> = raster
-        .rows_top_down()
-        .flatten()
-        .flat_map(|&[r, g, b]| [r, g, b, 255])
-        .collect();
-    pixmap.data_mut().copy_from_slice(&rgba);
+    // Row by row into the pixmap's bytes (an iterator chain over every byte
+    // compiled to far more instructions than these copies).
+    let rows = pixmap
+        .data_mut()
+        .chunks_exact_mut(4 * raster.width() as usize);
+    for (dst, src) in rows.zip(raster.rows_top_down()) {
+        for (d, &[r, g, b]) in dst.chunks_exact_mut(4).zip(src) {
+            d.copy_from_slice(&[r, g, b, 255]);
+        }
+    }
     Some(pixmap)
 }
 

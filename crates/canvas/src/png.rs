@@ -37,14 +37,14 @@ impl std::error::Error for SaveError {}
 
 impl From<&Raster<[u8; 3]>> for Picture {
     fn from(r: &Raster<[u8; 3]>) -> Self {
-        let data = r.rows_top_down().flatten().flatten().copied().collect();
+        let data = r.channels_top_down();
         Picture::Rgb8(ImageBuffer::from_raw(r.width(), r.height(), data).expect("sizes agree"))
     }
 }
 
 impl From<&Raster<[u16; 3]>> for Picture {
     fn from(r: &Raster<[u16; 3]>) -> Self {
-        let data = r.rows_top_down().flatten().flatten().copied().collect();
+        let data = r.channels_top_down();
         Picture::Rgb16(ImageBuffer::from_raw(r.width(), r.height(), data).expect("sizes agree"))
     }
 }

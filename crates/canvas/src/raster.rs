@@ -111,3 +111,15 @@ impl<P: Copy> Raster<P> {
         j as usize * self.width as usize + i as usize
     }
 }
+
+impl<T: Copy, const N: usize> Raster<[T; N]> {
+    /// The channels, row by row from the top, as an image file stores
+    /// them (a row copied at a time).
+    pub fn channels_top_down(&self) -> Vec<T> {
+        let mut data = Vec::with_capacity(self.pixels.len() * N);
+        for row in self.rows_top_down() {
+            data.extend_from_slice(row.as_flattened());
+        }
+        data
+    }
+}

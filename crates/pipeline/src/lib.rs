@@ -63,7 +63,9 @@
 //!
 //! [`live`] is the same drawing for a window, frame after frame: the
 //! texture read through a filter, several scissored passes into one frame
-//! buffer; the viewer draws every scene through it.
+//! buffer, in bands of rows on every core ([`live::banded`]: each band a
+//! [`Framebuffer::band`] of the window's rows, the same pixels as the
+//! whole); the viewer draws every scene through it.
 //!
 //! This crate has no exercises of its own: it is the assembly of the
 //! earlier crates' exercises. With their `exercise` features on, it runs

@@ -76,8 +76,7 @@ pub fn photograph(env: &CubeMap, camera: DMat3, size: u32, camera_deg: f64) -> R
     };
     // Rows on every core (canvas::parallel): the same picture whatever their number.
     let rows = canvas::Raster::new(size, size, ()).par_map(|i, j, ()| pixel(i, size - 1 - j));
-    let data = rows.rows_top_down().flatten().flatten().copied().collect();
-    RgbImage::from_raw(size, size, data).expect("size x size pixels")
+    RgbImage::from_raw(size, size, rows.channels_top_down()).expect("size x size pixels")
 }
 
 /// `round(sum / count)` for a mean of at most nine 8-bit samples, in
