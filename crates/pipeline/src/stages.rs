@@ -34,7 +34,7 @@ impl<P: Copy> Framebuffer<P> {
     /// A frame buffer holding only the window's rows `rows` (bottom row
     /// first; cut to the window), cleared: drawn into, it gets the very
     /// pixels those rows get in a whole frame buffer, so bands drawn on
-    /// several cores make the same frame (`live::banded`).
+    /// several cores make the same frame ([`crate::live::banded`]).
     pub fn band(viewport: Viewport, rows: std::ops::Range<u32>, clear: P) -> Self {
         let end = rows.end.min(viewport.height);
         let first_row = rows.start.min(end);
