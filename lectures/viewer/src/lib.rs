@@ -110,11 +110,13 @@
 //! ## Speed
 //!
 //! The overlay shows each frame's time (drawing it, and handing it to the
-//! window system) and says when 60 frames per second are not kept. One
-//! core draws the frame; `cargo bench -p viewer` measures every scene,
-//! panel and filter at 1024 x 768 (`BENCHMARKS.md`): the affine, correct
-//! and split panels keep 60 fps in every scene, the heat map (the scene
-//! drawn twice) and the costlier filters do not everywhere.
+//! window system) and says when 60 frames per second are not kept. Every
+//! core draws the frame, a band of rows at a time, pipeline and shading
+//! ([`pipeline::live::banded`]: the same bytes as one core);
+//! `cargo bench -p viewer` measures every scene, panel and filter at
+//! 1024 x 768 on one core and on two (`BENCHMARKS.md`): on two cores 24
+//! of the 26 views keep 60 fps on the project's machine, and the skybox
+//! read bilinear and its heat map miss by about 5%.
 //! Without a display the viewer says so in one line and exits with
 //! status 2.
 
