@@ -360,8 +360,16 @@ fn main() -> ExitCode {
     on_lost_connection();
     // A window system library that fails by panicking, or an exercise not
     // written yet (`--features rational/exercise`: its `todo!`), still ends
-    // the viewer with one line and status 2.
+    // the viewer with one line and status 2. A frame is drawn on every core,
+    // so several threads can stop at once: the first one says so and ends
+    // the process; the others wait for it, silently.
+    static STOPPING: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
     std::panic::set_hook(Box::new(|info| {
+        if STOPPING.swap(true, std::sync::atomic::Ordering::SeqCst) {
+            loop {
+                std::thread::park();
+            }
+        }
         let what = info
             .payload()
             .downcast_ref::<&str>()
