@@ -44,6 +44,15 @@ pub enum SceneName {
 }
 
 impl SceneName {
+    /// The five, in `SCENES.md`'s order (the viewer's keys `1` to `5`).
+    pub const ALL: [SceneName; 5] = [
+        SceneName::Quad,
+        SceneName::Floor,
+        SceneName::Skybox,
+        SceneName::Mirror,
+        SceneName::Bumps,
+    ];
+
     /// Its name in `SCENES.md` (and on the command line).
     pub fn name(self) -> &'static str {
         match self {

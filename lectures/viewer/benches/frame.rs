@@ -43,13 +43,7 @@ fn bench<const T: usize>(
     });
 }
 
-const SCENES: [SceneName; 5] = [
-    SceneName::Quad,
-    SceneName::Floor,
-    SceneName::Skybox,
-    SceneName::Mirror,
-    SceneName::Bumps,
-];
+const SCENES: [SceneName; 5] = SceneName::ALL;
 
 #[divan::bench(args = SCENES, consts = THREADS)]
 fn correct<const T: usize>(bencher: divan::Bencher, scene: SceneName) {

@@ -11,13 +11,7 @@ use scenes::{Offer, SceneName, SceneRequest};
 pub const OFFER: Offer = Offer {
     binary: "viewer",
     about: "The lecture's scenes live in a window",
-    scenes: &[
-        SceneName::Quad,
-        SceneName::Floor,
-        SceneName::Skybox,
-        SceneName::Mirror,
-        SceneName::Bumps,
-    ],
+    scenes: &SceneName::ALL,
     memory: scenes::Memory {
         panel: VIEW_BYTES_PER_PIXEL,
         figure: VIEW_BYTES_PER_PIXEL,

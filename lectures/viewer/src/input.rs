@@ -194,13 +194,7 @@ fn press(state: &mut State, key: Key) -> Action {
         Copy => return Action::Copy,
         Char('h') | F1 => state.help = !state.help,
         Char(c @ '1'..='5') => {
-            state.scene = [
-                SceneName::Quad,
-                SceneName::Floor,
-                SceneName::Skybox,
-                SceneName::Mirror,
-                SceneName::Bumps,
-            ][c as usize - '1' as usize];
+            state.scene = SceneName::ALL[c as usize - '1' as usize];
         }
         Space => {
             state.panel = match state.panel {

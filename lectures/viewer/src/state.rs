@@ -18,6 +18,16 @@ pub enum Panel {
     Difference,
 }
 
+impl Panel {
+    /// The four panels.
+    pub const ALL: [Panel; 4] = [
+        Panel::Affine,
+        Panel::Correct,
+        Panel::Split,
+        Panel::Difference,
+    ];
+}
+
 pub use scenes::Filter;
 
 /// Every number the picture depends on. The frame is a pure function of

@@ -11,13 +11,7 @@ use viewer::{Filter, Input, Key, Panel, State, apply};
 /// The binary's picture for the arguments the state prints: parsed by the
 /// binary's own parser, drawn by the function its `main` calls.
 /// Every scene the viewer shows.
-const SCENES: [SceneName; 5] = [
-    SceneName::Quad,
-    SceneName::Floor,
-    SceneName::Skybox,
-    SceneName::Mirror,
-    SceneName::Bumps,
-];
+const SCENES: [SceneName; 5] = SceneName::ALL;
 
 /// The comparison whose binary the viewer's printed line names.
 fn comparison_of(binary: &str) -> &'static dyn Comparison {
@@ -268,12 +262,7 @@ fn a_quad_through_the_near_plane_is_an_error_not_a_panic() {
         state.quad.distance = 0.5;
         state.quad.tilt_deg = 80.0;
         let assets = Assets::load(&state).expect("procedural textures");
-        for panel in [
-            Panel::Affine,
-            Panel::Correct,
-            Panel::Split,
-            Panel::Difference,
-        ] {
+        for panel in Panel::ALL {
             state.panel = panel;
             let drawn = frame::render(&state, &assets);
             assert!(drawn.is_err(), "{scene:?} {panel:?}");
@@ -440,12 +429,7 @@ fn every_view_is_the_same_whatever_the_thread_count() {
     for scene in SCENES {
         let mut state = small(scene);
         let assets = Assets::load(&state).expect("procedural textures");
-        for panel in [
-            Panel::Affine,
-            Panel::Correct,
-            Panel::Split,
-            Panel::Difference,
-        ] {
+        for panel in Panel::ALL {
             for filter in state.filters().to_vec() {
                 (state.panel, state.filter) = (panel, filter);
                 let [one, two, seven] = [1, 2, 7].map(|n| {
