@@ -4,13 +4,11 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use std::io::Cursor;
-
 fuzz_target!(|data: &[u8]| {
-    if let Ok(map) = normals::decode_normal_map(Cursor::new(data), "fuzz") {
+    if let Ok(map) = normals::decode_normal_map(data, "fuzz") {
         assert!(map.width() <= normals::MAX_SIDE && map.height() <= normals::MAX_SIDE);
     }
-    if let Ok(img) = cubemap::decode_image(Cursor::new(data), "fuzz") {
+    if let Ok(img) = cubemap::decode_image(data, "fuzz") {
         assert!(img.width() <= 4 * cubemap::MAX_FACE);
         let _ = cubemap::CubeMap::from_cross(&img);
     }

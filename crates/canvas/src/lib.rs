@@ -34,8 +34,8 @@ pub use mipmap::{Mipmap, level_of_detail, lod, row_steps, steps, uv_steps};
 pub use png::{Picture, SaveError};
 pub use raster::Raster;
 pub use read::{
-    MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE, decode_texture, decode_texture_exposed, max_alloc,
-    read_texture, read_texture_exposed, rgb8, tone_map, untone,
+    MAX_TEXTURE_BYTES, MAX_TEXTURE_SIDE, decode_image, decode_texture, decode_texture_exposed,
+    max_alloc, read_file, read_texture, read_texture_exposed, rgb8, tone_map, untone,
 };
 pub use texture::{
     BACKGROUND, DARK, LIGHT, UV_BACKGROUND, UvBuffer, checker, round_byte, sample_nearest,

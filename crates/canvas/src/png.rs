@@ -1,6 +1,7 @@
 //! PNG output that never leaves a half-written file.
 
 use crate::Raster;
+use image::codecs::png::PngEncoder;
 use image::{ImageBuffer, Rgb};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -122,9 +123,11 @@ impl Picture {
             .map_err(|e| fail(e.to_string()))?;
         let _listed = crate::unfinished::Unfinished::new(tmp.path());
         let mut writer = std::io::BufWriter::new(tmp.as_file_mut());
+        // The PNG encoder itself, which `write_to(.., ImageFormat::Png)`
+        // calls: `write_to` would compile every encoder image has, here.
         let written = match self {
-            Picture::Rgb8(i) => i.write_to(&mut writer, image::ImageFormat::Png),
-            Picture::Rgb16(i) => i.write_to(&mut writer, image::ImageFormat::Png),
+            Picture::Rgb8(i) => i.write_with_encoder(PngEncoder::new(&mut writer)),
+            Picture::Rgb16(i) => i.write_with_encoder(PngEncoder::new(&mut writer)),
         };
         written.map_err(|e| fail(e.to_string()))?;
         use std::io::Write;

@@ -28,51 +28,25 @@ pub fn read_texture(path: &Path, what: &str) -> Result<Raster<[u8; 3]>, String> 
 /// [`read_texture`], an HDR file's light times `2^ev` before the
 /// [`tone_map`] (`ev` other than 0 for an 8-bit file is an error).
 pub fn read_texture_exposed(path: &Path, what: &str, ev: f32) -> Result<Raster<[u8; 3]>, String> {
-    let fail = |why: String| format!("cannot read {what} {}: {why}", crate::quoted(path));
-    let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
-    if !meta.is_file() {
-        return Err(fail("not a regular file".into()));
-    }
-    let file = std::fs::File::open(path).map_err(|e| fail(e.to_string()))?;
     let name = crate::quoted(path);
-    decode_exposed(std::io::BufReader::new(file), &name, what, ev)
+    let bytes = read_file(path).map_err(|why| format!("cannot read {what} {name}: {why}"))?;
+    decode_texture_exposed(&bytes, &name, what, ev)
 }
 
-/// [`read_texture`] from any reader (`name` is for messages).
-pub fn decode_texture<R: std::io::BufRead + std::io::Seek>(
-    source: R,
-    name: &str,
-    what: &str,
-) -> Result<Raster<[u8; 3]>, String> {
-    decode_exposed(source, name, what, 0.0)
+/// [`read_texture`] from a file's bytes (`name` is for messages).
+pub fn decode_texture(bytes: &[u8], name: &str, what: &str) -> Result<Raster<[u8; 3]>, String> {
+    decode_texture_exposed(bytes, name, what, 0.0)
 }
 
-/// [`read_texture_exposed`] from any reader (`name` is for messages).
-pub fn decode_texture_exposed<R: std::io::BufRead + std::io::Seek>(
-    source: R,
-    name: &str,
-    what: &str,
-    ev: f32,
-) -> Result<Raster<[u8; 3]>, String> {
-    decode_exposed(source, name, what, ev)
-}
-
-fn decode_exposed<R: std::io::BufRead + std::io::Seek>(
-    source: R,
+/// [`read_texture_exposed`] from a file's bytes (`name` is for messages).
+pub fn decode_texture_exposed(
+    bytes: &[u8],
     name: &str,
     what: &str,
     ev: f32,
 ) -> Result<Raster<[u8; 3]>, String> {
     let fail = |why: String| format!("cannot read {what} {name}: {why}");
-    let mut reader = image::ImageReader::new(source)
-        .with_guessed_format()
-        .map_err(|e| fail(e.to_string()))?;
-    let mut limits = image::Limits::default();
-    limits.max_image_width = Some(MAX_TEXTURE_SIDE);
-    limits.max_image_height = Some(MAX_TEXTURE_SIDE);
-    limits.max_alloc = Some(max_alloc(reader.format()));
-    reader.limits(limits);
-    let decoded = reader.decode().map_err(|e| fail(e.to_string()))?;
+    let decoded = decode_image(bytes, MAX_TEXTURE_SIDE, MAX_TEXTURE_SIDE).map_err(fail)?;
     let image = rgb8(decoded, ev).map_err(fail)?;
     let (w, h) = image.dimensions();
     let mut out = Raster::new(w, h, [0u8; 3]);
@@ -80,6 +54,52 @@ fn decode_exposed<R: std::io::BufRead + std::io::Seek>(
         out.set(x, h - 1 - y, p.0);
     }
     Ok(out)
+}
+
+/// The bytes of the file at `path`, read whole, or why not (to follow
+/// "cannot read NAME: "): only a regular file (a FIFO would block
+/// forever), of at most [`MAX_TEXTURE_BYTES`]. Every image here is read
+/// this way and decoded by [`decode_image`].
+pub fn read_file(path: &Path) -> Result<Vec<u8>, String> {
+    use std::io::Read;
+    let meta = std::fs::metadata(path).map_err(|e| e.to_string())?;
+    if !meta.is_file() {
+        return Err("not a regular file".into());
+    }
+    let too_large = || format!("larger than {} MiB", MAX_TEXTURE_BYTES >> 20);
+    if meta.len() > MAX_TEXTURE_BYTES {
+        return Err(too_large());
+    }
+    let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    // `take`: the file may have grown since `metadata`.
+    file.take(MAX_TEXTURE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| e.to_string())?;
+    if bytes.len() as u64 > MAX_TEXTURE_BYTES {
+        return Err(too_large());
+    }
+    Ok(bytes)
+}
+
+/// The image a file's `bytes` hold, its format told by the bytes
+/// themselves: refused when its header claims more than `max_w x max_h`
+/// pixels, and decoded with at most [`max_alloc`] bytes less the file's
+/// own, so that reading and decoding together stay within the limit.
+///
+/// The one place images are decoded, from a byte slice, as
+/// `image::load_from_memory` does: a clean build compiles image's decoders
+/// once, in image, not again in every crate that reads a file.
+pub fn decode_image(bytes: &[u8], max_w: u32, max_h: u32) -> Result<image::DynamicImage, String> {
+    let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|e| e.to_string())?;
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(max_w);
+    limits.max_image_height = Some(max_h);
+    limits.max_alloc = Some(max_alloc(reader.format()).saturating_sub(bytes.len() as u64));
+    reader.limits(limits);
+    reader.decode().map_err(|e| e.to_string())
 }
 
 /// What a decoder may allocate for an image of `format`: for OpenEXR half
@@ -157,6 +177,24 @@ pub fn untone(code: u8) -> Option<f32> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A file over the limit is refused from its size, before a byte is
+    /// read (a sparse file: nothing of its size is written to disk); a
+    /// folder is refused; a file within it is read whole.
+    #[test]
+    fn read_file_refuses_what_it_should_not_read() {
+        let dir = std::env::temp_dir().join(format!("canvas-read-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let big = dir.join("big.png");
+        let file = std::fs::File::create(&big).unwrap();
+        file.set_len(MAX_TEXTURE_BYTES + 1).unwrap();
+        assert_eq!(read_file(&big).unwrap_err(), "larger than 512 MiB");
+        assert_eq!(read_file(&dir).unwrap_err(), "not a regular file");
+        let small = dir.join("small.png");
+        std::fs::write(&small, b"abc").unwrap();
+        assert_eq!(read_file(&small).unwrap(), b"abc");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 
     #[test]
     fn untone_inverts_the_tone_map() {

@@ -5,8 +5,7 @@
 use image::{ImageBuffer, Luma, LumaA, Rgba};
 
 fn decoded(png: &[u8]) -> [u8; 3] {
-    let t = canvas::decode_texture(std::io::Cursor::new(png.to_vec()), "test", "texture")
-        .expect("a texture");
+    let t = canvas::decode_texture(png, "test", "texture").expect("a texture");
     assert_eq!((t.width(), t.height()), (1, 1));
     t.get(0, 0)
 }
@@ -118,8 +117,7 @@ fn openexr_is_tone_mapped() {
     let file = exr_of(&light);
     for ev in [0.0f32, 1.0, -2.0] {
         let t =
-            canvas::decode_texture_exposed(std::io::Cursor::new(file.clone()), "t", "texture", ev)
-                .expect("an OpenEXR texture");
+            canvas::decode_texture_exposed(&file, "t", "texture", ev).expect("an OpenEXR texture");
         for (i, l) in light.iter().enumerate() {
             assert_eq!(
                 t.get(i as u32, 0),
@@ -136,12 +134,10 @@ fn openexr_is_tone_mapped() {
 fn a_bad_openexr_file_is_an_error() {
     let file = exr_of(&[[1.0, 2.0, 3.0]; 4]);
     for cut in [8, file.len() / 2, file.len() - 3] {
-        let e = canvas::decode_texture(std::io::Cursor::new(file[..cut].to_vec()), "t", "texture")
-            .expect_err("a cut file");
+        let e = canvas::decode_texture(&file[..cut], "t", "texture").expect_err("a cut file");
         assert!(!e.contains('\n'), "{e}");
     }
     let wide = exr_of(&vec![[0.5; 3]; canvas::MAX_TEXTURE_SIDE as usize + 1]);
-    let e =
-        canvas::decode_texture(std::io::Cursor::new(wide), "t", "texture").expect_err("too wide");
+    let e = canvas::decode_texture(&wide, "t", "texture").expect_err("too wide");
     assert!(!e.contains('\n'), "{e}");
 }

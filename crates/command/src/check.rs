@@ -194,7 +194,8 @@ pub fn assert_writes_raw_panel(binary: &Path, args: &[&str], sixteen_bit: bool) 
         out_arg,
         "{all:?} must print the path it wrote"
     );
-    let img = image::open(&out).expect("a PNG");
+    let img =
+        image::load_from_memory(&std::fs::read(&out).expect("the PNG written")).expect("a PNG");
     let colour = if sixteen_bit {
         image::ColorType::Rgb16
     } else {

@@ -311,49 +311,21 @@ pub fn read_image_exposed(path: &Path, ev: f32) -> Result<RgbImage, CubeMapError
 /// `max_w x max_h` pixels.
 fn read_limited(path: &Path, ev: f32, max_w: u32, max_h: u32) -> Result<RgbImage, CubeMapError> {
     let fail = |why: String| CubeMapError(format!("cannot read {}: {why}", canvas::quoted(path)));
-    let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
-    if !meta.is_file() {
-        return Err(fail("not a regular file".into()));
-    }
-    let file = std::fs::File::open(path).map_err(|e| fail(e.to_string()))?;
-    let name = canvas::quoted(path);
-    decode_limited(std::io::BufReader::new(file), &name, ev, max_w, max_h)
+    let bytes = canvas::read_file(path).map_err(fail)?;
+    let decoded = canvas::decode_image(&bytes, max_w, max_h).map_err(fail)?;
+    canvas::rgb8(decoded, ev).map_err(fail)
 }
 
-/// [`read_image`] from any reader (`name` is for messages).
-pub fn decode_image<R: std::io::BufRead + std::io::Seek>(
-    source: R,
-    name: &str,
-) -> Result<RgbImage, CubeMapError> {
-    decode_image_exposed(source, name, 0.0)
+/// [`read_image`] from a file's bytes (`name` is for messages).
+pub fn decode_image(bytes: &[u8], name: &str) -> Result<RgbImage, CubeMapError> {
+    decode_image_exposed(bytes, name, 0.0)
 }
 
-/// [`read_image_exposed`] from any reader.
-pub fn decode_image_exposed<R: std::io::BufRead + std::io::Seek>(
-    source: R,
-    name: &str,
-    ev: f32,
-) -> Result<RgbImage, CubeMapError> {
-    decode_limited(source, name, ev, MAX_FACE * 4, MAX_FACE * 3)
-}
-
-fn decode_limited<R: std::io::BufRead + std::io::Seek>(
-    source: R,
-    name: &str,
-    ev: f32,
-    max_w: u32,
-    max_h: u32,
-) -> Result<RgbImage, CubeMapError> {
+/// [`read_image_exposed`] from a file's bytes.
+pub fn decode_image_exposed(bytes: &[u8], name: &str, ev: f32) -> Result<RgbImage, CubeMapError> {
     let fail = |why: String| CubeMapError(format!("cannot read {name}: {why}"));
-    let mut reader = image::ImageReader::new(source)
-        .with_guessed_format()
-        .map_err(|e| fail(e.to_string()))?;
-    let mut limits = image::Limits::default();
-    limits.max_image_width = Some(max_w);
-    limits.max_image_height = Some(max_h);
-    limits.max_alloc = Some(canvas::max_alloc(reader.format()));
-    reader.limits(limits);
-    canvas::rgb8(reader.decode().map_err(|e| fail(e.to_string()))?, ev).map_err(fail)
+    let decoded = canvas::decode_image(bytes, MAX_FACE * 4, MAX_FACE * 3).map_err(fail)?;
+    canvas::rgb8(decoded, ev).map_err(fail)
 }
 
 #[cfg(test)]

@@ -75,10 +75,7 @@ pub fn read_normal_map(path: &Path) -> Result<Raster<[u8; 3]>, MapError> {
     canvas::read_texture(path, "normal map").map_err(MapError)
 }
 
-/// [`read_normal_map`] from any reader (`name` is for messages).
-pub fn decode_normal_map<R: std::io::BufRead + std::io::Seek>(
-    source: R,
-    name: &str,
-) -> Result<Raster<[u8; 3]>, MapError> {
-    canvas::decode_texture(source, name, "normal map").map_err(MapError)
+/// [`read_normal_map`] from a file's bytes (`name` is for messages).
+pub fn decode_normal_map(bytes: &[u8], name: &str) -> Result<Raster<[u8; 3]>, MapError> {
+    canvas::decode_texture(bytes, name, "normal map").map_err(MapError)
 }

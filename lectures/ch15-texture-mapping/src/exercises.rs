@@ -305,8 +305,9 @@ pub fn compare(root: &Path, krate: &str) -> Result<(), String> {
                     .unwrap_or("it failed");
                 return Err(format!("{krate} with {who} could not draw: {why}"));
             }
-            let image =
-                image::open(&out).map_err(|e| format!("cannot read {}: {e}", out.display()))?;
+            let image = canvas::read_file(&out)
+                .and_then(|bytes| image::load_from_memory(&bytes).map_err(|e| e.to_string()))
+                .map_err(|e| format!("cannot read {}: {e}", out.display()))?;
             pictures.push((out, image.to_rgba16()));
         }
         let (yours, reference) = (&pictures[0].1, &pictures[1].1);

@@ -24,14 +24,21 @@ fn is_environment(path: &Path) -> bool {
     // A horizontal cross: 4 faces wide and 3 high, its six cells beside the
     // faces each of one plain colour (a 4:3 photograph, as phones take
     // them, is not).
-    let Ok(dims) = image::image_dimensions(path) else {
+    let Ok(bytes) = canvas::read_file(path) else {
         return false;
     };
-    let (w, h) = dims;
+    let reader = image::ImageReader::new(std::io::Cursor::new(&bytes[..])).with_guessed_format();
+    let Ok((w, h)) = reader
+        .map_err(image::ImageError::from)
+        .and_then(|r| r.into_dimensions())
+    else {
+        return false;
+    };
     if w == 0 || 3 * w != 4 * h {
         return false;
     }
-    let Ok(img) = image::open(path).map(|i| i.into_rgb8()) else {
+    let limit = 4 * cubemap::MAX_FACE;
+    let Ok(img) = canvas::decode_image(&bytes, limit, limit).map(|i| i.into_rgb8()) else {
         return false;
     };
     let s = w / 4;
