@@ -93,10 +93,14 @@ pub fn each<T: Send>(jobs: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
     done.into_iter().map(|(_, t)| t).collect()
 }
 
-/// Rows `0..height` cut into bands, bottom first: about four for each of
-/// [`threads`] threads (so one that finishes a cheap band takes another).
+/// Rows `0..height` cut into bands, bottom first: about sixteen for each
+/// of [`threads`] threads, so that one that finishes a cheap band takes
+/// another, and a band's frame buffer stays in a core's cache between the
+/// pass that fills it and the shading that reads it (24 rows of 1024
+/// directions and depths, 0.6 MB, on two threads; four bands a thread
+/// made the sky's heat map 20.3 ms a frame, sixteen 16.0 ms).
 pub fn bands(height: u32) -> Vec<Range<u32>> {
-    let band = height.div_ceil(4 * threads() as u32).max(1);
+    let band = height.div_ceil(16 * threads() as u32).max(1);
     (0..height.div_ceil(band))
         .map(|b| b * band..((b + 1) * band).min(height))
         .collect()

@@ -134,13 +134,21 @@ impl CubeMap {
             [channel(0), channel(1), channel(2)]
         };
         if rows && i0 >= 0.0 && j0 >= 0.0 && i0 + 1.0 < n && j0 + 1.0 < n {
-            // All four centres on the face: two texels of each of two rows.
+            // All four centres on the face: two texels of each of two rows,
+            // blended straight from the bytes (the same sums as `blend`).
             let (i, j, side) = (i as usize, j as usize, self.size as usize);
             let bytes = self.faces[f.index()].as_raw();
             let (low, high) = (3 * (j * side + i), 3 * ((j + 1) * side + i));
-            let (p, q) = (&bytes[low..low + 6], &bytes[high..high + 6]);
-            let texel = |r: &[u8], k: usize| [r[k], r[k + 1], r[k + 2]];
-            return Some(blend([texel(p, 0), texel(p, 3), texel(q, 0), texel(q, 3)]));
+            let p: &[u8; 6] = bytes.get(low..low + 6)?.try_into().ok()?;
+            let q: &[u8; 6] = bytes.get(high..high + 6)?.try_into().ok()?;
+            let channel = |k: usize| {
+                let (a, b) = (p[k] as f64, p[k + 3] as f64);
+                let (c, d) = (q[k] as f64, q[k + 3] as f64);
+                let top = a + fx * (b - a);
+                let bottom = c + fx * (d - c);
+                (top + fy * (bottom - top) + 0.5) as u8
+            };
+            return Some([channel(0), channel(1), channel(2)]);
         }
         let fetch = |i: f64, j: f64| -> [u8; 3] {
             if (0.0..n).contains(&i) && (0.0..n).contains(&j) {

@@ -412,18 +412,51 @@ pub fn decades(x: f32) -> f32 {
     1.0
 }
 
+/// The heat map's colours at `t` = 0, 1/3, 2/3 and 1.
+const HEAT_STOPS: [[f32; 3]; 4] = [
+    [0.0, 0.0, 0.0],
+    [190.0, 20.0, 30.0],
+    [255.0, 200.0, 0.0],
+    [255.0, 255.0, 255.0],
+];
+
 /// The heat map's colour for `t` (0: black, then red, yellow, and white from 1 up).
 pub fn heat(t: f32) -> [u8; 3] {
-    const STOPS: [[f32; 3]; 4] = [
-        [0.0, 0.0, 0.0],
-        [190.0, 20.0, 30.0],
-        [255.0, 200.0, 0.0],
-        [255.0, 255.0, 255.0],
-    ];
     let x = t.clamp(0.0, 1.0) * 3.0;
-    let k = (x as usize).min(2);
+    // `(x as usize).min(2)` for x in [0, 3] and NaN, by two comparisons
+    // (a float's saturating conversion to usize is a dozen instructions).
+    let k = usize::from(x >= 1.0) + usize::from(x >= 2.0);
     let f = x - k as f32;
-    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    let (a, b) = (HEAT_STOPS[k], HEAT_STOPS[k + 1]);
     let channel = |c: usize| canvas::round_byte(a[c] + f * (b[c] - a[c]));
     [channel(0), channel(1), channel(2)]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// [`heat`]'s segment by comparisons is the truncation it stands for:
+    /// the same colour at every 2^-20 of [-1, 2] and at the specials.
+    #[test]
+    fn heat_is_the_truncated_segment() {
+        let reference = |t: f32| {
+            let x = t.clamp(0.0, 1.0) * 3.0;
+            let k = (x as usize).min(2);
+            let (a, b) = (HEAT_STOPS[k], HEAT_STOPS[k + 1]);
+            let f = x - k as f32;
+            [0, 1, 2].map(|c| canvas::round_byte(a[c] + f * (b[c] - a[c])))
+        };
+        let sweep = (-(1 << 20)..=(2 << 20)).map(|n| n as f32 / (1 << 20) as f32);
+        let specials = [
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            1.0 / 3.0,
+            2.0 / 3.0,
+        ];
+        for t in sweep.chain(specials) {
+            assert_eq!(heat(t), reference(t), "t = {t}");
+        }
+    }
 }
