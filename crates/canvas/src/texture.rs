@@ -1,7 +1,7 @@
 //! The checkerboard texture and the uv encoding of `SCENES.md`.
 
 use crate::Raster;
-use glam::Vec2;
+use glam::{Vec2, Vec4};
 
 /// The light checker colour, `k` even.
 pub const LIGHT: [u8; 3] = [240, 240, 240];
@@ -60,6 +60,18 @@ pub fn round_byte(x: f32) -> u8 {
     whole.saturating_add(u8::from(x - f32::from(whole) >= 0.5))
 }
 
+/// [`round_byte`] of each of the four lanes of `x`, the steps done four
+/// at a time: the whole part clamped to `[0, 255]` (`max` gives 0 for
+/// NaN), one more where the fraction is a half or more, clamped again.
+#[inline]
+pub fn round_bytes(x: Vec4) -> [u8; 4] {
+    let top = Vec4::splat(255.0);
+    let whole = x.max(Vec4::ZERO).min(top).trunc();
+    let up = (x - whole).cmpge(Vec4::splat(0.5));
+    let rounded = (whole + Vec4::select(up, Vec4::ONE, Vec4::ZERO)).min(top);
+    rounded.to_array().map(|c| c as u8)
+}
+
 /// Nearest sampling of a 2D texture at `(u, v)` (`SCENES.md`): texel
 /// `i = floor(u W)`, `j = floor(v H)`, each clamped to the image, row 0 at
 /// the bottom.
@@ -97,6 +109,10 @@ mod tests {
         let steps = (-2 * 1024..258 * 1024).map(|k| k as f32 / 1024.0);
         for x in steps.chain(halves).chain(odd) {
             assert_eq!(round_byte(x), x.round().clamp(0.0, 255.0) as u8, "{x}");
+            // Each lane of `round_bytes` is `round_byte`, whatever its neighbours.
+            let lanes = Vec4::new(x, -x, x + 0.25, f32::NAN);
+            let want = lanes.to_array().map(round_byte);
+            assert_eq!(round_bytes(lanes), want, "{x}");
         }
     }
 

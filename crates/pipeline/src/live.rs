@@ -11,7 +11,7 @@
 
 use crate::{Framebuffer, Scissor, demo, inspect};
 use canvas::{BACKGROUND, Mipmap, Raster, UV_BACKGROUND, UvBuffer, level_of_detail, uv_rgb16};
-use glam::Vec2;
+use glam::{Vec2, Vec4};
 use scenes::inspection::{Inspection, Line, Value};
 use scenes::{DrawError, Filter, Interpolation, Scene, Shade, Viewport};
 use std::ops::Range;
@@ -412,12 +412,13 @@ pub fn decades(x: f32) -> f32 {
     1.0
 }
 
-/// The heat map's colours at `t` = 0, 1/3, 2/3 and 1.
-const HEAT_STOPS: [[f32; 3]; 4] = [
-    [0.0, 0.0, 0.0],
-    [190.0, 20.0, 30.0],
-    [255.0, 200.0, 0.0],
-    [255.0, 255.0, 255.0],
+/// The heat map's colours at `t` = 0, 1/3, 2/3 and 1 (red, green, blue,
+/// and a lane unused).
+const HEAT_STOPS: [Vec4; 4] = [
+    Vec4::new(0.0, 0.0, 0.0, 0.0),
+    Vec4::new(190.0, 20.0, 30.0, 0.0),
+    Vec4::new(255.0, 200.0, 0.0, 0.0),
+    Vec4::new(255.0, 255.0, 255.0, 0.0),
 ];
 
 /// The heat map's colour for `t` (0: black, then red, yellow, and white from 1 up).
@@ -428,22 +429,23 @@ pub fn heat(t: f32) -> [u8; 3] {
     let k = usize::from(x >= 1.0) + usize::from(x >= 2.0);
     let f = x - k as f32;
     let (a, b) = (HEAT_STOPS[k], HEAT_STOPS[k + 1]);
-    let channel = |c: usize| canvas::round_byte(a[c] + f * (b[c] - a[c]));
-    [channel(0), channel(1), channel(2)]
+    let [r, g, b, _] = canvas::round_bytes(a + f * (b - a));
+    [r, g, b]
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// [`heat`]'s segment by comparisons is the truncation it stands for:
+    /// [`heat`] (its segment by comparisons, its channels in lanes) is the
+    /// ramp written channel by channel with the truncation it stands for:
     /// the same colour at every 2^-20 of [-1, 2] and at the specials.
     #[test]
     fn heat_is_the_truncated_segment() {
         let reference = |t: f32| {
             let x = t.clamp(0.0, 1.0) * 3.0;
             let k = (x as usize).min(2);
-            let (a, b) = (HEAT_STOPS[k], HEAT_STOPS[k + 1]);
+            let (a, b) = (HEAT_STOPS[k].to_array(), HEAT_STOPS[k + 1].to_array());
             let f = x - k as f32;
             [0, 1, 2].map(|c| canvas::round_byte(a[c] + f * (b[c] - a[c])))
         };
