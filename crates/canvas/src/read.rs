@@ -91,15 +91,22 @@ pub fn read_file(path: &Path) -> Result<Vec<u8>, String> {
 /// `image::load_from_memory` does: a clean build compiles image's decoders
 /// once, in image, not again in every crate that reads a file.
 pub fn decode_image(bytes: &[u8], max_w: u32, max_h: u32) -> Result<image::DynamicImage, String> {
+    // A decoder's message may end in a newline or hold several lines: one line.
+    let why = |e: image::ImageError| {
+        e.to_string()
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
     let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
         .with_guessed_format()
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| why(e.into()))?;
     let mut limits = image::Limits::default();
     limits.max_image_width = Some(max_w);
     limits.max_image_height = Some(max_h);
     limits.max_alloc = Some(max_alloc(reader.format()).saturating_sub(bytes.len() as u64));
     reader.limits(limits);
-    reader.decode().map_err(|e| e.to_string())
+    reader.decode().map_err(why)
 }
 
 /// What a decoder may allocate for an image of `format`: for OpenEXR half
@@ -180,7 +187,8 @@ mod tests {
 
     /// A file over the limit is refused from its size, before a byte is
     /// read (a sparse file: nothing of its size is written to disk); a
-    /// folder is refused; a file within it is read whole.
+    /// folder is refused; a file within it is read whole; a decoder's
+    /// error comes out on one line.
     #[test]
     fn read_file_refuses_what_it_should_not_read() {
         let dir = std::env::temp_dir().join(format!("canvas-read-{}", std::process::id()));
@@ -190,6 +198,9 @@ mod tests {
         file.set_len(MAX_TEXTURE_BYTES + 1).unwrap();
         assert_eq!(read_file(&big).unwrap_err(), "larger than 512 MiB");
         assert_eq!(read_file(&dir).unwrap_err(), "not a regular file");
+        // A truncated JPEG: the decoder's message, on one line.
+        let cut = decode_image(b"\xff\xd8\xff\xe0garbage", 8, 8).unwrap_err();
+        assert!(!cut.is_empty() && !cut.contains('\n'), "{cut:?}");
         let small = dir.join("small.png");
         std::fs::write(&small, b"abc").unwrap();
         assert_eq!(read_file(&small).unwrap(), b"abc");
