@@ -114,9 +114,10 @@
 //! core draws the frame, a band of rows at a time, pipeline and shading
 //! ([`pipeline::live::banded`]: the same bytes as one core);
 //! `cargo bench -p viewer` measures every scene, panel and filter at
-//! 1024 x 768 on one core and on two (`BENCHMARKS.md`): on two cores 24
-//! of the 26 views keep 60 fps on the project's machine, and the skybox
-//! read bilinear and its heat map miss by about 5%.
+//! 1024 x 768 on one core and on two (`BENCHMARKS.md`): on two cores all
+//! 26 views kept 60 fps on the project's machine in a quiet hour, the
+//! closest the skybox's heat map at 16.0 ms, 4% under; the machine is
+//! shared, and on a busy hour the slowest views miss.
 //! Without a display the viewer says so in one line and exits with
 //! status 2.
 
