@@ -139,8 +139,7 @@ impl CubeMap {
             let (i, j, side) = (i as usize, j as usize, self.size as usize);
             let bytes = self.faces[f.index()].as_raw();
             let (low, high) = (3 * (j * side + i), 3 * ((j + 1) * side + i));
-            let p: &[u8; 6] = bytes.get(low..low + 6)?.try_into().ok()?;
-            let q: &[u8; 6] = bytes.get(high..high + 6)?.try_into().ok()?;
+            let (p, q) = (&bytes[low..low + 6], &bytes[high..high + 6]);
             let channel = |k: usize| {
                 let (a, b) = (p[k] as f64, p[k + 3] as f64);
                 let (c, d) = (q[k] as f64, q[k + 3] as f64);
