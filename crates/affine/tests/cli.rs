@@ -32,7 +32,6 @@ fn the_default_writes_out_affine_png() {
     assert!(o.status.success());
     assert_eq!(String::from_utf8_lossy(&o.stdout).trim(), "out/affine.png");
     assert!(dir.join("out/affine.png").is_file());
-    std::fs::remove_dir_all(dir).unwrap();
 }
 
 #[test]
@@ -197,7 +196,6 @@ fn stale_temporaries_of_its_own_pattern_go() {
         link.symlink_metadata().is_ok() && target.exists(),
         "the link or its target went"
     );
-    std::fs::remove_dir_all(dir).unwrap();
 }
 
 /// Stopped by Ctrl-C (SIGINT) or `kill` (SIGTERM) while the PNG is being
@@ -240,7 +238,6 @@ fn a_signal_leaves_no_temporary_file() {
             .map(|e| e.file_name())
             .collect();
         assert!(left.is_empty(), "{signal}: left {left:?}");
-        std::fs::remove_dir_all(dir).unwrap();
     }
 }
 
@@ -259,7 +256,6 @@ fn paths_in_messages_are_quoted() {
         assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
         assert!(stderr.contains("\\n"), "{args:?}: not quoted: {stderr}");
     }
-    std::fs::remove_dir_all(dir).unwrap();
 }
 
 /// `--inspect X,Y` (and `--json`): the lecture's variables at one pixel.

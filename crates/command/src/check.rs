@@ -1,7 +1,7 @@
 //! Checks every comparison binary's tests run on the binary itself, as a
 //! student runs it: what `SCENES.md` asks of its command line.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
 
 /// Command lines that every binary of the `quad` scene must refuse.
@@ -25,14 +25,31 @@ pub const BAD_QUAD_INPUTS: &[&[&str]] = &[
 ];
 
 /// A fresh, empty scratch folder for one test, never another's (two
-/// tests of one binary may ask for the same name at once).
-pub fn scratch(name: &str) -> PathBuf {
-    static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
-    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    let dir = std::env::temp_dir().join(format!("command-check-{}-{n}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("temp folder");
-    dir
+/// tests of one binary may ask for the same name at once). It is removed
+/// with everything in it when the value is dropped, also when the test
+/// fails: a test run leaves nothing behind in the temporary folder.
+pub fn scratch(name: &str) -> Scratch {
+    let dir = tempfile::Builder::new()
+        .prefix(&format!("command-check-{name}-"))
+        .tempdir()
+        .expect("a scratch folder in the temporary folder");
+    Scratch(dir)
+}
+
+/// A test's scratch folder: a [`Path`], removed when dropped.
+pub struct Scratch(tempfile::TempDir);
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        self.0.path()
+    }
+}
+
+impl AsRef<Path> for Scratch {
+    fn as_ref(&self) -> &Path {
+        self.0.path()
+    }
 }
 
 /// Runs `binary` with `args` in the folder `dir`.
@@ -99,7 +116,6 @@ pub fn assert_refuses(binary: &Path, cases: &[&[&str]]) {
         0,
         "a file was left in the --out folder"
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// Asserts the facts every comparison of the `quad` scene shows, whatever
@@ -206,7 +222,6 @@ pub fn assert_writes_raw_panel(binary: &Path, args: &[&str], sixteen_bit: bool) 
         (333, 217, colour),
         "{all:?}"
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A PNG file whose header claims `width × height` 8-bit RGB pixels and
@@ -308,5 +323,4 @@ pub fn assert_inspects(binary: &Path, args: &[&str]) {
     }
     let written: Vec<_> = std::fs::read_dir(&dir).expect("scratch").collect();
     assert!(written.is_empty(), "--inspect wrote {written:?}");
-    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -76,7 +76,6 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
     ];
     let cases: Vec<&[&str]> = cases.iter().map(|c| c.as_slice()).collect();
     assert_refuses(Path::new(BIN), &cases);
-    std::fs::remove_dir_all(dir).unwrap();
 }
 
 #[test]
@@ -111,7 +110,6 @@ fn raw_panels_and_users_cube_maps() {
         ],
         false,
     );
-    std::fs::remove_dir_all(dir).unwrap();
 }
 
 /// HDR environments (`--exposure`): a Radiance `.hdr` cross whose linear

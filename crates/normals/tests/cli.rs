@@ -40,7 +40,6 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
         &["--cubemap", "sky"],
     ];
     assert_refuses(Path::new(BIN), maps);
-    std::fs::remove_dir_all(dir).unwrap();
 }
 
 #[test]
@@ -86,7 +85,6 @@ fn a_users_normal_map_is_read() {
         ],
         false,
     );
-    std::fs::remove_dir_all(dir).unwrap();
 }
 
 /// `--inspect X,Y` (and `--json`): the lecture's variables at one pixel.

@@ -8,11 +8,12 @@
 // In exercise mode only tests/exercises.rs runs: it judges each exercise alone.
 #![cfg(not(feature = "exercise"))]
 
+use command::check::scratch;
 use cubemap::{CubeMap, Face, direction};
 use glam::{DMat3, DVec3};
 use image::RgbImage;
 use reflection::probe::photograph;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 const BIN: &str = env!("CARGO_BIN_EXE_reflection");
@@ -38,13 +39,6 @@ fn framed(camera: DMat3, camera_deg: f64) -> RgbImage {
         }
     }
     frame
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("reflection-probe-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
 }
 
 fn probe(dir: &Path, args: &[&str]) -> std::process::Output {
@@ -89,7 +83,7 @@ fn worst(map: &CubeMap, clear_deg: f64) -> u8 {
 
 #[test]
 fn a_photographed_ball_becomes_the_cube_map_it_shows() {
-    let dir = scratch("one");
+    let dir = scratch("probe-one");
     let photo = framed(DMat3::IDENTITY, 0.0);
     photo.save(dir.join("ball.png")).unwrap();
     photo.save(dir.join("ball.jpg")).unwrap();
@@ -126,7 +120,7 @@ fn a_photographed_ball_becomes_the_cube_map_it_shows() {
 
 #[test]
 fn two_photographs_90_degrees_apart_cover_the_rim_and_the_camera() {
-    let dir = scratch("two");
+    let dir = scratch("probe-two");
     framed(DMat3::IDENTITY, 10.0)
         .save(dir.join("front.png"))
         .unwrap();
@@ -167,7 +161,7 @@ fn two_photographs_90_degrees_apart_cover_the_rim_and_the_camera() {
 
 #[test]
 fn bad_photographs_are_one_line_and_write_nothing() {
-    let dir = scratch("bad");
+    let dir = scratch("probe-bad");
     framed(DMat3::IDENTITY, 0.0)
         .save(dir.join("ball.png"))
         .unwrap();
@@ -197,7 +191,7 @@ fn bad_photographs_are_one_line_and_write_nothing() {
 /// is brighter; `--exposure` on an 8-bit photograph is one line, exit 2.
 #[test]
 fn an_hdr_photograph_reads_as_linear_light() {
-    let dir = scratch("hdr");
+    let dir = scratch("probe-hdr");
     let photo = framed(DMat3::IDENTITY, 0.0);
     photo.save(dir.join("ball.png")).unwrap();
     let linear: Vec<image::Rgb<f32>> = photo

@@ -4,11 +4,14 @@
 use std::process::{Command, Output};
 
 fn viewer(args: &[&str], display: Option<&str>) -> Output {
-    let dir = std::env::temp_dir().join(format!("viewer-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("a scratch folder");
+    let dir = tempfile::Builder::new()
+        .prefix("viewer-cli-")
+        .tempdir()
+        .expect("a scratch folder");
+    let dir = dir.path();
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_viewer"));
     cmd.args(args)
-        .current_dir(&dir)
+        .current_dir(dir)
         .env_remove("WAYLAND_DISPLAY")
         .env_remove("WAYLAND_SOCKET")
         .env_remove("DISPLAY");
