@@ -16,17 +16,20 @@
 //! | --- | --- | --- |
 //! | coverage | [`barycentric::rasterize`] | the same spans, [`barycentric::spans`] |
 //! | per pixel | `λ`, then `Σ λ_k (1/w_k)`, `Σ λ_k (v_k/w_k)` in `f64` | `1/w`, `u/w`, `v/w` as affine functions of `x`, four lanes of `f32` |
-//! | the divide | one `f64` divide | one `f32` divide for four pixels |
-//! | the texel | [`canvas::checker`] | the same rule on four lanes |
+//! | the divide | one `f64` divide | two `f32` divides for four pixels, `(u/w) / (1/w)` and `(v/w) / (1/w)` |
+//! | the texel | [`canvas::checker`] | the same rule on four lanes, its parity in the lanes too ([`checker4`]) |
 //!
-//! It covers exactly the pixels the scalar path covers. Its `(u, v)` are
-//! `f32` throughout, so they differ from the scalar path's (`f64`, rounded
-//! to `f32` once) by a few units in the last place; each group of four is
-//! set up again from `f64` at its first pixel, so the error does not grow
-//! along a row. Its texel is therefore the scalar path's except where
-//! `u checks` or `v checks` lies within about `1e-5` of a whole number, a
-//! texel boundary (`tests/lanes.rs` holds both, on random triangles and
-//! on the scenes).
+//! It covers exactly the pixels the scalar path covers. Each span (a
+//! row's run of covered pixels) plugs `x, y` into the three functions
+//! once, in `f64`, at its first pixel; from there each pixel's value is
+//! `q + a dx` in `f32`, `dx` its distance from that first pixel, a whole
+//! number and exact. No sum runs along the row, so the error does not grow
+//! with it: a pixel's `(u, v)` is a few roundings of `f32` from the
+//! scalar path's (`f64`, rounded to `f32` once). Its texel is therefore
+//! the scalar path's except where `u checks` or `v checks` lies within
+//! about `1e-5` of a whole number, a texel boundary (`tests/lanes.rs`
+//! holds both, on random triangles and on the scenes, some 2400 pixels
+//! wide, with spans over a thousand pixels long).
 
 use barycentric::{Scissor, Span, barycentric_functions, spans};
 use canvas::{DARK, LIGHT, Raster};
@@ -78,31 +81,50 @@ impl Setup {
         std::array::from_fn(|n| self.a[n] * x + self.b[n] * y + self.c[n])
     }
 
-    /// `(u, v)` at the four pixel centres `(x + k, y)`, `k = 0..4`, from
-    /// the functions' values `at` `(x, y)`: stepped in `f32` lanes and, in
-    /// `smooth` mode, divided, `(u/w) (1 / (1/w))` (one reciprocal for
-    /// both).
+    /// `(u, v)` from the three functions' values `q` at four pixels: in
+    /// `smooth` mode divided, `v = (v/w) / (1/w)`.
     #[inline]
-    pub fn uv4(&self, at: [f64; 3]) -> (Vec4, Vec4) {
-        const K: Vec4 = Vec4::new(0.0, 1.0, 2.0, 3.0);
-        let lane = |n: usize| Vec4::splat(at[n] as f32) + K * self.a[n] as f32;
+    pub fn uv4(&self, q: [Vec4; 3]) -> (Vec4, Vec4) {
         if self.divide {
-            let w = lane(0).recip();
-            (lane(1) * w, lane(2) * w)
+            (q[1] / q[0], q[2] / q[0])
         } else {
-            (lane(1), lane(2))
+            (q[1], q[2])
         }
     }
 }
 
-/// [`canvas::checker`] on four lanes: light where `floor(u checks) +
-/// floor(v checks)` is even.
+/// [`canvas::checker`] on four lanes: light where `k = floor(u checks) +
+/// floor(v checks)` is even. The parity without leaving the lanes: `k/2`
+/// is whole exactly when `k` is even, and `(x + 1.5·2^23) - 1.5·2^23`
+/// rounds an `f32` of magnitude below `2^22` to a whole number, so `k` is
+/// even where that leaves `k/2` as it is (exact while `|u checks|` and
+/// `|v checks|` are below `2^21`, as they are on a texture). The four
+/// answers are four bits, which pick the four colours from a table.
 #[inline]
 pub fn checker4(u: Vec4, v: Vec4, checks: f32) -> [[u8; 3]; 4] {
-    let k = (u * checks).floor() + (v * checks).floor();
-    let k = k.as_ivec4().to_array();
-    k.map(|k| if k & 1 == 0 { LIGHT } else { DARK })
+    const ROUND: Vec4 = Vec4::splat(1.5 * (1u32 << 23) as f32);
+    let half_k = ((u * checks).floor() + (v * checks).floor()) * 0.5;
+    let even = ((half_k + ROUND) - ROUND).cmpeq(half_k);
+    CHECKER4[even.bitmask() as usize]
 }
+
+/// The four colours [`checker4`] writes for each set of four "even" bits
+/// (bit `k` for lane `k`).
+const CHECKER4: [[[u8; 3]; 4]; 16] = {
+    let mut table = [[DARK; 4]; 16];
+    let mut bits = 0;
+    while bits < 16 {
+        let mut k = 0;
+        while k < 4 {
+            if bits >> k & 1 == 1 {
+                table[bits][k] = LIGHT;
+            }
+            k += 1;
+        }
+        bits += 1;
+    }
+    table
+};
 
 /// The checkerboard of `checks` squares on `scene`'s triangles, as
 /// [`crate::demo::fill`] with [`canvas::checker`] draws it, four pixels a
@@ -130,18 +152,27 @@ pub fn fill_checker(
 }
 
 /// One span's pixels, four at a time (the last group cut short): the
-/// functions plugged in at the span's first pixel kept, then stepped four
-/// pixels a group in `f64`, and four lanes of `f32` within each group.
+/// functions plugged in at the span's first pixel in `f64`, and from
+/// there `q + a dx` in `f32` lanes, `dx` the pixel's distance from that
+/// first pixel (a whole number, exact).
 #[inline]
 fn fill_span(setup: &Setup, span: Span, checks: f32, row: &mut [[u8; 3]]) {
-    let mut at = setup.at(span.cut as f64 + 0.5, span.j as f64 + 0.5);
-    let step = setup.a.map(|a| 4.0 * a);
-    for group in row[span.cut as usize..span.end as usize].chunks_mut(4) {
-        let (u, v) = setup.uv4(at);
-        let colours = checker4(u, v, checks);
-        group.copy_from_slice(&colours[..group.len()]);
-        for n in 0..3 {
-            at[n] += step[n];
-        }
+    let first = setup.at(span.cut as f64 + 0.5, span.j as f64 + 0.5);
+    let first = first.map(|q| Vec4::splat(q as f32));
+    let a = setup.a.map(|a| Vec4::splat(a as f32));
+    let mut dx = Vec4::new(0.0, 1.0, 2.0, 3.0);
+    let mut groups = row[span.cut as usize..span.end as usize].chunks_exact_mut(4);
+    let mut next = || {
+        let q = std::array::from_fn(|n| first[n] + a[n] * dx);
+        dx += 4.0;
+        let (u, v) = setup.uv4(q);
+        checker4(u, v, checks)
+    };
+    for group in &mut groups {
+        group.copy_from_slice(&next());
+    }
+    let rest = groups.into_remainder();
+    if !rest.is_empty() {
+        rest.copy_from_slice(&next()[..rest.len()]);
     }
 }

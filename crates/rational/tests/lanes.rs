@@ -7,7 +7,7 @@
 #![cfg(not(feature = "exercise"))]
 
 use canvas::{BACKGROUND, Raster, checker};
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 use proptest::prelude::*;
 use scenes::{Interpolation, Quad, Scene};
 
@@ -45,15 +45,20 @@ fn differences(scene: &Scene, checks: u32, mode: Interpolation) -> (usize, usize
 
 #[test]
 fn the_lanes_draw_the_scalar_paths_checkerboard() {
-    for (tilt, fov, distance) in [
-        (60.0, 60.0, 3.0),
-        (0.0, 60.0, 3.0),
-        (80.0, 100.0, 1.6),
-        (-45.0, 30.0, 6.0),
+    // The last two: windows 2400 pixels wide, whose spans run over a
+    // thousand pixels (1.5 million pixels in 1400 rows), the lanes that far
+    // from the span's first pixel, where the functions were plugged in.
+    for (tilt, fov, distance, width, height) in [
+        (60.0, 60.0, 3.0, 301, 203),
+        (0.0, 60.0, 3.0, 301, 203),
+        (80.0, 100.0, 1.6, 301, 203),
+        (-45.0, 30.0, 6.0, 301, 203),
+        (60.0, 60.0, 1.8, 2400, 1400),
+        (-20.0, 90.0, 1.2, 2400, 900),
     ] {
         let quad = Quad {
-            width: 301,
-            height: 203,
+            width,
+            height,
             tilt_deg: tilt,
             fov_deg: fov,
             distance,
@@ -99,6 +104,32 @@ proptest! {
         for mode in Interpolation::BOTH {
             let (_, wrong) = differences(&scene, checks, mode);
             prop_assert_eq!(wrong, 0);
+        }
+    }
+}
+
+/// [`rational::lanes::checker4`]'s parity, taken in the lanes, is
+/// [`canvas::checker`]'s rule in each lane: on every 1/128 of `[-4, 4]`
+/// (each texel boundary exactly among them), on both sides of large
+/// whole numbers of checks, and with a different pattern in each lane.
+#[test]
+fn checker4_is_the_checker_rule_in_each_lane() {
+    let mut values: Vec<f32> = (-512..=512).map(|n| n as f32 / 128.0).collect();
+    for big in [1e3f32, 65_535.0, 1_048_575.0] {
+        values.extend([big, big + 0.5, -big, -big - 0.5]);
+    }
+    for checks in [1, 3, 8, 20] {
+        let n = checks as f32;
+        for &v in &values {
+            for u in values.chunks(4).filter(|c| c.len() == 4) {
+                let v = v / n;
+                let u = Vec4::from_slice(u) / n;
+                let lanes = rational::lanes::checker4(u, Vec4::splat(v), n);
+                for k in 0..4 {
+                    let uv = Vec2::new(u[k], v);
+                    assert_eq!(lanes[k], checker(uv, checks), "{uv} x {checks}");
+                }
+            }
         }
     }
 }
