@@ -98,19 +98,44 @@ pub fn draw_observed_with<P: Copy>(
     observe: impl FnMut(&Seen<3>),
 ) {
     let (corners, triangles) = cube();
-    let pv = clip_from_world(sky);
     draw_observed(
         fb,
         mode,
         &corners,
         &triangles,
-        |&p| ClipVertex {
-            clip: pv * p.extend(1.0),
-            varyings: p.to_array(),
-        },
+        vertex_shader(sky),
         |p| sample(map, DVec3::from_array(p.map(f64::from))),
         observe,
     );
+}
+
+/// [`draw_with`] in both modes at once, `noperspective` into
+/// `framebuffers[0]` and `smooth` into `framebuffers[1]`
+/// ([`pipeline::both::draw_both`]: the heat map's pass).
+pub fn draw_both_with<P: Copy>(
+    framebuffers: [&mut Framebuffer<P>; 2],
+    sky: &Skybox,
+    map: &CubeMap,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
+) {
+    let (corners, triangles) = cube();
+    pipeline::both::draw_both(
+        framebuffers,
+        &corners,
+        &triangles,
+        vertex_shader(sky),
+        |_, p| sample(map, DVec3::from_array(p.map(f64::from))),
+    );
+}
+
+/// The cube's vertex shader: `gl_Position = P V p`, and the corner
+/// itself as the varying, the direction to look the map up in.
+fn vertex_shader(sky: &Skybox) -> impl Fn(&DVec3) -> ClipVertex<3> + use<> {
+    let pv = clip_from_world(sky);
+    move |&p| ClipVertex {
+        clip: pv * p.extend(1.0),
+        varyings: p.to_array(),
+    }
 }
 
 /// The cube map a request names (`--cubemap DIR`, or `DIR` naming a
@@ -266,8 +291,8 @@ impl Live for LiveSkybox<'_> {
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let lookups = |fb: &mut Framebuffer<_>, i| {
-            draw_with(fb, self.sky, self.map, i, direction);
+        let lookups = |fbs: [&mut Framebuffer<_>; 2]| {
+            draw_both_with(fbs, self.sky, self.map, direction);
             Ok::<_, DrawError>(())
         };
         banded_heat_map(self.viewport(), lookups, degrees_apart)

@@ -117,10 +117,7 @@ fn draw_bumps<P: Copy>(
     shader: impl Fn(Vec2) -> Option<P>,
     observe: impl FnMut(&Seen<2>),
 ) -> Result<(), NeedsClipping> {
-    let scene = quad.scene();
-    for &tri in &scene.triangles {
-        scene.project_unclipped(tri)?; // the scene is defined only in front of the near plane
-    }
+    let scene = in_front(quad)?;
     let pm = scene.clip_from_object().as_dmat4();
     let vertices: Vec<(Vec3, Vec2)> = scene
         .positions
@@ -141,6 +138,16 @@ fn draw_bumps<P: Copy>(
         observe,
     );
     Ok(())
+}
+
+/// The `bumps` scene's quad, which is defined only in front of the near
+/// plane: `NeedsClipping` where a triangle is not.
+fn in_front(quad: &Quad) -> Result<scenes::Scene, NeedsClipping> {
+    let scene = quad.scene();
+    for &tri in &scene.triangles {
+        scene.project_unclipped(tri)?;
+    }
+    Ok(scene)
 }
 
 /// `round((n / 2 + 0.5) 255)` per channel (`--shade normal`).
@@ -372,7 +379,13 @@ impl Live for LiveBumps<'_> {
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let draw = |fb: &mut Framebuffer<_>, i| draw_bumps(fb, self.quad, i, Some, |_| {});
+        // What `draw_bumps` draws with the shader `Some`: the texture
+        // coordinates, as `pipeline::demo` draws them.
+        let scene = in_front(self.quad)?;
+        let draw = |fbs: [&mut Framebuffer<_>; 2]| {
+            pipeline::demo::draw_uv_both(fbs, &scene);
+            Ok::<_, NeedsClipping>(())
+        };
         let checks = self.quad.checks as f32;
         let apart = |p: Vec2, q: Vec2| (p - q).length() * checks;
         Ok(banded_heat_map(self.viewport(), draw, apart)?)

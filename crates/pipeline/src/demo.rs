@@ -31,17 +31,7 @@ pub fn draw_uv_observed(
     mode: Interpolation,
     observe: impl FnMut(&crate::Seen<2>),
 ) {
-    let pm = scene.clip_from_object().as_dmat4();
-    let vertices: Vec<(glam::Vec3, Vec2)> = scene
-        .positions
-        .iter()
-        .copied()
-        .zip(scene.tex_coords.iter().copied())
-        .collect();
-    let vertex_shader = |&(position, uv): &(glam::Vec3, Vec2)| ClipVertex {
-        clip: pm * position.as_dvec3().extend(1.0), // gl_Position = P M p
-        varyings: uv.as_dvec2().to_array(),         // varying_uv = uv
-    };
+    let (vertices, vertex_shader) = uv_vertices(scene);
     let fragment_shader = |varying_uv: [f32; 2]| Some(Some(Vec2::from_array(varying_uv)));
     let interpolation = mode;
     crate::draw_observed(
@@ -53,6 +43,44 @@ pub fn draw_uv_observed(
         fragment_shader,
         observe,
     );
+}
+
+/// [`draw_uv`] in both modes at once, `noperspective` into
+/// `framebuffers[0]` and `smooth` into `framebuffers[1]`
+/// ([`crate::both::draw_both`]: the heat map's pass).
+pub fn draw_uv_both(framebuffers: [&mut Framebuffer<Option<Vec2>>; 2], scene: &Scene) {
+    let (vertices, vertex_shader) = uv_vertices(scene);
+    let fragment_shader = |_, varying_uv: [f32; 2]| Some(Some(Vec2::from_array(varying_uv)));
+    crate::both::draw_both(
+        framebuffers,
+        &vertices,
+        &scene.triangles,
+        vertex_shader,
+        fragment_shader,
+    );
+}
+
+/// The scene's vertices (position, texture coordinates) and the vertex
+/// shader: `gl_Position = P M p`, the texture coordinates passed on.
+#[allow(clippy::type_complexity)]
+fn uv_vertices(
+    scene: &Scene,
+) -> (
+    Vec<(glam::Vec3, Vec2)>,
+    impl Fn(&(glam::Vec3, Vec2)) -> ClipVertex<2> + use<>,
+) {
+    let pm = scene.clip_from_object().as_dmat4();
+    let vertices = scene
+        .positions
+        .iter()
+        .copied()
+        .zip(scene.tex_coords.iter().copied())
+        .collect();
+    let vertex_shader = move |&(position, uv): &(glam::Vec3, Vec2)| ClipVertex {
+        clip: pm * position.as_dvec3().extend(1.0), // gl_Position = P M p
+        varyings: uv.as_dvec2().to_array(),         // varying_uv = uv
+    };
+    (vertices, vertex_shader)
 }
 
 /// What `cargo run -p pipeline` draws: [`render`]'s panels, coloured as

@@ -65,12 +65,15 @@
 //! texture read through a filter, several scissored passes into one frame
 //! buffer, in bands of rows on every core ([`live::banded`]: each band a
 //! [`Framebuffer::band`] of the window's rows, the same pixels as the
-//! whole); the viewer draws every scene through it.
+//! whole); the viewer draws every scene through it. Its heat map needs
+//! both modes at every pixel; [`both::draw_both`] draws them from one
+//! rasterization, the stages they share done once.
 //!
 //! This crate has no exercises of its own: it is the assembly of the
 //! earlier crates' exercises. With their `exercise` features on, it runs
 //! on your functions.
 
+pub mod both;
 pub mod demo;
 pub mod inspect;
 pub mod live;

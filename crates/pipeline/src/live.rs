@@ -270,8 +270,8 @@ impl Live for LiveUv<'_> {
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let draw = |fb: &mut Framebuffer<_>, i| {
-            demo::draw_uv(fb, &self.scene, i);
+        let draw = |fbs: [&mut Framebuffer<_>; 2]| {
+            demo::draw_uv_both(fbs, &self.scene);
             Ok::<_, std::convert::Infallible>(())
         };
         let unit = self.texture.unit();
@@ -376,25 +376,20 @@ pub fn heat_pixel<T>(p: Option<T>, q: Option<T>, apart: impl Fn(T, T) -> f32) ->
 }
 
 /// [`heat_map`] drawn in bands on every core, as [`banded`] draws a
-/// frame: each band drawn twice by `draw`, `noperspective` and `smooth`,
-/// into frame buffers of its rows, and compared pixel by pixel (the same
-/// bytes as drawing the two panels whole).
+/// frame: each band drawn by `draw` in both modes at once
+/// ([`crate::both::draw_both`]: `noperspective` into the first frame
+/// buffer, `smooth` into the second, one rasterization for the two), and
+/// compared pixel by pixel (the same bytes as drawing the two panels
+/// whole).
 pub fn banded_heat_map<T: Copy + Send + Sync, E: Send>(
     viewport: Viewport,
-    draw: impl Fn(&mut Framebuffer<Option<T>>, Interpolation) -> Result<(), E> + Sync,
+    draw: impl Fn([&mut Framebuffer<Option<T>>; 2]) -> Result<(), E> + Sync,
     apart: impl Fn(T, T) -> f32 + Sync,
 ) -> Result<Raster<[u8; 3]>, E> {
     canvas::parallel::try_par_bands(viewport.width, viewport.height, |rows| {
-        let panel = |interpolation| -> Result<Raster<Option<T>>, E> {
-            let mut fb = Framebuffer::band(viewport, rows.clone(), None);
-            draw(&mut fb, interpolation)?;
-            Ok(fb.color)
-        };
-        let (a, c) = (
-            panel(Interpolation::NoPerspective)?,
-            panel(Interpolation::Smooth)?,
-        );
-        let pixels = a.pixels().iter().zip(c.pixels());
+        let [mut a, mut c] = [0, 1].map(|_| Framebuffer::band(viewport, rows.clone(), None));
+        draw([&mut a, &mut c])?;
+        let pixels = a.color.pixels().iter().zip(c.color.pixels());
         Ok(pixels.map(|(&p, &q)| heat_pixel(p, q, &apart)).collect())
     })
 }

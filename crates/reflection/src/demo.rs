@@ -175,25 +175,14 @@ fn draw_viewed<P: Copy>(
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
     observe: impl FnMut(&Seen<3>),
 ) -> Result<(), NeedsClipping> {
-    let scene = quad.scene();
-    for &tri in &scene.triangles {
-        scene.project_unclipped(tri)?; // the scene is defined only in front of the near plane
-    }
-    let m = scene.model_view.as_dmat4();
-    let pm = scene.clip_from_object().as_dmat4();
+    let scene = in_front(quad)?;
     let n = quad_normal(quad);
     pipeline::draw_observed(
         fb,
         mode,
         &scene.positions,
         &scene.triangles,
-        |p| {
-            let p = p.as_dvec3().extend(1.0);
-            ClipVertex {
-                clip: pm * p,
-                varyings: (m * p).truncate().to_array(),
-            }
-        },
+        vertex_shader(&scene),
         |q| {
             shade_with(
                 env,
@@ -208,6 +197,57 @@ fn draw_viewed<P: Copy>(
         observe,
     );
     Ok(())
+}
+
+/// [`draw_with`] in both modes at once, `noperspective` into
+/// `framebuffers[0]` and `smooth` into `framebuffers[1]`
+/// ([`pipeline::both::draw_both`]: the heat map's pass).
+pub fn draw_both_with<P: Copy>(
+    framebuffers: [&mut Framebuffer<P>; 2],
+    quad: &Quad,
+    env: &CubeMap,
+    material: Material,
+    eta: f64,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
+) -> Result<(), NeedsClipping> {
+    let scene = in_front(quad)?;
+    let n = quad_normal(quad);
+    let identity = DMat3::IDENTITY;
+    pipeline::both::draw_both(
+        framebuffers,
+        &scene.positions,
+        &scene.triangles,
+        vertex_shader(&scene),
+        |_, q| {
+            let q = DVec3::from_array(q.map(f64::from));
+            shade_with(env, sample, identity, q, n, material, eta)
+        },
+    );
+    Ok(())
+}
+
+/// The `mirror` scene's quad, which is defined only in front of the near
+/// plane: `NeedsClipping` where a triangle is not.
+fn in_front(quad: &Quad) -> Result<scenes::Scene, NeedsClipping> {
+    let scene = quad.scene();
+    for &tri in &scene.triangles {
+        scene.project_unclipped(tri)?;
+    }
+    Ok(scene)
+}
+
+/// The quad's vertex shader: `gl_Position = P M p`, and the eye-space
+/// position `M p` as the varyings.
+fn vertex_shader(scene: &scenes::Scene) -> impl Fn(&Vec3) -> ClipVertex<3> + use<> {
+    let m = scene.model_view.as_dmat4();
+    let pm = scene.clip_from_object().as_dmat4();
+    move |p| {
+        let p = p.as_dvec3().extend(1.0);
+        ClipVertex {
+            clip: pm * p,
+            varyings: (m * p).truncate().to_array(),
+        }
+    }
 }
 
 /// A sphere of radius 1 at distance 3, its eye-space position and smooth
@@ -403,7 +443,11 @@ impl Live for LiveMirror<'_> {
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let lookups = |fb: &mut Framebuffer<_>, i| self.pass(fb, i, cubemap::demo::direction);
+        let (quad, env, material, eta) = (self.quad, self.env, self.material, self.eta);
+        let direction = cubemap::demo::direction;
+        let lookups = |fbs: [&mut Framebuffer<_>; 2]| {
+            draw_both_with(fbs, quad, env, material, eta, direction)
+        };
         Ok(banded_heat_map(
             self.viewport(),
             lookups,

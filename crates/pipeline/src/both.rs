@@ -1,0 +1,131 @@
+//! Both modes from one rasterization: what the heat map draws.
+//!
+//! The heat map ([`crate::live::banded_heat_map`]) compares the two
+//! panels pixel by pixel, so it needs the picture in `noperspective` and
+//! in `smooth`. Drawn by [`draw`](crate::draw) twice, everything the two
+//! passes share is done twice: the vertex shader, clipping's positions,
+//! the divide, the set-up of the window weights, and at every pixel the
+//! weights themselves, `z_w` and the frame buffer's index. The modes
+//! differ only in the varyings of the vertices clipping makes, in the
+//! interpolation at each pixel, and so in what the fragment shader makes
+//! of them (it may discard in one mode and not in the other, so each mode
+//! keeps its own z-buffer). [`draw_both`] does the shared work once and
+//! the rest per mode: the same pixels, bit for bit, as two calls of
+//! [`draw`](crate::draw) (`tests/both.rs`).
+
+use crate::{Framebuffer, divide};
+use barycentric::{Fragment, rasterize_scissored};
+use clipping::{ClipVertex, Polygon, clip_triangle_for};
+use rational::{Interpolation, TriangleVaryings};
+
+/// The two modes, in the order [`draw_both`] takes its frame buffers.
+pub const MODES: [Interpolation; 2] = [Interpolation::NoPerspective, Interpolation::Smooth];
+
+/// What `draw(framebuffers[m], MODES[m], ..)` draws for `m` = 0 and 1,
+/// with `fragment_shader(MODES[m], varyings)` as that call's fragment
+/// shader, rasterizing each piece once for both. Two frame buffers that
+/// do not share their window, rows, size and scissor rectangle are drawn
+/// one after the other, as two calls of [`draw`](crate::draw).
+pub fn draw_both<V, P: Copy, const N: usize>(
+    framebuffers: [&mut Framebuffer<P>; 2],
+    vertices: &[V],
+    triangles: &[[usize; 3]],
+    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    mut fragment_shader: impl FnMut(Interpolation, [f32; N]) -> Option<P>,
+) {
+    let [a, c] = framebuffers;
+    if !alike(a, c) {
+        for (fb, mode) in [a, c].into_iter().zip(MODES) {
+            let shader = |v| fragment_shader(mode, v);
+            crate::draw(fb, mode, vertices, triangles, &vertex_shader, shader);
+        }
+        return;
+    }
+    let mut fbs = [a, c];
+    let shaded: Vec<ClipVertex<N>> = vertices.iter().map(vertex_shader).collect();
+    for tri in triangles {
+        let (Some(&p), Some(&q), Some(&r)) =
+            (shaded.get(tri[0]), shaded.get(tri[1]), shaded.get(tri[2]))
+        else {
+            continue; // an index past the end names no vertex
+        };
+        let polygons = MODES.map(|mode| clip_triangle_for([p, q, r], mode));
+        if same_positions(&polygons) {
+            let fans = polygons.each_ref().map(|polygon| polygon.fan());
+            let [fan_a, fan_c] = fans;
+            for pieces in fan_a.zip(fan_c) {
+                draw_piece(&mut fbs, [pieces.0, pieces.1], &mut fragment_shader);
+            }
+        } else {
+            // Never seen: clipping places its vertices by clip coordinates
+            // alone. Should it not, each mode is drawn as `draw` draws it.
+            for (fb, mode) in fbs.iter_mut().zip(MODES) {
+                let shader = |v| fragment_shader(mode, v);
+                crate::draw(fb, mode, &[p, q, r], &[[0, 1, 2]], |v| *v, shader);
+            }
+        }
+    }
+}
+
+/// Whether the two frame buffers cover the same pixels of the same window
+/// (then one rasterization serves both).
+fn alike<P: Copy>(a: &Framebuffer<P>, c: &Framebuffer<P>) -> bool {
+    let size = |fb: &Framebuffer<P>| {
+        let (color, depth) = (&fb.color, &fb.depth);
+        [color.width(), color.height(), depth.width(), depth.height()]
+    };
+    a.viewport == c.viewport
+        && a.first_row == c.first_row
+        && a.writable() == c.writable()
+        && size(a) == size(c)
+        && size(a)[..2] == size(a)[2..]
+}
+
+/// Whether the two modes' clipped polygons have the same vertices in clip
+/// space (their varyings may differ).
+fn same_positions<const N: usize>(polygons: &[Polygon<N>; 2]) -> bool {
+    let [a, c] = polygons.each_ref().map(|p| p.vertices());
+    a.len() == c.len() && a.iter().zip(c).all(|(a, c)| a.clip == c.clip)
+}
+
+/// One piece of the fan, at the same place in both modes: the divide and
+/// the rasterization once; per mode the depth test, the varyings and the
+/// fragment shader, as [`draw`](crate::draw) does them.
+fn draw_piece<P: Copy, const N: usize>(
+    fbs: &mut [&mut Framebuffer<P>; 2],
+    pieces: [[ClipVertex<N>; 3]; 2],
+    fragment_shader: &mut impl FnMut(Interpolation, [f32; N]) -> Option<P>,
+) {
+    let piece = pieces[0];
+    let (Some(n0), Some(n1), Some(n2)) = (
+        divide(piece[0].clip),
+        divide(piece[1].clip),
+        divide(piece[2].clip),
+    ) else {
+        return;
+    };
+    let varyings = pieces
+        .map(|piece| TriangleVaryings::new(piece.map(|v| v.varyings), piece.map(|v| v.clip.w)));
+    if varyings.iter().all(Option::is_none) {
+        return;
+    }
+    let (viewport, scissor, row0) = (fbs[0].viewport, fbs[0].writable(), fbs[0].first_row);
+    let width = fbs[0].color.width() as usize;
+    let window = [n0, n1, n2].map(|n| viewport.window(n));
+    rasterize_scissored(window, viewport, scissor, |f: Fragment| {
+        let z_w = f.z_w.clamp(0.0, 1.0);
+        let at = (f.j - row0) as usize * width + f.i as usize;
+        for ((fb, varyings), mode) in fbs.iter_mut().zip(&varyings).zip(MODES) {
+            let Some(varyings) = varyings else {
+                continue;
+            };
+            if z_w >= fb.depth.pixels()[at] {
+                continue; // the depth test "less" fails
+            }
+            if let Some(colour) = fragment_shader(mode, varyings.at(mode, f.weights)) {
+                fb.color.pixels_mut()[at] = colour;
+                fb.depth.pixels_mut()[at] = z_w;
+            }
+        }
+    });
+}
