@@ -122,8 +122,8 @@
 //! each up once per triangle and steps it. [`lanes`] draws the
 //! checkerboard that way, four pixels a step in `f32` lanes, side by side
 //! with this path in its notes; it covers the same pixels and reads the
-//! same texels but at texel boundaries, and is about two and a half
-//! times as fast (`BENCHMARKS.md`: 0.61 against 1.57 ms for the quad).
+//! same texels but at texel boundaries, and is about six times as fast
+//! (`BENCHMARKS.md`: 0.26 against 1.57 ms for the quad).
 //!
 //! ## Exercises
 //!
