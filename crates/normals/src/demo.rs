@@ -117,7 +117,8 @@ fn draw_bumps<P: Copy>(
     shader: impl Fn(Vec2) -> Option<P>,
     observe: impl FnMut(&Seen<2>),
 ) -> Result<(), NeedsClipping> {
-    let scene = in_front(quad)?;
+    let scene = quad.scene();
+    scene.ensure_unclipped()?; // defined only in front of the near plane
     let pm = scene.clip_from_object().as_dmat4();
     let vertices: Vec<(Vec3, Vec2)> = scene
         .positions
@@ -138,16 +139,6 @@ fn draw_bumps<P: Copy>(
         observe,
     );
     Ok(())
-}
-
-/// The `bumps` scene's quad, which is defined only in front of the near
-/// plane: `NeedsClipping` where a triangle is not.
-fn in_front(quad: &Quad) -> Result<scenes::Scene, NeedsClipping> {
-    let scene = quad.scene();
-    for &tri in &scene.triangles {
-        scene.project_unclipped(tri)?;
-    }
-    Ok(scene)
 }
 
 /// `round((n / 2 + 0.5) 255)` per channel (`--shade normal`).
@@ -381,7 +372,8 @@ impl Live for LiveBumps<'_> {
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
         // What `draw_bumps` draws with the shader `Some`: the texture
         // coordinates, as `pipeline::demo` draws them.
-        let scene = in_front(self.quad)?;
+        let scene = self.quad.scene();
+        scene.ensure_unclipped()?;
         let draw = |fbs: [&mut Framebuffer<_>; 2]| {
             pipeline::demo::draw_uv_both(fbs, &scene);
             Ok::<_, NeedsClipping>(())

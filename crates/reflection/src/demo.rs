@@ -175,7 +175,8 @@ fn draw_viewed<P: Copy>(
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
     observe: impl FnMut(&Seen<3>),
 ) -> Result<(), NeedsClipping> {
-    let scene = in_front(quad)?;
+    let scene = quad.scene();
+    scene.ensure_unclipped()?; // defined only in front of the near plane
     let n = quad_normal(quad);
     pipeline::draw_observed(
         fb,
@@ -210,7 +211,8 @@ pub fn draw_both_with<P: Copy>(
     eta: f64,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
 ) -> Result<(), NeedsClipping> {
-    let scene = in_front(quad)?;
+    let scene = quad.scene();
+    scene.ensure_unclipped()?; // defined only in front of the near plane
     let n = quad_normal(quad);
     let identity = DMat3::IDENTITY;
     pipeline::both::draw_both(
@@ -224,16 +226,6 @@ pub fn draw_both_with<P: Copy>(
         },
     );
     Ok(())
-}
-
-/// The `mirror` scene's quad, which is defined only in front of the near
-/// plane: `NeedsClipping` where a triangle is not.
-fn in_front(quad: &Quad) -> Result<scenes::Scene, NeedsClipping> {
-    let scene = quad.scene();
-    for &tri in &scene.triangles {
-        scene.project_unclipped(tri)?;
-    }
-    Ok(scene)
 }
 
 /// The quad's vertex shader: `gl_Position = P M p`, and the eye-space

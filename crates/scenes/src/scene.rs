@@ -96,6 +96,16 @@ impl Scene {
         }
         Ok(out)
     }
+
+    /// `Ok` when every triangle lies between the near and far planes, as
+    /// a scene drawn without clipping needs; otherwise the first
+    /// [`project_unclipped`](Self::project_unclipped) refuses.
+    pub fn ensure_unclipped(&self) -> Result<(), NeedsClipping> {
+        for &triangle in &self.triangles {
+            self.project_unclipped(triangle)?;
+        }
+        Ok(())
+    }
 }
 
 /// A vertex after the vertex shader (`clip = P M p`), the divide and the viewport.
@@ -323,6 +333,22 @@ mod tests {
         for (k, row) in rows.iter().enumerate() {
             assert!((p.row(k) - *row).abs().max_element() < 1e-5, "row {k}");
         }
+    }
+
+    #[test]
+    fn a_quad_through_the_near_plane_needs_clipping() {
+        assert_eq!(Quad::default().scene().ensure_unclipped(), Ok(()));
+        let close = Quad {
+            distance: 0.6,
+            tilt_deg: 80.0,
+            ..Quad::default()
+        };
+        let refused = close.scene().ensure_unclipped();
+        assert!(
+            matches!(refused, Err(NeedsClipping { z_eye }) if z_eye > -NEAR),
+            "{refused:?}"
+        );
+        assert!(Floor::default().scene().ensure_unclipped().is_err());
     }
 
     #[test]
