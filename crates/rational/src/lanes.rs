@@ -23,13 +23,14 @@
 //! row's run of covered pixels) plugs `x, y` into the three functions
 //! once, in `f64`, at its first pixel; from there each pixel's value is
 //! `q + a dx` in `f32`, `dx` its distance from that first pixel, a whole
-//! number and exact. No sum runs along the row, so the error does not grow
-//! with it: a pixel's `(u, v)` is a few roundings of `f32` from the
-//! scalar path's (`f64`, rounded to `f32` once). Its texel is therefore
-//! the scalar path's except where `u checks` or `v checks` lies within
-//! about `1e-5` of a whole number, a texel boundary (`tests/lanes.rs`
-//! holds both, on random triangles and on the scenes, some 2400 pixels
-//! wide, with spans over a thousand pixels long).
+//! number and exact. No sum runs along the row, so no error is carried
+//! from pixel to pixel: each value is four roundings of `f32` from the
+//! exact one (`q`, `a`, the product and the sum), a few units in the last
+//! place of the larger of `q` and `a dx`, and the divide adds one more.
+//! Its texel is therefore the scalar path's except where `u checks` or
+//! `v checks` lies within about `1e-5` of a whole number, a texel boundary
+//! (`tests/lanes.rs` holds both, on random triangles and on the scenes,
+//! some 2400 pixels wide, with spans over a thousand pixels long).
 
 use barycentric::{Scissor, Span, barycentric_functions, spans};
 use canvas::{DARK, LIGHT, Raster};
