@@ -117,7 +117,7 @@ struct Flags {
     /// skybox: degrees the view turns right
     #[arg(long, allow_hyphen_values = true)]
     yaw: Option<f32>,
-    /// skybox, mirror: a folder with px.png nx.png py.png ny.png pz.png nz.png [default: procedural]
+    /// skybox, mirror: a folder with px.png nx.png py.png ny.png pz.png nz.png (or .hdr, .exr faces), or one horizontal-cross image [default: procedural]
     #[arg(long)]
     cubemap: Option<PathBuf>,
     /// mirror: what the quad is made of [default: mirror]
