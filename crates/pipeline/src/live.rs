@@ -70,7 +70,8 @@ impl Pass {
 /// A frame drawn a band of rows at a time on every core
 /// ([`canvas::parallel::par_bands`]): each band gets its own frame buffer
 /// ([`Framebuffer::band`], cleared to `clear`), holding `margin` more rows
-/// on either side where the window has them; `draw` runs each of
+/// on either side where the window has them (and one more below where
+/// that would start at an odd row); `draw` runs each of
 /// `passes` into it in order, the pass's scissor cut to those rows; then
 /// `shade(color, rows)` colours the band's own rows (`rows` counted in
 /// `color`), reading the margin where a pixel's colour needs its
@@ -92,7 +93,9 @@ pub fn banded<P: Copy + Send + Sync, Q: Copy + Send, E: Send>(
     shade: impl Fn(&Raster<P>, Range<u32>) -> Vec<Q> + Sync,
 ) -> Result<Raster<Q>, E> {
     canvas::parallel::try_par_bands(viewport.width, viewport.height, |rows| {
-        let held = rows.start.saturating_sub(margin)..rows.end.saturating_add(margin);
+        // From an even row, so that the band's rows pair into 2 x 2 quads
+        // as the window's do (the mipmap's level of detail).
+        let held = (rows.start.saturating_sub(margin) & !1)..rows.end.saturating_add(margin);
         let mut fb = Framebuffer::band(viewport, held, clear);
         for pass in passes {
             fb.scissor = pass.scissor;
@@ -208,7 +211,7 @@ impl Texture<'_> {
         };
         match (shade, filter) {
             (Shade::Checker, Filter::Bilinear) => each(&|t| texel(mipmap.bilinear(0, t))),
-            // The level of detail from each pixel's neighbours
+            // The level of detail across each pixel's 2 x 2 quad
             // ([`canvas::lod`], read a row at a time: [`canvas::row_steps`]).
             (Shade::Checker, Filter::Mipmapped) => {
                 for j in rows.clone() {
@@ -314,20 +317,22 @@ impl LiveUv<'_> {
                 .flatten()
                 .map(|s| Vec2::from_array(s.value))
         };
+        let (qi, qj) = (i, j);
         let (i, j) = (i64::from(i), i64::from(j));
         let Some(here) = uv(i, j) else {
             return vec![];
         };
         let (dx, dy) = canvas::steps(
             here,
+            (qi, qj),
             [uv(i + 1, j), uv(i - 1, j)],
             [uv(i, j + 1), uv(i, j - 1)],
         );
         let size = self.texture.mipmap.size();
         let step = |v: Vec2| Value::Numbers(vec![v.x.into(), v.y.into()]);
         vec![
-            Line::new("uv_dx", "(Δu, Δv) to the pixel across", step(dx)),
-            Line::new("uv_dy", "(Δu, Δv) to the pixel above", step(dy)),
+            Line::new("uv_dx", "(Δu, Δv) across the pixel's 2x2 quad", step(dx)),
+            Line::new("uv_dy", "(Δu, Δv) up the pixel's 2x2 quad", step(dy)),
             Line::new(
                 "mip_level",
                 format!("mip level λ = log2(max(|Δx|, |Δy|) {size})"),

@@ -171,8 +171,8 @@ pub fn colour(
 /// buffer: the scissor on the left half for the affine pass, on the right
 /// half for the correct one. Each pixel is the one its own panel has (the
 /// scissored rasterizer steps across the cut, bit for bit); only the
-/// mipmapped filter's level of detail, taken from neighbouring pixels,
-/// mixes the two along the seam.
+/// mipmapped filter's level of detail, taken across each pixel's 2 x 2
+/// quad, mixes the two along the seam.
 pub fn split(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
     let live = live(state, assets);
     let halves = Pass::split(live.viewport());

@@ -82,8 +82,8 @@
 //! quotient, `(u, v)` and the texel; the direction, face and `(s, t)` of a
 //! cube-map lookup; `w`, `n` and `B(w)` or the refracted direction for the
 //! mirror; `c`, `n = 2c - 1` and the tangent frame for the bumps; with the
-//! mipmapped filter, the `(u, v)` steps to the neighbouring pixels and the
-//! mip level they give; and the colour on screen. The values come from the
+//! mipmapped filter, the `(u, v)` steps across the pixel's 2 x 2 quad and
+//! the mip level they give; and the colour on screen. The values come from the
 //! code that draws the frame ([`frame::inspect`]). Ctrl+C copies them
 //! with both panels (`c` alone shows the correct panel).
 //!
@@ -103,8 +103,9 @@
 //! Bilinear reads a texture of the checkerboard (8 texels a square) and
 //! blends four texels: edges soften up close, and far away it aliases as
 //! badly as nearest. Mipmapped reads the level whose texels are about a
-//! pixel big, chosen from the uv differences to the neighbouring pixels:
-//! the far floor fades to grey instead of shimmering. The cube-map scenes
+//! pixel big, chosen from the uv differences across each 2 x 2 quad of
+//! pixels, as a GPU takes them ([`canvas::uv_steps`]): the far floor fades
+//! to grey instead of shimmering. The cube-map scenes
 //! offer nearest and seamless bilinear.
 //!
 //! ## Speed

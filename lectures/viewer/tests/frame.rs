@@ -392,7 +392,7 @@ fn the_inspector_shows_the_binarys_inspection_and_the_colour_on_screen() {
     }
 }
 
-/// Mipmapped, the panel adds the uv steps to the neighbouring pixels and
+/// Mipmapped, the panel adds the uv steps across the pixel's 2x2 quad and
 /// the level they give; far down the floor the level is high, near it low.
 #[test]
 fn mipmapped_the_inspector_shows_the_level_of_detail() {
@@ -413,7 +413,7 @@ fn mipmapped_the_inspector_shows_the_level_of_detail() {
         Some(0.0),
         "near the eye a pixel steps less than a texel"
     );
-    assert!(far.unwrap() > 6.0, "at the horizon: {far:?}");
+    assert!(far.unwrap() > 5.0, "at the horizon: {far:?}");
     assert_eq!(level(100), None, "the sky: no triangle, no level");
     // The filter's own level there, from the whole panel's uv.
     let uv = pipeline::demo::render(&state.floor.scene(), scenes::Interpolation::Smooth).unwrap();
