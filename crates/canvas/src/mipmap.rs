@@ -4,26 +4,43 @@
 //! screen-space differences of `(u, v)`.
 
 use crate::{Raster, UvBuffer};
-use glam::Vec2;
+use glam::{Vec2, Vec4};
 
 /// A square texture and its mipmap: level 0 is the texture, each next
 /// level the one before with every 2 x 2 block averaged, down to 1 x 1.
+///
+/// Each texel is kept as a [`Vec4`], red, green, blue and a zero, so that
+/// a blend is one operation on four lanes instead of three on scalars:
+/// each lane does exactly the scalar arithmetic (the same `f32`
+/// operations in the same order), so the colours are the same bits.
 pub struct Mipmap {
-    levels: Vec<Raster<[f32; 3]>>,
+    levels: Vec<Raster<Vec4>>,
+}
+
+/// A colour in a texel's lanes.
+#[inline]
+fn lanes([r, g, b]: [f32; 3]) -> Vec4 {
+    Vec4::new(r, g, b, 0.0)
+}
+
+/// A texel's colour.
+#[inline]
+fn rgb(t: Vec4) -> [f32; 3] {
+    [t.x, t.y, t.z]
 }
 
 impl Mipmap {
     /// The checkerboard of `checks` squares a side as a `size` x `size`
     /// texture (`size` a power of two), with its mipmap.
     pub fn checkerboard(size: u32, checks: u32) -> Self {
-        let mut level = Raster::new(size, size, [0f32; 3]);
+        let mut level = Raster::new(size, size, Vec4::ZERO);
         for j in 0..size {
-            for i in 0..size {
+            for (i, texel) in level.row_mut(j).iter_mut().enumerate() {
                 let uv = Vec2::new(
                     (i as f32 + 0.5) / size as f32,
                     (j as f32 + 0.5) / size as f32,
                 );
-                level.set(i, j, crate::checker(uv, checks).map(f32::from));
+                *texel = lanes(crate::checker(uv, checks).map(f32::from));
             }
         }
         Self::from_level(level)
@@ -33,10 +50,10 @@ impl Mipmap {
     /// half the one before in each direction (at least 1), every 2 x 2
     /// block averaged (an odd last row or column is clamped).
     pub fn from_texture(texture: &Raster<[u8; 3]>) -> Self {
-        Self::from_level(texture.map(|p| p.map(f32::from)))
+        Self::from_level(texture.map(|p| lanes(p.map(f32::from))))
     }
 
-    fn from_level(level: Raster<[f32; 3]>) -> Self {
+    fn from_level(level: Raster<Vec4>) -> Self {
         let mut levels = vec![level];
         loop {
             let prev = levels.last().expect("a level");
@@ -44,7 +61,7 @@ impl Mipmap {
                 break;
             }
             let (w, h) = ((prev.width() / 2).max(1), (prev.height() / 2).max(1));
-            let mut next = Raster::new(w, h, [0f32; 3]);
+            let mut next = Raster::new(w, h, Vec4::ZERO);
             for j in 0..h {
                 for i in 0..w {
                     let at = |a: u32, b: u32| {
@@ -54,7 +71,7 @@ impl Mipmap {
                         )
                     };
                     let (p, q, r, s) = (at(0, 0), at(1, 0), at(0, 1), at(1, 1));
-                    next.set(i, j, [0, 1, 2].map(|c| (p[c] + q[c] + r[c] + s[c]) / 4.0));
+                    next.set(i, j, (p + q + r + s) / 4.0);
                 }
             }
             levels.push(next);
@@ -66,20 +83,20 @@ impl Mipmap {
     pub fn nearest(&self, uv: Vec2) -> [f32; 3] {
         let t = &self.levels[0];
         let texel = |x: f32, n: u32| ((x * n as f32).floor().max(0.0) as u32).min(n - 1);
-        t.get(texel(uv.x, t.width()), texel(uv.y, t.height()))
+        rgb(t.get(texel(uv.x, t.width()), texel(uv.y, t.height())))
     }
 
     /// The four texel centres around `uv` on `level`, blended by distance.
     #[inline]
     pub fn bilinear(&self, level: usize, uv: Vec2) -> [f32; 3] {
-        self.bilinear_read(level, uv, true)
+        rgb(self.bilinear_read(level, uv, true))
     }
 
     /// [`Mipmap::bilinear`], with `rows` the four texels read from two
     /// rows where all four are inside the level, else (and always without
     /// `rows`: the tests' reference) each index clamped: the same texels.
     #[inline]
-    fn bilinear_read(&self, level: usize, uv: Vec2, rows: bool) -> [f32; 3] {
+    fn bilinear_read(&self, level: usize, uv: Vec2, rows: bool) -> Vec4 {
         let t = &self.levels[level.min(self.levels.len() - 1)];
         let (x, y) = (
             uv.x * t.width() as f32 - 0.5,
@@ -98,12 +115,9 @@ impl Mipmap {
             let at = |a: i32, b: i32| texels[(b.clamp(0, h - 1) * w + a.clamp(0, w - 1)) as usize];
             (at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1))
         };
-        let blend = |c: usize| {
-            let low = p[c] + fx * (q[c] - p[c]);
-            let high = r[c] + fx * (s[c] - r[c]);
-            low + fy * (high - low)
-        };
-        [blend(0), blend(1), blend(2)]
+        let low = p + fx * (q - p);
+        let high = r + fx * (s - r);
+        low + fy * (high - low)
     }
 
     /// Trilinear: bilinear on the two levels around `lod`, blended.
@@ -112,13 +126,12 @@ impl Mipmap {
         let lod = lod.clamp(0.0, (self.levels.len() - 1) as f32);
         let l0 = lod as usize; // lod >= 0: truncating is flooring
         let f = lod - l0 as f32;
-        let a = self.bilinear(l0, uv);
+        let a = self.bilinear_read(l0, uv, true);
         if f == 0.0 {
-            return a; // a + 0 (b - a): the next level does not count
+            return rgb(a); // a + 0 (b - a): the next level does not count
         }
-        let b = self.bilinear(l0 + 1, uv);
-        let blend = |c: usize| a[c] + f * (b[c] - a[c]);
-        [blend(0), blend(1), blend(2)]
+        let b = self.bilinear_read(l0 + 1, uv, true);
+        rgb(a + f * (b - a))
     }
 
     /// The texture's (longer) side at level 0.
@@ -256,6 +269,71 @@ mod tests {
         Mipmap::from_texture(&t)
     }
 
+    /// Bilinear as three scalar channels, the texel indices clamped:
+    /// the arithmetic each lane of [`Mipmap::bilinear_read`] does.
+    fn scalar_bilinear(mipmap: &Mipmap, level: usize, uv: Vec2) -> [f32; 3] {
+        let t = &mipmap.levels[level.min(mipmap.levels.len() - 1)];
+        let (x, y) = (
+            uv.x * t.width() as f32 - 0.5,
+            uv.y * t.height() as f32 - 0.5,
+        );
+        let (i, j) = (x.floor(), y.floor());
+        let (fx, fy) = (x - i, y - j);
+        let at = |a: f32, b: f32| {
+            let a = (a as i32).clamp(0, t.width() as i32 - 1) as u32;
+            let b = (b as i32).clamp(0, t.height() as i32 - 1) as u32;
+            rgb(t.get(a, b))
+        };
+        let (p, q, r, s) = (
+            at(i, j),
+            at(i + 1.0, j),
+            at(i, j + 1.0),
+            at(i + 1.0, j + 1.0),
+        );
+        std::array::from_fn(|c| {
+            let low = p[c] + fx * (q[c] - p[c]);
+            let high = r[c] + fx * (s[c] - r[c]);
+            low + fy * (high - low)
+        })
+    }
+
+    /// The four lanes are the scalar channels, bit for bit: bilinear on
+    /// every level and trilinear between them.
+    #[test]
+    fn the_lanes_blend_as_the_scalar_channels() {
+        let mut x = numbers(-0.2, 1.2);
+        for mipmap in [distinct(), Mipmap::checkerboard(64, 8)] {
+            for _ in 0..20_000 {
+                let (uv, lod) = (Vec2::new(x(), x()), 8.0 * x());
+                for level in 0..8 {
+                    let scalar = scalar_bilinear(&mipmap, level, uv);
+                    assert_eq!(
+                        mipmap.bilinear(level, uv).map(f32::to_bits),
+                        scalar.map(f32::to_bits)
+                    );
+                }
+                let lod = lod.clamp(0.0, (mipmap.levels.len() - 1) as f32);
+                let (a, b) = (
+                    scalar_bilinear(&mipmap, lod as usize, uv),
+                    scalar_bilinear(&mipmap, lod as usize + 1, uv),
+                );
+                let f = lod - (lod as usize) as f32;
+                let scalar: [f32; 3] = std::array::from_fn(|c| {
+                    if f == 0.0 {
+                        a[c]
+                    } else {
+                        a[c] + f * (b[c] - a[c])
+                    }
+                });
+                assert_eq!(
+                    mipmap.trilinear(lod, uv).map(f32::to_bits),
+                    scalar.map(f32::to_bits),
+                    "{uv} {lod}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn rows_read_the_texels_clamped_reads_read() {
         let mut x = numbers(-0.2, 1.2);
@@ -265,7 +343,7 @@ mod tests {
                     let uv = Vec2::new(x(), x());
                     let (fast, clamped) = (
                         mipmap.bilinear(level, uv),
-                        mipmap.bilinear_read(level, uv, false),
+                        rgb(mipmap.bilinear_read(level, uv, false)),
                     );
                     assert!(fast.map(f32::to_bits) == clamped.map(f32::to_bits), "{uv}");
                 }
