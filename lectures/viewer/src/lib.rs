@@ -117,10 +117,10 @@
 //! `cargo bench -p viewer` measures every scene, panel and filter at
 //! 1024 x 768 on one core and on two (`BENCHMARKS.md`): on two cores all
 //! 26 views kept 60 fps on the project's machine in a quiet hour, the
-//! slowest the floor mipmapped, the skybox bilinear and the skybox's heat
-//! map (drawn in both modes from one rasterization,
-//! [`pipeline::both::draw_both`]), 14 to 16 ms; the machine is shared,
-//! and on a busy hour the slowest views miss.
+//! slowest the skybox's heat map (drawn in both modes from one
+//! rasterization, [`pipeline::both::draw_both`]), the skybox bilinear and
+//! the floor mipmapped, 13 to 16 ms; the machine is shared, and on a busy
+//! hour the slowest views miss.
 //! Without a display the viewer says so in one line and exits with
 //! status 2.
 
