@@ -31,6 +31,14 @@
 //! `v checks` lies within about `1e-5` of a whole number, a texel boundary
 //! (`tests/lanes.rs` holds both, on random triangles and on the scenes,
 //! some 2400 pixels wide, with spans over a thousand pixels long).
+//!
+//! What the right answer costs here is the divide and nothing else:
+//! `smooth` fills the bench's quad in 1.28 times `noperspective`'s time,
+//! and `noperspective` made to divide too (by its first function, which
+//! is 1) takes exactly `smooth`'s (`BENCHMARKS.md`). A GPU spends a
+//! reciprocal unit of its own on `1/(1/w)`, one per pixel, beside its
+//! arithmetic lanes, which is why perspective-correct interpolation is
+//! free there.
 
 use barycentric::{Scissor, Span, barycentric_functions, spans};
 use canvas::{DARK, LIGHT, Raster};
