@@ -37,8 +37,8 @@
 //! and `noperspective` made to divide too (by its first function, which
 //! is 1) takes exactly `smooth`'s (`BENCHMARKS.md`). A GPU spends a
 //! reciprocal unit of its own on `1/(1/w)`, one per pixel, beside its
-//! arithmetic lanes, which is why perspective-correct interpolation is
-//! free there.
+//! arithmetic lanes, shared by every varying of the pixel, so
+//! perspective-correct interpolation costs next to nothing there.
 
 use barycentric::{Scissor, Span, barycentric_functions, spans};
 use canvas::{DARK, LIGHT, Raster};
