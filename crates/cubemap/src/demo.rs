@@ -247,9 +247,11 @@ pub fn kept_varying(_: &CubeMap, d: DVec3) -> Option<Option<Vec3>> {
 }
 
 /// The unit direction a fragment looks up, kept instead of the texel (a
-/// zero direction reads nothing; f32 keeps the angle to 1e-5 degrees).
+/// zero direction reads nothing). Normalized in `f32`, the varying's own
+/// type, which keeps the angle to 1e-5 degrees: in `f64` the square root
+/// and the divide, twice a pixel, were a tenth of the heat map's time.
 pub fn direction(_: &CubeMap, d: DVec3) -> Option<Option<Vec3>> {
-    d.try_normalize().map(|d| Some(d.as_vec3()))
+    d.as_vec3().try_normalize().map(Some)
 }
 
 /// How far apart two unit directions are, in degrees, as their chord
