@@ -116,11 +116,11 @@
 //! ([`pipeline::live::banded`]: the same bytes as one core);
 //! `cargo bench -p viewer` measures every scene, panel and filter at
 //! 1024 x 768 on one core and on two (`BENCHMARKS.md`): on two cores all
-//! 26 views kept 60 fps on the project's machine in a quiet hour, the
-//! slowest the skybox's heat map (drawn in both modes from one
-//! rasterization, [`pipeline::both::draw_both`]), the skybox bilinear and
-//! the floor mipmapped, 13 to 16 ms; the machine is shared, and on a busy
-//! hour the slowest views miss.
+//! 26 views kept 60 fps on the project's machine, the slowest the skybox
+//! bilinear, the floor mipmapped and the skybox's heat map (drawn in both
+//! modes from one rasterization, [`pipeline::both::draw_both`]), 12 to
+//! 14 ms; the machine is shared, and on a busy hour they come closer to
+//! the 16.7 ms a frame that 60 fps allows.
 //! Without a display the viewer says so in one line and exits with
 //! status 2.
 
