@@ -317,14 +317,14 @@ impl LiveUv<'_> {
                 .flatten()
                 .map(|s| Vec2::from_array(s.value))
         };
-        let (qi, qj) = (i, j);
+        let pixel = (i, j);
         let (i, j) = (i64::from(i), i64::from(j));
         let Some(here) = uv(i, j) else {
             return vec![];
         };
         let (dx, dy) = canvas::steps(
             here,
-            (qi, qj),
+            pixel,
             [uv(i + 1, j), uv(i - 1, j)],
             [uv(i, j + 1), uv(i, j - 1)],
         );
