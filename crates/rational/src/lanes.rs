@@ -33,7 +33,7 @@
 //! some 2400 pixels wide, with spans over a thousand pixels long).
 //!
 //! What the right answer costs here is the divide and nothing else:
-//! `smooth` fills the bench's quad in 1.28 times `noperspective`'s time,
+//! `smooth` fills the bench's quad in 1.27 times `noperspective`'s time,
 //! and `noperspective` made to divide too (by its first function, which
 //! is 1) takes exactly `smooth`'s (`BENCHMARKS.md`). A GPU spends a
 //! reciprocal unit of its own on `1/(1/w)`, one per pixel, beside its
@@ -42,7 +42,7 @@
 
 use barycentric::{Scissor, Span, barycentric_functions, spans};
 use canvas::{DARK, LIGHT, Raster};
-use glam::{DVec2, Vec4};
+use glam::{BVec4A, DVec2, Vec4};
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// Three affine functions of window `(x, y)` stepped together: in
@@ -103,30 +103,41 @@ impl Setup {
 }
 
 /// [`canvas::checker`] on four lanes: light where `k = floor(u checks) +
-/// floor(v checks)` is even. The parity without leaving the lanes: `k/2`
-/// is whole exactly when `k` is even, and `(x + 1.5·2^23) - 1.5·2^23`
-/// rounds an `f32` of magnitude below `2^22` to a whole number, so `k` is
-/// even where that leaves `k/2` as it is (exact while `|u checks|` and
-/// `|v checks|` are below `2^21`, as they are on a texture). The four
+/// floor(v checks)` is even, so dark where exactly one of the two floors
+/// is even. Each parity without a floor: with `y = x/2` and `r` the whole
+/// number nearest `y`, `floor(x)` is even exactly when `0 <= y - r < 1/2`
+/// (`x` in `[2m, 2m + 1)` puts `y` in `[m, m + 1/2)`; `x` in `[2m + 1,
+/// 2m + 2)` puts `y - r` in `[-1/2, 0)`, or at `+1/2` on a tie).
+/// `(y + 1.5·2^23) - 1.5·2^23` is that `r` for `|y| < 2^22`, and `y - r`
+/// is exact, so each lane agrees with the scalar rule while `|u checks|`
+/// and `|v checks|` are below `2^23`, as they are on a texture. The four
 /// answers are four bits, which pick the four colours from a table.
 #[inline]
 pub fn checker4(u: Vec4, v: Vec4, checks: f32) -> [[u8; 3]; 4] {
-    const ROUND: Vec4 = Vec4::splat(1.5 * (1u32 << 23) as f32);
-    let half_k = ((u * checks).floor() + (v * checks).floor()) * 0.5;
-    let even = ((half_k + ROUND) - ROUND).cmpeq(half_k);
-    CHECKER4[even.bitmask() as usize]
+    let half = checks * 0.5;
+    let odd = floor_is_even(u * half) ^ floor_is_even(v * half);
+    CHECKER4[odd.bitmask() as usize]
 }
 
-/// The four colours [`checker4`] writes for each set of four "even" bits
+/// In each lane, whether `floor(x)` is even, given `y = x/2`: `0 <= y - r
+/// < 1/2`, `r` the whole number nearest `y` (see [`checker4`]).
+#[inline]
+fn floor_is_even(y: Vec4) -> BVec4A {
+    const ROUND: Vec4 = Vec4::splat(1.5 * (1u32 << 23) as f32);
+    let d = y - ((y + ROUND) - ROUND);
+    d.cmpge(Vec4::ZERO) & d.cmplt(Vec4::splat(0.5))
+}
+
+/// The four colours [`checker4`] writes for each set of four "odd" bits
 /// (bit `k` for lane `k`).
 const CHECKER4: [[[u8; 3]; 4]; 16] = {
-    let mut table = [[DARK; 4]; 16];
+    let mut table = [[LIGHT; 4]; 16];
     let mut bits = 0;
     while bits < 16 {
         let mut k = 0;
         while k < 4 {
             if bits >> k & 1 == 1 {
-                table[bits][k] = LIGHT;
+                table[bits][k] = DARK;
             }
             k += 1;
         }

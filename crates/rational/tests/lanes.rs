@@ -111,11 +111,12 @@ proptest! {
 /// [`rational::lanes::checker4`]'s parity, taken in the lanes, is
 /// [`canvas::checker`]'s rule in each lane: on every 1/128 of `[-4, 4]`
 /// (each texel boundary exactly among them), on both sides of large
-/// whole numbers of checks, and with a different pattern in each lane.
+/// whole numbers of checks up to `2^23`, its stated limit, and with a
+/// different pattern in each lane.
 #[test]
 fn checker4_is_the_checker_rule_in_each_lane() {
     let mut values: Vec<f32> = (-512..=512).map(|n| n as f32 / 128.0).collect();
-    for big in [1e3f32, 65_535.0, 1_048_575.0] {
+    for big in [1e3f32, 65_535.0, 1_048_575.0, 4_194_303.0, 8_388_607.0] {
         values.extend([big, big + 0.5, -big, -big - 0.5]);
     }
     for checks in [1, 3, 8, 20] {
