@@ -35,7 +35,10 @@
 //! What the right answer costs here is the divide and nothing else:
 //! `smooth` fills the bench's quad in 1.27 times `noperspective`'s time,
 //! and `noperspective` made to divide too (by its first function, which
-//! is 1) takes exactly `smooth`'s (`BENCHMARKS.md`). A GPU spends a
+//! is 1) takes exactly `smooth`'s (`BENCHMARKS.md`). The loop is bound by
+//! its lane operations, about twenty a group of four, and `1/w` stepped
+//! and the two divides are four more; a fill that does more per pixel
+//! (a texture fetch, the depth test) pays a smaller share for them. A GPU spends a
 //! reciprocal unit of its own on `1/(1/w)`, one per pixel, beside its
 //! arithmetic lanes, shared by every varying of the pixel, so
 //! perspective-correct interpolation costs next to nothing there.
