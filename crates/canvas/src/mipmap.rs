@@ -3,7 +3,7 @@
 //! reads the level whose texels are about a pixel big, chosen from the
 //! screen-space differences of `(u, v)`.
 
-use crate::{Raster, UvBuffer};
+use crate::Raster;
 use glam::{Vec2, Vec4};
 
 /// A square texture and its mipmap: level 0 is the texture, each next
@@ -148,87 +148,28 @@ fn floor(x: f32) -> i32 {
     t - (x < t as f32) as i32
 }
 
-/// The level of detail at pixel `(i, j)`: `log2` of how many texels one
-/// pixel step covers, from the differences of `uv` within the pixel's
-/// 2 x 2 quad, as a GPU takes them ([`uv_steps`]).
-pub fn lod(uv: &UvBuffer, i: u32, j: u32, size: u32) -> Option<f32> {
-    let (dx, dy) = uv_steps(uv, i, j)?;
-    Some(level_of_detail(dx, dy, size))
+/// A pixel's texture coordinates with their steps one pixel across,
+/// `dx`, and one pixel up, `dy` (GLSL's `dFdx(uv)` and `dFdy(uv)`): what
+/// the mipmap's level of detail is chosen from. The pipeline takes them
+/// within the pixel's 2 x 2 quad, as a GPU does
+/// (`pipeline::FragmentInput`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UvSteps {
+    /// `(u, v)` at the pixel centre.
+    pub uv: Vec2,
+    /// `∂(u, v)/∂x`, one pixel across.
+    pub dx: Vec2,
+    /// `∂(u, v)/∂y`, one pixel up.
+    pub dy: Vec2,
 }
 
-/// The steps of `uv` across, `dx`, and up, `dy`, at pixel `(i, j)`, as a
-/// GPU's fine derivatives (`dFdxFine`, `dFdyFine`) take them: pixels
-/// are shaded in 2 x 2 quads whose lower left pixel has even `i` and `j`,
-/// and both pixels of a quad's row share the one difference between them,
-/// `uv(i | 1, j) - uv(i & !1, j)` (so the step from an even column looks
-/// forward, from an odd one back); the same up a quad's column. Where the
-/// quad's other pixel is not covered (a GPU would shade it anyway, as a
-/// helper, extrapolating the triangle's interpolants) or lies off the
-/// panel, the step is taken to the neighbour on the other side; zero
-/// where neither is covered. `None` where `(i, j)` itself is not covered.
-pub fn uv_steps(uv: &UvBuffer, i: u32, j: u32) -> Option<(Vec2, Vec2)> {
-    let here = uv.get(i, j)?;
-    let at = |di: i32, dj: i32| -> Option<Vec2> {
-        let (a, b) = (i as i32 + di, j as i32 + dj);
-        if a < 0 || b < 0 || a >= uv.width() as i32 || b >= uv.height() as i32 {
-            return None;
-        }
-        uv.get(a as u32, b as u32)
-    };
-    Some(steps(
-        here,
-        (i, j),
-        [at(1, 0), at(-1, 0)],
-        [at(0, 1), at(0, -1)],
-    ))
-}
-
-/// [`uv_steps`] at every pixel of row `j`, left to right, read from the
-/// row and the rows above and below (the filter's way: no bounds check
-/// of its own per neighbour).
-pub fn row_steps(uv: &UvBuffer, j: u32) -> impl Iterator<Item = Option<(Vec2, Vec2)>> + '_ {
-    let row = uv.row(j);
-    let above = (j + 1 < uv.height()).then(|| uv.row(j + 1));
-    let below = j.checked_sub(1).map(|b| uv.row(b));
-    let at = |r: Option<&[Option<Vec2>]>, i: usize| r.and_then(|r| r[i]);
-    (0..row.len()).map(move |i| {
-        let here = row[i]?;
-        let across = [
-            row.get(i + 1).copied().flatten(),
-            i.checked_sub(1).and_then(|l| row[l]),
-        ];
-        let up = [at(above, i), at(below, i)];
-        Some(steps(here, (i as u32, j), across, up))
-    })
-}
-
-/// [`uv_steps`] from `uv` at pixel `(i, j)` and at its neighbours
-/// `across` (right, left) and `up` (above, below); `None`: outside the
-/// panel or not covered.
-#[inline]
-pub fn steps(
-    here: Vec2,
-    (i, j): (u32, u32),
-    across: [Option<Vec2>; 2],
-    up: [Option<Vec2>; 2],
-) -> (Vec2, Vec2) {
-    (quad_step(here, i, across), quad_step(here, j, up))
-}
-
-/// The step of `uv` one pixel on, at column (or row) `k` whose neighbours
-/// are `[after, before]`: `after - here` where `k` is even, `here -
-/// before` where it is odd (the other pixel of the quad), the other one
-/// where that one is missing, zero where both are.
-#[inline]
-fn quad_step(here: Vec2, k: u32, [after, before]: [Option<Vec2>; 2]) -> Vec2 {
-    let forward = after.map(|a| a - here);
-    let backward = before.map(|b| here - b);
-    let step = if k.is_multiple_of(2) {
-        forward.or(backward)
-    } else {
-        backward.or(forward)
-    };
-    step.unwrap_or(Vec2::ZERO)
+impl UvSteps {
+    /// The mipmap level for these steps on a texture `size` texels a side
+    /// ([`level_of_detail`]).
+    #[inline]
+    pub fn lod(&self, size: u32) -> f32 {
+        level_of_detail(self.dx, self.dy, size)
+    }
 }
 
 /// `λ = max(0, log2(ρ))` with `ρ = max(|dx|, |dy|) size`: the mipmap
@@ -382,61 +323,5 @@ mod tests {
                 assert_eq!(level_of_detail(dx, dy, size).to_bits(), formula.to_bits());
             }
         }
-    }
-
-    #[test]
-    fn row_steps_are_uv_steps() {
-        let mut x = numbers(0.0, 1.0);
-        let mut uv: UvBuffer = Raster::new(23, 17, None);
-        for j in 0..17 {
-            for i in 0..23 {
-                let covered = x() < 0.7;
-                uv.set(i, j, covered.then(|| Vec2::new(x(), x())));
-            }
-        }
-        for j in 0..17 {
-            let row: Vec<_> = row_steps(&uv, j).collect();
-            let each: Vec<_> = (0..23).map(|i| uv_steps(&uv, i, j)).collect();
-            assert_eq!(row, each, "row {j}");
-        }
-    }
-
-    /// The steps are the GPU's fine derivatives: both pixels of a quad's
-    /// row (or column) get the one difference between them, and the
-    /// neighbour outside the quad only where the one inside is missing.
-    #[test]
-    fn the_steps_are_taken_within_the_pixels_quad() {
-        // uv bends (x^2, y^3), so steps forward and back differ everywhere.
-        let at = |i: u32, j: u32| Vec2::new((i * i) as f32, (j * j * j) as f32);
-        let mut uv: UvBuffer = Raster::new(9, 7, None);
-        for j in 0..7 {
-            for i in 0..9 {
-                uv.set(i, j, Some(at(i, j)));
-            }
-        }
-        for j in 0..7u32 {
-            for i in 0..9u32 {
-                let (dx, dy) = uv_steps(&uv, i, j).unwrap();
-                // The quad's other column; the last column (8) has none on the panel.
-                let x = if i == 8 {
-                    at(8, j) - at(7, j)
-                } else {
-                    at(i | 1, j) - at(i & !1, j)
-                };
-                let y = if j == 6 {
-                    at(i, 6) - at(i, 5)
-                } else {
-                    at(i, j | 1) - at(i, j & !1)
-                };
-                assert_eq!((dx, dy), (x, y), "({i}, {j})");
-            }
-        }
-        // The quad's other pixel not covered: the step goes the other way.
-        uv.set(3, 2, None);
-        assert_eq!(uv_steps(&uv, 2, 2).unwrap().0, at(2, 2) - at(1, 2));
-        assert_eq!(uv_steps(&uv, 3, 3).unwrap().1, at(3, 4) - at(3, 3));
-        // Neither neighbour covered: no step.
-        uv.set(1, 2, None);
-        assert_eq!(uv_steps(&uv, 2, 2).unwrap().0, Vec2::ZERO);
     }
 }

@@ -289,7 +289,7 @@ impl Live for LiveSkybox<'_> {
         let sample = sampler(filter);
         let shade = |p: Option<Vec3>| p.and_then(|p| sample(self.map, p.as_dvec3()));
         let shade = pixelwise(|p| shade(p).unwrap_or(BACKGROUND));
-        banded(self.viewport(), None, passes, 0, draw, shade)
+        banded(self.viewport(), None, passes, draw, shade)
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {

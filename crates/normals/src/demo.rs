@@ -366,7 +366,7 @@ impl Live for LiveBumps<'_> {
             let normal = |uv| (normal_at(map, &frame, uv, convention, Decoding::Right), uv);
             pixel_colour(uv.map(normal), shade, checks)
         });
-        Ok(banded(self.viewport(), None, passes, 0, draw, colour)?)
+        Ok(banded(self.viewport(), None, passes, draw, colour)?)
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {

@@ -5,7 +5,7 @@
 
 use crate::Framebuffer;
 use canvas::Raster;
-use canvas::UvBuffer;
+use canvas::{UvBuffer, UvSteps};
 use clipping::ClipVertex;
 use glam::Vec2;
 use scenes::comparison::{Shading, UvComparison};
@@ -42,6 +42,42 @@ pub fn draw_uv_observed(
         vertex_shader,
         fragment_shader,
         observe,
+    );
+}
+
+/// The texture coordinates at every pixel with their steps across and up
+/// the pixel's 2 x 2 quad, as the mipmap's level of detail needs them:
+/// the fragment shader's `dFdx(uv)` and `dFdy(uv)` ([`crate::FragmentInput`]).
+pub fn render_steps(
+    scene: &Scene,
+    mode: Interpolation,
+) -> Result<Raster<Option<UvSteps>>, NeedsClipping> {
+    let mut framebuffer = Framebuffer::new(scene.viewport, None);
+    draw_uv_steps(&mut framebuffer, scene, mode);
+    Ok(framebuffer.color)
+}
+
+/// [`render_steps`] into `framebuffer` (its scissor rectangle, its depth test).
+pub fn draw_uv_steps(
+    framebuffer: &mut Framebuffer<Option<UvSteps>>,
+    scene: &Scene,
+    mode: Interpolation,
+) {
+    let (vertices, vertex_shader) = uv_vertices(scene);
+    let fragment_shader = |input: &crate::FragmentInput<2>| {
+        Some(Some(UvSteps {
+            uv: Vec2::from_array(input.value),
+            dx: Vec2::from_array(input.dfdx()),
+            dy: Vec2::from_array(input.dfdy()),
+        }))
+    };
+    crate::draw_with_derivatives(
+        framebuffer,
+        mode,
+        &vertices,
+        &scene.triangles,
+        vertex_shader,
+        fragment_shader,
     );
 }
 

@@ -3,7 +3,7 @@
 //! computed while drawing the pixel ([`crate::draw_observed`]), never
 //! computed a second time.
 
-use crate::{Framebuffer, Scissor, Seen, demo};
+use crate::{Framebuffer, Seen, demo};
 use scenes::inspection::{Inspection, Line, UvPanelAt, Value, two_panels};
 use scenes::{Interpolation, Scene, Viewport};
 use std::convert::Infallible;
@@ -37,13 +37,7 @@ pub fn last_seen<P: Copy, const N: usize>(
     (i, j): (u32, u32),
     draw: impl FnOnce(&mut Framebuffer<P>, &mut dyn FnMut(&Seen<N>)),
 ) -> Option<Seen<N>> {
-    let mut fb = Framebuffer::new(viewport, clear);
-    fb.scissor = Scissor {
-        x: i,
-        y: j,
-        width: 1,
-        height: 1,
-    };
+    let mut fb = Framebuffer::one_pixel(viewport, clear, (i, j));
     let mut last = None;
     draw(&mut fb, &mut |s| last = Some(*s));
     last

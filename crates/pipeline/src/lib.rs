@@ -61,6 +61,22 @@
 //! assert!(near(affine.value, [0.645259, 0.647439]));
 //! ```
 //!
+//! ## Derivatives across the quad (`dFdx`, `dFdy`)
+//!
+//! A mipmap needs to know how far `(u, v)` moves from one pixel to the
+//! next, and a GPU answers it from its 2 x 2 quads of pixels: the
+//! fragment shader's `dFdx(v)` is the difference of `v` between the two
+//! pixels of the quad's row, `dFdy(v)` between the two of its column.
+//! Where the quad's other pixel lies outside the triangle, the GPU shades
+//! it anyway as a *helper pixel*, with the triangle's own interpolants,
+//! and throws its colour away. [`draw_with_derivatives`] gives the
+//! fragment shader a [`FragmentInput`] that does the same: `noperspective`
+//! steps by a constant, `smooth` by `(dP - v dQ) / (Q ± dQ)` with `P =
+//! v/w`, `Q = 1/w` and their constant steps `dP`, `dQ` (slide 29: the
+//! step of a perspective-correct varying changes from pixel to pixel).
+//! `tests/derivatives.rs` holds every pixel of three scenes to the quad's
+//! difference of the triangle's own values, at helper pixels too.
+//!
 //! [`live`] is the same drawing for a window, frame after frame: the
 //! texture read through a filter, several scissored passes into one frame
 //! buffer, in bands of rows on every core ([`live::banded`]: each band a
@@ -81,4 +97,6 @@ mod stages;
 mod stages_figure;
 
 pub use barycentric::Scissor;
-pub use stages::{Framebuffer, Seen, divide, draw, draw_observed};
+pub use stages::{
+    FragmentInput, Framebuffer, Seen, divide, draw, draw_observed, draw_with_derivatives,
+};

@@ -10,7 +10,7 @@
 //! pixel reads its texture, to compare the two modes' reads.
 
 use crate::{Framebuffer, Scissor, demo, inspect};
-use canvas::{BACKGROUND, Mipmap, Raster, UV_BACKGROUND, UvBuffer, level_of_detail, uv_rgb16};
+use canvas::{BACKGROUND, Mipmap, Raster, UV_BACKGROUND, UvBuffer, UvSteps, uv_rgb16};
 use glam::{Vec2, Vec4};
 use scenes::inspection::{Inspection, Line, Value};
 use scenes::{DrawError, Filter, Interpolation, Scene, Shade, Viewport};
@@ -69,13 +69,9 @@ impl Pass {
 
 /// A frame drawn a band of rows at a time on every core
 /// ([`canvas::parallel::par_bands`]): each band gets its own frame buffer
-/// ([`Framebuffer::band`], cleared to `clear`), holding `margin` more rows
-/// on either side where the window has them (and one more below where
-/// that would start at an odd row); `draw` runs each of
-/// `passes` into it in order, the pass's scissor cut to those rows; then
-/// `shade(color, rows)` colours the band's own rows (`rows` counted in
-/// `color`), reading the margin where a pixel's colour needs its
-/// neighbours (the mipmap's level of detail).
+/// ([`Framebuffer::band`], cleared to `clear`); `draw` runs each of
+/// `passes` into it in order, the pass's scissor cut to the band's rows;
+/// then `shade(color, rows)` colours them (`rows` counted in `color`).
 ///
 /// The same bytes on any number of threads: the rasterizer plugs each
 /// row's values in at the row's first covered pixel whatever the scissor
@@ -88,21 +84,16 @@ pub fn banded<P: Copy + Send + Sync, Q: Copy + Send, E: Send>(
     viewport: Viewport,
     clear: P,
     passes: &[Pass],
-    margin: u32,
     draw: impl Fn(&mut Framebuffer<P>, Interpolation) -> Result<(), E> + Sync,
     shade: impl Fn(&Raster<P>, Range<u32>) -> Vec<Q> + Sync,
 ) -> Result<Raster<Q>, E> {
     canvas::parallel::try_par_bands(viewport.width, viewport.height, |rows| {
-        // From an even row, so that the band's rows pair into 2 x 2 quads
-        // as the window's do (the mipmap's level of detail).
-        let held = (rows.start.saturating_sub(margin) & !1)..rows.end.saturating_add(margin);
-        let mut fb = Framebuffer::band(viewport, held, clear);
+        let mut fb = Framebuffer::band(viewport, rows.clone(), clear);
         for pass in passes {
             fb.scissor = pass.scissor;
             draw(&mut fb, pass.interpolation)?;
         }
-        let own = rows.start - fb.first_row..rows.end - fb.first_row;
-        Ok(shade(&fb.color, own))
+        Ok(shade(&fb.color, 0..rows.len() as u32))
     })
 }
 
@@ -180,20 +171,25 @@ impl Texture<'_> {
     }
 
     /// Texture coordinates shaded: the texture read through `filter`
-    /// (nearest is `SCENES.md`'s `floor(u checks) + floor(v checks)`), or
-    /// the uv image reduced to 8 bits; rows on every core.
-    pub fn shade(&self, uv: &UvBuffer, shade: Shade, filter: Filter) -> Raster<[u8; 3]> {
+    /// (nearest is `SCENES.md`'s `floor(u checks) + floor(v checks)`;
+    /// mipmapped takes its level from each pixel's steps), or the uv image
+    /// reduced to 8 bits; rows on every core.
+    pub fn shade<T: TexCoord + Sync>(
+        &self,
+        uv: &Raster<Option<T>>,
+        shade: Shade,
+        filter: Filter,
+    ) -> Raster<[u8; 3]> {
         canvas::parallel::par_bands(uv.width(), uv.height(), |rows| {
             self.shade_rows(uv, rows, shade, filter)
         })
     }
 
     /// [`Texture::shade`]'s rows `rows` of `uv`, left to right, bottom row
-    /// first (the mipmap's level of detail reads the rows above and
-    /// below, where `uv` has them).
-    pub fn shade_rows(
+    /// first.
+    pub fn shade_rows<T: TexCoord>(
         &self,
-        uv: &UvBuffer,
+        uv: &Raster<Option<T>>,
         rows: Range<u32>,
         shade: Shade,
         filter: Filter,
@@ -203,43 +199,64 @@ impl Texture<'_> {
         let texel = |[r, g, b]: [f32; 3]| [byte(r), byte(g), byte(b)];
         let (mipmap, size) = (self.mipmap, self.mipmap.size());
         let mut pixels = Vec::with_capacity(rows.len() * uv.width() as usize);
-        let mut each = |f: &dyn Fn(Vec2) -> [u8; 3]| {
+        let mut each = |f: &dyn Fn(T) -> [u8; 3]| {
             for j in rows.clone() {
                 let row = uv.row(j).iter();
                 pixels.extend(row.map(|t| t.map_or(BACKGROUND, f)));
             }
         };
         match (shade, filter) {
-            (Shade::Checker, Filter::Bilinear) => each(&|t| texel(mipmap.bilinear(0, t))),
-            // The level of detail across each pixel's 2 x 2 quad
-            // ([`canvas::lod`], read a row at a time: [`canvas::row_steps`]).
+            (Shade::Checker, Filter::Bilinear) => each(&|t| texel(mipmap.bilinear(0, t.uv()))),
+            // The level of detail from the steps across the pixel's quad.
             (Shade::Checker, Filter::Mipmapped) => {
-                for j in rows.clone() {
-                    let row = canvas::row_steps(uv, j).zip(uv.row(j));
-                    pixels.extend(row.map(|(steps, t)| match (t, steps) {
-                        (Some(t), Some((dx, dy))) => {
-                            texel(mipmap.trilinear(level_of_detail(dx, dy, size), *t))
-                        }
-                        _ => BACKGROUND,
-                    }));
-                }
+                each(&|t| texel(mipmap.trilinear(t.lod(size), t.uv())))
             }
             (Shade::Checker, Filter::Nearest) => match self.nearest {
-                Nearest::Checks(checks) => each(&|t| canvas::checker(t, checks)),
-                Nearest::Texels(texture) => each(&|t| canvas::sample_nearest(texture, t)),
+                Nearest::Checks(checks) => each(&|t| canvas::checker(t.uv(), checks)),
+                Nearest::Texels(texture) => each(&|t| canvas::sample_nearest(texture, t.uv())),
             },
             // The uv image, each 16-bit channel's high byte (`SCENES.md`).
             (Shade::Uv, _) => {
                 for j in rows.clone() {
-                    let row = uv.row(j).iter().map(|t| t.map_or(UV_BACKGROUND, uv_rgb16));
+                    let row = uv.row(j).iter();
+                    let row = row.map(|t| t.map_or(UV_BACKGROUND, |t| uv_rgb16(t.uv())));
                     pixels.extend(row.map(|c| c.map(|c| (c >> 8) as u8)));
                 }
             }
             // `bumps`' shadings, which these scenes do not have: what
             // [`scenes::comparison::display`] gives them, the light square.
-            (Shade::Normal | Shade::Lit, _) => each(&|t| canvas::checker(t, 0)),
+            (Shade::Normal | Shade::Lit, _) => each(&|t| canvas::checker(t.uv(), 0)),
         }
         pixels
+    }
+}
+
+/// What a uv buffer holds at a covered pixel, as [`Texture::shade`]
+/// reads it.
+pub trait TexCoord: Copy {
+    /// The texture coordinates `(u, v)`.
+    fn uv(&self) -> Vec2;
+    /// The mipmap level on a texture `size` texels a side: from the steps
+    /// across the pixel's quad ([`UvSteps`]); 0 for bare coordinates,
+    /// which carry no steps.
+    fn lod(&self, size: u32) -> f32;
+}
+
+impl TexCoord for Vec2 {
+    fn uv(&self) -> Vec2 {
+        *self
+    }
+    fn lod(&self, _: u32) -> f32 {
+        0.0
+    }
+}
+
+impl TexCoord for UvSteps {
+    fn uv(&self) -> Vec2 {
+        self.uv
+    }
+    fn lod(&self, size: u32) -> f32 {
+        UvSteps::lod(self, size)
     }
 }
 
@@ -259,17 +276,14 @@ impl Live for LiveUv<'_> {
         self.scene.viewport
     }
 
-    /// Drawn and read in bands on every core ([`banded`]); mipmapped, each
-    /// band holds a row more on either side, for the level of detail.
+    /// Drawn and read in bands on every core ([`banded`]); mipmapped,
+    /// each pixel's `(u, v)` with its steps across its quad
+    /// ([`demo::draw_uv_steps`]), which the level of detail needs.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
-        let draw = |fb: &mut Framebuffer<_>, i| {
-            demo::draw_uv(fb, &self.scene, i);
-            Ok::<_, std::convert::Infallible>(())
-        };
-        let shade = |uv: &UvBuffer, rows| self.texture.shade_rows(uv, rows, self.shade, filter);
-        let margin = u32::from(filter == Filter::Mipmapped);
-        let Ok(frame) = banded(self.scene.viewport, None, passes, margin, draw, shade);
-        Ok(frame)
+        Ok(match filter {
+            Filter::Mipmapped => self.banded(passes, filter, demo::draw_uv_steps),
+            Filter::Nearest | Filter::Bilinear => self.banded(passes, filter, demo::draw_uv),
+        })
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
@@ -305,38 +319,45 @@ impl Live for LiveUv<'_> {
 }
 
 impl LiveUv<'_> {
+    /// [`Live::frame`] with `draw` drawing the texture coordinates.
+    fn banded<T: TexCoord + Send + Sync>(
+        &self,
+        passes: &[Pass],
+        filter: Filter,
+        draw: fn(&mut Framebuffer<Option<T>>, &Scene, Interpolation),
+    ) -> Raster<[u8; 3]> {
+        let draw = |fb: &mut Framebuffer<_>, i| {
+            draw(fb, &self.scene, i);
+            Ok::<_, std::convert::Infallible>(())
+        };
+        let shade = |uv: &Raster<_>, rows| self.texture.shade_rows(uv, rows, self.shade, filter);
+        let Ok(frame) = banded(self.scene.viewport, None, passes, draw, shade);
+        frame
+    }
+
     /// The mipmap's level at `(i, j)` in `mode`, from the pipeline's
-    /// `(u, v)` there and at the neighbouring pixels ([`canvas::steps`],
-    /// [`canvas::level_of_detail`], as the mipmapped filter takes them).
+    /// `(u, v)` there and its steps across the pixel's quad (the scene
+    /// drawn with the scissor test on that pixel alone, as the mipmapped
+    /// filter draws it).
     fn mip_lines(&self, mode: Interpolation, (i, j): (u32, u32)) -> Vec<Line> {
         let vp = self.scene.viewport;
-        let uv = |i: i64, j: i64| {
-            let inside = (0..vp.width as i64).contains(&i) && (0..vp.height as i64).contains(&j);
-            inside
-                .then(|| inspect::seen(&self.scene, mode, (i as u32, j as u32)))
-                .flatten()
-                .map(|s| Vec2::from_array(s.value))
-        };
-        let pixel = (i, j);
-        let (i, j) = (i64::from(i), i64::from(j));
-        let Some(here) = uv(i, j) else {
+        if i >= vp.width || j >= vp.height {
+            return vec![];
+        }
+        let mut fb = Framebuffer::one_pixel(vp, None, (i, j));
+        demo::draw_uv_steps(&mut fb, &self.scene, mode);
+        let Some(steps) = fb.color.get(i, j) else {
             return vec![];
         };
-        let (dx, dy) = canvas::steps(
-            here,
-            pixel,
-            [uv(i + 1, j), uv(i - 1, j)],
-            [uv(i, j + 1), uv(i, j - 1)],
-        );
         let size = self.texture.mipmap.size();
         let step = |v: Vec2| Value::Numbers(vec![v.x.into(), v.y.into()]);
         vec![
-            Line::new("uv_dx", "(Δu, Δv) across the pixel's 2x2 quad", step(dx)),
-            Line::new("uv_dy", "(Δu, Δv) up the pixel's 2x2 quad", step(dy)),
+            Line::new("uv_dx", "dFdx(uv), across the 2x2 quad", step(steps.dx)),
+            Line::new("uv_dy", "dFdy(uv), up the 2x2 quad", step(steps.dy)),
             Line::new(
                 "mip_level",
                 format!("mip level λ = log2(max(|Δx|, |Δy|) {size})"),
-                Value::Number(canvas::level_of_detail(dx, dy, size).into()),
+                Value::Number(steps.lod(size).into()),
             ),
         ]
     }

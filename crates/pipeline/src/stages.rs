@@ -1,6 +1,6 @@
 //! The stages of slides 24-30, in the order OpenGL runs them.
 
-use barycentric::{Fragment, Scissor, rasterize_scissored};
+use barycentric::{Fragment, Scissor, barycentric_functions, rasterize_scissored};
 use canvas::Raster;
 use clipping::{ClipVertex, clip_triangle_for};
 use glam::{DVec3, DVec4};
@@ -50,6 +50,20 @@ impl<P: Copy> Framebuffer<P> {
             viewport,
             first_row,
         }
+    }
+
+    /// A whole frame buffer, cleared, whose scissor rectangle is the one
+    /// pixel `(i, j)`: that pixel drawn as a whole frame draws it (the
+    /// pixel inspector's).
+    pub fn one_pixel(viewport: Viewport, clear: P, (i, j): (u32, u32)) -> Self {
+        let mut fb = Self::new(viewport, clear);
+        fb.scissor = Scissor {
+            x: i,
+            y: j,
+            width: 1,
+            height: 1,
+        };
+        fb
     }
 
     /// The scissor rectangle cut to the rows the buffers hold: the pixels
@@ -156,6 +170,158 @@ pub fn draw_observed<V, P: Copy, const N: usize>(
     triangles: &[[usize; 3]],
     vertex_shader: impl Fn(&V) -> ClipVertex<N>,
     mut fragment_shader: impl FnMut([f32; N]) -> Option<P>,
+    observe: impl FnMut(&Seen<N>),
+) {
+    let shader = |input: &FragmentInput<N>| fragment_shader(input.value);
+    draw_inputs(
+        framebuffer,
+        interpolation,
+        vertices,
+        triangles,
+        vertex_shader,
+        shader,
+        observe,
+    );
+}
+
+/// [`draw`] with a fragment shader that may ask for its varyings'
+/// derivatives across the pixel's 2 x 2 quad ([`FragmentInput::dfdx`],
+/// [`FragmentInput::dfdy`], GLSL's `dFdxFine` and `dFdyFine`).
+pub fn draw_with_derivatives<V, P: Copy, const N: usize>(
+    framebuffer: &mut Framebuffer<P>,
+    interpolation: Interpolation,
+    vertices: &[V],
+    triangles: &[[usize; 3]],
+    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    fragment_shader: impl FnMut(&FragmentInput<N>) -> Option<P>,
+) {
+    draw_inputs(
+        framebuffer,
+        interpolation,
+        vertices,
+        triangles,
+        vertex_shader,
+        fragment_shader,
+        |_| {},
+    );
+}
+
+/// What a fragment shader is given: the interpolated varyings, and, on
+/// request, their derivatives across the pixel's 2 x 2 quad, as a GPU
+/// takes them.
+///
+/// A GPU shades pixels in 2 x 2 quads whose lower left pixel has even
+/// `i` and `j`, and a derivative is a difference within the quad: `∂v/∂x
+/// ≈ v(i | 1, j) - v(i & !1, j)`, the same for both pixels of a quad's
+/// row, and `∂v/∂y` the same up a quad's column. Where the quad's other
+/// pixel is not covered, the GPU shades it anyway as a *helper pixel*:
+/// the same triangle's interpolants, evaluated at a centre outside it.
+///
+/// Here that difference is taken in closed form from this triangle's
+/// interpolants. `noperspective`: `v` is affine in window coordinates, so
+/// the difference is its constant step `∂v/∂x`. `smooth`: `v = P/Q` with
+/// `P = v/w` and `Q = 1/w` both affine (slide 29), each stepping by `dP`
+/// and `dQ` per pixel, so the step from here to the next pixel is
+/// `(P + dP)/(Q + dQ) - P/Q = (dP - v dQ) / (Q + dQ)`, and from the pixel
+/// before, `(dP - v dQ) / (Q - dQ)`: one divide for all the varyings.
+#[derive(Clone, Copy, Debug)]
+pub struct FragmentInput<'a, const N: usize> {
+    /// The varyings interpolated at the pixel centre.
+    pub value: [f32; N],
+    /// The pixel `(i, j)`, its window weights and `z_w`.
+    pub fragment: Fragment,
+    steps: &'a Steps<N>,
+}
+
+/// A piece's interpolants, stepped one pixel across (`[0]`) and up
+/// (`[1]`): `noperspective`, `dv`; `smooth`, `dQ = d(1/w)` and `dP =
+/// d(v/w)`, with the three vertices' `1/w` to make `Q` at a pixel.
+#[derive(Clone, Copy, Debug)]
+struct Steps<const N: usize> {
+    interpolation: Interpolation,
+    inv_w: [f64; 3],
+    d_inv_w: [f64; 2],
+    d: [[f64; N]; 2],
+}
+
+impl<const N: usize> Steps<N> {
+    /// The steps of `varyings` for window weights whose gradients are
+    /// `gradient` (`∂λ_k/∂x`, `∂λ_k/∂y`).
+    fn new(
+        varyings: &TriangleVaryings<N>,
+        interpolation: Interpolation,
+        gradient: [[f64; 3]; 2],
+    ) -> Self {
+        let internal = varyings.internal();
+        let inv_w = internal.map(|v| v.inv_w);
+        let step = |g: [f64; 3], value: &dyn Fn(usize) -> f64| {
+            (0..3).map(|k| g[k] * value(k)).sum::<f64>()
+        };
+        let d = gradient.map(|g| {
+            std::array::from_fn(|n| match interpolation {
+                Interpolation::NoPerspective => step(g, &|k| varyings.vertices()[k][n]),
+                Interpolation::Smooth => step(g, &|k| internal[k].v_over_w[n]),
+            })
+        });
+        Steps {
+            interpolation,
+            inv_w,
+            d_inv_w: gradient.map(|g| step(g, &|k| inv_w[k])),
+            d,
+        }
+    }
+}
+
+impl<const N: usize> FragmentInput<'_, N> {
+    /// `∂v/∂x` across the quad (`dFdxFine`): `v(i + 1) - v(i)` at an even
+    /// column `i`, `v(i) - v(i - 1)` at an odd one, each varying `v`.
+    pub fn dfdx(&self) -> [f32; N] {
+        self.across(0, self.fragment.i)
+    }
+
+    /// `∂v/∂y` up the quad (`dFdyFine`): `v(j + 1) - v(j)` at an even
+    /// row `j`, `v(j) - v(j - 1)` at an odd one.
+    pub fn dfdy(&self) -> [f32; N] {
+        self.across(1, self.fragment.j)
+    }
+
+    /// The difference to the quad's other pixel along axis `axis` (0: x,
+    /// 1: y), `k` this pixel's column or row.
+    #[inline]
+    fn across(&self, axis: usize, k: u32) -> [f32; N] {
+        let d = self.steps.d[axis];
+        if self.steps.interpolation == Interpolation::NoPerspective {
+            return d.map(|d| d as f32);
+        }
+        let w = self.fragment.weights;
+        let q =
+            w[0] * self.steps.inv_w[0] + w[1] * self.steps.inv_w[1] + w[2] * self.steps.inv_w[2];
+        let dq = self.steps.d_inv_w[axis];
+        // The quad's other pixel: after this one at an even k, before it at an odd one.
+        let after = k.is_multiple_of(2);
+        let r = 1.0 / if after { q + dq } else { q - dq };
+        std::array::from_fn(|n| {
+            let v = self.value[n];
+            let step = (d[n] - v as f64 * dq) * r;
+            // The other pixel's value as an f32, as a GPU's helper holds it,
+            // and the difference of the two f32 values.
+            if after {
+                (v as f64 + step) as f32 - v
+            } else {
+                v - (v as f64 - step) as f32
+            }
+        })
+    }
+}
+
+/// The one loop behind [`draw_observed`] and [`draw_with_derivatives`].
+fn draw_inputs<V, P: Copy, const N: usize>(
+    framebuffer: &mut Framebuffer<P>,
+    interpolation: Interpolation,
+    vertices: &[V],
+    triangles: &[[usize; 3]],
+    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    mut fragment_shader: impl FnMut(&FragmentInput<N>) -> Option<P>,
     mut observe: impl FnMut(&Seen<N>),
 ) {
     let (viewport, scissor, row0) = (
@@ -192,6 +358,14 @@ pub fn draw_observed<V, P: Copy, const N: usize>(
                 continue;
             };
             let window = [n0, n1, n2].map(|n| viewport.window(n));
+            let Some(lambda) = barycentric_functions(window.map(|p| p.truncate())) else {
+                continue; // degenerate in the window: the rasterizer draws nothing
+            };
+            let steps = Steps::new(
+                &varyings,
+                interpolation,
+                [lambda.map(|l| l.a), lambda.map(|l| l.b)],
+            );
             rasterize_scissored(window, viewport, scissor, |f: Fragment| {
                 // Window depth is clamped to the depth range [0, 1], as in OpenGL.
                 let z_w = f.z_w.clamp(0.0, 1.0);
@@ -200,8 +374,12 @@ pub fn draw_observed<V, P: Copy, const N: usize>(
                 if z_w >= framebuffer.depth.pixels()[at] {
                     return; // the depth test "less" fails
                 }
-                let value = varyings.at(interpolation, f.weights);
-                if let Some(colour) = fragment_shader(value) {
+                let input = FragmentInput {
+                    value: varyings.at(interpolation, f.weights),
+                    fragment: f,
+                    steps: &steps,
+                };
+                if let Some(colour) = fragment_shader(&input) {
                     framebuffer.color.pixels_mut()[at] = colour;
                     framebuffer.depth.pixels_mut()[at] = z_w;
                     observe(&Seen {
@@ -213,7 +391,7 @@ pub fn draw_observed<V, P: Copy, const N: usize>(
                         window,
                         fragment: f,
                         varyings,
-                        value,
+                        value: input.value,
                     });
                 }
             });

@@ -44,14 +44,17 @@ fn the_banded_heat_map_is_the_heat_map_of_the_whole_panels() {
     }
 }
 
-/// Every filter and shading, the frame drawn in bands (mipmapped: with a
-/// row more each side) is the whole uv buffer shaded; nearest is
-/// `SCENES.md`'s picture, the comparison binaries' `display`.
+/// Every filter and shading, the frame drawn in bands is the whole uv
+/// buffer shaded; nearest is `SCENES.md`'s picture, the comparison
+/// binaries' `display`, and the `(u, v)` under the steps are
+/// [`demo::render`]'s.
 #[test]
 fn banded_frames_are_the_whole_buffer_shaded() {
     let mipmap = Mipmap::checkerboard(128, 8);
     for scene in scenes() {
+        let steps = demo::render_steps(&scene, Interpolation::Smooth).expect("drawn");
         let uv = demo::render(&scene, Interpolation::Smooth).expect("drawn");
+        assert!(steps.map(|p| p.map(|s| s.uv)) == uv);
         for shade in [Shade::Checker, Shade::Uv] {
             let texture = Texture {
                 nearest: Nearest::Checks(scene.checks),
@@ -59,7 +62,7 @@ fn banded_frames_are_the_whole_buffer_shaded() {
             };
             let display = scenes::comparison::display(&uv, shade, scene.checks);
             assert!(
-                texture.shade(&uv, shade, Filter::Nearest) == display,
+                texture.shade(&steps, shade, Filter::Nearest) == display,
                 "{shade:?}"
             );
             let live = LiveUv {
@@ -69,7 +72,7 @@ fn banded_frames_are_the_whole_buffer_shaded() {
             };
             let passes = [Pass::whole(scene.viewport, Interpolation::Smooth)];
             for filter in [Filter::Nearest, Filter::Bilinear, Filter::Mipmapped] {
-                let whole = texture.shade(&uv, shade, filter);
+                let whole = texture.shade(&steps, shade, filter);
                 for threads in [1, 2, 7] {
                     let frame = with_threads(threads, || live.frame(&passes, filter));
                     assert!(

@@ -309,7 +309,7 @@ fn bands_are_the_whole_frames_rows() {
                     draw(fb, i);
                     Ok::<_, ()>(())
                 };
-                banded(scene.viewport, None, &passes, 0, draw, pixelwise(|t| t))
+                banded(scene.viewport, None, &passes, draw, pixelwise(|t| t))
             });
             assert!(bands == Ok(whole.color.clone()), "{threads} threads");
         }

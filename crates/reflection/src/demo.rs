@@ -428,7 +428,6 @@ impl Live for LiveMirror<'_> {
             self.viewport(),
             None,
             passes,
-            0,
             draw,
             pixelwise(shade),
         )?)

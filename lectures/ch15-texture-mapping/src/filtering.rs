@@ -5,8 +5,7 @@
 //! pixel big, chosen from the screen-space derivatives of `(u, v)`
 //! (resampling, Gortler's chapter 18).
 
-use canvas::{BACKGROUND, Mipmap, Picture, Raster, figure, lod};
-use glam::Vec2;
+use canvas::{BACKGROUND, Mipmap, Picture, Raster, UvSteps, figure};
 use scenes::Floor;
 use scenes::Interpolation;
 
@@ -39,15 +38,16 @@ fn sampled_three_ways() -> Result<[Raster<[u8; 3]>; 3], String> {
         checks: 64,
         ..Floor::default()
     };
-    let uv =
-        clipping::demo::render(&floor.scene(), Interpolation::Smooth).map_err(|e| e.to_string())?;
+    // Each pixel's (u, v) with its steps across its 2 x 2 quad (dFdx, dFdy).
+    let uv = pipeline::demo::render_steps(&floor.scene(), Interpolation::Smooth)
+        .map_err(|e| e.to_string())?;
     let map = Mipmap::checkerboard(1024, floor.checks);
-    let shade = |f: &dyn Fn(u32, u32, Vec2) -> [f32; 3]| -> Raster<[u8; 3]> {
+    let shade = |f: &dyn Fn(UvSteps) -> [f32; 3]| -> Raster<[u8; 3]> {
         let mut out = Raster::new(floor.width, floor.height, BACKGROUND);
         for j in 0..floor.height {
             for i in 0..floor.width {
                 if let Some(t) = uv.get(i, j) {
-                    let [r, g, b] = f(i, j, t);
+                    let [r, g, b] = f(t);
                     out.set(i, j, [r, g, b].map(canvas::round_byte));
                 }
             }
@@ -80,11 +80,9 @@ fn sampled_three_ways() -> Result<[Raster<[u8; 3]>; 3], String> {
         }
         out
     };
-    let nearest = with_zoom(shade(&|_, _, t| map.nearest(t)));
-    let bilinear = with_zoom(shade(&|_, _, t| map.bilinear(0, t)));
-    let trilinear = with_zoom(shade(&|i, j, t| {
-        map.trilinear(lod(&uv, i, j, map.size()).unwrap_or(0.0), t)
-    }));
+    let nearest = with_zoom(shade(&|t| map.nearest(t.uv)));
+    let bilinear = with_zoom(shade(&|t| map.bilinear(0, t.uv)));
+    let trilinear = with_zoom(shade(&|t| map.trilinear(t.lod(map.size()), t.uv)));
     Ok([nearest, bilinear, trilinear])
 }
 

@@ -113,8 +113,8 @@ fn mipmapped<const T: usize>(bencher: divan::Bencher, scene: SceneName) {
 
 /// The inspector's cost: the correct panel with a pixel pinned (the
 /// frame, then the inspection at the pixel and its panel drawn), beside
-/// `correct` without one. Mipmapped `floor` also inspects the four
-/// neighbours for the mip level.
+/// `correct` without one. Mipmapped also draws the pixel's `dFdx(uv)` and
+/// `dFdy(uv)` for the mip level (the scene again, scissored to the pixel).
 #[divan::bench(args = SCENES)]
 fn correct_inspected(bencher: divan::Bencher, scene: SceneName) {
     inspected(bencher, scene, Filter::Nearest);

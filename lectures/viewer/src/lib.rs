@@ -104,7 +104,8 @@
 //! blends four texels: edges soften up close, and far away it aliases as
 //! badly as nearest. Mipmapped reads the level whose texels are about a
 //! pixel big, chosen from the uv differences across each 2 x 2 quad of
-//! pixels, as a GPU takes them ([`canvas::uv_steps`]): the far floor fades
+//! pixels, as a GPU takes them, helper pixels included
+//! ([`pipeline::FragmentInput::dfdx`]): the far floor fades
 //! to grey instead of shimmering. The cube-map scenes
 //! offer nearest and seamless bilinear.
 //!

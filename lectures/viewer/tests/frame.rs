@@ -415,9 +415,10 @@ fn mipmapped_the_inspector_shows_the_level_of_detail() {
     );
     assert!(far.unwrap() > 5.0, "at the horizon: {far:?}");
     assert_eq!(level(100), None, "the sky: no triangle, no level");
-    // The filter's own level there, from the whole panel's uv.
-    let uv = pipeline::demo::render(&state.floor.scene(), scenes::Interpolation::Smooth).unwrap();
-    let filtered = canvas::lod(&uv, 75, 85, assets.floor_checker.size()).unwrap();
+    // The filter's own level there, from the whole panel's uv and steps.
+    let scene = state.floor.scene();
+    let uv = pipeline::demo::render_steps(&scene, scenes::Interpolation::Smooth).unwrap();
+    let filtered = uv.get(75, 85).unwrap().lod(assets.floor_checker.size());
     assert_eq!(far, Some(f64::from(filtered)));
 }
 
