@@ -150,9 +150,9 @@ fn floor(x: f32) -> i32 {
 
 /// A pixel's texture coordinates with their steps one pixel across,
 /// `dx`, and one pixel up, `dy` (GLSL's `dFdx(uv)` and `dFdy(uv)`): what
-/// the mipmap's level of detail is chosen from. The pipeline takes them
-/// within the pixel's 2 x 2 quad, as a GPU does
-/// (`pipeline::FragmentInput`).
+/// the mipmap's level of detail is chosen from. The pipeline's fragment
+/// stage takes them within the pixel's 2 x 2 quad, as a GPU does (its
+/// `FragmentInput`, helper pixels included).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct UvSteps {
     /// `(u, v)` at the pixel centre.
