@@ -172,6 +172,17 @@ impl UvSteps {
     }
 }
 
+/// A pixel's texture coordinates with the mipmap level its steps give
+/// ([`UvSteps::lod`]): what a GPU's `texture(sampler, uv)` works out in
+/// the fragment shader, kept for the filter to read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UvLod {
+    /// `(u, v)` at the pixel centre.
+    pub uv: Vec2,
+    /// The level of detail `λ`.
+    pub lod: f32,
+}
+
 /// `λ = max(0, log2(ρ))` with `ρ = max(|dx|, |dy|) size`: the mipmap
 /// level for uv steps `dx`, `dy` on a texture `size` texels a side.
 #[inline]

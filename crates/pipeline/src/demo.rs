@@ -5,7 +5,7 @@
 
 use crate::Framebuffer;
 use canvas::Raster;
-use canvas::{UvBuffer, UvSteps};
+use canvas::{UvBuffer, UvLod, UvSteps};
 use clipping::ClipVertex;
 use glam::Vec2;
 use scenes::comparison::{Shading, UvComparison};
@@ -69,6 +69,36 @@ pub fn draw_uv_steps(
             uv: Vec2::from_array(input.value),
             dx: Vec2::from_array(input.dfdx()),
             dy: Vec2::from_array(input.dfdy()),
+        }))
+    };
+    crate::draw_with_derivatives(
+        framebuffer,
+        mode,
+        &vertices,
+        &scene.triangles,
+        vertex_shader,
+        fragment_shader,
+    );
+}
+
+/// [`draw_uv_steps`], with each pixel's steps turned into its mipmap level
+/// for a texture `size` texels a side in the fragment shader, as a GPU's
+/// `texture()` does: what the mipmapped filter reads.
+pub fn draw_uv_lod(
+    framebuffer: &mut Framebuffer<Option<UvLod>>,
+    scene: &Scene,
+    mode: Interpolation,
+    size: u32,
+) {
+    let (vertices, vertex_shader) = uv_vertices(scene);
+    let fragment_shader = |input: &crate::FragmentInput<2>| {
+        let (dx, dy) = (
+            Vec2::from_array(input.dfdx()),
+            Vec2::from_array(input.dfdy()),
+        );
+        Some(Some(UvLod {
+            uv: Vec2::from_array(input.value),
+            lod: canvas::level_of_detail(dx, dy, size),
         }))
     };
     crate::draw_with_derivatives(

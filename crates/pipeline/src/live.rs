@@ -10,7 +10,7 @@
 //! pixel reads its texture, to compare the two modes' reads.
 
 use crate::{Framebuffer, Scissor, demo, inspect};
-use canvas::{BACKGROUND, Mipmap, Raster, UV_BACKGROUND, UvBuffer, UvSteps, uv_rgb16};
+use canvas::{BACKGROUND, Mipmap, Raster, UV_BACKGROUND, UvBuffer, UvLod, UvSteps, uv_rgb16};
 use glam::{Vec2, Vec4};
 use scenes::inspection::{Inspection, Line, Value};
 use scenes::{DrawError, Filter, Interpolation, Scene, Shade, Viewport};
@@ -251,6 +251,17 @@ impl TexCoord for Vec2 {
     }
 }
 
+impl TexCoord for UvLod {
+    fn uv(&self) -> Vec2 {
+        self.uv
+    }
+    /// The level the fragment shader took, for the texture it was drawn
+    /// for ([`demo::draw_uv_lod`]).
+    fn lod(&self, _: u32) -> f32 {
+        self.lod
+    }
+}
+
 impl TexCoord for UvSteps {
     fn uv(&self) -> Vec2 {
         self.uv
@@ -277,11 +288,15 @@ impl Live for LiveUv<'_> {
     }
 
     /// Drawn and read in bands on every core ([`banded`]); mipmapped,
-    /// each pixel's `(u, v)` with its steps across its quad
-    /// ([`demo::draw_uv_steps`]), which the level of detail needs.
+    /// each pixel's `(u, v)` with the level its steps across its quad
+    /// give ([`demo::draw_uv_lod`]).
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
         Ok(match filter {
-            Filter::Mipmapped => self.banded(passes, filter, demo::draw_uv_steps),
+            Filter::Mipmapped => {
+                let size = self.texture.mipmap.size();
+                let draw = |fb: &mut _, scene: &_, i| demo::draw_uv_lod(fb, scene, i, size);
+                self.banded(passes, filter, draw)
+            }
             Filter::Nearest | Filter::Bilinear => self.banded(passes, filter, demo::draw_uv),
         })
     }
@@ -324,7 +339,7 @@ impl LiveUv<'_> {
         &self,
         passes: &[Pass],
         filter: Filter,
-        draw: fn(&mut Framebuffer<Option<T>>, &Scene, Interpolation),
+        draw: impl Fn(&mut Framebuffer<Option<T>>, &Scene, Interpolation) + Sync,
     ) -> Raster<[u8; 3]> {
         let draw = |fb: &mut Framebuffer<_>, i| {
             draw(fb, &self.scene, i);
