@@ -63,22 +63,11 @@ pub fn draw_uv_steps(
     scene: &Scene,
     mode: Interpolation,
 ) {
-    let (vertices, vertex_shader) = uv_vertices(scene);
-    let fragment_shader = |input: &crate::FragmentInput<2>| {
-        Some(Some(UvSteps {
-            uv: Vec2::from_array(input.value),
-            dx: Vec2::from_array(input.dfdx()),
-            dy: Vec2::from_array(input.dfdy()),
-        }))
-    };
-    crate::draw_with_derivatives(
-        framebuffer,
-        mode,
-        &vertices,
-        &scene.triangles,
-        vertex_shader,
-        fragment_shader,
-    );
+    draw_uv_derivatives(framebuffer, scene, mode, |uv, dx, dy| UvSteps {
+        uv,
+        dx,
+        dy,
+    });
 }
 
 /// [`draw_uv_steps`], with each pixel's steps turned into its mipmap level
@@ -90,16 +79,24 @@ pub fn draw_uv_lod(
     mode: Interpolation,
     size: u32,
 ) {
+    draw_uv_derivatives(framebuffer, scene, mode, |uv, dx, dy| UvLod {
+        uv,
+        lod: canvas::level_of_detail(dx, dy, size),
+    });
+}
+
+/// The scene's texture coordinates through [`crate::draw_with_derivatives`],
+/// the fragment shader writing `colour(uv, dFdx(uv), dFdy(uv))`.
+fn draw_uv_derivatives<P: Copy>(
+    framebuffer: &mut Framebuffer<Option<P>>,
+    scene: &Scene,
+    mode: Interpolation,
+    colour: impl Fn(Vec2, Vec2, Vec2) -> P,
+) {
     let (vertices, vertex_shader) = uv_vertices(scene);
     let fragment_shader = |input: &crate::FragmentInput<2>| {
-        let (dx, dy) = (
-            Vec2::from_array(input.dfdx()),
-            Vec2::from_array(input.dfdy()),
-        );
-        Some(Some(UvLod {
-            uv: Vec2::from_array(input.value),
-            lod: canvas::level_of_detail(dx, dy, size),
-        }))
+        let [uv, dx, dy] = [input.value, input.dfdx(), input.dfdy()].map(Vec2::from_array);
+        Some(Some(colour(uv, dx, dy)))
     };
     crate::draw_with_derivatives(
         framebuffer,

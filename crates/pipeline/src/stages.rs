@@ -224,6 +224,12 @@ pub fn draw_with_derivatives<V, P: Copy, const N: usize>(
 /// and `dQ` per pixel, so the step from here to the next pixel is
 /// `(P + dP)/(Q + dQ) - P/Q = (dP - v dQ) / (Q + dQ)`, and from the pixel
 /// before, `(dP - v dQ) / (Q - dQ)`: one divide for all the varyings.
+/// In both modes the other pixel's value `v ± step` is then rounded to
+/// `f32`, as a helper pixel holds it, and the derivative is the
+/// difference of the two `f32` values: never smaller than a unit in `v`'s
+/// last place unless zero (a raw step as small as `1e-20` squares to an
+/// `f32` subnormal in the level of detail, which made the mipmapped
+/// floor 1.6 times slower).
 #[derive(Clone, Copy, Debug)]
 pub struct FragmentInput<'a, const N: usize> {
     /// The varyings interpolated at the pixel centre.
@@ -290,25 +296,26 @@ impl<const N: usize> FragmentInput<'_, N> {
     #[inline]
     fn across(&self, axis: usize, k: u32) -> [f32; N] {
         let d = self.steps.d[axis];
-        if self.steps.interpolation == Interpolation::NoPerspective {
-            return d.map(|d| d as f32);
-        }
-        let w = self.fragment.weights;
-        let q =
-            w[0] * self.steps.inv_w[0] + w[1] * self.steps.inv_w[1] + w[2] * self.steps.inv_w[2];
-        let dq = self.steps.d_inv_w[axis];
         // The quad's other pixel: after this one at an even k, before it at an odd one.
         let after = k.is_multiple_of(2);
-        let r = 1.0 / if after { q + dq } else { q - dq };
+        let step: [f64; N] = match self.steps.interpolation {
+            Interpolation::NoPerspective => d,
+            Interpolation::Smooth => {
+                let (w, inv_w) = (self.fragment.weights, self.steps.inv_w);
+                let q = w[0] * inv_w[0] + w[1] * inv_w[1] + w[2] * inv_w[2];
+                let dq = self.steps.d_inv_w[axis];
+                let r = 1.0 / if after { q + dq } else { q - dq };
+                std::array::from_fn(|n| (d[n] - self.value[n] as f64 * dq) * r)
+            }
+        };
         std::array::from_fn(|n| {
-            let v = self.value[n];
-            let step = (d[n] - v as f64 * dq) * r;
             // The other pixel's value as an f32, as a GPU's helper holds it,
             // and the difference of the two f32 values.
+            let v = self.value[n];
             if after {
-                (v as f64 + step) as f32 - v
+                (v as f64 + step[n]) as f32 - v
             } else {
-                v - (v as f64 - step) as f32
+                v - (v as f64 - step[n]) as f32
             }
         })
     }
