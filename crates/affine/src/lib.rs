@@ -78,7 +78,7 @@
 //! 3. [`interpolant_3d`]: the tetrahedron of slide 14.
 //!
 //! ```text
-//! cargo test -p affine --features exercise     # red until you are done
+//! cargo test -p affine --features exercise --test exercises     # red until you are done
 //! cargo run  -p affine --features exercise     # your picture
 //! ```
 //!
@@ -110,3 +110,42 @@ mod seen;
 
 pub use function::{AffineFunction2, AffineFunction3, FLAT, interpolant_on_triangle};
 pub use seen::seen_through;
+
+/// The exercises of `src/exercise.rs`, in the order of its file: the one
+/// place each is named (its tests, `cargo run -p ch15 -- exercises` and
+/// `ch15 hint` read it).
+pub const EXERCISES: &[judge::Exercise] = &[
+    judge::Exercise {
+        krate: "affine",
+        number: 1,
+        function: "interpolant_2d",
+        slides: "10-13",
+        hints: &[
+            "Slide 13: three values at three points fix a, b, c. Think of v = v0 + g · (p - p0) with an unknown gradient g = (a, b).",
+            "The vertices p1 and p2 give two equations (p_k - p0) · g = v_k - v0: a 2x2 linear system. Collinear points make it singular; compare its determinant with |p1 - p0| |p2 - p0| (affine::FLAT).",
+            "glam's DMat2::from_cols(p1 - p0, p2 - p0).transpose() holds the system; solve for g with its inverse, then c = v0 - g · p0. Return None for a tiny determinant or any non-finite input.",
+        ],
+    },
+    judge::Exercise {
+        krate: "affine",
+        number: 2,
+        function: "eval_row",
+        slides: "11-12",
+        hints: &[
+            "Slide 12: an affine function changes by the same amount for every step of one pixel in x.",
+            "Plug in once, at start; how much does v change from (x, y) to (x + 1, y)?",
+            "out[0] = f.eval(start), and out[k + 1] = out[k] + f.a.",
+        ],
+    },
+    judge::Exercise {
+        krate: "affine",
+        number: 3,
+        function: "interpolant_3d",
+        slides: "14",
+        hints: &[
+            "Slide 14: exercise 1 one dimension up: four values fix a, b, c, d.",
+            "Three equations (p_k - p0) · g = v_k - v0 for k = 1, 2, 3, with g = (a, b, c): a 3x3 system (glam's DMat3). Coplanar points make it singular.",
+            "Solve for g, then d = v0 - g · p0; None when the determinant is tiny compared with the product of the three edge lengths, or an input is not finite.",
+        ],
+    },
+];

@@ -1,32 +1,13 @@
 //! The exercises of `src/exercise.rs`, each judged alone (the others are
 //! the reference's while it is judged), with the classic mistakes each is
 //! checked for and a test per mistake that the judge names it.
-//! `cargo test -p affine --features exercise` judges the student file;
+//! `cargo test -p affine --features exercise --test exercises` judges the student file;
 //! without the feature the same tests judge the reference solution.
 
 use affine::{AffineFunction2, AffineFunction3};
 use glam::{DVec2, DVec3};
-use judge::{Check, Exercise, Mistake, Verdict, exercise, wrong};
+use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong};
 use proptest::prelude::*;
-
-const INTERPOLANT_2D: Exercise = Exercise {
-    krate: "affine",
-    number: 1,
-    function: "interpolant_2d",
-    slides: "10-13",
-};
-const EVAL_ROW: Exercise = Exercise {
-    krate: "affine",
-    number: 2,
-    function: "eval_row",
-    slides: "11-12",
-};
-const INTERPOLANT_3D: Exercise = Exercise {
-    krate: "affine",
-    number: 3,
-    function: "interpolant_3d",
-    slides: "14",
-};
 
 const NO_CONSTANT: Mistake = Mistake {
     name: "left out the constant term",
@@ -92,7 +73,9 @@ fn check_interpolant_2d(
     f: impl Fn([DVec2; 3], [f64; 3]) -> Option<AffineFunction2>,
 ) -> impl Fn(([DVec2; 3], [f64; 3])) -> Check {
     move |(p, v)| {
-        let k = condition(p);
+        // Collinear or not finite: no interpolant (NaN is not finite).
+        let finite = v.iter().all(|x| x.is_finite()) && p.iter().all(|q| q.is_finite());
+        let k = if finite { condition(p) } else { f64::INFINITY };
         if k.is_finite() && k > 100.0 {
             return Err(judge::Fault::Skip); // too thin to judge either way
         }
@@ -142,12 +125,70 @@ fn check_interpolant_2d(
     }
 }
 
+type Case1 = ([DVec2; 3], [f64; 3]);
+
+/// A right triangle, three collinear points, a repeated point, a NaN
+/// value, a point at infinity; then any.
+fn cases_1() -> Cases<impl Strategy<Value = Case1>> {
+    let p = DVec2::new;
+    let right = [p(0.0, 0.0), p(4.0, 0.0), p(0.0, 3.0)];
+    cases(
+        [
+            (right, [1.0, 2.0, -3.0]),
+            ([p(0.0, 0.0), p(1.0, 1.0), p(3.0, 3.0)], [1.0, 2.0, 3.0]),
+            ([p(1.0, 2.0), p(1.0, 2.0), p(5.0, 0.0)], [1.0, 1.0, 2.0]),
+            (right, [1.0, f64::NAN, 0.0]),
+            (
+                [p(0.0, 0.0), p(f64::INFINITY, 0.0), p(0.0, 3.0)],
+                [1.0, 2.0, 3.0],
+            ),
+        ],
+        case_2d(),
+    )
+}
+
+fn models_1() -> Vec<Model<'static, Case1>> {
+    vec![
+        model(
+            NO_CONSTANT,
+            check_interpolant_2d(|p, v| {
+                affine::interpolant_2d(p, v).map(|g| AffineFunction2 { c: 0.0, ..g })
+            }),
+        ),
+        model(
+            SWAPPED_AB,
+            check_interpolant_2d(|p, v| {
+                affine::interpolant_2d(p, v).map(|g| AffineFunction2 {
+                    a: g.b,
+                    b: g.a,
+                    ..g
+                })
+            }),
+        ),
+        model(
+            COLLINEAR,
+            check_interpolant_2d(|p: [DVec2; 3], v: [f64; 3]| {
+                affine::interpolant_2d(p, v).or_else(|| {
+                    (v.iter().all(|x| x.is_finite()) && p.iter().all(|q| q.is_finite())).then_some(
+                        AffineFunction2 {
+                            a: 0.0,
+                            b: 0.0,
+                            c: v[0],
+                        },
+                    )
+                })
+            }),
+        ),
+    ]
+}
+
 #[test]
 fn exercise_1_interpolant_2d() -> Result<(), Verdict> {
     exercise(
-        &INTERPOLANT_2D,
-        case_2d(),
+        judge::find(affine::EXERCISES, "interpolant_2d"),
+        cases_1(),
         check_interpolant_2d(affine::interpolant_2d),
+        &models_1(),
     )
 }
 
@@ -187,9 +228,57 @@ fn check_eval_row(
     }
 }
 
+type Case2 = (AffineFunction2, DVec2, usize);
+
+/// A row of one pixel, of none, a constant function; then any.
+fn cases_2() -> Cases<impl Strategy<Value = Case2>> {
+    let f = AffineFunction2 {
+        a: 0.5,
+        b: -2.0,
+        c: 3.0,
+    };
+    let constant = AffineFunction2 {
+        a: 0.0,
+        b: 0.0,
+        ..f
+    };
+    let start = DVec2::new(10.5, 20.5);
+    cases(
+        [
+            (f, start, 1),
+            (f, start, 0),
+            (f, start, 5),
+            (constant, start, 4),
+        ],
+        case_row(),
+    )
+}
+
+fn models_2() -> Vec<Model<'static, Case2>> {
+    let by_b = |g: &AffineFunction2, start: DVec2, out: &mut [f64]| {
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = g.eval(start) + k as f64 * g.b;
+        }
+    };
+    let late = |g: &AffineFunction2, start: DVec2, out: &mut [f64]| {
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = g.eval(start) + (k + 1) as f64 * g.a;
+        }
+    };
+    vec![
+        model(STEP_B, check_eval_row(by_b)),
+        model(OFF_BY_ONE, check_eval_row(late)),
+    ]
+}
+
 #[test]
 fn exercise_2_eval_row() -> Result<(), Verdict> {
-    exercise(&EVAL_ROW, case_row(), check_eval_row(affine::eval_row))
+    exercise(
+        judge::find(affine::EXERCISES, "eval_row"),
+        cases_2(),
+        check_eval_row(affine::eval_row),
+        &models_2(),
+    )
 }
 
 /// Four points, one case in four coplanar, and values.
@@ -213,8 +302,10 @@ fn check_interpolant_3d(
     f: impl Fn([DVec3; 4], [f64; 4]) -> Option<AffineFunction3>,
 ) -> impl Fn(([DVec3; 4], [f64; 4])) -> Check {
     move |(p, v)| {
+        let finite = v.iter().all(|x| x.is_finite()) && p.iter().all(|q| q.is_finite());
         let s = shape(p);
-        let flat = s < 1e-12;
+        // Coplanar or not finite: no interpolant.
+        let flat = s.is_nan() || s < 1e-12 || !finite;
         if !flat && s < 0.02 {
             return Err(judge::Fault::Skip); // too thin to judge either way
         }
@@ -249,99 +340,79 @@ fn check_interpolant_3d(
     }
 }
 
-#[test]
-fn exercise_3_interpolant_3d() -> Result<(), Verdict> {
-    exercise(
-        &INTERPOLANT_3D,
+type Case3 = ([DVec3; 4], [f64; 4]);
+
+/// The unit tetrahedron, four coplanar points, a NaN value; then any.
+fn cases_3() -> Cases<impl Strategy<Value = Case3>> {
+    let unit = [DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::Z];
+    cases(
+        [
+            (unit, [1.0, 2.0, 3.0, 4.0]),
+            (
+                [DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::new(1.0, 1.0, 0.0)],
+                [1.0, 2.0, 3.0, 4.0],
+            ),
+            (unit, [1.0, 2.0, f64::NAN, 4.0]),
+        ],
         case_3d(),
-        check_interpolant_3d(affine::interpolant_3d),
     )
 }
 
-/// The judge's own tests, run without the feature: each classic mistake,
-/// planted in a solution, is caught and named (a mutation test of the
-/// diagnosis). In exercise mode the output is the student's alone.
+fn models_3() -> Vec<Model<'static, Case3>> {
+    let no_d = |p: [DVec3; 4], v: [f64; 4]| {
+        affine::interpolant_3d(p, v).map(|g| AffineFunction3 { d: 0.0, ..g })
+    };
+    let always = |p: [DVec3; 4], v: [f64; 4]| {
+        let finite = v.iter().all(|x| x.is_finite()) && p.iter().all(|q| q.is_finite());
+        affine::interpolant_3d(p, v).or(finite.then_some(AffineFunction3 {
+            a: 0.0,
+            b: 0.0,
+            c: 0.0,
+            d: v[0],
+        }))
+    };
+    vec![
+        model(NO_D, check_interpolant_3d(no_d)),
+        model(COPLANAR, check_interpolant_3d(always)),
+    ]
+}
+
+#[test]
+fn exercise_3_interpolant_3d() -> Result<(), Verdict> {
+    exercise(
+        judge::find(affine::EXERCISES, "interpolant_3d"),
+        cases_3(),
+        check_interpolant_3d(affine::interpolant_3d),
+        &models_3(),
+    )
+}
+
+/// The judge's own tests, run without the feature: each classic mistake's
+/// model is caught and named, and breaking one clause of a task alone is
+/// caught. In exercise mode the output is the student's alone.
 #[cfg(not(feature = "exercise"))]
 mod mistakes {
     use super::*;
-    use judge::{first_wrong, named};
+    use judge::{assert_each_named, first_wrong};
 
-    /// The reference, then `edit` applied to its answer (a planted mistake).
-    fn planted_2d(
-        edit: impl Fn(AffineFunction2, [DVec2; 3]) -> Option<AffineFunction2>,
-    ) -> impl Fn([DVec2; 3], [f64; 3]) -> Option<AffineFunction2> {
-        move |p, v| match affine::interpolant_2d(p, v) {
-            Some(g) => edit(g, p),
-            None => edit(
-                AffineFunction2 {
-                    a: 0.0,
-                    b: 0.0,
-                    c: v[0],
-                },
-                p,
-            ),
-        }
+    #[test]
+    fn each_mistake_is_named_by_its_model() {
+        assert_each_named(&cases_1(), &models_1());
+        assert_each_named(&cases_2(), &models_2());
+        assert_each_named(&cases_3(), &models_3());
     }
 
     #[test]
-    fn the_judge_names_the_mistakes_of_exercise_1() {
-        let good = |g: AffineFunction2, p: [DVec2; 3]| condition(p).is_finite().then_some(g);
-        let no_c = planted_2d(move |g, p| good(g, p).map(|g| AffineFunction2 { c: 0.0, ..g }));
-        named(
-            first_wrong(case_2d(), check_interpolant_2d(no_c)),
-            NO_CONSTANT,
-        );
-        let swapped = planted_2d(move |g, p| {
-            good(g, p).map(|g| AffineFunction2 {
-                a: g.b,
-                b: g.a,
-                ..g
-            })
-        });
-        named(
-            first_wrong(case_2d(), check_interpolant_2d(swapped)),
-            SWAPPED_AB,
-        );
-        let always = planted_2d(|g, _| Some(g));
-        named(
-            first_wrong(case_2d(), check_interpolant_2d(always)),
-            COLLINEAR,
-        );
-    }
-
-    #[test]
-    fn the_judge_names_the_mistakes_of_exercise_2() {
-        let by_b = |g: &AffineFunction2, start: DVec2, out: &mut [f64]| {
-            for (k, o) in out.iter_mut().enumerate() {
-                *o = g.eval(start) + k as f64 * g.b;
-            }
+    fn breaking_one_clause_of_a_task_is_caught() {
+        // Exercise 1 accepting a NaN value (its points are fine).
+        let nan = |p: [DVec2; 3], v: [f64; 3]| {
+            affine::interpolant_2d(p, v.map(|x| if x.is_nan() { 0.0 } else { x }))
         };
-        named(first_wrong(case_row(), check_eval_row(by_b)), STEP_B);
-        let late = |g: &AffineFunction2, start: DVec2, out: &mut [f64]| {
-            for (k, o) in out.iter_mut().enumerate() {
-                *o = g.eval(start) + (k + 1) as f64 * g.a;
-            }
+        assert!(first_wrong(&cases_1(), check_interpolant_2d(nan)).is_some());
+        // Exercise 3 accepting a NaN value.
+        let nan3 = |p: [DVec3; 4], v: [f64; 4]| {
+            affine::interpolant_3d(p, v.map(|x| if x.is_nan() { 0.0 } else { x }))
         };
-        named(first_wrong(case_row(), check_eval_row(late)), OFF_BY_ONE);
-    }
-
-    #[test]
-    fn the_judge_names_the_mistakes_of_exercise_3() {
-        let no_d = |p: [DVec3; 4], v: [f64; 4]| {
-            affine::interpolant_3d(p, v).map(|g| AffineFunction3 { d: 0.0, ..g })
-        };
-        named(first_wrong(case_3d(), check_interpolant_3d(no_d)), NO_D);
-        let always = |p: [DVec3; 4], v: [f64; 4]| {
-            Some(affine::interpolant_3d(p, v).unwrap_or(AffineFunction3 {
-                a: 0.0,
-                b: 0.0,
-                c: 0.0,
-                d: v[0],
-            }))
-        };
-        named(
-            first_wrong(case_3d(), check_interpolant_3d(always)),
-            COPLANAR,
-        );
+        assert!(first_wrong(&cases_3(), check_interpolant_3d(nan3)).is_some());
     }
 }

@@ -66,7 +66,7 @@
 //! 3. [`barycentric_3d`]: coordinates of a point on a 3D triangle.
 //!
 //! ```text
-//! cargo test -p barycentric --features exercise
+//! cargo test -p barycentric --features exercise --test exercises
 //! cargo run  -p barycentric --features exercise
 //! ```
 
@@ -101,3 +101,42 @@ pub use raster::{
 pub fn barycentric_2d(triangle: [glam::DVec2; 3], p: glam::DVec2) -> Option<[f64; 3]> {
     barycentric_functions(triangle).map(|l| l.map(|f| f.eval(p)))
 }
+
+/// The exercises of `src/exercise.rs`, in the order of its file: the one
+/// place each is named (its tests, `cargo run -p ch15 -- exercises` and
+/// `ch15 hint` read it).
+pub const EXERCISES: &[judge::Exercise] = &[
+    judge::Exercise {
+        krate: "barycentric",
+        number: 1,
+        function: "barycentric_functions",
+        slides: "12-13",
+        hints: &[
+            "Slide 13: λ_k is 1 at p_k and 0 on the edge opposite p_k. Which affine function you already know is 0 on a whole edge?",
+            "An edge function (AffineFunction2::edge) is 0 on its edge; at the opposite vertex it equals twice the triangle's signed area 2A.",
+            "λ_k = edge(p_{k+1}, p_{k+2}) / 2A (indices mod 3), with 2A = (p1 - p0).perp_dot(p2 - p0); None when 2A is tiny (affine::FLAT) or not finite.",
+        ],
+    },
+    judge::Exercise {
+        krate: "barycentric",
+        number: 2,
+        function: "is_top_left",
+        slides: "12 (and SCENES.md, coverage)",
+        hints: &[
+            "Two triangles share an edge and walk it in opposite directions; a pixel centre exactly on it must belong to exactly one. Draw both cases: a horizontal edge and a slanted one.",
+            "Window y grows upward and the triangle is counter-clockwise, so its inside is on the left of p -> q. A top edge is horizontal with the triangle below it; a left edge has the triangle to its right.",
+            "Top: p.y == q.y and q.x < p.x. Left: q.y < p.y. The answer is top || left.",
+        ],
+    },
+    judge::Exercise {
+        krate: "barycentric",
+        number: 3,
+        function: "barycentric_3d",
+        slides: "14-17",
+        hints: &[
+            "Slides 15-17: each weight is a ratio of areas, now in 3D. How do you get a signed area in 3D?",
+            "Measure the signed areas along the triangle's normal n = (p1 - p0) × (p2 - p0): the triangle p makes with the edge opposite p_k, over the whole.",
+            "λ_k = n · ((p_{k+1} - p) × (p_{k+2} - p)) / (n · n); None for a degenerate triangle (tiny n · n) or a non-finite input.",
+        ],
+    },
+];

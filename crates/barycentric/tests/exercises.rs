@@ -1,32 +1,13 @@
 //! The exercises of `src/exercise.rs`, each judged alone (the others are
 //! the reference's while it is judged), with the classic mistakes each is
 //! checked for and a test per mistake that the judge names it.
-//! `cargo test -p barycentric --features exercise` judges the student
+//! `cargo test -p barycentric --features exercise --test exercises` judges the student
 //! file; without the feature the same tests judge the reference solution.
 
 use affine::AffineFunction2;
 use glam::{DVec2, DVec3};
-use judge::{Check, Exercise, Fault, Mistake, Verdict, exercise, wrong};
+use judge::{Cases, Check, Fault, Mistake, Model, Verdict, cases, exercise, model, wrong};
 use proptest::prelude::*;
-
-const FUNCTIONS: Exercise = Exercise {
-    krate: "barycentric",
-    number: 1,
-    function: "barycentric_functions",
-    slides: "12-13",
-};
-const TOP_LEFT: Exercise = Exercise {
-    krate: "barycentric",
-    number: 2,
-    function: "is_top_left",
-    slides: "12 (and SCENES.md, coverage)",
-};
-const THREE_D: Exercise = Exercise {
-    krate: "barycentric",
-    number: 3,
-    function: "barycentric_3d",
-    slides: "14-17",
-};
 
 const RAW_EDGES: Mistake = Mistake {
     name: "returned the edge functions without dividing by twice the area",
@@ -55,6 +36,10 @@ const ONLY_LEFT: Mistake = Mistake {
 const UNSIGNED: Mistake = Mistake {
     name: "measured the areas without their sign",
     why: "outside the triangle a weight is negative; |n × ..| loses that, and the weights stop adding up to 1 (slide 15)",
+};
+const PROJECTED: Mistake = Mistake {
+    name: "measured the areas in the xy plane",
+    why: "a triangle in 3D need not face z: a vertical one has no area there at all; measure along its own normal n (slides 15-17)",
 };
 const NOT_NORMALIZED: Mistake = Mistake {
     name: "forgot to divide by the whole area n · n",
@@ -87,7 +72,8 @@ fn check_functions(
 ) -> impl Fn([DVec2; 3]) -> Check {
     move |p| {
         let thin = thinness(p);
-        let flat = thin < 1e-12;
+        // Collinear, or not finite: no functions.
+        let flat = thin.is_nan() || thin < 1e-12 || !p.iter().all(|q| q.is_finite());
         if !flat && thin < 0.01 {
             return Err(Fault::Skip); // a sliver: too thin to judge either way
         }
@@ -129,12 +115,53 @@ fn check_functions(
     }
 }
 
+type Case1 = [DVec2; 3];
+
+/// A right triangle, a clockwise one, three collinear points, a repeated
+/// vertex, a vertex at NaN and at infinity; then any.
+fn cases_1() -> Cases<impl Strategy<Value = Case1>> {
+    let p = |x, y| DVec2::new(x, y);
+    cases(
+        [
+            [p(0.0, 0.0), p(4.0, 0.0), p(0.0, 3.0)],
+            [p(0.0, 0.0), p(0.0, 3.0), p(4.0, 0.0)],
+            [p(0.0, 0.0), p(1.0, 1.0), p(3.0, 3.0)],
+            [p(1.0, 2.0), p(1.0, 2.0), p(5.0, 0.0)],
+            [p(f64::NAN, 0.0), p(4.0, 0.0), p(0.0, 3.0)],
+            [p(0.0, 0.0), p(4.0, f64::INFINITY), p(0.0, 3.0)],
+        ],
+        triangle(),
+    )
+}
+
+fn models_1() -> Vec<Model<'static, Case1>> {
+    let raw = |p: [DVec2; 3]| {
+        barycentric::barycentric_functions(p)
+            .map(|_| [0, 1, 2].map(|k| AffineFunction2::edge(p[(k + 1) % 3], p[(k + 2) % 3])))
+    };
+    let shifted = |p: [DVec2; 3]| barycentric::barycentric_functions(p).map(|l| [l[1], l[2], l[0]]);
+    let always = |p: [DVec2; 3]| {
+        let zero = AffineFunction2 {
+            a: 0.0,
+            b: 0.0,
+            c: 0.0,
+        };
+        Some(barycentric::barycentric_functions(p).unwrap_or([zero; 3]))
+    };
+    vec![
+        model(RAW_EDGES, check_functions(raw)),
+        model(WRONG_EDGE, check_functions(shifted)),
+        model(COLLINEAR, check_functions(always)),
+    ]
+}
+
 #[test]
 fn exercise_1_barycentric_functions() -> Result<(), Verdict> {
     exercise(
-        &FUNCTIONS,
-        triangle(),
+        judge::find(barycentric::EXERCISES, "barycentric_functions"),
+        cases_1(),
         check_functions(barycentric::barycentric_functions),
+        &models_1(),
     )
 }
 
@@ -143,6 +170,19 @@ fn exercise_1_barycentric_functions() -> Result<(), Verdict> {
 fn edge() -> impl Strategy<Value = (DVec2, DVec2)> {
     let p = (-3..=3i32, -3..=3i32).prop_map(|(x, y)| DVec2::new(x as f64, y as f64));
     (p.clone(), p).prop_filter("an edge has two ends", |(a, b)| a != b)
+}
+
+/// The mistaken rules.
+fn y_down(p: DVec2, q: DVec2) -> bool {
+    (p.y == q.y && q.x > p.x) || q.y > p.y
+}
+
+fn both_own_horizontal(p: DVec2, q: DVec2) -> bool {
+    (p.y == q.y && q.x < p.x) || q.y <= p.y
+}
+
+fn only_left(p: DVec2, q: DVec2) -> bool {
+    q.y < p.y
 }
 
 fn check_top_left(f: impl Fn(DVec2, DVec2) -> bool) -> impl Fn((DVec2, DVec2)) -> Check {
@@ -154,7 +194,6 @@ fn check_top_left(f: impl Fn(DVec2, DVec2) -> bool) -> impl Fn((DVec2, DVec2)) -
         if got == want {
             return Ok(());
         }
-        let horizontal = p.y == q.y;
         wrong(
             vec![
                 format!("the edge p -> q of a counter-clockwise triangle, p = {p}, q = {q}"),
@@ -163,17 +202,56 @@ fn check_top_left(f: impl Fn(DVec2, DVec2) -> bool) -> impl Fn((DVec2, DVec2)) -
             want,
             got,
             &[
-                (BOTH_OWN_HORIZONTAL, horizontal && got && q.x > p.x),
-                (ONLY_LEFT, horizontal && !got),
-                (Y_DOWN, !horizontal),
+                (BOTH_OWN_HORIZONTAL, got == both_own_horizontal(p, q)),
+                (ONLY_LEFT, got == only_left(p, q)),
+                (Y_DOWN, got == y_down(p, q)),
             ],
         )
     }
 }
 
+type Case2 = (DVec2, DVec2);
+
+/// The edges of the two splits of the unit square (the task's drawing):
+/// each direction of a horizontal, a vertical and a diagonal edge.
+fn cases_2() -> Cases<impl Strategy<Value = Case2>> {
+    let p = |x, y| DVec2::new(x, y);
+    let (a, b, c, d) = (p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0));
+    cases(
+        [
+            (a, b),
+            (b, a),
+            (c, d),
+            (d, c),
+            (b, c),
+            (c, b),
+            (d, a),
+            (a, d),
+            (a, c),
+            (c, a),
+            (b, d),
+            (d, b),
+        ],
+        edge(),
+    )
+}
+
+fn models_2() -> Vec<Model<'static, Case2>> {
+    vec![
+        model(Y_DOWN, check_top_left(y_down)),
+        model(BOTH_OWN_HORIZONTAL, check_top_left(both_own_horizontal)),
+        model(ONLY_LEFT, check_top_left(only_left)),
+    ]
+}
+
 #[test]
 fn exercise_2_is_top_left() -> Result<(), Verdict> {
-    exercise(&TOP_LEFT, edge(), check_top_left(barycentric::is_top_left))
+    exercise(
+        judge::find(barycentric::EXERCISES, "is_top_left"),
+        cases_2(),
+        check_top_left(barycentric::is_top_left),
+        &models_2(),
+    )
 }
 
 /// A 3D triangle, not a sliver, and a point on its plane with weights
@@ -198,6 +276,16 @@ fn check_3d(
             format!("triangle p0, p1, p2 = {:?}", t.map(|q| q.to_array())),
             format!("point p = {:?} (on its plane)", p.to_array()),
         ];
+        let n = (t[1] - t[0]).cross(t[2] - t[0]);
+        let sides = (t[1] - t[0]).length() * (t[2] - t[0]).length();
+        let finite = t.iter().all(|q| q.is_finite()) && p.is_finite();
+        if !(finite && n.length() > 1e-12 * sides) {
+            return match f(t, p) {
+                None => Ok(()),
+                Some(got) => wrong(input, "None (degenerate or not finite)", got, &[]),
+            };
+        }
+        let projected = projected(t, p).unwrap_or([f64::NAN; 3]);
         let Some(got) = f(t, p) else {
             return wrong(input, l, "None", &[]);
         };
@@ -206,7 +294,7 @@ fn check_3d(
             return Ok(());
         }
         let sum = l.map(f64::abs).iter().sum::<f64>();
-        let n = (t[1] - t[0]).cross(t[2] - t[0]);
+        let same = |a: f64, b: f64| a.is_nan() && b.is_nan() || (a - b).abs() <= 1e-9;
         wrong(
             input,
             l,
@@ -224,74 +312,120 @@ fn check_3d(
                     UNSIGNED,
                     sum > 1.0 + 1e-6 && close(got.map(|x| x / sum), l.map(|x| x.abs() / sum)),
                 ),
+                (PROJECTED, (0..3).all(|k| same(got[k], projected[k]))),
             ],
         )
     }
 }
 
-#[test]
-fn exercise_3_barycentric_3d() -> Result<(), Verdict> {
-    exercise(&THREE_D, case_3d(), check_3d(barycentric::barycentric_3d))
+type Case3 = ([DVec3; 3], [f64; 3]);
+
+/// A triangle facing z, vertical ones (in the xz and the yz plane, which
+/// have no area in the xy plane), a point outside, a degenerate
+/// triangle, a NaN weight; then any.
+fn cases_3() -> Cases<impl Strategy<Value = Case3>> {
+    let p = DVec3::new;
+    let facing_z = [p(0.0, 0.0, 1.0), p(4.0, 0.0, 1.0), p(0.0, 3.0, 1.0)];
+    let xz = [p(0.0, 2.0, 0.0), p(4.0, 2.0, 0.0), p(0.0, 2.0, 3.0)];
+    let yz = [p(1.0, 0.0, 0.0), p(1.0, 4.0, 1.0), p(1.0, 0.0, 3.0)];
+    let line = [p(0.0, 0.0, 0.0), p(1.0, 1.0, 1.0), p(2.0, 2.0, 2.0)];
+    cases(
+        [
+            (facing_z, [0.2, 0.3, 0.5]),
+            (xz, [0.2, 0.3, 0.5]),
+            (yz, [0.6, 0.3, 0.1]),
+            (yz, [-0.5, 1.0, 0.5]),
+            (line, [0.2, 0.3, 0.5]),
+            (facing_z, [f64::NAN, 0.5, 0.5]),
+        ],
+        case_3d(),
+    )
 }
 
-/// The judge's own tests, run without the feature: each classic mistake,
-/// planted in a solution, is caught and named (a mutation test of the
-/// diagnosis). In exercise mode the output is the student's alone.
+fn models_3() -> Vec<Model<'static, Case3>> {
+    let unsigned = |t: [DVec3; 3], p: DVec3| {
+        let n = (t[1] - t[0]).cross(t[2] - t[0]);
+        let area = |a: DVec3, b: DVec3| (a - p).cross(b - p).length() / n.length();
+        barycentric::barycentric_3d(t, p)
+            .map(|_| [area(t[1], t[2]), area(t[2], t[0]), area(t[0], t[1])])
+    };
+    let raw = |t: [DVec3; 3], p: DVec3| {
+        let n = (t[1] - t[0]).cross(t[2] - t[0]);
+        let area = |a: DVec3, b: DVec3| n.dot((a - p).cross(b - p));
+        barycentric::barycentric_3d(t, p)
+            .map(|_| [area(t[1], t[2]), area(t[2], t[0]), area(t[0], t[1])])
+    };
+    vec![
+        model(UNSIGNED, check_3d(unsigned)),
+        model(NOT_NORMALIZED, check_3d(raw)),
+        model(PROJECTED, check_3d(projected)),
+    ]
+}
+
+/// The weights of the triangle's shadow on the xy plane.
+fn projected(t: [DVec3; 3], p: DVec3) -> Option<[f64; 3]> {
+    barycentric::barycentric_3d(t, p)?;
+    let w = barycentric::barycentric_functions(t.map(|q| q.truncate()));
+    Some(w.map_or([f64::NAN; 3], |l| l.map(|lk| lk.eval(p.truncate()))))
+}
+
+#[test]
+fn exercise_3_barycentric_3d() -> Result<(), Verdict> {
+    exercise(
+        judge::find(barycentric::EXERCISES, "barycentric_3d"),
+        cases_3(),
+        check_3d(barycentric::barycentric_3d),
+        &models_3(),
+    )
+}
+
+/// The judge's own tests, run without the feature: each classic mistake's
+/// model is caught and named, a near miss is not given its name, and
+/// breaking one clause of a task alone is caught. In exercise mode the
+/// output is the student's alone.
 #[cfg(not(feature = "exercise"))]
 mod mistakes {
     use super::*;
-    use judge::{first_wrong, named};
+    use judge::{assert_each_named, assert_not_named, first_wrong};
 
     #[test]
-    fn the_judge_names_the_mistakes_of_exercise_1() {
-        let raw = |p: [DVec2; 3]| {
-            (thinness(p) >= 1e-12)
-                .then(|| [0, 1, 2].map(|k| AffineFunction2::edge(p[(k + 1) % 3], p[(k + 2) % 3])))
-        };
-        named(first_wrong(triangle(), check_functions(raw)), RAW_EDGES);
-        let shifted =
-            |p: [DVec2; 3]| barycentric::barycentric_functions(p).map(|l| [l[1], l[2], l[0]]);
-        named(
-            first_wrong(triangle(), check_functions(shifted)),
-            WRONG_EDGE,
-        );
-        let always = |p: [DVec2; 3]| {
-            let zero = AffineFunction2 {
-                a: 0.0,
-                b: 0.0,
-                c: 0.0,
-            };
-            Some(barycentric::barycentric_functions(p).unwrap_or([zero; 3]))
-        };
-        named(first_wrong(triangle(), check_functions(always)), COLLINEAR);
+    fn each_mistake_is_named_by_its_model() {
+        assert_each_named(&cases_1(), &models_1());
+        assert_each_named(&cases_2(), &models_2());
+        assert_each_named(&cases_3(), &models_3());
     }
 
     #[test]
-    fn the_judge_names_the_mistakes_of_exercise_2() {
-        let y_down = |p: DVec2, q: DVec2| (p.y == q.y && q.x > p.x) || q.y > p.y;
-        named(first_wrong(edge(), check_top_left(y_down)), Y_DOWN);
-        let both = |p: DVec2, q: DVec2| (p.y == q.y && q.x < p.x) || q.y <= p.y;
-        named(
-            first_wrong(edge(), check_top_left(both)),
-            BOTH_OWN_HORIZONTAL,
+    fn a_near_miss_is_not_given_the_name() {
+        // Left edges only where they are vertical: wrong on a slanted left
+        // edge, as the y-down rule is, but right on every other edge.
+        let vertical_left =
+            |p: DVec2, q: DVec2| (p.y == q.y && q.x < p.x) || (p.x == q.x && q.y < p.y);
+        assert_not_named(
+            &cases_2(),
+            check_top_left(vertical_left),
+            &models_2(),
+            Y_DOWN,
         );
-        let only_left = |p: DVec2, q: DVec2| q.y < p.y;
-        named(first_wrong(edge(), check_top_left(only_left)), ONLY_LEFT);
     }
 
     #[test]
-    fn the_judge_names_the_mistakes_of_exercise_3() {
-        let unsigned = |t: [DVec3; 3], p: DVec3| {
-            let n = (t[1] - t[0]).cross(t[2] - t[0]);
-            let area = |a: DVec3, b: DVec3| (a - p).cross(b - p).length() / n.length();
-            Some([area(t[1], t[2]), area(t[2], t[0]), area(t[0], t[1])])
+    fn breaking_one_clause_of_a_task_is_caught() {
+        // Exercise 3 projected onto the xy plane: right for every triangle
+        // that faces z enough, NaN for a vertical one.
+        assert!(first_wrong(&cases_3(), check_3d(projected)).is_some());
+        // Exercise 3 answering for a degenerate triangle.
+        let degenerate =
+            |t: [DVec3; 3], p: DVec3| barycentric::barycentric_3d(t, p).or(Some([1.0, 0.0, 0.0]));
+        assert!(first_wrong(&cases_3(), check_3d(degenerate)).is_some());
+        // Exercise 1 answering for a NaN vertex.
+        let nan = |p: [DVec2; 3]| {
+            if p.iter().any(|q| q.is_nan()) {
+                barycentric::barycentric_functions([DVec2::ZERO, DVec2::X, DVec2::Y])
+            } else {
+                barycentric::barycentric_functions(p)
+            }
         };
-        named(first_wrong(case_3d(), check_3d(unsigned)), UNSIGNED);
-        let raw = |t: [DVec3; 3], p: DVec3| {
-            let n = (t[1] - t[0]).cross(t[2] - t[0]);
-            let area = |a: DVec3, b: DVec3| n.dot((a - p).cross(b - p));
-            Some([area(t[1], t[2]), area(t[2], t[0]), area(t[0], t[1])])
-        };
-        named(first_wrong(case_3d(), check_3d(raw)), NOT_NORMALIZED);
+        assert!(first_wrong(&cases_1(), check_functions(nan)).is_some());
     }
 }

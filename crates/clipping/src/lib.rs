@@ -75,7 +75,7 @@
 //! 3. [`clip_against`]: one Sutherland-Hodgman pass.
 //!
 //! ```text
-//! cargo test -p clipping --features exercise
+//! cargo test -p clipping --features exercise --test exercises
 //! cargo run  -p clipping --features exercise
 //! ```
 
@@ -181,3 +181,42 @@ pub fn clip_triangle_for<const N: usize>(
     }
     out
 }
+
+/// The exercises of `src/exercise.rs`, in the order of its file: the one
+/// place each is named (its tests, `cargo run -p ch15 -- exercises` and
+/// `ch15 hint` read it).
+pub const EXERCISES: &[judge::Exercise] = &[
+    judge::Exercise {
+        krate: "clipping",
+        number: 1,
+        function: "signed_distance",
+        slides: "24",
+        hints: &[
+            "Slide 24: the view volume is -w <= x <= w, and the same for y and z. Each plane is one of these six inequalities.",
+            "Write each inequality as `something >= 0`, without dividing by w (clip space is where w may still be negative).",
+            "Left: w + x. Right: w - x. Bottom: w + y. Top: w - y. Near: w + z. Far: w - z.",
+        ],
+    },
+    judge::Exercise {
+        krate: "clipping",
+        number: 2,
+        function: "intersect",
+        slides: "24",
+        hints: &[
+            "Slide 24: the signed distance is linear along the edge. Where is it zero?",
+            "At t = da / (da - db). Clip space is linear in object space, so everything, clip coordinates and varyings alike, is interpolated with that same t.",
+            "ClipVertex { clip: a.clip + t * (b.clip - a.clip), varyings: from_fn(|j| a.varyings[j] + t * (b.varyings[j] - a.varyings[j])) }.",
+        ],
+    },
+    judge::Exercise {
+        krate: "clipping",
+        number: 3,
+        function: "clip_against",
+        slides: "24",
+        hints: &[
+            "Sutherland-Hodgman walks the polygon's edges once, wrapping around, and decides for each edge what to keep.",
+            "For the edge a -> b: keep a if its distance is >= 0; add the crossing if the ends are strictly on opposite sides (an end with distance 0 is its own crossing). Call crate::signed_distance and crate::intersect: they are the reference's while this exercise is judged alone.",
+            "Compute a crossing from the inside end to the outside one whichever way you walk (intersect(b, a, db, da) when a is outside), so two triangles sharing the edge make the very same vertex.",
+        ],
+    },
+];

@@ -58,7 +58,7 @@
 //! 2. [`face_coordinates`]: OpenGL's table.
 //!
 //! ```text
-//! cargo test -p cubemap --features exercise
+//! cargo test -p cubemap --features exercise --test exercises
 //! cargo run  -p cubemap --features exercise
 //! ```
 
@@ -89,3 +89,31 @@ pub use map::{
     CubeMap, CubeMapError, MAX_FACE, decode_image, decode_image_exposed, direction, read_image,
     read_image_exposed,
 };
+
+/// The exercises of `src/exercise.rs`, in the order of its file: the one
+/// place each is named (its tests, `cargo run -p ch15 -- exercises` and
+/// `ch15 hint` read it).
+pub const EXERCISES: &[judge::Exercise] = &[
+    judge::Exercise {
+        krate: "cubemap",
+        number: 1,
+        function: "face",
+        slides: "37-38",
+        hints: &[
+            "Slide 38: which of the six faces does (0.2, -0.9, 0.3) point at? Why?",
+            "The face of the largest coordinate in magnitude, on that coordinate's side. SCENES.md breaks ties: z first, then y.",
+            "Compare |r_z| >= |r_x| and |r_z| >= |r_y| first, then |r_y| >= |r_x|, else x; the sign picks Pos or Neg. None for zero or non-finite.",
+        ],
+    },
+    judge::Exercise {
+        krate: "cubemap",
+        number: 2,
+        function: "face_coordinates",
+        slides: "38",
+        hints: &[
+            "SCENES.md's table gives, per face, sc, tc and ma. Work out one face by hand: where does (1, 0, 0) land on +x?",
+            "Divide sc and tc by |ma| (the magnitude: on a negative face ma < 0), which puts them in [-1, 1]; then map to [0, 1].",
+            "s = (sc / |ma| + 1) / 2, t = (tc / |ma| + 1) / 2 with the table's row for the face.",
+        ],
+    },
+];

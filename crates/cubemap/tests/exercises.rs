@@ -1,26 +1,13 @@
 //! The exercises of `src/exercise.rs`, each judged alone (the others are
 //! the reference's while it is judged), with the classic mistakes each is
 //! checked for and a test per mistake that the judge names it.
-//! `cargo test -p cubemap --features exercise` judges the student file;
+//! `cargo test -p cubemap --features exercise --test exercises` judges the student file;
 //! without the feature the same tests judge the reference solution.
 
 use cubemap::Face;
-use glam::DVec3;
-use judge::{Check, Exercise, Mistake, Verdict, exercise, wrong};
+use glam::{DVec3, Vec3Swizzles};
+use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong};
 use proptest::prelude::*;
-
-const FACE: Exercise = Exercise {
-    krate: "cubemap",
-    number: 1,
-    function: "face",
-    slides: "37-38",
-};
-const COORDINATES: Exercise = Exercise {
-    krate: "cubemap",
-    number: 2,
-    function: "face_coordinates",
-    slides: "38",
-};
 
 const LARGEST_SIGNED: Mistake = Mistake {
     name: "picked the largest coordinate, not the largest magnitude",
@@ -31,8 +18,8 @@ const TIES: Mistake = Mistake {
     why: "where two magnitudes tie, OpenGL's table (SCENES.md) prefers z, then y",
 };
 const ZERO: Mistake = Mistake {
-    name: "gave the zero vector a face",
-    why: "the zero vector points nowhere: None",
+    name: "gave the zero vector (or a NaN or infinite one) a face",
+    why: "the zero vector points nowhere, and NaN or infinity is no direction: None",
 };
 const SIGNED_MA: Mistake = Mistake {
     name: "divided by ma, not |ma|",
@@ -59,7 +46,7 @@ fn direction() -> impl Strategy<Value = DVec3> {
 
 /// OpenGL's choice of face, written here from SCENES.md.
 fn major(r: DVec3) -> Option<Face> {
-    if r == DVec3::ZERO {
+    if r == DVec3::ZERO || !r.is_finite() {
         return None;
     }
     let a = r.abs();
@@ -102,17 +89,69 @@ fn check_face(f: impl Fn(DVec3) -> Option<Face>) -> impl Fn(DVec3) -> Check {
             want,
             got,
             &[
-                (ZERO, r == DVec3::ZERO),
+                (ZERO, want.is_none()),
                 (LARGEST_SIGNED, got == Some(signed)),
-                (TIES, tied),
+                (TIES, tied && got == x_first(r)),
             ],
         )
     }
 }
 
+/// The tie broken for x first: the mistaken rule.
+fn x_first(r: DVec3) -> Option<Face> {
+    let a = r.abs();
+    major(r).map(|f| match (a.x >= a.y && a.x >= a.z, r.x >= 0.0) {
+        (true, true) => Face::PosX,
+        (true, false) => Face::NegX,
+        _ => f,
+    })
+}
+
+/// Each face's axis, the task's (0.2, -0.9, 0.3), ties of two and of
+/// three, the zero vector, NaN and infinity; then any.
+fn cases_1() -> Cases<impl Strategy<Value = DVec3>> {
+    let v = DVec3::new;
+    cases(
+        [
+            DVec3::X,
+            DVec3::NEG_X,
+            DVec3::Y,
+            DVec3::NEG_Y,
+            DVec3::Z,
+            DVec3::NEG_Z,
+            v(0.2, -0.9, 0.3),
+            v(-0.5, 0.1, 0.4),
+            v(1.0, 1.0, 0.0),
+            v(-1.0, 0.0, -1.0),
+            v(1.0, 1.0, 1.0),
+            v(-1.0, -1.0, -1.0),
+            DVec3::ZERO,
+            v(f64::NAN, 0.0, 1.0),
+            v(f64::INFINITY, 0.0, 0.0),
+        ],
+        direction(),
+    )
+}
+
+fn models_1() -> Vec<Model<'static, DVec3>> {
+    vec![
+        model(ZERO, check_face(|r| cubemap::face(r).or(Some(Face::PosZ)))),
+        model(
+            LARGEST_SIGNED,
+            check_face(|r| cubemap::face(r).map(|_| largest_signed(r))),
+        ),
+        model(TIES, check_face(x_first)),
+    ]
+}
+
 #[test]
 fn exercise_1_face() -> Result<(), Verdict> {
-    exercise(&FACE, direction(), check_face(cubemap::face))
+    exercise(
+        judge::find(cubemap::EXERCISES, "face"),
+        cases_1(),
+        check_face(cubemap::face),
+        &models_1(),
+    )
 }
 
 fn table(face: Face, r: DVec3) -> (f64, f64, f64) {
@@ -157,65 +196,103 @@ fn check_coordinates(f: impl Fn(Face, DVec3) -> (f64, f64)) -> impl Fn((Face, DV
     }
 }
 
-#[test]
-fn exercise_2_face_coordinates() -> Result<(), Verdict> {
-    exercise(
-        &COORDINATES,
+/// The task's two worked cases, and each face's centre; then any.
+fn cases_2() -> Cases<impl Strategy<Value = (Face, DVec3)>> {
+    let v = DVec3::new;
+    let centres = [
+        DVec3::X,
+        DVec3::NEG_X,
+        DVec3::Y,
+        DVec3::NEG_Y,
+        DVec3::Z,
+        DVec3::NEG_Z,
+    ]
+    .map(|r| (major(r).unwrap(), r + 0.25 * r.yzx() - 0.5 * r.zxy()));
+    cases(
+        [
+            (Face::PosX, v(1.0, 0.5, -0.5)),
+            (Face::NegY, v(0.5, -1.0, 0.0)),
+        ]
+        .into_iter()
+        .chain(centres),
         on_a_face(),
-        check_coordinates(cubemap::face_coordinates),
     )
 }
 
-/// The judge's own tests, run without the feature: each classic mistake,
-/// planted in a solution, is caught and named (a mutation test of the
-/// diagnosis). In exercise mode the output is the student's alone.
+fn models_2() -> Vec<Model<'static, (Face, DVec3)>> {
+    vec![
+        model(
+            SIGNED_MA,
+            check_coordinates(|f, r| {
+                let (sc, tc, ma) = table(f, r);
+                ((sc / ma + 1.0) / 2.0, (tc / ma + 1.0) / 2.0)
+            }),
+        ),
+        model(
+            S_T_SWAPPED,
+            check_coordinates(|f, r| {
+                let (s, t) = cubemap::face_coordinates(f, r);
+                (t, s)
+            }),
+        ),
+        model(
+            NOT_REMAPPED,
+            check_coordinates(|f, r| {
+                let (sc, tc, ma) = table(f, r);
+                (sc / ma.abs(), tc / ma.abs())
+            }),
+        ),
+    ]
+}
+
+#[test]
+fn exercise_2_face_coordinates() -> Result<(), Verdict> {
+    exercise(
+        judge::find(cubemap::EXERCISES, "face_coordinates"),
+        cases_2(),
+        check_coordinates(cubemap::face_coordinates),
+        &models_2(),
+    )
+}
+
+/// The judge's own tests, run without the feature: each classic mistake's
+/// model is caught and named, and a near miss is not given its name. In
+/// exercise mode the output is the student's alone.
 #[cfg(not(feature = "exercise"))]
 mod mistakes {
     use super::*;
-    use judge::{first_wrong, named};
+    use judge::{assert_each_named, assert_not_named};
 
     #[test]
-    fn the_judge_names_the_mistakes_of_exercise_1() {
-        let signed = |r: DVec3| (r != DVec3::ZERO).then(|| largest_signed(r));
-        named(first_wrong(direction(), check_face(signed)), LARGEST_SIGNED);
-        let x_first = |r: DVec3| {
-            let a = r.abs();
-            cubemap::face(r).map(|f| match (a.x >= a.y && a.x >= a.z, r.x >= 0.0) {
-                (true, true) => Face::PosX,
-                (true, false) => Face::NegX,
-                _ => f,
-            })
-        };
-        named(first_wrong(direction(), check_face(x_first)), TIES);
-        let zero = |r: DVec3| cubemap::face(r).or(Some(Face::PosZ));
-        named(first_wrong(direction(), check_face(zero)), ZERO);
+    fn each_mistake_is_named_by_its_model() {
+        assert_each_named(&cases_1(), &models_1());
+        assert_each_named(&cases_2(), &models_2());
     }
 
     #[test]
-    fn the_judge_names_the_mistakes_of_exercise_2() {
-        let signed = |f: Face, r: DVec3| {
-            let (sc, tc, ma) = table(f, r);
-            ((sc / ma + 1.0) / 2.0, (tc / ma + 1.0) / 2.0)
+    fn a_near_miss_is_not_given_the_name() {
+        // z's sign flipped: wrong at the tie (1, 1, 1), but not as the tie
+        // rule is, and wrong along z, where the tie rule is right.
+        let flipped_z = |r: DVec3| {
+            cubemap::face(r).map(|f| match f {
+                Face::PosZ => Face::NegZ,
+                Face::NegZ => Face::PosZ,
+                f => f,
+            })
         };
-        named(
-            first_wrong(on_a_face(), check_coordinates(signed)),
-            SIGNED_MA,
-        );
-        let swapped = |f: Face, r: DVec3| {
-            let (s, t) = cubemap::face_coordinates(f, r);
-            (t, s)
+        let found = judge::first_wrong(&cases_1(), check_face(flipped_z)).expect("passed");
+        assert_eq!(found.mistake, None, "{found:?}");
+        let named = judge::diagnose(&cases_1(), check_face(flipped_z), &models_1()).unwrap();
+        assert_eq!(named.mistake, None, "{named:?}");
+        // Ties broken for x first only where x is positive: at (1, 1, 0)
+        // the tie rule's answer, at (-1, 0, -1) the right one.
+        let positive_x_first = |r: DVec3| {
+            if r.x > 0.0 {
+                x_first(r)
+            } else {
+                cubemap::face(r)
+            }
         };
-        named(
-            first_wrong(on_a_face(), check_coordinates(swapped)),
-            S_T_SWAPPED,
-        );
-        let raw = |f: Face, r: DVec3| {
-            let (sc, tc, ma) = table(f, r);
-            (sc / ma.abs(), tc / ma.abs())
-        };
-        named(
-            first_wrong(on_a_face(), check_coordinates(raw)),
-            NOT_REMAPPED,
-        );
+        assert_not_named(&cases_1(), check_face(positive_x_first), &models_1(), TIES);
     }
 }

@@ -3,7 +3,7 @@
 //! Fill in each function below, then run
 //!
 //! ```text
-//! cargo test -p normals --features exercise
+//! cargo test -p normals --features exercise --test exercises
 //! ```
 //!
 //! Each exercise is judged alone, so you can pass them in any order; a
@@ -32,7 +32,7 @@ pub fn encode(n: DVec3, max: u32) -> Option<[u32; 3]> {
 /// Exercise 2 (slide 33): the normal a texel stores.
 ///
 /// Task: return the unit normal a texel stores (undo exercise 1);
-/// `None` if a code exceeds `max` or the vector is zero.
+/// `None` if a code exceeds `max`, `max` is 0, or the vector is zero.
 ///
 /// Stuck? `cargo run -p ch15 -- hint normals 2` gives a hint, one
 /// level more each time you ask.

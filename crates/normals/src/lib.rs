@@ -68,7 +68,7 @@
 //! 3. [`tangent_frame`]: `T` and `B` from a textured triangle.
 //!
 //! ```text
-//! cargo test -p normals --features exercise
+//! cargo test -p normals --features exercise --test exercises
 //! cargo run  -p normals --features exercise
 //! ```
 
@@ -103,3 +103,42 @@ pub use maps::{
 pub use octahedral::{
     decode_octahedral, encode_octahedral, octahedral_direction, octahedral_point,
 };
+
+/// The exercises of `src/exercise.rs`, in the order of its file: the one
+/// place each is named (its tests, `cargo run -p ch15 -- exercises` and
+/// `ch15 hint` read it).
+pub const EXERCISES: &[judge::Exercise] = &[
+    judge::Exercise {
+        krate: "normals",
+        number: 1,
+        function: "encode",
+        slides: "32-33",
+        hints: &[
+            "Slide 33: a channel stores a number in [0, 1]; a unit normal's coordinates run over [-1, 1].",
+            "Make n unit length first (a zero or non-finite n has no direction: None), then map [-1, 1] to [0, 1] and scale to 0..max.",
+            "rgb = round((n̂ / 2 + 1/2) · max) per channel, n̂ = n.try_normalize()?.",
+        ],
+    },
+    judge::Exercise {
+        krate: "normals",
+        number: 2,
+        function: "decode",
+        slides: "32-33",
+        hints: &[
+            "Slide 33: undo exercise 1. A code above max is no texel.",
+            "c = code / max per channel, then n = 2c - 1; quantization leaves it a little off unit length.",
+            "None if max == 0 or a code exceeds max; else DVec3::new(2c_r - 1, 2c_g - 1, 2c_b - 1).try_normalize().",
+        ],
+    },
+    judge::Exercise {
+        krate: "normals",
+        number: 3,
+        function: "tangent_frame",
+        slides: "32-33",
+        hints: &[
+            "T is the direction in which u grows across the surface, ∂p/∂u; B the one of v. Both edges and their uv differences are needed.",
+            "p_k - p_0 = T (u_k - u_0) + B (v_k - v_0) for k = 1, 2: a 2x2 system [T B] = [e1 e2] [Δuv1 Δuv2]⁻¹.",
+            "N = normalize(e1 × e2); T = normalize(∂p/∂u - N (N · ∂p/∂u)); mirrored = (N × T) · ∂p/∂v < 0; B = ±N × T.",
+        ],
+    },
+];

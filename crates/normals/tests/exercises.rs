@@ -1,32 +1,13 @@
 //! The exercises of `src/exercise.rs`, each judged alone (the others are
 //! the reference's while it is judged), with the classic mistakes each is
 //! checked for and a test per mistake that the judge names it.
-//! `cargo test -p normals --features exercise` judges the student file;
+//! `cargo test -p normals --features exercise --test exercises` judges the student file;
 //! without the feature the same tests judge the reference solution.
 
 use glam::{DMat2, DVec2, DVec3};
-use judge::{Check, Exercise, Mistake, Verdict, exercise, wrong};
+use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong};
 use normals::TangentFrame;
 use proptest::prelude::*;
-
-const ENCODE: Exercise = Exercise {
-    krate: "normals",
-    number: 1,
-    function: "encode",
-    slides: "32-33",
-};
-const DECODE: Exercise = Exercise {
-    krate: "normals",
-    number: 2,
-    function: "decode",
-    slides: "32-33",
-};
-const FRAME: Exercise = Exercise {
-    krate: "normals",
-    number: 3,
-    function: "tangent_frame",
-    slides: "32-33",
-};
 
 const UNNORMALIZED: Mistake = Mistake {
     name: "encoded n without making it unit length first",
@@ -47,6 +28,10 @@ const NO_TWO_C_MINUS_1: Mistake = Mistake {
 const DIRECTX: Mistake = Mistake {
     name: "read the green channel the DirectX way",
     why: "OpenGL's maps store +y as green up; negating y is what a DirectX map needs (SCENES.md, --convention)",
+};
+const ZERO_NORMALIZED: Mistake = Mistake {
+    name: "normalized a zero vector",
+    why: "a code in the middle of every channel stores (0, 0, 0), which has no direction: None, not NaN",
 };
 const NOT_RENORMALIZED: Mistake = Mistake {
     name: "did not make the decoded vector unit length again",
@@ -118,9 +103,56 @@ fn check_encode(f: impl Fn(DVec3, u32) -> Option<[u32; 3]>) -> impl Fn((DVec3, u
     }
 }
 
+type Case1 = (DVec3, u32);
+
+/// The axes both ways, a long and a short vector, zero, NaN, infinity,
+/// one bit a channel; then any.
+fn cases_1() -> Cases<impl Strategy<Value = Case1>> {
+    cases(
+        [
+            (DVec3::Z, 255),
+            (DVec3::NEG_X, 255),
+            (DVec3::new(3.0, -4.0, 12.0), 255),
+            (DVec3::new(0.01, 0.02, -0.02), 65535),
+            (DVec3::ZERO, 255),
+            (DVec3::new(f64::NAN, 0.0, 1.0), 255),
+            (DVec3::new(f64::INFINITY, 0.0, 1.0), 255),
+            (DVec3::new(-1.0, 1.0, 1.0), 1),
+        ],
+        (vector(), max()),
+    )
+}
+
+fn models_1() -> Vec<Model<'static, Case1>> {
+    vec![
+        model(
+            UNNORMALIZED,
+            check_encode(|n, max| {
+                n.try_normalize()?;
+                Some(code(n / 2.0 + 0.5, max, |x| {
+                    x.round().clamp(0.0, max as f64)
+                }))
+            }),
+        ),
+        model(
+            TRUNCATED,
+            check_encode(|n, max| Some(code(n.try_normalize()? / 2.0 + 0.5, max, f64::floor))),
+        ),
+        model(
+            NO_HALF,
+            check_encode(|n, max| Some(code(n.try_normalize()?, max, |x| x.round().max(0.0)))),
+        ),
+    ]
+}
+
 #[test]
 fn exercise_1_encode() -> Result<(), Verdict> {
-    exercise(&ENCODE, (vector(), max()), check_encode(normals::encode))
+    exercise(
+        judge::find(normals::EXERCISES, "encode"),
+        cases_1(),
+        check_encode(normals::encode),
+        &models_1(),
+    )
 }
 
 fn code_case() -> impl Strategy<Value = ([u32; 3], u32)> {
@@ -130,14 +162,14 @@ fn code_case() -> impl Strategy<Value = ([u32; 3], u32)> {
 fn check_decode(f: impl Fn([u32; 3], u32) -> Option<DVec3>) -> impl Fn(([u32; 3], u32)) -> Check {
     move |(c, max)| {
         let raw = DVec3::from_array(c.map(|x| 2.0 * x as f64 / max as f64 - 1.0));
-        let want = if c.iter().any(|&x| x > max) {
+        let want = if max == 0 || c.iter().any(|&x| x > max) {
             None
         } else {
             raw.try_normalize()
         };
         let got = f(c, max);
         let near = |a: Option<DVec3>, b: Option<DVec3>| match (a, b) {
-            (Some(a), Some(b)) => (a - b).length() <= 1e-12,
+            (Some(a), Some(b)) => (a - b).length() <= 1e-12 || a.is_nan() && b.is_nan(),
             (a, b) => a.is_none() && b.is_none(),
         };
         if near(got, want) {
@@ -154,6 +186,10 @@ fn check_decode(f: impl Fn([u32; 3], u32) -> Option<DVec3>) -> impl Fn(([u32; 3]
                     ABOVE_MAX,
                     want.is_none() && got.is_some() && c.iter().any(|&x| x > max),
                 ),
+                (
+                    ZERO_NORMALIZED,
+                    raw == DVec3::ZERO && got.is_some_and(|g| g.is_nan()),
+                ),
                 (DIRECTX, near(got, want.map(flip))),
                 (NOT_RENORMALIZED, near(got, Some(raw))),
                 (
@@ -165,9 +201,69 @@ fn check_decode(f: impl Fn([u32; 3], u32) -> Option<DVec3>) -> impl Fn(([u32; 3]
     }
 }
 
+type Case2 = ([u32; 3], u32);
+
+/// Flat blue, the corners, the code of the zero vector (the middle of
+/// every channel, for an even max), codes at and past max, max = 0;
+/// then any.
+fn cases_2() -> Cases<impl Strategy<Value = Case2>> {
+    cases(
+        [
+            ([128, 128, 255], 255),
+            ([0, 255, 128], 255),
+            ([127, 127, 127], 254),
+            ([1, 1, 1], 2),
+            ([255, 255, 255], 255),
+            ([256, 128, 255], 255),
+            ([0, 0, 65536], 65535),
+            ([0, 0, 0], 0),
+        ],
+        code_case(),
+    )
+}
+
+fn models_2() -> Vec<Model<'static, Case2>> {
+    let raw =
+        |c: [u32; 3], max: u32| DVec3::from_array(c.map(|x| 2.0 * x as f64 / max as f64 - 1.0));
+    vec![
+        model(
+            ABOVE_MAX,
+            check_decode(move |c, max| (max > 0).then(|| raw(c, max).try_normalize()).flatten()),
+        ),
+        model(
+            ZERO_NORMALIZED,
+            check_decode(move |c, max| {
+                normals::decode(c, max).or_else(|| {
+                    (max > 0 && c.iter().all(|&x| x <= max)).then(|| raw(c, max).normalize())
+                })
+            }),
+        ),
+        model(
+            DIRECTX,
+            check_decode(|c, max| normals::decode(c, max).map(|v| DVec3::new(v.x, -v.y, v.z))),
+        ),
+        model(
+            NOT_RENORMALIZED,
+            check_decode(move |c, max| normals::decode(c, max).map(|_| raw(c, max))),
+        ),
+        model(
+            NO_TWO_C_MINUS_1,
+            check_decode(|c, max| {
+                normals::decode(c, max)?;
+                DVec3::from_array(c.map(|x| x as f64 / max as f64)).try_normalize()
+            }),
+        ),
+    ]
+}
+
 #[test]
 fn exercise_2_decode() -> Result<(), Verdict> {
-    exercise(&DECODE, code_case(), check_decode(normals::decode))
+    exercise(
+        judge::find(normals::EXERCISES, "decode"),
+        cases_2(),
+        check_decode(normals::decode),
+        &models_2(),
+    )
 }
 
 type FrameCase = ([DVec3; 3], [DVec2; 3]);
@@ -201,6 +297,26 @@ fn check_frame(
 ) -> impl Fn(FrameCase) -> Check {
     move |case| {
         let (p, uv) = case;
+        let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
+        let (d1, d2) = (uv[1] - uv[0], uv[2] - uv[0]);
+        let finite = p.iter().all(|q| q.is_finite()) && uv.iter().all(|q| q.is_finite());
+        if !finite || e1.cross(e2) == DVec3::ZERO || d1.perp_dot(d2) == 0.0 {
+            return match f(p, uv) {
+                None => Ok(()),
+                Some(got) => wrong(
+                    vec![
+                        format!("positions p0, p1, p2 = {:?}", p.map(|q| q.to_array())),
+                        format!(
+                            "texture coordinates uv0, uv1, uv2 = {:?}",
+                            uv.map(|q| q.to_array())
+                        ),
+                    ],
+                    "None: a degenerate triangle or texture mapping has no frame",
+                    format!("t = {}, b = {}, n = {}", got.t, got.b, got.n),
+                    &[],
+                ),
+            };
+        }
         let n = (p[1] - p[0]).cross(p[2] - p[0]).normalize();
         let (du, dv) = gradients(&case);
         let t = (du - n * n.dot(du)).normalize();
@@ -240,98 +356,99 @@ fn check_frame(
     }
 }
 
-#[test]
-fn exercise_3_tangent_frame() -> Result<(), Verdict> {
-    exercise(&FRAME, frame_case(), check_frame(normals::tangent_frame))
+/// A floor mapped plainly, one mirrored, collinear positions, texture
+/// coordinates on a line, a NaN; then any.
+fn cases_3() -> Cases<impl Strategy<Value = FrameCase>> {
+    let p = [DVec3::ZERO, DVec3::X, DVec3::Y];
+    let uv = [DVec2::ZERO, DVec2::X, DVec2::Y];
+    let mirrored = [DVec2::ZERO, DVec2::NEG_X, DVec2::Y];
+    let line = [DVec3::ZERO, DVec3::X, 2.0 * DVec3::X];
+    let uv_line = [DVec2::ZERO, DVec2::X, 2.0 * DVec2::X];
+    cases(
+        [
+            (p, uv),
+            (p, mirrored),
+            (line, uv),
+            (p, uv_line),
+            ([DVec3::ZERO, DVec3::new(f64::NAN, 0.0, 0.0), DVec3::Y], uv),
+        ],
+        frame_case(),
+    )
 }
 
-/// The judge's own tests, run without the feature: each classic mistake,
-/// planted in a solution, is caught and named (a mutation test of the
-/// diagnosis). In exercise mode the output is the student's alone.
+fn models_3() -> Vec<Model<'static, FrameCase>> {
+    let with_t = |t: fn(&FrameCase, DVec3) -> DVec3| {
+        move |p: [DVec3; 3], uv: [DVec2; 3]| {
+            let f = normals::tangent_frame(p, uv)?;
+            Some(TangentFrame {
+                t: t(&(p, uv), f.n).normalize(),
+                ..f
+            })
+        }
+    };
+    let long = |p: [DVec3; 3], uv: [DVec2; 3]| {
+        let f = normals::tangent_frame(p, uv)?;
+        Some(TangentFrame {
+            t: gradients(&(p, uv)).0,
+            ..f
+        })
+    };
+    vec![
+        model(FIRST_EDGE, check_frame(with_t(|(p, _), _| p[1] - p[0]))),
+        model(
+            U_V_SWAPPED,
+            check_frame(with_t(|c, n| {
+                let dv = gradients(c).1;
+                dv - n * n.dot(dv)
+            })),
+        ),
+        model(NOT_UNIT, check_frame(long)),
+    ]
+}
+
+#[test]
+fn exercise_3_tangent_frame() -> Result<(), Verdict> {
+    exercise(
+        judge::find(normals::EXERCISES, "tangent_frame"),
+        cases_3(),
+        check_frame(normals::tangent_frame),
+        &models_3(),
+    )
+}
+
+/// The judge's own tests, run without the feature: each classic mistake's
+/// model is caught and named, and breaking one clause of a task alone is
+/// caught. In exercise mode the output is the student's alone.
 #[cfg(not(feature = "exercise"))]
 mod mistakes {
     use super::*;
-    use judge::{first_wrong, named};
+    use judge::{assert_each_named, first_wrong};
 
     #[test]
-    fn the_judge_names_the_mistakes_of_exercise_1() {
-        let cases = || (vector(), max());
-        let raw = |n: DVec3, max: u32| {
-            n.try_normalize()?;
-            Some(code(n / 2.0 + 0.5, max, |x| {
-                x.round().clamp(0.0, max as f64)
-            }))
-        };
-        named(first_wrong(cases(), check_encode(raw)), UNNORMALIZED);
-        let floor =
-            |n: DVec3, max: u32| Some(code(n.try_normalize()? / 2.0 + 0.5, max, f64::floor));
-        named(first_wrong(cases(), check_encode(floor)), TRUNCATED);
-        let unshifted =
-            |n: DVec3, max: u32| Some(code(n.try_normalize()?, max, |x| x.round().max(0.0)));
-        named(first_wrong(cases(), check_encode(unshifted)), NO_HALF);
+    fn each_mistake_is_named_by_its_model() {
+        assert_each_named(&cases_1(), &models_1());
+        assert_each_named(&cases_2(), &models_2());
+        assert_each_named(&cases_3(), &models_3());
     }
 
     #[test]
-    fn the_judge_names_the_mistakes_of_exercise_2() {
-        let dx =
-            |c: [u32; 3], max: u32| normals::decode(c, max).map(|v| DVec3::new(v.x, -v.y, v.z));
-        named(first_wrong(code_case(), check_decode(dx)), DIRECTX);
-        let raw = |c: [u32; 3], max: u32| {
-            normals::decode(c, max)?;
-            Some(DVec3::from_array(
-                c.map(|x| 2.0 * x as f64 / max as f64 - 1.0),
-            ))
-        };
-        named(
-            first_wrong(code_case(), check_decode(raw)),
-            NOT_RENORMALIZED,
-        );
-        let as_is = |c: [u32; 3], max: u32| {
-            normals::decode(c, max)?;
-            DVec3::from_array(c.map(|x| x as f64 / max as f64)).try_normalize()
-        };
-        named(
-            first_wrong(code_case(), check_decode(as_is)),
-            NO_TWO_C_MINUS_1,
-        );
-        let unguarded = |c: [u32; 3], max: u32| {
-            DVec3::from_array(c.map(|x| 2.0 * x as f64 / max as f64 - 1.0)).try_normalize()
-        };
-        named(first_wrong(code_case(), check_decode(unguarded)), ABOVE_MAX);
-    }
-
-    #[test]
-    fn the_judge_names_the_mistakes_of_exercise_3() {
-        let with_t = |t: fn(&FrameCase, DVec3) -> DVec3| {
-            move |p: [DVec3; 3], uv: [DVec2; 3]| {
-                let f = normals::tangent_frame(p, uv)?;
-                Some(TangentFrame {
-                    t: t(&(p, uv), f.n).normalize(),
-                    ..f
-                })
-            }
-        };
-        named(
-            first_wrong(frame_case(), check_frame(with_t(|(p, _), _| p[1] - p[0]))),
-            FIRST_EDGE,
-        );
-        named(
-            first_wrong(
-                frame_case(),
-                check_frame(with_t(|c, n| {
-                    let dv = gradients(c).1;
-                    dv - n * n.dot(dv)
-                })),
-            ),
-            U_V_SWAPPED,
-        );
-        let long = |p: [DVec3; 3], uv: [DVec2; 3]| {
-            let f = normals::tangent_frame(p, uv)?;
-            Some(TangentFrame {
-                t: gradients(&(p, uv)).0,
-                ..f
+    fn breaking_one_clause_of_a_task_is_caught() {
+        // Exercise 2 with `.normalize()`: NaN for the zero code, nothing
+        // else changed.
+        let nan = |c: [u32; 3], max: u32| {
+            (max > 0 && c.iter().all(|&x| x <= max)).then(|| {
+                DVec3::from_array(c.map(|x| 2.0 * x as f64 / max as f64 - 1.0)).normalize()
             })
         };
-        named(first_wrong(frame_case(), check_frame(long)), NOT_UNIT);
+        let found = first_wrong(&cases_2(), check_decode(nan)).expect("passed");
+        assert!(found.matches.contains(&ZERO_NORMALIZED), "{found:?}");
+        // Exercise 3 answering for collinear positions.
+        let any = |p: [DVec3; 3], uv: [DVec2; 3]| {
+            normals::tangent_frame(p, uv).or(normals::tangent_frame(
+                [DVec3::ZERO, DVec3::X, DVec3::Y],
+                [DVec2::ZERO, DVec2::X, DVec2::Y],
+            ))
+        };
+        assert!(first_wrong(&cases_3(), check_frame(any)).is_some());
     }
 }

@@ -137,7 +137,7 @@
 //!    (derive it: the floor's middle line is not halfway up the screen).
 //!
 //! ```text
-//! cargo test -p rational --features exercise
+//! cargo test -p rational --features exercise --test exercises
 //! cargo run  -p rational --features exercise
 //! ```
 
@@ -164,3 +164,53 @@ mod judged;
 #[cfg(all(feature = "exercise", not(doctest)))]
 pub use judged::{internal, noperspective, smooth, window_fraction};
 pub use varyings::{Internal, Interpolation, TriangleVaryings};
+
+/// The exercises of `src/exercise.rs`, in the order of its file: the one
+/// place each is named (its tests, `cargo run -p ch15 -- exercises` and
+/// `ch15 hint` read it).
+pub const EXERCISES: &[judge::Exercise] = &[
+    judge::Exercise {
+        krate: "rational",
+        number: 1,
+        function: "noperspective",
+        slides: "7-9",
+        hints: &[
+            "Slide 7: the wrong way blends the vertices' values exactly as the rasterizer's window weights say.",
+            "Each varying j on its own: weight k times vertex k's value, added up.",
+            "std::array::from_fn(|j| (l0 * v0[j] + l1 * v1[j] + l2 * v2[j]) as f32).",
+        ],
+    },
+    judge::Exercise {
+        krate: "rational",
+        number: 2,
+        function: "internal",
+        slides: "24-25",
+        hints: &[
+            "Slides 22 and 25: which two per-vertex numbers are affine in window coordinates?",
+            "v/w for each varying, and 1/w. A vertex with w <= 0 is behind the eye: OpenGL clips it before this point, so refuse it.",
+            "None unless w > 0 and every input is finite; else inv_w = 1/w and v_over_w[j] = v[j] * inv_w.",
+        ],
+    },
+    judge::Exercise {
+        krate: "rational",
+        number: 3,
+        function: "smooth",
+        slides: "28-29",
+        hints: &[
+            "Slide 28: blend what is affine in window coordinates, then undo the division.",
+            "Blend v/w and 1/w with the window weights, each on its own.",
+            "v = (Σ λ_k v_k/w_k) / (Σ λ_k / w_k), one division a pixel, converted to f32 at the end.",
+        ],
+    },
+    judge::Exercise {
+        krate: "rational",
+        number: 4,
+        function: "window_fraction",
+        slides: "18-23, 28",
+        hints: &[
+            "Slide 28 gives v at window fraction s along the edge: blend v/w and 1/w with weights (1 - s) and s, then divide. Set that equal to v.",
+            "Multiply out: (1 - s) v_a/w_a + s v_b/w_b = v ((1 - s)/w_a + s/w_b). Move everything to one side and group by (1 - s) and s.",
+            "With d_k = (v_k - v) / w_k the equation is (1 - s) d_a + s d_b = 0, so s = d_a / (d_a - d_b): a clip crossing again.",
+        ],
+    },
+];

@@ -1,38 +1,12 @@
 //! The exercises of `src/exercise.rs`, each judged alone (the others are
 //! the reference's while it is judged), with the classic mistakes each
 //! one is checked for, and a test per mistake that the judge names it.
-//! `cargo test -p rational --features exercise` judges the student file;
+//! `cargo test -p rational --features exercise --test exercises` judges the student file;
 //! without the feature the same tests judge the reference solution.
 
-use judge::{Check, Exercise, Mistake, exercise, wrong};
+use judge::{Cases, Check, Mistake, Model, cases, exercise, model, wrong, wrong_within};
 use proptest::prelude::*;
 use rational::Internal;
-
-const NOPERSPECTIVE: Exercise = Exercise {
-    krate: "rational",
-    number: 1,
-    function: "noperspective",
-    slides: "7-9",
-};
-const INTERNAL: Exercise = Exercise {
-    krate: "rational",
-    number: 2,
-    function: "internal",
-    slides: "24-25",
-};
-const SMOOTH: Exercise = Exercise {
-    krate: "rational",
-    number: 3,
-    function: "smooth",
-    slides: "28-29",
-};
-
-const WINDOW_FRACTION: Exercise = Exercise {
-    krate: "rational",
-    number: 4,
-    function: "window_fraction",
-    slides: "18-23, 28",
-};
 
 const FLAT: Mistake = Mistake {
     name: "took the first vertex's value everywhere",
@@ -49,6 +23,10 @@ const ROTATED: Mistake = Mistake {
 const BEHIND: Mistake = Mistake {
     name: "accepted a w that is not a positive number",
     why: "w <= 0 is at or behind the eye, and OpenGL clips such a vertex away before the divide (slide 24); NaN or infinity is no position at all",
+};
+const NOT_FINITE: Mistake = Mistake {
+    name: "accepted an input that is not a finite number",
+    why: "NaN or infinity is no value and no position: the task says None unless every input is finite",
 };
 const TIMES_W: Mistake = Mistake {
     name: "multiplied by w instead of dividing",
@@ -83,6 +61,10 @@ const FROM_B: Mistake = Mistake {
     name: "measured the fraction from b",
     why: "s = 0 at a and 1 at b",
 };
+const END_BEHIND: Mistake = Mistake {
+    name: "answered for an edge with an end at or behind the eye",
+    why: "w <= 0 is no point on the screen: OpenGL clips such an end first (slide 24), so None",
+};
 const OUTSIDE: Mistake = Mistake {
     name: "answered for a value the edge never shows",
     why: "along the edge v runs from v_a to v_b only; outside that range there is no such point: None",
@@ -103,6 +85,9 @@ fn weights() -> impl Strategy<Value = [f64; 3]> {
 fn values() -> impl Strategy<Value = [[f64; 2]; 3]> {
     prop::array::uniform3(prop::array::uniform2(-10.0..10.0f64))
 }
+
+/// How close two f32 answers must be, and why.
+const CLOSE: &str = "5e-5 in each varying: an f32 result of size up to 10 rounds by up to 10 x 2^-24 = 6e-7, and blending in f32 instead of f64 adds a few times that";
 
 /// Two f32 answers agree to the precision of an f32 varying of size 10.
 fn close(a: [f32; 2], b: [f32; 2]) -> bool {
@@ -138,7 +123,8 @@ fn check_noperspective(
                 })),
             ),
         ];
-        wrong(
+        wrong_within(
+            CLOSE,
             vec![
                 format!("window weights (λ0, λ1, λ2) = {l:?}"),
                 format!("varyings at the vertices v0, v1, v2 = {v:?}"),
@@ -150,12 +136,46 @@ fn check_noperspective(
     }
 }
 
+type Case1 = ([f64; 3], [[f64; 2]; 3]);
+
+/// At a vertex (its value, exactly), at the centroid, then any weights.
+fn cases_1() -> Cases<impl Strategy<Value = Case1>> {
+    let v = [[1.0, -2.0], [4.0, 0.5], [-3.0, 8.0]];
+    cases(
+        [
+            ([1.0, 0.0, 0.0], v),
+            ([0.0, 0.0, 1.0], v),
+            ([1.0 / 3.0; 3], v),
+        ],
+        (weights(), values()),
+    )
+}
+
+fn models_1() -> Vec<Model<'static, Case1>> {
+    vec![
+        model(FLAT, check_noperspective(|_, v| v[0].map(|x| x as f32))),
+        model(
+            AVERAGED,
+            check_noperspective(|_, v| {
+                std::array::from_fn(|j| ((v[0][j] + v[1][j] + v[2][j]) / 3.0) as f32)
+            }),
+        ),
+        model(
+            ROTATED,
+            check_noperspective(|l, v| {
+                std::array::from_fn(|j| blend(l, |k| v[(k + 1) % 3][j]) as f32)
+            }),
+        ),
+    ]
+}
+
 #[test]
 fn exercise_1_noperspective() -> Result<(), judge::Verdict> {
     exercise(
-        &NOPERSPECTIVE,
-        (weights(), values()),
+        judge::find(rational::EXERCISES, "noperspective"),
+        cases_1(),
         check_noperspective(rational::noperspective),
+        &models_1(),
     )
 }
 
@@ -172,7 +192,8 @@ fn check_internal(
     f: impl Fn([f64; 2], f64) -> Option<Internal<2>>,
 ) -> impl Fn(([f64; 2], f64)) -> Check {
     move |(v, w)| {
-        let want = (w > 0.0 && w.is_finite()).then(|| Internal {
+        let finite = w.is_finite() && v.iter().all(|x| x.is_finite());
+        let want = (w > 0.0 && finite).then(|| Internal {
             v_over_w: v.map(|x| x / w),
             inv_w: 1.0 / w,
         });
@@ -193,7 +214,8 @@ fn check_internal(
         }
         let is = |m: Internal<2>| same(&got, &Some(m));
         let mistakes = [
-            (BEHIND, want.is_none() && got.is_some()),
+            (BEHIND, !(w > 0.0 && w.is_finite()) && got.is_some()),
+            (NOT_FINITE, !finite && got.is_some()),
             (
                 TIMES_W,
                 is(Internal {
@@ -218,12 +240,66 @@ fn check_internal(
     }
 }
 
+type Case2 = ([f64; 2], f64);
+
+/// Each clause of the task: `w` positive, zero, negative zero, negative,
+/// infinite, NaN; a varying infinite or NaN with a good `w`.
+fn cases_2() -> Cases<impl Strategy<Value = Case2>> {
+    let v = [2.0, -3.0];
+    cases(
+        [
+            (v, 4.0),
+            (v, 0.0),
+            (v, -0.0),
+            (v, -2.0),
+            (v, f64::INFINITY),
+            (v, f64::NAN),
+            ([f64::NAN, 1.0], 2.0),
+            ([1.0, f64::INFINITY], 2.0),
+            ([f64::NEG_INFINITY, 1.0], 2.0),
+        ],
+        (prop::array::uniform2(-10.0..10.0f64), w_values()),
+    )
+}
+
+fn models_2() -> Vec<Model<'static, Case2>> {
+    vec![
+        model(
+            BEHIND,
+            check_internal(|v, w| v.iter().all(|x| x.is_finite()).then(|| by_hand(v, w))),
+        ),
+        model(
+            NOT_FINITE,
+            check_internal(|v, w| (w > 0.0 && w.is_finite()).then(|| by_hand(v, w))),
+        ),
+        model(
+            TIMES_W,
+            check_internal(|v, w| {
+                rational::internal(v, w).map(|_| Internal {
+                    v_over_w: v.map(|x| x * w),
+                    inv_w: 1.0 / w,
+                })
+            }),
+        ),
+        model(
+            W_NOT_INV,
+            check_internal(|v, w| {
+                rational::internal(v, w).map(|_| Internal {
+                    v_over_w: v.map(|x| x / w),
+                    inv_w: w,
+                })
+            }),
+        ),
+    ]
+}
+
 #[test]
 fn exercise_2_internal() -> Result<(), judge::Verdict> {
     exercise(
-        &INTERNAL,
-        (prop::array::uniform2(-10.0..10.0f64), w_values()),
+        judge::find(rational::EXERCISES, "internal"),
+        cases_2(),
         check_internal(rational::internal),
+        &models_2(),
     )
 }
 
@@ -267,7 +343,8 @@ fn check_smooth(
                 is(std::array::from_fn(|j| (over(j) * inv_w) as f32)),
             ),
         ];
-        wrong(
+        wrong_within(
+            CLOSE,
             vec![
                 format!("window weights (λ0, λ1, λ2) = {l:?}"),
                 format!("w at the vertices = {w:?}"),
@@ -285,12 +362,46 @@ fn check_smooth(
     }
 }
 
+type Case3 = ([f64; 3], Vertices);
+
+/// At a vertex; every `w` equal (where smooth is noperspective); a `w`
+/// ratio of 10; then any.
+fn cases_3() -> Cases<impl Strategy<Value = Case3>> {
+    let v = [[1.0, -2.0], [4.0, 0.5], [-3.0, 8.0]];
+    cases(
+        [
+            ([0.0, 1.0, 0.0], (v, [1.0, 2.0, 4.0])),
+            ([0.2, 0.3, 0.5], (v, [2.0, 2.0, 2.0])),
+            ([0.5, 0.5, 0.0], (v, [0.5, 5.0, 1.0])),
+        ],
+        (weights(), vertices()),
+    )
+}
+
+fn models_3() -> Vec<Model<'static, Case3>> {
+    let no_divide = |l: [f64; 3], i: &[Internal<2>; 3]| {
+        std::array::from_fn(|j| blend(l, |k| i[k].v_over_w[j]) as f32)
+    };
+    let back = |l: [f64; 3], i: &[Internal<2>; 3]| {
+        std::array::from_fn(|j| blend(l, |k| i[k].v_over_w[j] / i[k].inv_w) as f32)
+    };
+    let times = |l: [f64; 3], i: &[Internal<2>; 3]| {
+        std::array::from_fn(|j| (blend(l, |k| i[k].v_over_w[j]) * blend(l, |k| i[k].inv_w)) as f32)
+    };
+    vec![
+        model(NO_DIVIDE, check_smooth(no_divide)),
+        model(BACK_TO_V, check_smooth(back)),
+        model(TIMES_INV_W, check_smooth(times)),
+    ]
+}
+
 #[test]
 fn exercise_3_smooth() -> Result<(), judge::Verdict> {
     exercise(
-        &SMOOTH,
-        (weights(), vertices()),
+        judge::find(rational::EXERCISES, "smooth"),
+        cases_3(),
         check_smooth(rational::smooth),
+        &models_3(),
     )
 }
 
@@ -325,10 +436,13 @@ fn check_window_fraction(
 ) -> impl Fn((f64, [(f64, f64); 2])) -> Check {
     move |(v, ends)| {
         let [(va, wa), (vb, wb)] = ends;
-        if (va - vb).abs() < 1e-3 {
+        if va != vb && (va - vb).abs() < 1e-3 {
             return Err(judge::Fault::Skip); // an edge that barely changes
         }
-        let exists = wa > 0.0 && wb > 0.0 && (va.min(vb)..=va.max(vb)).contains(&v);
+        let finite = [v, va, wa, vb, wb].iter().all(|x| x.is_finite());
+        let in_front = wa > 0.0 && wb > 0.0;
+        let between = va != vb && (va.min(vb)..=va.max(vb)).contains(&v);
+        let exists = finite && in_front && between;
         let got = f(v, ends);
         let input = vec![
             format!("the value v = {v}"),
@@ -343,7 +457,12 @@ fn check_window_fraction(
             };
         };
         if !exists {
-            return wrong(input, "None", s, &[(OUTSIDE, true)]);
+            let mistakes = [
+                (NOT_FINITE, !finite),
+                (END_BEHIND, finite && !in_front),
+                (OUTSIDE, finite && in_front && !between),
+            ];
+            return wrong(input, "None", s, &mistakes);
         }
         let shows = smooth_along(s, ends);
         if (0.0..=1.0).contains(&s) && (shows - v).abs() <= 1e-9 {
@@ -352,7 +471,8 @@ fn check_window_fraction(
         let is = |x: f64| (s - x).abs() <= 1e-9;
         let (da, db) = ((va - v) / wa, (vb - v) / wb);
         let (ea, eb) = ((va - v) * wa, (vb - v) * wb);
-        wrong(
+        wrong_within(
+            "1e-9 in the value the surface shows at s: s = d_a / (d_a - d_b) rounds by a few 1e-16, and v(s) moves by that times the edge's slope",
             input,
             format!("s with v(s) = {v}: {}", da / (da - db)),
             format!("{s}, where the surface shows {shows}"),
@@ -365,127 +485,172 @@ fn check_window_fraction(
     }
 }
 
-#[test]
-fn exercise_4_window_fraction() -> Result<(), judge::Verdict> {
-    exercise(
-        &WINDOW_FRACTION,
+type Case4 = (f64, [(f64, f64); 2]);
+
+/// Each clause: the ends themselves (s = 0 and 1), an edge whose value
+/// does not change, `w` zero or negative at either end, non-finite
+/// inputs, a value outside the edge's range; then any.
+fn cases_4() -> Cases<impl Strategy<Value = Case4>> {
+    let ends = [(0.0, 1.0), (1.0, 4.0)];
+    cases(
+        [
+            (0.25, ends),
+            (0.0, ends),
+            (1.0, ends),
+            (0.5, [(0.5, 1.0), (0.5, 3.0)]),
+            (0.5, [(0.0, 0.0), (1.0, 4.0)]),
+            (0.5, [(0.0, 1.0), (1.0, -2.0)]),
+            (f64::NAN, ends),
+            (0.5, [(0.0, f64::INFINITY), (1.0, 4.0)]),
+            (0.5, [(0.0, 1.0), (f64::NAN, 4.0)]),
+            (1.5, ends),
+            (-0.5, ends),
+        ],
         edge_case(),
-        check_window_fraction(rational::window_fraction),
     )
 }
 
-/// The judge's own tests, run without the feature: each classic mistake,
-/// planted in a solution, is caught and named (a mutation test of the
-/// diagnosis). In exercise mode the output is the student's alone.
+/// `f`, but `None` wherever the reference says so.
+fn guarded(f: fn(f64, [(f64, f64); 2]) -> f64) -> impl Fn(f64, [(f64, f64); 2]) -> Option<f64> {
+    move |v, ends| rational::window_fraction(v, ends).map(|_| f(v, ends))
+}
+
+/// The crossing `d_a / (d_a - d_b)`, where `keep` says so only.
+fn crossing_if(
+    keep: impl Fn(f64, [(f64, f64); 2]) -> bool,
+) -> impl Fn(f64, [(f64, f64); 2]) -> Option<f64> {
+    move |v, ends @ [(va, wa), (vb, wb)]| {
+        let (da, db) = ((va - v) / wa, (vb - v) / wb);
+        keep(v, ends).then(|| da / (da - db))
+    }
+}
+
+fn finite(v: f64, e: [(f64, f64); 2]) -> bool {
+    [v, e[0].0, e[0].1, e[1].0, e[1].1]
+        .iter()
+        .all(|x| x.is_finite())
+}
+
+fn in_front(e: [(f64, f64); 2]) -> bool {
+    e[0].1 > 0.0 && e[1].1 > 0.0
+}
+
+fn between(v: f64, [(va, _), (vb, _)]: [(f64, f64); 2]) -> bool {
+    va != vb && (va.min(vb)..=va.max(vb)).contains(&v)
+}
+
+fn models_4() -> Vec<Model<'static, Case4>> {
+    vec![
+        model(
+            AFFINE_INVERSE,
+            check_window_fraction(guarded(|v, [(va, _), (vb, _)]| (v - va) / (vb - va))),
+        ),
+        model(
+            WEIGHTED_BY_W,
+            check_window_fraction(guarded(|v, [(va, wa), (vb, wb)]| {
+                (va - v) * wa / ((va - v) * wa - (vb - v) * wb)
+            })),
+        ),
+        model(
+            FROM_B,
+            check_window_fraction(guarded(|v, ends| {
+                1.0 - rational::window_fraction(v, ends).unwrap_or(0.0)
+            })),
+        ),
+        model(
+            NOT_FINITE,
+            check_window_fraction(crossing_if(|v, e| in_front(e) && between(v, e))),
+        ),
+        model(
+            END_BEHIND,
+            check_window_fraction(crossing_if(|v, e| finite(v, e) && between(v, e))),
+        ),
+        model(
+            OUTSIDE,
+            check_window_fraction(crossing_if(|v, e| {
+                finite(v, e) && in_front(e) && e[0].0 != e[1].0
+            })),
+        ),
+    ]
+}
+
+#[test]
+fn exercise_4_window_fraction() -> Result<(), judge::Verdict> {
+    exercise(
+        judge::find(rational::EXERCISES, "window_fraction"),
+        cases_4(),
+        check_window_fraction(rational::window_fraction),
+        &models_4(),
+    )
+}
+
+/// The judge's own tests, run without the feature: each classic mistake's
+/// model is caught and named, a near miss is not given its name, and
+/// breaking one clause of a task alone is caught (mutation tests of the
+/// judge). In exercise mode the output is the student's alone.
 #[cfg(not(feature = "exercise"))]
 mod mistakes {
     use super::*;
-    use judge::{first_wrong, named};
-
-    /// A mistake fed to its exercise's check is found, and named.
+    use judge::{assert_each_named, assert_not_named, first_wrong};
 
     #[test]
-    fn the_judge_names_the_mistakes_of_exercise_1() {
-        let cases = || (weights(), values());
-        named(
-            first_wrong(cases(), check_noperspective(|_, v| v[0].map(|x| x as f32))),
-            FLAT,
-        );
-        named(
-            first_wrong(
-                cases(),
-                check_noperspective(|_, v| {
-                    std::array::from_fn(|j| ((v[0][j] + v[1][j] + v[2][j]) / 3.0) as f32)
-                }),
-            ),
-            AVERAGED,
-        );
-        named(
-            first_wrong(
-                cases(),
-                check_noperspective(|l, v| {
-                    std::array::from_fn(|j| blend(l, |k| v[(k + 1) % 3][j]) as f32)
-                }),
-            ),
-            ROTATED,
-        );
+    fn each_mistake_is_named_by_its_model() {
+        assert_each_named(&cases_1(), &models_1());
+        assert_each_named(&cases_2(), &models_2());
+        assert_each_named(&cases_3(), &models_3());
+        assert_each_named(&cases_4(), &models_4());
     }
 
     #[test]
-    fn the_judge_names_the_mistakes_of_exercise_2() {
-        let cases = || (prop::array::uniform2(-10.0..10.0f64), w_values());
-        let unguarded = |v: [f64; 2], w: f64| {
-            Some(Internal {
-                v_over_w: v.map(|x| x / w),
-                inv_w: 1.0 / w,
-            })
-        };
-        named(first_wrong(cases(), check_internal(unguarded)), BEHIND);
-        let times = |v: [f64; 2], w: f64| {
-            (w > 0.0 && w.is_finite()).then(|| Internal {
-                v_over_w: v.map(|x| x * w),
-                inv_w: 1.0 / w,
-            })
-        };
-        named(first_wrong(cases(), check_internal(times)), TIMES_W);
-        let kept_w = |v: [f64; 2], w: f64| {
-            (w > 0.0 && w.is_finite()).then(|| Internal {
-                v_over_w: v.map(|x| x / w),
-                inv_w: w,
-            })
-        };
-        named(first_wrong(cases(), check_internal(kept_w)), W_NOT_INV);
-    }
-
-    #[test]
-    fn the_judge_names_the_mistakes_of_exercise_3() {
-        let cases = || (weights(), vertices());
-        let no_divide = |l: [f64; 3], i: &[Internal<2>; 3]| {
-            std::array::from_fn(|j| blend(l, |k| i[k].v_over_w[j]) as f32)
-        };
-        named(first_wrong(cases(), check_smooth(no_divide)), NO_DIVIDE);
-        let back = |l: [f64; 3], i: &[Internal<2>; 3]| {
-            std::array::from_fn(|j| blend(l, |k| i[k].v_over_w[j] / i[k].inv_w) as f32)
-        };
-        named(first_wrong(cases(), check_smooth(back)), BACK_TO_V);
-        let times = |l: [f64; 3], i: &[Internal<2>; 3]| {
+    fn a_near_miss_is_not_given_the_name() {
+        // Divides by the blended 1/w where the first weight is large only:
+        // on the other cases its answer is no divide's, not on these.
+        let half = |l: [f64; 3], i: &[Internal<2>; 3]| -> [f32; 2] {
+            let inv_w = blend(l, |k| i[k].inv_w);
             std::array::from_fn(|j| {
-                (blend(l, |k| i[k].v_over_w[j]) * blend(l, |k| i[k].inv_w)) as f32
+                let over = blend(l, |k| i[k].v_over_w[j]);
+                (if l[0] > 0.3 { over / inv_w } else { over }) as f32
             })
         };
-        named(first_wrong(cases(), check_smooth(times)), TIMES_INV_W);
+        assert_not_named(&cases_3(), check_smooth(half), &models_3(), NO_DIVIDE);
+        // Refuses a negative w but not w = 0: wrong at w = 0 as accepting
+        // every w is, right at w = -2 and at infinity.
+        let zero_ok = |v: [f64; 2], w: f64| {
+            (w >= 0.0 && w.is_finite() && v.iter().all(|x| x.is_finite())).then(|| by_hand(v, w))
+        };
+        assert_not_named(&cases_2(), check_internal(zero_ok), &models_2(), BEHIND);
     }
 
     #[test]
-    fn the_judge_names_the_mistakes_of_exercise_4() {
-        let guarded = |f: fn(f64, [(f64, f64); 2]) -> f64| {
-            move |v: f64, ends: [(f64, f64); 2]| {
-                rational::window_fraction(v, ends).map(|_| f(v, ends))
+    fn breaking_one_clause_of_a_task_is_caught() {
+        // Exercise 2: a NaN varying accepted, nothing else changed.
+        let nan_ok = |v: [f64; 2], w: f64| {
+            (w > 0.0 && w.is_finite() && v.iter().all(|x| !x.is_infinite())).then(|| by_hand(v, w))
+        };
+        assert!(first_wrong(&cases_2(), check_internal(nan_ok)).is_some());
+        // Exercise 2: w = -0.0 accepted (it compares equal to 0, not below it).
+        let neg_zero = |v: [f64; 2], w: f64| {
+            (w == 0.0 && w.is_sign_negative() || rational::internal(v, w).is_some())
+                .then(|| by_hand(v, w))
+        };
+        assert!(first_wrong(&cases_2(), check_internal(neg_zero)).is_some());
+        // Exercise 4: an edge whose value does not change answered.
+        let flat = |v: f64, e: [(f64, f64); 2]| {
+            if e[0].0 == e[1].0 {
+                Some(0.5)
+            } else {
+                rational::window_fraction(v, e)
             }
         };
-        let affine = guarded(|v, [(va, _), (vb, _)]| (v - va) / (vb - va));
-        named(
-            first_wrong(edge_case(), check_window_fraction(affine)),
-            AFFINE_INVERSE,
-        );
-        let by_w =
-            guarded(|v, [(va, wa), (vb, wb)]| (va - v) * wa / ((va - v) * wa - (vb - v) * wb));
-        named(
-            first_wrong(edge_case(), check_window_fraction(by_w)),
-            WEIGHTED_BY_W,
-        );
-        let from_b = guarded(|v, ends| 1.0 - rational::window_fraction(v, ends).unwrap_or(0.0));
-        named(
-            first_wrong(edge_case(), check_window_fraction(from_b)),
-            FROM_B,
-        );
-        let unguarded = |v: f64, [(va, wa), (vb, wb)]: [(f64, f64); 2]| {
-            let (da, db) = ((va - v) / wa, (vb - v) / wb);
-            Some(da / (da - db))
+        assert!(first_wrong(&cases_4(), check_window_fraction(flat)).is_some());
+        // Exercise 4: an end with w = 0 accepted.
+        let w_zero = |v: f64, e: [(f64, f64); 2]| {
+            if e[0].1 == 0.0 {
+                Some(0.5)
+            } else {
+                rational::window_fraction(v, e)
+            }
         };
-        named(
-            first_wrong(edge_case(), check_window_fraction(unguarded)),
-            OUTSIDE,
-        );
+        assert!(first_wrong(&cases_4(), check_window_fraction(w_zero)).is_some());
     }
 }

@@ -3,7 +3,7 @@
 //! Fill in each function below, then run
 //!
 //! ```text
-//! cargo test -p reflection --features exercise
+//! cargo test -p reflection --features exercise --test exercises
 //! ```
 //!
 //! Each exercise is judged alone, so you can pass them in any order; a

@@ -114,7 +114,7 @@
 //! 2. [`refract`]: Snell's law, GLSL's way.
 //!
 //! ```text
-//! cargo test -p reflection --features exercise
+//! cargo test -p reflection --features exercise --test exercises
 //! cargo run  -p reflection --features exercise
 //! ```
 
@@ -190,3 +190,31 @@ pub fn through_ball(q: DVec3, n: DVec3, centre: DVec3, eta: f64) -> Option<DVec3
     }
     Some(d)
 }
+
+/// The exercises of `src/exercise.rs`, in the order of its file: the one
+/// place each is named (its tests, `cargo run -p ch15 -- exercises` and
+/// `ch15 hint` read it).
+pub const EXERCISES: &[judge::Exercise] = &[
+    judge::Exercise {
+        krate: "reflection",
+        number: 1,
+        function: "bounce",
+        slides: "34, 40",
+        hints: &[
+            "Slide 34: split w into its part along n and its part along the surface. Which part does a mirror flip?",
+            "The part along n, (w · n) n, stays; the part along the surface, w - (w · n) n, is negated.",
+            "B(w) = 2 (w · n) n - w.",
+        ],
+    },
+    judge::Exercise {
+        krate: "reflection",
+        number: 2,
+        function: "refract",
+        slides: "43",
+        hints: &[
+            "Slide 43, Snell's law: η₁ sin θ₁ = η₂ sin θ₂. When has it no solution?",
+            "With cos = n · i (negative: i travels towards the surface), k = 1 - η² (1 - cos²) is cos² of the refracted angle; k < 0 is total internal reflection.",
+            "None if k < 0, else η i - (η cos + √k) n, with η = eta.",
+        ],
+    },
+];

@@ -1,25 +1,12 @@
 //! The exercises of `src/exercise.rs`, each judged alone (the others are
 //! the reference's while it is judged), with the classic mistakes each is
 //! checked for and a test per mistake that the judge names it.
-//! `cargo test -p reflection --features exercise` judges the student
+//! `cargo test -p reflection --features exercise --test exercises` judges the student
 //! file; without the feature the same tests judge the reference solution.
 
 use glam::DVec3;
-use judge::{Check, Exercise, Mistake, Verdict, exercise, wrong};
+use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong};
 use proptest::prelude::*;
-
-const BOUNCE: Exercise = Exercise {
-    krate: "reflection",
-    number: 1,
-    function: "bounce",
-    slides: "34, 40",
-};
-const REFRACT: Exercise = Exercise {
-    krate: "reflection",
-    number: 2,
-    function: "refract",
-    slides: "43",
-};
 
 const GLSL_REFLECT: Mistake = Mistake {
     name: "wrote GLSL's reflect(w, n) = w - 2 (n · w) n",
@@ -80,12 +67,38 @@ fn check_bounce(f: impl Fn(DVec3, DVec3) -> DVec3) -> impl Fn((DVec3, DVec3, f64
     }
 }
 
+type Case1 = (DVec3, DVec3, f64);
+
+/// Straight on (B(w) = w), along the surface (B(w) = -w), at 45 degrees,
+/// a long w; then any.
+fn cases_1() -> Cases<impl Strategy<Value = Case1>> {
+    let tilted = DVec3::new(1.0, 1.0, 0.0).normalize();
+    cases(
+        [
+            (DVec3::Y, DVec3::Y, 1.0),
+            (DVec3::X, DVec3::Y, 1.0),
+            (tilted, DVec3::Y, 1.0),
+            (tilted, DVec3::Z.lerp(DVec3::Y, 0.5).normalize(), 2.5),
+        ],
+        (unit(), unit(), 0.5..3.0f64),
+    )
+}
+
+fn models_1() -> Vec<Model<'static, Case1>> {
+    vec![
+        model(GLSL_REFLECT, check_bounce(|w, n| w - 2.0 * n.dot(w) * n)),
+        model(NO_TWO, check_bounce(|w, n| w.dot(n) * n - w)),
+        model(BOUNCED_N, check_bounce(|w, n| 2.0 * w.dot(n) * w - n)),
+    ]
+}
+
 #[test]
 fn exercise_1_bounce() -> Result<(), Verdict> {
     exercise(
-        &BOUNCE,
-        (unit(), unit(), 0.5..3.0f64),
+        judge::find(reflection::EXERCISES, "bounce"),
+        cases_1(),
         check_bounce(reflection::bounce),
+        &models_1(),
     )
 }
 
@@ -146,56 +159,66 @@ fn check_refract(
     }
 }
 
-#[test]
-fn exercise_2_refract() -> Result<(), Verdict> {
-    exercise(&REFRACT, refraction(), check_refract(reflection::refract))
+type Case2 = (DVec3, DVec3, f64);
+
+/// Straight in (no bend), eta = 1 (no bend), air to glass at 45 degrees,
+/// glass to air past the critical angle (total internal reflection);
+/// then any.
+fn cases_2() -> Cases<impl Strategy<Value = Case2>> {
+    let oblique = DVec3::new(1.0, -1.0, 0.0).normalize();
+    cases(
+        [
+            (DVec3::NEG_Y, DVec3::Y, 1.0 / 1.5),
+            (oblique, DVec3::Y, 1.0),
+            (oblique, DVec3::Y, 1.0 / 1.5),
+            (oblique, DVec3::Y, 1.5),
+        ],
+        refraction(),
+    )
 }
 
-/// The judge's own tests, run without the feature: each classic mistake,
-/// planted in a solution, is caught and named (a mutation test of the
-/// diagnosis). In exercise mode the output is the student's alone.
+fn models_2() -> Vec<Model<'static, Case2>> {
+    let no_tir = |i: DVec3, n: DVec3, eta: f64| {
+        let cos = n.dot(i);
+        let k = (1.0 - eta * eta * (1.0 - cos * cos)).max(0.0);
+        Some(eta * i - (eta * cos + k.sqrt()) * n)
+    };
+    let flipped = |i: DVec3, n: DVec3, eta: f64| {
+        let cos = -n.dot(i);
+        let k = 1.0 - eta * eta * (1.0 - cos * cos);
+        (k >= 0.0).then(|| eta * i - (eta * cos + k.sqrt()) * n)
+    };
+    vec![
+        model(NO_TIR, check_refract(no_tir)),
+        model(
+            ETA_INVERTED,
+            check_refract(|i, n, eta| reflection::refract(i, n, 1.0 / eta)),
+        ),
+        model(SIGN_COS, check_refract(flipped)),
+    ]
+}
+
+#[test]
+fn exercise_2_refract() -> Result<(), Verdict> {
+    exercise(
+        judge::find(reflection::EXERCISES, "refract"),
+        cases_2(),
+        check_refract(reflection::refract),
+        &models_2(),
+    )
+}
+
+/// The judge's own tests, run without the feature: each classic mistake's
+/// model is caught and named. In exercise mode the output is the
+/// student's alone.
 #[cfg(not(feature = "exercise"))]
 mod mistakes {
     use super::*;
-    use judge::{first_wrong, named};
+    use judge::assert_each_named;
 
     #[test]
-    fn the_judge_names_the_mistakes_of_exercise_1() {
-        let cases = || (unit(), unit(), 0.5..3.0f64);
-        named(
-            first_wrong(cases(), check_bounce(|w, n| w - 2.0 * n.dot(w) * n)),
-            GLSL_REFLECT,
-        );
-        named(
-            first_wrong(cases(), check_bounce(|w, n| w.dot(n) * n - w)),
-            NO_TWO,
-        );
-        named(
-            first_wrong(cases(), check_bounce(|w, n| 2.0 * w.dot(n) * w - n)),
-            BOUNCED_N,
-        );
-    }
-
-    #[test]
-    fn the_judge_names_the_mistakes_of_exercise_2() {
-        let no_tir = |i: DVec3, n: DVec3, eta: f64| {
-            let cos = n.dot(i);
-            let k = (1.0 - eta * eta * (1.0 - cos * cos)).max(0.0);
-            Some(eta * i - (eta * cos + k.sqrt()) * n)
-        };
-        named(first_wrong(refraction(), check_refract(no_tir)), NO_TIR);
-        named(
-            first_wrong(
-                refraction(),
-                check_refract(|i, n, eta| reflection::refract(i, n, 1.0 / eta)),
-            ),
-            ETA_INVERTED,
-        );
-        let flipped = |i: DVec3, n: DVec3, eta: f64| {
-            let cos = -n.dot(i);
-            let k = 1.0 - eta * eta * (1.0 - cos * cos);
-            (k >= 0.0).then(|| eta * i - (eta * cos + k.sqrt()) * n)
-        };
-        named(first_wrong(refraction(), check_refract(flipped)), SIGN_COS);
+    fn each_mistake_is_named_by_its_model() {
+        assert_each_named(&cases_1(), &models_1());
+        assert_each_named(&cases_2(), &models_2());
     }
 }
