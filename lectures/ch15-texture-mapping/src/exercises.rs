@@ -1,10 +1,13 @@
 //! `cargo run -p ch15 -- exercises`: every exercise of the lecture with its
-//! status, found by running each concept crate's tests against the
-//! student's file, and the one to do next (what rustlings does for its
-//! exercises, here for this lecture).
+//! status, found by judging each exercise of each concept crate alone
+//! against the student's file, and the one to do next (what rustlings does
+//! for its exercises, here for this lecture). The exercises are the
+//! crates' own registries (`EXERCISES`), never the student's comments.
 
+use crate::harness::{self, Judged, Status};
+use judge::Exercise;
 use std::path::Path;
-use std::process::Command;
+use std::time::Duration;
 
 /// The concept crates with exercises, in the order the lecture teaches them.
 pub const CRATES: [&str; 7] = [
@@ -17,88 +20,36 @@ pub const CRATES: [&str; 7] = [
     "reflection",
 ];
 
-/// One exercise of a student file.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Exercise {
-    /// Its number in its crate.
-    pub number: u32,
-    /// The function to write.
-    pub function: String,
+/// Each crate's registry, in the order of [`CRATES`].
+const REGISTRIES: [&[Exercise]; 7] = [
+    affine::EXERCISES,
+    barycentric::EXERCISES,
+    rational::EXERCISES,
+    clipping::EXERCISES,
+    normals::EXERCISES,
+    cubemap::EXERCISES,
+    reflection::EXERCISES,
+];
+
+/// The exercises of `krate`, as its registry lists them.
+pub fn registry(krate: &str) -> Option<&'static [Exercise]> {
+    CRATES
+        .iter()
+        .position(|c| *c == krate)
+        .map(|k| REGISTRIES[k])
 }
 
-/// How an exercise stands after its crate's tests ran in exercise mode.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Status {
-    /// Still the student file's stub (its `todo` macro fires).
-    NotWritten,
-    /// Written, but a test that judges it fails.
-    Failing,
-    /// Every test that judges it passes.
-    Passing,
-    /// The student file does not compile.
-    DoesNotCompile,
-}
+/// How long one exercise's test may run, after the build, by default.
+pub const TIME_LIMIT: Duration = Duration::from_secs(20);
 
-impl Status {
-    /// The word `--json` gives it.
-    pub fn word(self) -> &'static str {
-        match self {
-            Status::NotWritten => "not_written",
-            Status::Failing => "failing",
-            Status::Passing => "passing",
-            Status::DoesNotCompile => "does_not_compile",
-        }
-    }
-}
-
-/// The exercises of a student file: each `/// Exercise N` doc comment and
-/// the `pub fn` it documents.
-pub fn exercises_in(student_file: &str) -> Vec<Exercise> {
-    let mut out = Vec::new();
-    let mut number = None;
-    for line in student_file.lines().map(str::trim) {
-        if let Some(rest) = line.strip_prefix("/// Exercise ") {
-            number = rest
-                .split(|c: char| !c.is_ascii_digit())
-                .next()
-                .and_then(|n| n.parse().ok());
-        } else if let (Some(n), Some(rest)) = (number, line.strip_prefix("pub fn ")) {
-            let function = rest.split(['<', '(']).next().unwrap_or(rest).to_string();
-            out.push(Exercise {
-                number: n,
-                function,
-            });
-            number = None;
-        }
-    }
-    out
-}
-
-/// How exercise `n` stands, from the output of its crate's
-/// `tests/exercises.rs` in exercise mode (the `judge` crate's words): not
-/// written if its test says so, failing if its test `exercise_N_...` is
-/// among the failures cargo lists (one a line, indented, under
-/// `failures:`), passing otherwise.
-pub fn status(n: u32, output: &str) -> Status {
-    if output.contains(&format!("not written: exercise {n}:")) {
-        return Status::NotWritten;
-    }
-    let test = format!("exercise_{n}_");
-    let failed = output
-        .lines()
-        .filter(|l| l.starts_with("    ") && !l.trim().contains(' '))
-        .any(|l| l.trim().starts_with(&test));
-    if failed {
-        Status::Failing
-    } else {
-        Status::Passing
-    }
-}
-
-/// The cargo that runs the tests: the one that built this binary, or
-/// `CH15_CARGO` (the runner's own tests put a stand-in there).
-fn cargo() -> std::ffi::OsString {
-    std::env::var_os("CH15_CARGO").unwrap_or_else(|| env!("CARGO").into())
+/// One exercise and how it stands.
+pub struct Row {
+    /// The exercise, from its crate's registry.
+    pub exercise: &'static Exercise,
+    /// Its status.
+    pub status: Status,
+    /// The judge's report, or what stopped it; empty when passing.
+    pub report: String,
 }
 
 /// The crates named in `filter` (all of them when it is empty), in
@@ -119,67 +70,70 @@ pub fn chosen(filter: &[String]) -> Result<Vec<&'static str>, String> {
         .collect())
 }
 
-/// Every exercise of `crates` with its status: each crate's
-/// `tests/exercises.rs` run once in exercise mode.
-pub fn statuses(
-    root: &Path,
-    crates: &[&str],
-) -> Result<Vec<(&'static str, Exercise, Status)>, String> {
+/// Every exercise of `crates` with its status: each crate's tests built
+/// once on the student file, then each exercise's test run alone, for at
+/// most `limit`.
+pub fn statuses(root: &Path, crates: &[&str], limit: Duration) -> Result<Vec<Row>, String> {
     let mut out = Vec::new();
     for (k, &name) in crates.iter().enumerate() {
-        let name: &'static str = CRATES.iter().copied().find(|c| *c == name).unwrap_or("?");
-        let student = root.join("crates").join(name).join("src/exercise.rs");
-        let text = std::fs::read_to_string(&student)
-            .map_err(|e| format!("cannot read {}: {e}", student.display()))?;
+        let exercises = registry(name).ok_or_else(|| format!("no crate `{name}` has exercises"))?;
         eprintln!(
             "[{}/{}] building and judging {name} ...",
             k + 1,
             crates.len()
         );
-        let output = Command::new(cargo())
-            .args([
-                "test",
-                "-q",
-                "-p",
-                name,
-                "--features",
-                "exercise",
-                "--test",
-                "exercises",
-                "--no-fail-fast",
-            ])
-            .current_dir(root)
-            .output()
-            .map_err(|e| format!("cannot run cargo: {e}"))?;
-        let log = format!(
-            "{}{}",
-            String::from_utf8_lossy(&output.stdout),
-            String::from_utf8_lossy(&output.stderr)
-        );
-        let compiled = !log.contains("error: could not compile");
-        for ex in exercises_in(&text) {
-            let st = if compiled {
-                status(ex.number, &log)
-            } else {
-                Status::DoesNotCompile
-            };
-            out.push((name, ex, st));
+        match harness::build(root, name) {
+            Ok(exe) => {
+                let dir = root.join("crates").join(name);
+                for ex in exercises {
+                    let Judged { status, report } =
+                        harness::judge(&exe, &dir, &ex.test_name(), limit);
+                    out.push(Row {
+                        exercise: ex,
+                        status,
+                        report,
+                    });
+                }
+            }
+            Err(Ok(error)) => out.extend(exercises.iter().map(|ex| Row {
+                exercise: ex,
+                status: Status::DoesNotCompile,
+                report: error.clone(),
+            })),
+            Err(Err(cannot)) => return Err(cannot),
         }
     }
     Ok(out)
 }
 
+/// A string as JSON writes it.
+fn json_string(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out += "\\\"",
+            '\\' => out += "\\\\",
+            '\n' => out += "\\n",
+            c if (c as u32) < 0x20 => out += &format!("\\u{:04x}", c as u32),
+            c => out.push(c),
+        }
+    }
+    out + "\""
+}
+
 /// The statuses as JSON: an array of `{"crate", "number", "function",
-/// "status"}`.
-pub fn json(statuses: &[(&str, Exercise, Status)]) -> String {
-    let rows: Vec<String> = statuses
+/// "status", "report"}` (`report` empty when passing).
+pub fn json(rows: &[Row]) -> String {
+    let rows: Vec<String> = rows
         .iter()
-        .map(|(c, ex, st)| {
+        .map(|r| {
             format!(
-                "  {{\"crate\": \"{c}\", \"number\": {}, \"function\": \"{}\", \"status\": \"{}\"}}",
-                ex.number,
-                ex.function,
-                st.word()
+                "  {{\"crate\": \"{}\", \"number\": {}, \"function\": \"{}\", \"status\": \"{}\", \"report\": {}}}",
+                r.exercise.krate,
+                r.exercise.number,
+                r.exercise.function,
+                r.status.word(),
+                json_string(&r.report)
             )
         })
         .collect();
@@ -187,13 +141,14 @@ pub fn json(statuses: &[(&str, Exercise, Status)]) -> String {
 }
 
 /// Runs the exercises of `filter` (every crate when empty) and prints the
-/// list, or JSON; returns whether every exercise passes.
-pub fn run(root: &Path, filter: &[String], as_json: bool) -> Result<bool, String> {
+/// list, or JSON; returns whether every exercise passes. The JSON is
+/// written whatever the exercises do.
+pub fn run(root: &Path, filter: &[String], as_json: bool, limit: Duration) -> Result<bool, String> {
     let crates = chosen(filter)?;
-    let all = statuses(root, &crates)?;
+    let all = statuses(root, &crates, limit)?;
     if as_json {
         say!("{}", json(&all));
-        return Ok(all.iter().all(|(_, _, st)| *st == Status::Passing));
+        return Ok(all.iter().all(|r| r.status == Status::Passing));
     }
     let done = report(&crates, &all);
     reward(root, &crates, &all);
@@ -201,49 +156,100 @@ pub fn run(root: &Path, filter: &[String], as_json: bool) -> Result<bool, String
 }
 
 /// The crates of `crates` whose exercises all pass.
-pub fn passing<'a>(crates: &[&'a str], all: &[(&str, Exercise, Status)]) -> Vec<&'a str> {
+pub fn passing<'a>(crates: &[&'a str], all: &[Row]) -> Vec<&'a str> {
     crates
         .iter()
         .copied()
         .filter(|c| {
             all.iter()
-                .filter(|(k, _, _)| k == c)
-                .all(|(_, _, st)| *st == Status::Passing)
+                .filter(|r| r.exercise.krate == *c)
+                .all(|r| r.status == Status::Passing)
         })
         .collect()
 }
 
-/// [`compare`] for each crate of `crates` whose exercises all pass; a
-/// picture that cannot be drawn is said in one line, not an error.
-pub fn reward(root: &Path, crates: &[&str], all: &[(&str, Exercise, Status)]) {
+/// [`crate::compare::compare`] for each crate of `crates` whose exercises
+/// all pass; a picture that cannot be drawn is said in one line, not an
+/// error.
+pub fn reward(root: &Path, crates: &[&str], all: &[Row]) {
     for c in passing(crates, all) {
-        if let Err(e) = compare(root, c) {
+        if let Err(e) = crate::compare::compare(root, c) {
             say!("{e}");
         }
     }
 }
 
-/// A student's report: the list, a word for each crate whose exercises
-/// all pass, and the next step; whether every exercise passes.
-pub fn report(crates: &[&str], all: &[(&str, Exercise, Status)]) -> bool {
+/// How a report shows under the table: its first lines.
+const REPORT_LINES: usize = 14;
+
+/// A student's report: the list, under it what went wrong with each
+/// exercise that is written but does not pass (the judge's report, the
+/// compiler's first error, the crash or the time-out), a word for each
+/// crate whose exercises all pass, and the next step; whether every
+/// exercise passes.
+pub fn report(crates: &[&str], all: &[Row]) -> bool {
     say!("{:<12} {:<3} {:<24} status", "crate", "#", "function");
-    for (name, ex, st) in all {
-        let shown = match st {
+    for r in all {
+        let shown = match r.status {
             Status::DoesNotCompile => "does not compile",
             Status::NotWritten => "not written (todo!)",
             Status::Failing => "FAILING",
             Status::Passing => "passing",
+            Status::Crashed => "CRASHED",
+            Status::TimedOut => "TIMED OUT",
         };
-        say!("{name:<12} {:<3} {:<24} {shown}", ex.number, ex.function);
+        let ex = r.exercise;
+        say!(
+            "{:<12} {:<3} {:<24} {shown}",
+            ex.krate,
+            ex.number,
+            ex.function
+        );
+    }
+    let mut compiler_said = Vec::new();
+    for r in all
+        .iter()
+        .filter(|r| !matches!(r.status, Status::Passing | Status::NotWritten))
+    {
+        let ex = r.exercise;
+        if r.status == Status::DoesNotCompile {
+            if !compiler_said.contains(&ex.krate) {
+                compiler_said.push(ex.krate);
+                say!();
+                say!(
+                    "{}: crates/{}/src/exercise.rs does not compile; the first error:",
+                    ex.krate,
+                    ex.krate
+                );
+                say!("  {}", r.report);
+            }
+            continue;
+        }
+        say!();
+        let lines: Vec<&str> = r.report.lines().collect();
+        for line in lines.iter().take(REPORT_LINES) {
+            say!("{line}");
+        }
+        if lines.len() > REPORT_LINES {
+            say!(
+                "  ... (all of it: cargo test -p {} --features exercise --test exercises {})",
+                ex.krate,
+                ex.test_name()
+            );
+        }
     }
     for name in passing(crates, all) {
         say!();
         say!("{name}: every exercise passes. Your own picture, drawn with your code:");
         say!("      cargo run -p {name} --features exercise");
-        say!("      and beside the reference's (below): cargo run -p ch15 -- compare {name}");
+        say!(
+            "      the reference, to compare with yours: crates/{name}/src/{}",
+            reference_file(name)
+        );
     }
-    match all.iter().find(|(_, _, st)| *st != Status::Passing) {
-        Some((name, ex, _)) => {
+    match all.iter().find(|r| r.status != Status::Passing) {
+        Some(r) => {
+            let (name, ex) = (r.exercise.krate, r.exercise);
             say!();
             say!(
                 "next: exercise {} of {name}, `{}` in crates/{name}/src/exercise.rs",
@@ -252,7 +258,7 @@ pub fn report(crates: &[&str], all: &[(&str, Exercise, Status)]) -> bool {
             );
             say!("      its task is in its doc comment; check it with");
             say!(
-                "      cargo test -p {name} --features exercise exercise_{}",
+                "      cargo test -p {name} --features exercise --test exercises exercise_{}",
                 ex.number
             );
             say!(
@@ -269,104 +275,52 @@ pub fn report(crates: &[&str], all: &[(&str, Exercise, Status)]) -> bool {
     }
 }
 
-/// The reward: `krate`'s two raw panels drawn with the student's code
-/// (`--features exercise`) and with the reference, under `out/compare/`,
-/// and the number of pixels that differ (0 for a correct solution). The
-/// binaries are the ones the tests built (the dev profile): no build of
-/// their own.
-pub fn compare(root: &Path, krate: &str) -> Result<(), String> {
-    chosen(&[krate.to_string()])?;
-    let dir = root.join("out/compare");
-    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let mut differing = 0;
-    for panel in ["affine", "correct"] {
-        let mut pictures = Vec::new();
-        let sides: [(&str, &str, &[&str]); 2] = [
-            ("yours", "your code", &["--features", "exercise"]),
-            ("reference", "the reference", &[]),
-        ];
-        for (name, who, features) in sides {
-            let out = dir.join(format!("{krate}-{panel}-{name}.png"));
-            eprintln!("drawing the {panel} panel of {krate} with {who} ...");
-            let run = Command::new(cargo())
-                .args(["run", "-q", "-p", krate])
-                .args(features)
-                .args(["--", "--panel", panel, "--out"])
-                .arg(&out)
-                .current_dir(root)
-                .output()
-                .map_err(|e| format!("cannot run cargo: {e}"))?;
-            if !run.status.success() {
-                let err = String::from_utf8_lossy(&run.stderr);
-                let lines = || err.lines().map(str::trim).filter(|l| !l.is_empty());
-                let why = lines()
-                    .find(|l| l.starts_with("not yet implemented"))
-                    .or_else(|| lines().rfind(|l| !l.starts_with("note:")))
-                    .unwrap_or("it failed");
-                return Err(format!("{krate} with {who} could not draw: {why}"));
-            }
-            let image = canvas::read_file(&out)
-                .and_then(|bytes| image::load_from_memory(&bytes).map_err(|e| e.to_string()))
-                .map_err(|e| format!("cannot read {}: {e}", out.display()))?;
-            pictures.push((out, image.to_rgba16()));
-        }
-        let (yours, reference) = (&pictures[0].1, &pictures[1].1);
-        let n = if yours.dimensions() != reference.dimensions() {
-            (reference.width() * reference.height()) as usize
-        } else {
-            yours
-                .pixels()
-                .zip(reference.pixels())
-                .filter(|(a, b)| a != b)
-                .count()
-        };
-        say!(
-            "{krate} {panel:<8} {n} pixels differ (out/compare/{krate}-{panel}-yours.png, -reference.png)"
-        );
-        differing += n;
+/// The file that holds `krate`'s reference solution.
+pub fn reference_file(krate: &str) -> &'static str {
+    match krate {
+        "affine" => "interpolate.rs",
+        "barycentric" => "coordinates.rs",
+        "rational" => "perspective.rs",
+        "clipping" => "clip.rs",
+        "normals" => "encoding.rs",
+        "cubemap" => "lookup.rs",
+        _ => "bounce.rs",
     }
-    if differing == 0 {
-        say!("your {krate} draws the reference's pictures exactly");
-    }
-    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    const STUDENT: &str = "\
-/// Exercise 1 (slide 13): the interpolant.
-pub fn interpolant_2d(points: [DVec2; 3]) -> Option<AffineFunction2> {
-/// Exercise 2 (slide 12): rows.
-pub fn eval_row<const N: usize>(f: &AffineFunction2) {
-";
-
     #[test]
-    fn the_student_file_lists_its_exercises() {
-        let e = exercises_in(STUDENT);
-        assert_eq!(
-            e,
-            [
-                Exercise {
-                    number: 1,
-                    function: "interpolant_2d".into()
-                },
-                Exercise {
-                    number: 2,
-                    function: "eval_row".into()
-                },
-            ]
-        );
+    fn the_registries_are_the_crates_in_lecture_order() {
+        for (name, registry) in CRATES.iter().zip(REGISTRIES) {
+            assert!(!registry.is_empty(), "{name}");
+            for (k, ex) in registry.iter().enumerate() {
+                assert_eq!(ex.krate, *name);
+                assert_eq!(ex.number as usize, k + 1, "{name}: numbered in order");
+            }
+        }
     }
 
     #[test]
-    fn statuses_come_from_the_test_output() {
-        let out = "---- exercise_2_eval_row stdout ----\nError: not written: exercise 2: affine::eval_row in ...\n\
-                   failures:\n    exercise_1_interpolant_2d\n    exercise_2_eval_row\n\ntest result: FAILED.";
-        assert_eq!(status(2, out), Status::NotWritten);
-        assert_eq!(status(1, out), Status::Failing);
-        assert_eq!(status(3, out), Status::Passing);
+    fn the_reference_file_holds_each_crates_exercises() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        for name in CRATES {
+            let file = root
+                .join("crates")
+                .join(name)
+                .join("src")
+                .join(reference_file(name));
+            let text = std::fs::read_to_string(&file).unwrap();
+            for ex in registry(name).unwrap() {
+                assert!(
+                    text.contains(&format!("pub fn {}", ex.function)),
+                    "{}",
+                    file.display()
+                );
+            }
+        }
     }
 
     #[test]
@@ -385,14 +339,14 @@ pub fn eval_row<const N: usize>(f: &AffineFunction2) {
 
     #[test]
     fn json_has_one_object_per_exercise() {
-        let ex = Exercise {
-            number: 3,
-            function: "smooth".into(),
+        let row = Row {
+            exercise: &rational::EXERCISES[2],
+            status: Status::Crashed,
+            report: "a \"quote\"\nand a line".into(),
         };
-        let text = json(&[("rational", ex, Status::NotWritten)]);
         assert_eq!(
-            text,
-            "[\n  {\"crate\": \"rational\", \"number\": 3, \"function\": \"smooth\", \"status\": \"not_written\"}\n]"
+            json(&[row]),
+            "[\n  {\"crate\": \"rational\", \"number\": 3, \"function\": \"smooth\", \"status\": \"crashed\", \"report\": \"a \\\"quote\\\"\\nand a line\"}\n]"
         );
     }
 }

@@ -21,9 +21,11 @@ macro_rules! say {
 }
 
 mod animation;
+mod compare;
 mod exercises;
 mod figures;
 mod filtering;
+mod harness;
 mod hints;
 mod history;
 mod plots;
@@ -34,6 +36,7 @@ mod watch;
 use clap::{Parser, Subcommand};
 use std::path::Path;
 use std::process::ExitCode;
+use std::time::Duration;
 
 #[derive(Parser)]
 #[command(
@@ -59,20 +62,23 @@ enum Command {
     Exercises {
         /// Only these crates (all of them when none is named)
         crates: Vec<String>,
-        /// An array of {"crate", "number", "function", "status"}, for grading
+        /// An array of {"crate", "number", "function", "status", "report"}, for grading
         #[arg(long, conflicts_with = "watch")]
         json: bool,
         /// Judge a crate again each time its student file is saved (Ctrl-C stops)
         #[arg(long)]
         watch: bool,
+        /// Seconds one exercise's test may run, after the build, before it is stopped as timed out
+        #[arg(long, value_name = "SECONDS", default_value_t = exercises::TIME_LIMIT.as_secs_f64(), value_parser = seconds)]
+        time_limit: f64,
     },
-    /// A hint for one exercise, one level more each time it is asked
+    /// A hint for one exercise, one level more each time it is asked (no exercise named: the first unfinished one)
     Hint {
-        /// The crate, e.g. `rational`
+        /// The crate, e.g. `rational` (none: the first crate with an unfinished exercise)
         #[arg(value_name = "CRATE")]
-        krate: String,
-        /// The exercise's number
-        number: u32,
+        krate: Option<String>,
+        /// The exercise's number (none: the crate's first unfinished exercise)
+        number: Option<u32>,
         /// This level (1 to 3) instead of the next one
         #[arg(long)]
         level: Option<u32>,
@@ -93,6 +99,34 @@ enum Command {
     },
 }
 
+/// A time limit in seconds: a positive number, at most a day.
+fn seconds(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(s) if s > 0.0 && s <= 86_400.0 => Ok(s),
+        _ => Err(format!("`{text}` is not a number of seconds in (0, 86400]")),
+    }
+}
+
+/// clap's error in one line: its first line, and the lines under it that
+/// name what it is about (the missing arguments), without `error: ` and
+/// the usage.
+fn one_line(text: &str) -> String {
+    let mut lines = text.lines();
+    let first = lines
+        .next()
+        .unwrap_or("bad arguments")
+        .trim_start_matches("error: ");
+    let named: Vec<&str> = lines
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect();
+    if named.is_empty() {
+        first.to_string()
+    } else {
+        format!("{} {}", first, named.join(" "))
+    }
+}
+
 /// The workspace's root, where the crates' student files are.
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
 
@@ -104,14 +138,7 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
         Err(e) => {
-            let line = e.to_string();
-            eprintln!(
-                "ch15: {}",
-                line.lines()
-                    .next()
-                    .unwrap_or("bad arguments")
-                    .trim_start_matches("error: ")
-            );
+            eprintln!("ch15: {}", one_line(&e.to_string()));
             return ExitCode::from(2);
         }
     };
@@ -145,14 +172,22 @@ fn main() -> ExitCode {
             krate,
             number,
             level,
-        } => hints::show(&krate, number, level, &root.join("out/hints-seen.txt")),
-        Command::Compare { krate } => exercises::compare(&root, &krate),
+        } => hints::next(&root, krate, number).and_then(|(krate, number)| {
+            hints::show(&krate, number, level, &root.join("out/hints-seen.txt"))
+        }),
+        Command::Compare { krate } => compare::compare(&root, &krate),
         Command::Exercises {
             crates,
             watch: true,
+            time_limit,
             ..
-        } => watch::watch(&root, &crates),
-        Command::Exercises { crates, json, .. } => match exercises::run(&root, &crates, json) {
+        } => watch::watch(&root, &crates, Duration::from_secs_f64(time_limit)),
+        Command::Exercises {
+            crates,
+            json,
+            time_limit,
+            ..
+        } => match exercises::run(&root, &crates, json, Duration::from_secs_f64(time_limit)) {
             Ok(true) => Ok(()),
             Ok(false) => return ExitCode::from(1), // like a failing test run
             Err(e) => Err(e),

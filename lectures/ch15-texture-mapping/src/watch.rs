@@ -4,7 +4,10 @@
 //! `exercise.rs~`, `4913`) are not `exercise.rs` and are ignored; events
 //! that arrive within 300 ms are one save, and a file whose text is what
 //! was judged last (opened, touched, or read by the compiler) is not
-//! judged again. Where file events do not arrive
+//! judged again. Under the table stands what went wrong with each written
+//! exercise that does not pass (the judge's report, the compiler's first
+//! error, a crash or a time-out); a time-out stops that test, not the
+//! watching. Where file events do not arrive
 //! (a network file system, a container), Enter judges every crate again.
 //! Ctrl-C stops it.
 
@@ -38,7 +41,7 @@ fn student_crate(path: &Path, crates: &[&'static str]) -> Option<&'static str> {
 
 /// Watches the student files of the crates in `filter` (every crate when
 /// empty) until Ctrl-C.
-pub fn watch(root: &Path, filter: &[String]) -> Result<(), String> {
+pub fn watch(root: &Path, filter: &[String], limit: Duration) -> Result<(), String> {
     let crates = chosen(filter)?;
     let (tx, rx) = mpsc::channel();
     let stop = tx.clone();
@@ -85,7 +88,7 @@ pub fn watch(root: &Path, filter: &[String]) -> Result<(), String> {
         |c: &str| std::fs::read_to_string(root.join("crates").join(c).join("src/exercise.rs")).ok();
     let mut judged: Vec<(&'static str, Option<String>)> =
         crates.iter().map(|&c| (c, text(c))).collect();
-    let mut all = statuses(root, &crates)?;
+    let mut all = statuses(root, &crates, limit)?;
     report(&crates, &all);
     say!();
     say!("{}", watching(&crates));
@@ -123,15 +126,18 @@ pub fn watch(root: &Path, filter: &[String]) -> Result<(), String> {
         }
         say!();
         say!("---- judging {} again ----", again.join(", "));
-        let fresh = statuses(root, &again)?;
+        let fresh = statuses(root, &again, limit)?;
         if rx.try_iter().any(|w| matches!(w, Wake::Stop)) {
             say!("stopped watching");
             return Ok(());
         }
         let before = passing(&crates, &all);
-        all.retain(|(c, _, _)| !again.contains(c));
+        all.retain(|r| !again.contains(&r.exercise.krate));
         all.extend(fresh);
-        all.sort_by_key(|(c, ex, _)| (crates.iter().position(|k| k == c), ex.number));
+        all.sort_by_key(|r| {
+            let ex = r.exercise;
+            (crates.iter().position(|k| *k == ex.krate), ex.number)
+        });
         report(&crates, &all);
         let newly: Vec<&str> = passing(&again, &all)
             .into_iter()

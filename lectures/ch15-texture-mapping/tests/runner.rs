@@ -14,33 +14,66 @@ use std::time::{Duration, Instant};
 
 const BIN: &str = env!("CARGO_BIN_EXE_ch15");
 
-/// A cargo that "tests" `crates/NAME/src/exercise.rs`: every exercise
-/// passes once the file contains `WRITTEN`, else each is "not written"
-/// as the judge says it. Each run adds the crate's name to `runs.log`.
-/// `run` (a binary drawing a panel) copies `same.png` to its `--out`, or
-/// `different.png` for the student's code when `DIFFERENT` exists.
+/// A cargo that builds `crates/NAME/src/exercise.rs`'s tests: a file
+/// containing `BROKEN` does not compile, else the "executable" is
+/// `fake-test`. Each build adds the crate's name to `runs.log`. `run` (a
+/// binary drawing a panel) copies `same.png` to its `--out`, or
+/// `different.png` for the student's code when `DIFFERENT` exists, or
+/// writes nothing for the student's code when `EXIT 1` is in the file.
 const FAKE_CARGO: &str = r#"#!/bin/sh
 if [ "$1" = run ]; then
   picture=same.png
   prev=""
   for a in "$@"; do
     [ "$prev" = --out ] && out=$a
-    [ "$a" = --features ] && [ -e DIFFERENT ] && picture=different.png
+    [ "$prev" = -p ] && name=$a
+    [ "$a" = --features ] && mine=1
     prev=$a
   done
+  if [ -n "$mine" ]; then
+    grep -q "EXIT 1" "crates/$name/src/exercise.rs" && exit 0
+    [ -e DIFFERENT ] && picture=different.png
+  fi
   cp "$picture" "$out"
   exit 0
 fi
-name=$4
+name=$3
 file=crates/$name/src/exercise.rs
 echo "$name" >> runs.log
-if grep -q WRITTEN "$file"; then
-  echo "test result: ok. 9 passed; 0 failed"
-else
-  grep -o 'exercise [0-9]*: [a-z_]*::[a-z_]*' "$file" | sed 's/^/Error: not written: /'
-  echo "failures:"
+if grep -q BROKEN "$file"; then
+  echo "warning: unused variable" >&2
+  echo "crates/$name/src/exercise.rs:3:5: error[E0308]: mismatched types" >&2
+  echo "error: could not compile \`$name\` (lib) due to 1 previous error" >&2
   exit 101
 fi
+echo "   Compiling $name v0.1.0" >&2
+echo "  Executable tests/exercises.rs (fake-test)" >&2
+"#;
+
+/// A test executable for one exercise, run in `crates/NAME` as cargo
+/// would: by the markers in the student file, exercise N crashes (`CRASH
+/// N`), exits early (`EXIT N`), loops (`LOOP N`), is wrong (`WRONG N`);
+/// every exercise passes once the file contains `WRITTEN`; otherwise it is
+/// "not written" as the judge says it.
+const FAKE_TEST: &str = r#"#!/bin/sh
+test=$1
+n=$(echo "$test" | sed 's/^exercise_\([0-9]*\)_.*/\1/')
+file=src/exercise.rs
+echo "running 1 test"
+grep -q "CRASH $n" $file && kill -ABRT $$
+grep -q "EXIT $n" $file && exit 0
+grep -q "LOOP $n" $file && exec sleep 60
+if grep -q "WRONG $n" $file; then
+  printf 'test %s ... FAILED\n\nfailures:\n\n---- %s stdout ----\nError: exercise %s: wrong answer\n  expected: 2\n  got:      3\n\nfailures:\n    %s\n\ntest result: FAILED. 0 passed; 1 failed; 0 ignored\n' $test $test $n $test
+  exit 101
+fi
+if grep -q WRITTEN $file; then
+  printf 'test %s ... ok\n\ntest result: ok. 1 passed; 0 failed; 0 ignored\n' $test
+  exit 0
+fi
+todo=$(grep -o "exercise $n: [a-z_]*::[a-z_]*" $file | head -n 1)
+printf 'test %s ... FAILED\n\nfailures:\n\n---- %s stdout ----\nError: not written: %s\n\nfailures:\n    %s\n\ntest result: FAILED. 0 passed; 1 failed; 0 ignored\n' $test $test "$todo" $test
+exit 101
 "#;
 
 /// A workspace root with the real student files of `crates` and the
@@ -66,9 +99,11 @@ fn workspace(name: &str, crates: &[&str]) -> PathBuf {
     };
     picture(0).save(root.join("same.png")).unwrap();
     picture(5).save(root.join("different.png")).unwrap();
-    let cargo = root.join("fake-cargo");
-    std::fs::write(&cargo, FAKE_CARGO).unwrap();
-    std::fs::set_permissions(&cargo, std::fs::Permissions::from_mode(0o755)).unwrap();
+    for (file, text) in [("fake-cargo", FAKE_CARGO), ("fake-test", FAKE_TEST)] {
+        let path = root.join(file);
+        std::fs::write(&path, text).unwrap();
+        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755)).unwrap();
+    }
     root
 }
 
@@ -84,9 +119,14 @@ fn runs(root: &Path) -> usize {
 }
 
 fn mark_written(root: &Path, krate: &str) {
+    mark(root, krate, "WRITTEN");
+}
+
+/// Adds a marker line to the student file of `krate`.
+fn mark(root: &Path, krate: &str, marker: &str) {
     let file = root.join("crates").join(krate).join("src/exercise.rs");
     let mut text = std::fs::read_to_string(&file).unwrap();
-    text.push_str("// WRITTEN\n");
+    text.push_str(&format!("// {marker}\n"));
     std::fs::write(&file, text).unwrap();
 }
 
@@ -102,9 +142,11 @@ fn json_lists_every_exercise_with_its_status() {
     let rows: Vec<&str> = text.lines().filter(|l| l.contains("\"crate\"")).collect();
     assert_eq!(rows.len(), 4, "{text}");
     // In lecture order, whatever order the filter names them.
-    assert_eq!(
-        rows[0].trim(),
-        r#"{"crate": "cubemap", "number": 1, "function": "face", "status": "not_written"},"#
+    assert!(
+        rows[0].trim().starts_with(
+            r#"{"crate": "cubemap", "number": 1, "function": "face", "status": "not_written", "report": "not written: exercise 1: cubemap::face"#
+        ),
+        "{text}"
     );
     assert!(rows[3].contains(r#""crate": "reflection", "number": 2, "function": "refract""#));
 
@@ -120,6 +162,84 @@ fn json_lists_every_exercise_with_its_status() {
     let out = ch15(&root).args(["exercises", "canvas"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert_eq!(String::from_utf8(out.stderr).unwrap().lines().count(), 1);
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+/// A crash, an early exit, an endless loop, a wrong answer and a file
+/// that does not compile: each is its exercise's own status, the JSON is
+/// written, and nothing is called passing.
+#[test]
+fn crashes_exits_loops_and_compile_errors_are_never_passing() {
+    let root = workspace("hostile", &["rational", "clipping"]);
+    for marker in ["CRASH 1", "EXIT 2", "LOOP 3", "WRONG 4"] {
+        mark(&root, "rational", marker);
+    }
+    mark(&root, "clipping", "BROKEN");
+    let started = Instant::now();
+    let out = ch15(&root)
+        .args([
+            "exercises",
+            "rational",
+            "clipping",
+            "--json",
+            "--time-limit",
+            "1",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        started.elapsed() < Duration::from_secs(20),
+        "the loop was not stopped"
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let status = |krate: &str, n: u32| {
+        let row = text
+            .lines()
+            .find(|l| l.contains(&format!(r#""crate": "{krate}", "number": {n},"#)))
+            .unwrap_or_else(|| panic!("no row for {krate} {n}: {text}"));
+        row.split(r#""status": ""#)
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap()
+            .to_string()
+    };
+    assert_eq!(status("rational", 1), "crashed", "{text}");
+    assert_eq!(status("rational", 2), "crashed", "{text}");
+    assert_eq!(status("rational", 3), "timed_out", "{text}");
+    assert_eq!(status("rational", 4), "failing", "{text}");
+    for n in 1..=3 {
+        assert_eq!(status("clipping", n), "does_not_compile", "{text}");
+    }
+    assert!(
+        text.contains("exercise.rs:3:5: error[E0308]: mismatched types"),
+        "{text}"
+    );
+
+    // The table shows what went wrong under it, and never "well done".
+    let out = ch15(&root)
+        .args(["exercises", "rational", "clipping", "--time-limit", "1"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("CRASHED") && text.contains("TIMED OUT"),
+        "{text}"
+    );
+    assert!(
+        text.contains("did the code call std::process::exit?"),
+        "{text}"
+    );
+    assert!(text.contains("exercise 4: wrong answer"), "{text}");
+    assert!(
+        text.contains(
+            "clipping: crates/clipping/src/exercise.rs does not compile; the first error:"
+        ),
+        "{text}"
+    );
+    assert!(!text.contains("well done"), "{text}");
     let _ = std::fs::remove_dir_all(&root);
 }
 
@@ -176,7 +296,7 @@ fn watch_judges_a_saved_file_again_and_stops_on_ctrl_c() {
     assert!(
         seen.iter()
             .rev()
-            .take(12)
+            .take(40)
             .any(|l| l.contains("face") && l.contains("passing")),
         "{seen:?}"
     );
@@ -184,19 +304,30 @@ fn watch_judges_a_saved_file_again_and_stops_on_ctrl_c() {
     // Every exercise of the crate passes: its pictures against the reference's.
     assert!(
         seen.iter()
-            .any(|l| l.contains("cubemap affine") && l.contains("0 pixels differ")),
+            .any(|l| l.contains("cubemap -x affine") && l.contains("0 pixels differ")),
         "{seen:?}"
     );
     assert!(
         seen.iter()
             .any(|l| l.contains("your cubemap draws the reference's pictures exactly"))
     );
+    // A wrong answer saved: its report stands under the table.
+    mark(&root, "cubemap", "WRONG 2");
+    until(&lines, "judging cubemap again", &mut seen);
+    until(&lines, "watching", &mut seen);
+    assert!(
+        seen.iter()
+            .rev()
+            .take(20)
+            .any(|l| l.contains("exercise 2: wrong answer")),
+        "{seen:?}"
+    );
 
     // Enter judges again by hand (where file events do not arrive).
     writeln!(child.stdin.as_mut().unwrap()).unwrap();
     until(&lines, "judging cubemap again", &mut seen);
     until(&lines, "watching", &mut seen);
-    assert_eq!(runs(&root), 3);
+    assert_eq!(runs(&root), 4);
 
     // Ctrl-C stops it cleanly.
     let kill = Command::new("kill")
@@ -216,9 +347,26 @@ fn compare_counts_the_pixels_that_differ_from_the_reference() {
     let out = ch15(&root).args(["compare", "cubemap"]).output().unwrap();
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("cubemap affine   5 pixels differ"), "{text}");
-    assert!(text.contains("cubemap correct  5 pixels differ"), "{text}");
+    // The sky box face by face: all six, both panels.
+    for face in ["-z", "+x", "+z", "-x", "+y", "-y"] {
+        assert!(
+            text.contains(&format!("cubemap {face} affine   5 pixels differ")),
+            "{text}"
+        );
+        assert!(
+            text.contains(&format!("cubemap {face} correct  5 pixels differ")),
+            "{text}"
+        );
+    }
     assert!(!text.contains("exactly"), "{text}");
+    // A student's code that exits without drawing is never read as a
+    // picture (the one left from the run before).
+    std::fs::remove_file(root.join("DIFFERENT")).unwrap();
+    mark(&root, "cubemap", "EXIT 1");
+    let out = ch15(&root).args(["compare", "cubemap"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("exited without writing"), "{err}");
     let out = ch15(&root).args(["compare", "canvas"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&root);
