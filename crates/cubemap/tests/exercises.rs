@@ -107,18 +107,22 @@ fn x_first(r: DVec3) -> Option<Face> {
     })
 }
 
+/// The six axes, each the middle of its face.
+const AXES: [DVec3; 6] = [
+    DVec3::X,
+    DVec3::NEG_X,
+    DVec3::Y,
+    DVec3::NEG_Y,
+    DVec3::Z,
+    DVec3::NEG_Z,
+];
+
 /// Each face's axis, the task's (0.2, -0.9, 0.3), ties of two and of
 /// three, the zero vector, NaN and infinity; then any.
 fn cases_1() -> Cases<impl Strategy<Value = DVec3>> {
     let v = DVec3::new;
     cases(
-        [
-            DVec3::X,
-            DVec3::NEG_X,
-            DVec3::Y,
-            DVec3::NEG_Y,
-            DVec3::Z,
-            DVec3::NEG_Z,
+        AXES.into_iter().chain([
             v(0.2, -0.9, 0.3),
             v(-0.5, 0.1, 0.4),
             v(1.0, 1.0, 0.0),
@@ -128,7 +132,7 @@ fn cases_1() -> Cases<impl Strategy<Value = DVec3>> {
             DVec3::ZERO,
             v(f64::NAN, 0.0, 1.0),
             v(f64::INFINITY, 0.0, 0.0),
-        ],
+        ]),
         direction(),
     )
 }
@@ -199,15 +203,7 @@ fn check_coordinates(f: impl Fn(Face, DVec3) -> (f64, f64)) -> impl Fn((Face, DV
 /// The task's two worked cases, and each face's centre; then any.
 fn cases_2() -> Cases<impl Strategy<Value = (Face, DVec3)>> {
     let v = DVec3::new;
-    let centres = [
-        DVec3::X,
-        DVec3::NEG_X,
-        DVec3::Y,
-        DVec3::NEG_Y,
-        DVec3::Z,
-        DVec3::NEG_Z,
-    ]
-    .map(|r| (major(r).unwrap(), r + 0.25 * r.yzx() - 0.5 * r.zxy()));
+    let centres = AXES.map(|r| (major(r).unwrap(), r + 0.25 * r.yzx() - 0.5 * r.zxy()));
     cases(
         [
             (Face::PosX, v(1.0, 0.5, -0.5)),

@@ -140,7 +140,9 @@ fn json_array(xs: &[f64]) -> String {
     format!("[{}]", all.join(","))
 }
 
-fn json_string(s: &str) -> String {
+/// `s` as a JSON string: quoted, with `"`, `\\` and control characters
+/// escaped.
+pub fn json_string(s: &str) -> String {
     let mut out = String::from("\"");
     for c in s.chars() {
         match c {

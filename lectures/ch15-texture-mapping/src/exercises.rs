@@ -106,21 +106,6 @@ pub fn statuses(root: &Path, crates: &[&str], limit: Duration) -> Result<Vec<Row
     Ok(out)
 }
 
-/// A string as JSON writes it.
-fn json_string(s: &str) -> String {
-    let mut out = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => out += "\\\"",
-            '\\' => out += "\\\\",
-            '\n' => out += "\\n",
-            c if (c as u32) < 0x20 => out += &format!("\\u{:04x}", c as u32),
-            c => out.push(c),
-        }
-    }
-    out + "\""
-}
-
 /// The statuses as JSON: an array of `{"crate", "number", "function",
 /// "status", "report"}` (`report` empty when passing).
 pub fn json(rows: &[Row]) -> String {
@@ -133,7 +118,7 @@ pub fn json(rows: &[Row]) -> String {
                 r.exercise.number,
                 r.exercise.function,
                 r.status.word(),
-                json_string(&r.report)
+                scenes::inspection::json_string(&r.report)
             )
         })
         .collect();
@@ -342,11 +327,11 @@ mod tests {
         let row = Row {
             exercise: &rational::EXERCISES[2],
             status: Status::Crashed,
-            report: "a \"quote\"\nand a line".into(),
+            report: "a \"quote\"\tand a tab".into(),
         };
         assert_eq!(
             json(&[row]),
-            "[\n  {\"crate\": \"rational\", \"number\": 3, \"function\": \"smooth\", \"status\": \"crashed\", \"report\": \"a \\\"quote\\\"\\nand a line\"}\n]"
+            "[\n  {\"crate\": \"rational\", \"number\": 3, \"function\": \"smooth\", \"status\": \"crashed\", \"report\": \"a \\\"quote\\\"\\u0009and a tab\"}\n]"
         );
     }
 }
