@@ -283,16 +283,64 @@ where
 }
 
 /// Asserts that each of `models`, judged as a student's answer, is caught
-/// and given its own name (the catalogue's mutation test).
+/// and given its own name, and that its nearest miss is not: the answer
+/// that is the model's on the model's first wrong case and right on every
+/// other (the catalogue's mutation tests). With `JUDGE_CATALOGUE` set it
+/// prints each mistake's discriminating cases: how many of the cases the
+/// model is wrong on, and the first.
 #[track_caller]
 pub fn assert_each_named<S: Strategy>(cases: &Cases<S>, models: &[Model<S::Value>])
 where
     S::Value: Clone,
 {
+    let all = cases.all();
     for (mistake, check) in models {
-        let found = diagnose(cases, &**check, models)
-            .unwrap_or_else(|| panic!("the model of {:?} passed", mistake.name));
-        assert_eq!(found.mistake, Some(*mistake), "{found:?}");
+        let answers: Vec<Outcome> = all
+            .iter()
+            .map(|c| one(EVERY_EXERCISE_THE_REFERENCE, &**check, c.clone()))
+            .collect();
+        let wrong: Vec<usize> = (0..all.len())
+            .filter(|&k| matches!(answers[k], Outcome::Wrong(_)))
+            .collect();
+        let Some(&first) = wrong.first() else {
+            panic!("the model of {:?} passed", mistake.name);
+        };
+        assert_eq!(
+            diagnosis(&all, &answers, models),
+            Some(*mistake),
+            "the model of {:?} is not given its name: {:?}",
+            mistake.name,
+            all[first]
+        );
+        assert!(
+            wrong.len() >= 2,
+            "{:?} has one discriminating case only: an answer wrong there alone could not be told from it",
+            mistake.name
+        );
+        let mut near_miss: Vec<Outcome> = answers
+            .iter()
+            .map(|a| match a {
+                Outcome::Skipped => Outcome::Skipped,
+                _ => Outcome::Right,
+            })
+            .collect();
+        near_miss[first] = one(EVERY_EXERCISE_THE_REFERENCE, &**check, all[first].clone());
+        assert_ne!(
+            diagnosis(&all, &near_miss, models),
+            Some(*mistake),
+            "{:?}: an answer wrong on its first case alone gets its name",
+            mistake.name
+        );
+        if std::env::var_os("JUDGE_CATALOGUE").is_some() {
+            eprintln!(
+                "catalogue: {:?}: wrong on {} of {} cases ({} fixed), first {:?}",
+                mistake.name,
+                wrong.len(),
+                all.len(),
+                cases.fixed.len(),
+                all[first]
+            );
+        }
     }
 }
 

@@ -10,6 +10,7 @@
 //! cargo run -p ch15 -- exercises --watch          # again each time a student file is saved
 //! cargo run -p ch15 -- hint rational 3            # a hint, one level more each time
 //! cargo run -p ch15 -- compare rational           # your picture against the reference's
+//! cargo run -p ch15 -- reset rational 3           # exercise 3 as it came (yours kept under out/backups/)
 //! ```
 
 /// `println!` that does not panic when the reader has gone (`... | head`).
@@ -29,6 +30,7 @@ mod harness;
 mod hints;
 mod history;
 mod plots;
+mod reset;
 mod scanline;
 mod slides;
 mod watch;
@@ -82,6 +84,14 @@ enum Command {
         /// This level (1 to 3) instead of the next one
         #[arg(long)]
         level: Option<u32>,
+    },
+    /// Put a student file back as it came (git's copy), or one exercise of it; yours is kept under out/backups/
+    Reset {
+        /// The crate, e.g. `rational`
+        #[arg(value_name = "CRATE")]
+        krate: String,
+        /// Only this exercise (the whole file when none is named)
+        number: Option<u32>,
     },
     /// Draw a crate's comparison with your code and with the reference, and count the pixels that differ
     Compare {
@@ -176,6 +186,7 @@ fn main() -> ExitCode {
             hints::show(&krate, number, level, &root.join("out/hints-seen.txt"))
         }),
         Command::Compare { krate } => compare::compare(&root, &krate),
+        Command::Reset { krate, number } => reset::reset(&root, &krate, number),
         Command::Exercises {
             crates,
             watch: true,
