@@ -74,7 +74,7 @@ pub fn reset(root: &Path, krate: &str, number: Option<u32>) -> Result<(), String
     let current = std::fs::read_to_string(&file).map_err(|e| format!("cannot read {path}: {e}"))?;
     let (rev, pristine) = untouched(root, &path)?;
     let (new, what) = match number {
-        None => (pristine, format!("{path}")),
+        None => (pristine, path.clone()),
         Some(n) => {
             let ex = registry
                 .iter()
