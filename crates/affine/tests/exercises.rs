@@ -6,8 +6,11 @@
 
 use affine::{AffineFunction2, AffineFunction3};
 use glam::{DVec2, DVec3};
-use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong};
+use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong, wrong_within};
 use proptest::prelude::*;
+
+/// How close counts as equal in this file's checks, and why.
+const CLOSE: &str = "1e-9 times 1 + 100 (|a| + |b| (+ |c|)) for an interpolant, 1e-6 along a row: the value at points up to 100 away is a sum of terms up to 100 times the gradient, rounded by a few 1e-16 each, an f64 solve of a triangle no thinner than 1/sin = 100 loses a few digits more, and 40 steps of a row add 40 roundings of values up to a few thousand";
 
 const NO_CONSTANT: Mistake = Mistake {
     name: "left out the constant term",
@@ -105,7 +108,8 @@ fn check_interpolant_2d(
             b: g.a,
             c: g.c,
         };
-        wrong(
+        wrong_within(
+            CLOSE,
             input,
             format!(
                 "a function with v(p_k) = v_k; yours gives {:?} there",
@@ -213,7 +217,8 @@ fn check_eval_row(
         if all(&|k| want[k]) {
             return Ok(());
         }
-        wrong(
+        wrong_within(
+            CLOSE,
             vec![
                 format!("v(x, y) = {} x + {} y + {}", g.a, g.b, g.c),
                 format!("start = {start}, {n} pixels"),
@@ -325,7 +330,8 @@ fn check_interpolant_3d(
         if offsets.iter().all(|o| near(*o, 0.0, scale)) {
             return Ok(());
         }
-        wrong(
+        wrong_within(
+            CLOSE,
             input,
             format!(
                 "a function with v(p_k) = v_k; yours gives {:?} there",

@@ -6,8 +6,13 @@
 
 use affine::AffineFunction2;
 use glam::{DVec2, DVec3};
-use judge::{Cases, Check, Fault, Mistake, Model, Verdict, cases, exercise, model, wrong};
+use judge::{
+    Cases, Check, Fault, Mistake, Model, Verdict, cases, exercise, model, wrong, wrong_within,
+};
 use proptest::prelude::*;
+
+/// How close counts as equal in this file's checks, and why.
+const CLOSE: &str = "1e-9 in each weight: weights of size up to a few, from an f64 solve of a triangle no thinner than the cases allow (sides within 100, no sliver), round by well under 1e-12";
 
 const RAW_EDGES: Mistake = Mistake {
     name: "returned the edge functions without dividing by twice the area",
@@ -97,7 +102,8 @@ fn check_functions(
         }
         let shifted = [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
         let shifted_back = [[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]];
-        wrong(
+        wrong_within(
+            CLOSE,
             input,
             "λ_k(p_m) = 1 if k = m, else 0",
             format!("λ_k(p_m) = {:?}", table(1.0)),
@@ -295,7 +301,8 @@ fn check_3d(
         }
         let sum = l.map(f64::abs).iter().sum::<f64>();
         let same = |a: f64, b: f64| a.is_nan() && b.is_nan() || (a - b).abs() <= 1e-9;
-        wrong(
+        wrong_within(
+            CLOSE,
             input,
             l,
             got,

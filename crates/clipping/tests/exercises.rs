@@ -6,8 +6,11 @@
 
 use clipping::{ClipVertex, Plane, Polygon};
 use glam::DVec4;
-use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong};
+use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong, wrong_within};
 use proptest::prelude::*;
+
+/// How close counts as equal in this file's checks, and why.
+const CLOSE: &str = "1e-12 relative in a distance (one add of two f64 values), 1e-9 in a vertex: t = da/(da - db) and the blend round by a few 1e-16 times coordinates of size up to 10";
 
 const DIVIDED: Mistake = Mistake {
     name: "divided by w before comparing",
@@ -87,7 +90,8 @@ fn check_distance(f: impl Fn(Plane, DVec4) -> f64) -> impl Fn((Plane, DVec4)) ->
         if near(want) {
             return Ok(());
         }
-        wrong(
+        wrong_within(
+            CLOSE,
             vec![
                 format!("plane {plane:?}"),
                 format!("clip point (x, y, z, w) = {:?}", c.to_array()),
@@ -170,7 +174,8 @@ fn check_intersect(
         if same(&got, &want) {
             return Ok(());
         }
-        wrong(
+        wrong_within(
+            CLOSE,
             vec![
                 format!("a = {a:?}, its distance da = {da}"),
                 format!("b = {b:?}, its distance db = {db}"),
@@ -354,7 +359,8 @@ fn check_pass(
         let is = |w: &[ClipVertex<2>]| rotated(&got, w);
         if !is(&want) {
             let rule = |r: Rule| is(&pass(&v, plane, r));
-            return wrong(
+            return wrong_within(
+                CLOSE,
                 input,
                 clips(&want),
                 clips(&got),

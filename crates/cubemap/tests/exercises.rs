@@ -6,8 +6,11 @@
 
 use cubemap::Face;
 use glam::{DVec3, Vec3Swizzles};
-use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong};
+use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong, wrong_within};
 use proptest::prelude::*;
+
+/// How close counts as equal in this file's checks, and why.
+const CLOSE: &str = "1e-12 in s and t: one divide, one add and one halving of values in [-1, 1] round by a few 1e-16";
 
 const LARGEST_SIGNED: Mistake = Mistake {
     name: "picked the largest coordinate, not the largest magnitude",
@@ -184,7 +187,8 @@ fn check_coordinates(f: impl Fn(Face, DVec3) -> (f64, f64)) -> impl Fn((Face, DV
         if is(want) {
             return Ok(());
         }
-        wrong(
+        wrong_within(
+            CLOSE,
             vec![format!("face {face:?}"), format!("direction r = {r}")],
             want,
             got,

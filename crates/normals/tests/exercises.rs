@@ -5,9 +5,12 @@
 //! without the feature the same tests judge the reference solution.
 
 use glam::{DMat2, DVec2, DVec3};
-use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong};
+use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong, wrong_within};
 use normals::TangentFrame;
 use proptest::prelude::*;
+
+/// How close counts as equal in this file's checks, and why.
+const CLOSE: &str = "1e-12 in a decoded normal (a few f64 roundings of a unit vector), 1e-9 in a frame (a 2x2 inverse of texture coordinates whose triangle is no thinner than the cases allow)";
 
 const UNNORMALIZED: Mistake = Mistake {
     name: "encoded n without making it unit length first",
@@ -177,7 +180,8 @@ fn check_decode(f: impl Fn([u32; 3], u32) -> Option<DVec3>) -> impl Fn(([u32; 3]
         }
         let flip = |v: DVec3| DVec3::new(v.x, -v.y, v.z);
         let c01 = DVec3::from_array(c.map(|x| x as f64 / max as f64));
-        wrong(
+        wrong_within(
+            CLOSE,
             vec![format!("code (r, g, b) = {c:?}"), format!("max = {max}")],
             want,
             got,
@@ -337,7 +341,8 @@ fn check_frame(
             return Ok(());
         }
         let along = |v: DVec3| v.try_normalize().is_some_and(|v| near(got.t, v));
-        wrong(
+        wrong_within(
+            CLOSE,
             input,
             format!("t = {t}, b = {b}, n = {n}, mirrored {mirrored}"),
             format!(

@@ -5,8 +5,11 @@
 //! file; without the feature the same tests judge the reference solution.
 
 use glam::DVec3;
-use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong};
+use judge::{Cases, Check, Mistake, Model, Verdict, cases, exercise, model, wrong_within};
 use proptest::prelude::*;
+
+/// How close counts as equal in this file's checks, and why.
+const CLOSE: &str = "1e-12 relative in B(w) (a dot product and two scalings, a few f64 roundings), 1e-9 in a refracted direction (a square root of k, away from the critical angle where k is near 0)";
 
 const GLSL_REFLECT: Mistake = Mistake {
     name: "wrote GLSL's reflect(w, n) = w - 2 (n · w) n",
@@ -51,7 +54,8 @@ fn check_bounce(f: impl Fn(DVec3, DVec3) -> DVec3) -> impl Fn((DVec3, DVec3, f64
         if near(got, want) {
             return Ok(());
         }
-        wrong(
+        wrong_within(
+            CLOSE,
             vec![
                 format!("w (to the eye) = {w}"),
                 format!("unit normal n = {n}"),
@@ -142,7 +146,8 @@ fn check_refract(
             let k = 1.0 - eta * eta * (1.0 - cos * cos);
             (k >= 0.0).then(|| eta * i - (eta * cos + k.sqrt()) * n)
         };
-        wrong(
+        wrong_within(
+            CLOSE,
             vec![
                 format!("incident i (towards the surface) = {i}"),
                 format!("unit normal n = {n}, n · i = {}", n.dot(i)),
