@@ -167,15 +167,15 @@ fn a_texture_file_takes_the_checkerboards_place() {
 
 /// Temporaries a killed run left beside `--out` (older than
 /// `canvas::unfinished::STALE_AFTER`) are removed by the next run; a
-/// fresh one (another writer's, still going), a name of another pattern
-/// and a link are not.
+/// fresh one (another writer's, still going), a name of another pattern,
+/// a file of that name that is not a PNG (a user's) and a link are not.
 #[test]
 fn stale_temporaries_of_its_own_pattern_go() {
     let dir = scratch("stale");
     let hour_ago = std::time::SystemTime::now() - std::time::Duration::from_secs(3600);
     let plant = |name: &str, old: bool| {
         let path = dir.join(name);
-        std::fs::write(&path, "half a PNG").unwrap();
+        std::fs::write(&path, b"\x89PNG\r\n\x1a\nhalf a PNG").unwrap();
         if old {
             let file = std::fs::File::options().write(true).open(&path).unwrap();
             file.set_modified(hour_ago).unwrap();
@@ -186,12 +186,21 @@ fn stale_temporaries_of_its_own_pattern_go() {
     let fresh = plant(".x.png.d4E5f6.tmp", false);
     let other = plant(".x.png.toolong7.tmp", true);
     let target = plant("keep.txt", false);
+    let users = dir.join(".x.png.XYZ789.tmp");
+    std::fs::write(&users, "a user's notes").unwrap();
+    std::fs::File::options()
+        .write(true)
+        .open(&users)
+        .unwrap()
+        .set_modified(hour_ago)
+        .unwrap();
     let link = dir.join(".x.png.g7H8i9.tmp");
     std::os::unix::fs::symlink(&target, &link).unwrap();
     let o = run(&dir, &["--width", "16", "--height", "16", "--out", "x.png"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(!stale.exists(), "a stale temporary stayed");
     assert!(fresh.exists() && other.exists(), "a file not stale went");
+    assert!(users.exists(), "a user's file with a temporary's name went");
     assert!(
         link.symlink_metadata().is_ok() && target.exists(),
         "the link or its target went"

@@ -115,12 +115,17 @@ impl Picture {
             cut -= 1;
         }
         let prefix = format!(".{}.", &name[..cut]);
-        crate::unfinished::remove_stale(dir, &prefix, ".tmp");
-        let mut tmp = tempfile::Builder::new()
-            .prefix(&prefix)
-            .suffix(".tmp")
-            .tempfile_in(dir)
-            .map_err(|e| fail(e.to_string()))?;
+        let png = crate::unfinished::PNG_SIGNATURE;
+        crate::unfinished::remove_stale(dir, &prefix, ".tmp", &[png]);
+        // tempfile's message ends with the temporary's name, which no
+        // one asked for: the folder and the reason alone.
+        let mut tmp = crate::unfinished::temporary_in(dir, &prefix, ".tmp").map_err(|e| {
+            let reason = std::io::Error::from(e.kind());
+            fail(format!(
+                "the folder {} cannot be written: {reason}",
+                crate::quoted(dir)
+            ))
+        })?;
         let _listed = crate::unfinished::Unfinished::new(tmp.path());
         let mut writer = std::io::BufWriter::new(tmp.as_file_mut());
         // The PNG encoder itself, which `write_to(.., ImageFormat::Png)`

@@ -91,22 +91,78 @@ pub fn read_file(path: &Path) -> Result<Vec<u8>, String> {
 /// `image::load_from_memory` does: a clean build compiles image's decoders
 /// once, in image, not again in every crate that reads a file.
 pub fn decode_image(bytes: &[u8], max_w: u32, max_h: u32) -> Result<image::DynamicImage, String> {
-    // A decoder's message may end in a newline or hold several lines: one line.
-    let why = |e: image::ImageError| {
-        e.to_string()
-            .split_whitespace()
-            .collect::<Vec<_>>()
-            .join(" ")
+    // A decoder's message may end in a newline or hold several lines: one
+    // line, and a limit reached says what the limit is.
+    let why = |e: image::ImageError, alloc: u64| {
+        let limit = match &e {
+            image::ImageError::Limits(_) => format!(
+                " (the limits: {max_w}x{max_h} pixels, {} MiB to decode into)",
+                alloc >> 20
+            ),
+            _ => String::new(),
+        };
+        let text = e.to_string();
+        text.split_whitespace().collect::<Vec<_>>().join(" ") + &limit
     };
     let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
         .with_guessed_format()
-        .map_err(|e| why(e.into()))?;
+        .map_err(|e| why(e.into(), 0))?;
+    if reader.format() == Some(image::ImageFormat::Jpeg) && !jpeg_is_whole(bytes) {
+        // The decoder would fill the missing part grey and say nothing.
+        return Err(
+            "the JPEG ends before its image does (cut short: no end-of-image marker)".into(),
+        );
+    }
+    let alloc = max_alloc(reader.format()).saturating_sub(bytes.len() as u64);
     let mut limits = image::Limits::default();
     limits.max_image_width = Some(max_w);
     limits.max_image_height = Some(max_h);
-    limits.max_alloc = Some(max_alloc(reader.format()).saturating_sub(bytes.len() as u64));
+    limits.max_alloc = Some(alloc);
     reader.limits(limits);
-    reader.decode().map_err(why)
+    let image = reader.decode().map_err(|e| why(e, alloc))?;
+    if image.width() == 0 || image.height() == 0 {
+        return Err(format!(
+            "its header says {}x{} pixels: an image needs at least one pixel each way",
+            image.width(),
+            image.height()
+        ));
+    }
+    Ok(image)
+}
+
+/// Whether a JPEG's markers run from its start to its end-of-image marker
+/// (`FF D9`): each segment skipped by its length, each scan's coded data
+/// by its markers (`FF 00` is a byte of data, `FF D0`-`FF D7` a restart),
+/// through every scan of a progressive file. A file cut short ends first.
+pub fn jpeg_is_whole(bytes: &[u8]) -> bool {
+    let mut k = 2; // past the start-of-image marker
+    let at = |k: usize| bytes.get(k).copied();
+    while let (Some(0xFF), Some(marker)) = (at(k), at(k + 1)) {
+        match marker {
+            0xD9 => return true,
+            0xFF => k += 1, // fill byte
+            0x01 | 0xD0..=0xD7 => k += 2,
+            _ => {
+                let (Some(hi), Some(lo)) = (at(k + 2), at(k + 3)) else {
+                    return false;
+                };
+                k += 2 + usize::from(u16::from_be_bytes([hi, lo]));
+                if marker == 0xDA {
+                    // The scan's coded data: up to the next marker that is
+                    // not a stuffed byte or a restart.
+                    loop {
+                        match (at(k), at(k + 1)) {
+                            (Some(0xFF), Some(0x00 | 0xD0..=0xD7)) => k += 2,
+                            (Some(0xFF), Some(_)) => break,
+                            (Some(_), _) => k += 1,
+                            (None, _) => return false,
+                        }
+                    }
+                }
+            }
+        }
+    }
+    false
 }
 
 /// What a decoder may allocate for an image of `format`: for OpenEXR half
@@ -205,6 +261,30 @@ mod tests {
         std::fs::write(&small, b"abc").unwrap();
         assert_eq!(read_file(&small).unwrap(), b"abc");
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// A whole JPEG passes; the same file cut anywhere in its coded data,
+    /// or with its end marker cut off, is refused; an image of no pixels
+    /// (a Radiance file whose header says 0 wide) is refused.
+    #[test]
+    fn a_cut_jpeg_and_an_empty_image_are_refused() {
+        let img =
+            image::RgbImage::from_fn(64, 48, |x, y| image::Rgb([x as u8 * 4, y as u8 * 5, 90]));
+        let mut jpeg = Vec::new();
+        img.write_with_encoder(image::codecs::jpeg::JpegEncoder::new(&mut jpeg))
+            .unwrap();
+        assert!(jpeg_is_whole(&jpeg));
+        assert!(decode_image(&jpeg, 64, 64).is_ok());
+        for cut in [jpeg.len() - 2, jpeg.len() / 2, jpeg.len() - 40] {
+            assert!(!jpeg_is_whole(&jpeg[..cut]), "cut at {cut}");
+            let why = decode_image(&jpeg[..cut], 64, 64).unwrap_err();
+            assert!(why.contains("cut short"), "{why}");
+        }
+        let hdr = b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 0 +X 0\n";
+        let why = decode_image(hdr, 64, 64).map(|_| ()).unwrap_err();
+        assert!(!why.is_empty(), "{why}");
+        let hdr = b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 5 +X 0\n";
+        assert!(decode_image(hdr, 64, 64).is_err());
     }
 
     #[test]

@@ -44,14 +44,49 @@ pub fn remove_unfinished() {
     }
 }
 
+/// A new temporary file in `dir`, named `prefix`, six letters or digits,
+/// then `suffix`, created exclusively (never through a link planted
+/// there), with the permissions any new file gets (`0666` less the
+/// umask), so that the file it is renamed to follows the umask like every
+/// other tool's output. Dropped, it is removed.
+pub fn temporary_in(
+    dir: &Path,
+    prefix: &str,
+    suffix: &str,
+) -> std::io::Result<tempfile::NamedTempFile> {
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(prefix).suffix(suffix);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    builder.tempfile_in(dir)
+}
+
+/// Whether the file at `path` is empty or starts with one of `signatures`.
+fn starts_with_one_of(path: &Path, signatures: &[&[u8]]) -> bool {
+    use std::io::Read;
+    let mut head = Vec::new();
+    let longest = signatures.iter().map(|s| s.len()).max().unwrap_or(0) as u64;
+    let read = std::fs::File::open(path).and_then(|f| f.take(longest).read_to_end(&mut head));
+    read.is_ok() && (head.is_empty() || signatures.iter().any(|s| head.starts_with(s)))
+}
+
+/// The first bytes of a PNG file.
+pub const PNG_SIGNATURE: &[u8] = b"\x89PNG\r\n\x1a\n";
+
 /// How old a temporary must be to count as left by a killed run: a live
 /// writer finishes long before.
 pub const STALE_AFTER: Duration = Duration::from_secs(600);
 
-/// Removes from `dir` the files and folders (never links) named
-/// `PREFIX` + six letters or digits + `suffix`, as `tempfile` names them,
-/// last modified more than [`STALE_AFTER`] ago.
-pub fn remove_stale(dir: &Path, prefix: &str, suffix: &str) {
+/// Removes from `dir` the regular files (never folders or links) named
+/// `prefix`, six letters or digits, then `suffix`, as [`temporary_in`]
+/// names them, last modified more than [`STALE_AFTER`] ago, whose first bytes
+/// are what a writer of this workspace starts with, one of `signatures`
+/// (an empty file too: a writer killed before its first byte): a file
+/// that only looks like a temporary is left alone.
+pub fn remove_stale(dir: &Path, prefix: &str, suffix: &str, signatures: &[&[u8]]) {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return;
     };
@@ -79,10 +114,52 @@ pub fn remove_stale(dir: &Path, prefix: &str, suffix: &str) {
         if !old {
             continue;
         }
-        if meta.is_dir() {
-            let _ = std::fs::remove_dir_all(entry.path());
-        } else if meta.is_file() {
+        if meta.is_file() && starts_with_one_of(&entry.path(), signatures) {
             let _ = std::fs::remove_file(entry.path());
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Only an old regular file that starts as this program's do is swept:
+    /// a user's folder or file that merely has such a name stays.
+    #[test]
+    fn only_a_temporary_of_our_own_is_swept() {
+        let dir = tempfile::tempdir().unwrap();
+        let old = SystemTime::now() - 2 * STALE_AFTER;
+        let at = |n: &str| dir.path().join(n);
+        let age = |p: &Path| std::fs::File::open(p).unwrap().set_modified(old).unwrap();
+        std::fs::write(at(".affine.png.AAAAAA.tmp"), PNG_SIGNATURE).unwrap();
+        std::fs::write(at(".affine.png.BBBBBB.tmp"), b"").unwrap();
+        std::fs::write(at(".affine.png.XYZ789.tmp"), b"a user's notes").unwrap();
+        std::fs::create_dir(at(".affine.png.ABC123.tmp")).unwrap();
+        std::fs::write(at(".affine.png.ABC123.tmp/inside"), b"x").unwrap();
+        for n in ["AAAAAA", "BBBBBB", "XYZ789", "ABC123"] {
+            age(&at(&format!(".affine.png.{n}.tmp")));
+        }
+        std::fs::write(at(".affine.png.CCCCCC.tmp"), PNG_SIGNATURE).unwrap(); // young
+        remove_stale(dir.path(), ".affine.png.", ".tmp", &[PNG_SIGNATURE]);
+        assert!(!at(".affine.png.AAAAAA.tmp").exists());
+        assert!(!at(".affine.png.BBBBBB.tmp").exists());
+        assert!(at(".affine.png.XYZ789.tmp").exists());
+        assert!(at(".affine.png.ABC123.tmp/inside").exists());
+        assert!(at(".affine.png.CCCCCC.tmp").exists());
+    }
+
+    /// A temporary gets the permissions any new file gets here (the
+    /// umask's), not tempfile's 0600.
+    #[cfg(unix)]
+    #[test]
+    fn a_temporary_follows_the_umask() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let plain = dir.path().join("plain");
+        std::fs::File::create(&plain).unwrap();
+        let tmp = temporary_in(dir.path(), ".x.", ".tmp").unwrap();
+        let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode(tmp.path()), mode(&plain));
     }
 }

@@ -91,31 +91,31 @@ struct Flags {
     #[arg(long, value_enum)]
     scene: Option<SceneName>,
     /// Width of one panel in pixels
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     width: Option<u32>,
     /// Height of one panel in pixels
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     height: Option<u32>,
     /// quad, mirror, bumps: degrees the top edge tips away, in (-90, 90)
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     tilt: Option<f32>,
     /// quad, mirror, bumps: distance from the eye to the quad's centre
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     distance: Option<f32>,
     /// floor, skybox: degrees the view looks down, in [-90, 90]
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     pitch: Option<f32>,
     /// floor: half the side of the floor
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     extent: Option<f32>,
-    /// Vertical field of view in degrees, in (0, 180)
-    #[arg(long, allow_hyphen_values = true)]
+    /// Vertical field of view in degrees, in [0.01, 180)
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     fov: Option<f32>,
     /// quad, floor, bumps: squares along each side of the texture
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     checks: Option<u32>,
     /// skybox: degrees the view turns right
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     yaw: Option<f32>,
     /// skybox, mirror: a folder with px.png nx.png py.png ny.png pz.png nz.png (or .hdr, .exr faces), or one horizontal-cross image [default: procedural]
     #[arg(long)]
@@ -124,16 +124,16 @@ struct Flags {
     #[arg(long, value_enum)]
     material: Option<Material>,
     /// mirror: ratio of refractive indices for glass
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     eta: Option<f32>,
-    /// bumps: a tangent-space normal map (PNG) [default: procedural]
+    /// bumps: a tangent-space normal map (PNG, JPEG, GIF, .hdr or .exr; 8 bits a channel after conversion) [default: procedural]
     #[arg(long)]
     normal_map: Option<PathBuf>,
-    /// quad, floor: a 2D texture (PNG or JPEG) in place of the checkerboard [default: the checkerboard]
+    /// quad, floor: a 2D texture (PNG, JPEG, GIF, Radiance .hdr or OpenEXR .exr) in place of the checkerboard [default: the checkerboard]
     #[arg(long)]
     texture: Option<PathBuf>,
     /// skybox, mirror: an HDR cube map's (Radiance .hdr, OpenEXR .exr) light times 2^EV, then Reinhard's x / (1 + x) and sRGB [default: 0]
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     exposure: Option<f32>,
     /// bumps: how the normal map stores y [default: gl]
     #[arg(long, value_enum)]
@@ -177,28 +177,71 @@ fn applies(flag: &str, scene: SceneName) -> bool {
 
 /// Each flag's default as its help states it, from the scenes' own
 /// `Default` values (the one source of every default).
-fn defaults() -> Vec<(&'static str, String)> {
+fn defaults(offered: &[SceneName]) -> Vec<(&'static str, String)> {
     let (q, f, sky) = (Quad::default(), Floor::default(), Skybox::default());
+    // `a`, or `a; scene: b` where that scene is offered and its default differs.
+    let either = |a: String, scene: SceneName, b: String| {
+        if a == b || !offered.contains(&scene) {
+            a
+        } else {
+            format!("{a}; {}: {b}", scene.name())
+        }
+    };
     vec![
         ("width", q.width.to_string()),
         ("height", q.height.to_string()),
         ("tilt", q.tilt_deg.to_string()),
         ("distance", q.distance.to_string()),
-        ("pitch", either(f.pitch_deg, "skybox", sky.pitch_deg)),
+        (
+            "pitch",
+            either(
+                f.pitch_deg.to_string(),
+                SceneName::Skybox,
+                sky.pitch_deg.to_string(),
+            ),
+        ),
         ("extent", f.extent.to_string()),
-        ("fov", either(q.fov_deg, "skybox", sky.fov_deg)),
-        ("checks", either(q.checks, "floor", f.checks)),
+        (
+            "fov",
+            either(
+                q.fov_deg.to_string(),
+                SceneName::Skybox,
+                sky.fov_deg.to_string(),
+            ),
+        ),
+        (
+            "checks",
+            either(q.checks.to_string(), SceneName::Floor, f.checks.to_string()),
+        ),
         ("yaw", sky.yaw_deg.to_string()),
         ("eta", GLASS_ETA.to_string()),
     ]
 }
 
-/// `a`, or `a; scene: b` where that scene's default differs.
-fn either<T: PartialEq + fmt::Display>(a: T, scene: &str, b: T) -> String {
-    if a == b {
-        a.to_string()
+/// A flag's help with its leading list of scenes (`quad, mirror, bumps:
+/// ...`) cut to the scenes of `offered`, and dropped where the binary
+/// draws one scene only.
+fn for_scenes(help: &str, offered: &[SceneName]) -> String {
+    let Some((head, rest)) = help.split_once(": ") else {
+        return help.to_string();
+    };
+    let named: Vec<&str> = head.split(", ").collect();
+    let scenes: Option<Vec<SceneName>> = named
+        .iter()
+        .map(|n| SceneName::from_str(n, false).ok())
+        .collect();
+    let Some(scenes) = scenes else {
+        return help.to_string(); // not a list of scenes
+    };
+    let kept: Vec<&str> = scenes
+        .iter()
+        .filter(|s| offered.contains(s))
+        .map(|s| s.name())
+        .collect();
+    if offered.len() < 2 || kept.is_empty() {
+        rest.to_string()
     } else {
-        format!("{a}; {scene}: {b}")
+        format!("{}: {rest}", kept.join(", "))
     }
 }
 
@@ -220,10 +263,35 @@ where
     for flag in &hidden {
         cmd = cmd.mut_arg(flag.replace('-', "_"), |a| a.hide(true));
     }
-    for (flag, default) in defaults() {
+    let longs: Vec<String> = Flags::command()
+        .get_arguments()
+        .filter_map(|a| a.get_long().map(str::to_string))
+        .collect();
+    for flag in longs {
+        cmd = cmd.mut_arg(flag.replace('-', "_"), |a| {
+            let help = a
+                .get_help()
+                .map(|h| for_scenes(&h.to_string(), offer.scenes));
+            match help {
+                Some(h) => a.help(h),
+                None => a,
+            }
+        });
+    }
+    for (flag, default) in defaults(offer.scenes) {
         cmd = cmd.mut_arg(flag, |a| {
             let help = format!("{} [default: {default}]", a.get_help().unwrap_or_default());
             a.help(help)
+        });
+    }
+    // Without the bumps scene, `--shade` is the checker or the uv image only.
+    if !offer.scenes.contains(&SceneName::Bumps) {
+        cmd = cmd.mut_arg("shade", |a| {
+            a.help("Checker colours or the 16-bit uv image [default: checker]")
+                .value_parser(clap::builder::TypedValueParser::map(
+                    clap::builder::PossibleValuesParser::new(["checker", "uv"]),
+                    |n: String| Shade::from_str(&n, false).expect("a possible value"),
+                ))
         });
     }
     // `--scene` takes only the scenes this binary draws (its help lists them).
@@ -389,8 +457,11 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
     let fov = ranged(
         "fov",
         f.fov.unwrap_or(fov_default),
-        |x| x > 0.0 && x < 180.0,
-        "lie strictly between 0 and 180 degrees",
+        // A tiny positive field of view underflows: 1e-45 degrees is 0 in
+        // f32 radians, 1/tan(fov/2) is infinite and nothing is drawn.
+        // 0.01 degrees is far below any view a lesson needs.
+        |x| (0.01..180.0).contains(&x),
+        "lie in [0.01, 180) degrees",
     )?;
     let tilt = ranged(
         "tilt",
@@ -575,6 +646,27 @@ fn size(flag: &str, value: Option<u32>) -> Result<u32, String> {
         return Err(format!("--{flag} {v}: must lie in 1..={MAX_SIZE} pixels"));
     }
     Ok(v)
+}
+
+/// A number as typed: refused, as typed, when a 32-bit float cannot hold
+/// it (`1e308` would be infinity, `1e-300` zero), so that no message
+/// shows a value nobody typed.
+fn number(text: &str) -> Result<f32, String> {
+    let wide: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| "not a number".to_string())?;
+    let narrow = wide as f32;
+    if wide.is_finite() && narrow.is_infinite() {
+        return Err(format!(
+            "too large (a 32-bit float holds at most {:e})",
+            f32::MAX
+        ));
+    }
+    if wide != 0.0 && narrow == 0.0 {
+        return Err("too close to 0 for a 32-bit float (it would be 0)".to_string());
+    }
+    Ok(narrow)
 }
 
 fn ranged(flag: &str, v: f32, ok: impl Fn(f32) -> bool, what: &str) -> Result<f32, String> {

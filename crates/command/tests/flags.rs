@@ -121,6 +121,51 @@ fn a_binary_of_several_scenes_takes_their_flags() {
     assert!(parse(&offer, ["--scene", "floor", "--tilt", "3"]).is_err());
 }
 
+/// A number a 32-bit float cannot hold is refused as typed, naming the
+/// flag; a negative size names its flag; a field of view that underflows
+/// is refused.
+#[test]
+fn values_are_refused_as_typed_naming_the_flag() {
+    let huge = invalid(&["--tilt", "1e308"]);
+    assert!(
+        huge.contains("'1e308'") && huge.contains("--tilt") && huge.contains("too large"),
+        "{huge}"
+    );
+    let tiny = invalid(&["--distance", "1e-300"]);
+    assert!(
+        tiny.contains("'1e-300'") && tiny.contains("too close to 0"),
+        "{tiny}"
+    );
+    for v in ["-1", "-inf"] {
+        let width = invalid(&["--width", v]);
+        assert!(
+            width.contains("--width") && width.contains(&format!("'{v}'")),
+            "{width}"
+        );
+    }
+    let fov = invalid(&["--fov", "1e-45"]);
+    assert!(
+        fov.contains("--fov") && fov.contains("[0.01, 180)"),
+        "{fov}"
+    );
+}
+
+/// The help of a flag names only the scenes this binary draws.
+#[test]
+fn help_names_only_the_offered_scenes() {
+    let CliError::Help(text) = parse(&QUAD_AND_FLOOR, ["--help"]).unwrap_err() else {
+        panic!()
+    };
+    assert!(
+        !text.contains("mirror") && !text.contains("bumps") && !text.contains("skybox"),
+        "{text}"
+    );
+    assert!(
+        text.contains("quad: degrees the top edge tips away"),
+        "{text}"
+    );
+}
+
 #[test]
 fn negative_numbers_in_any_spelling_are_values() {
     for (flag, value, expected) in [

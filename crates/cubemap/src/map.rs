@@ -217,11 +217,20 @@ impl CubeMap {
     /// [`read_folder`](Self::read_folder), each face `px.png` or, where
     /// there is none, `px.hdr` (Radiance) or `px.exr` (OpenEXR), exposed by `2^ev` and tone-mapped.
     pub fn read_folder_exposed(dir: &Path, ev: f32) -> Result<Self, CubeMapError> {
-        if !dir.is_dir() {
-            return Err(CubeMapError(format!(
-                "cube map folder {} does not exist",
-                canvas::quoted(dir)
-            )));
+        let name = canvas::quoted(dir);
+        match std::fs::metadata(dir) {
+            Ok(m) if m.is_dir() => {}
+            Ok(_) => {
+                return Err(CubeMapError(format!(
+                    "cube map {name} is neither a folder of faces nor a regular file (a cross image)"
+                )));
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                return Err(CubeMapError(format!(
+                    "cube map folder {name} does not exist"
+                )));
+            }
+            Err(e) => return Err(CubeMapError(format!("cannot read cube map {name}: {e}"))),
         }
         let mut faces = Vec::with_capacity(6);
         for f in Face::ALL {

@@ -329,7 +329,7 @@ impl Comparison for MirrorComparison {
     fn offer(&self) -> Offer {
         Offer {
             binary: "reflection",
-            about: "The quad as a mirror or glass in a cube map: B(w) = 2 (w . n) n - w, or refract(-w, n, eta)",
+            about: "The quad as a mirror or glass in a cube map: B(w) = 2 (w . n) n - w, or refract(-w, n, eta). `reflection probe PHOTO --out DIR` turns a photograph of a mirror ball into a cube map (`reflection probe --help`)",
             scenes: &[SceneName::Mirror],
             memory: Memory {
                 panel: 14,

@@ -8,8 +8,8 @@ use std::process::ExitCode;
 
 fn main() -> ExitCode {
     if std::env::args_os().nth(1).is_some_and(|a| a == "probe") {
-        let args = std::env::args_os().skip(2);
-        let args: Vec<String> = args.map(|a| a.to_string_lossy().into_owned()).collect();
+        // As the OS gave them: a file name need not be UTF-8.
+        let args: Vec<std::ffi::OsString> = std::env::args_os().skip(2).collect();
         return match probe_command::run(args) {
             Ok(paths) => {
                 for p in paths {

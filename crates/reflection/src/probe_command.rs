@@ -54,6 +54,17 @@ fn circle(text: &str) -> Result<Circle, String> {
     }
 }
 
+/// A number for a message: as it is when short, else in six significant
+/// digits (`1e300` is not 301 digits).
+fn short(x: f64) -> String {
+    let plain = format!("{x}");
+    if plain.len() <= 12 {
+        plain
+    } else {
+        format!("{x:.6e}")
+    }
+}
+
 /// A photograph, as an image with row 0 at the top.
 fn read_photo(path: &Path, ev: f32) -> Result<image::RgbImage, String> {
     let r = canvas::read_texture_exposed(path, "photograph", ev)?;
@@ -75,13 +86,20 @@ fn ball(path: &Path, given: Option<Circle>, ev: f32) -> Result<(image::RgbImage,
             )
         })?,
     };
+    if circle.r < 4.0 {
+        return Err(format!(
+            "{}: the ball's radius {} is under 4 pixels: too small to hold an environment",
+            canvas::quoted(path),
+            short(circle.r)
+        ));
+    }
     if !circle.fits(&photo) {
         return Err(format!(
             "{}: the circle {},{},{} does not lie inside the {}x{} photograph",
             canvas::quoted(path),
-            circle.x,
-            circle.y,
-            circle.r,
+            short(circle.x),
+            short(circle.y),
+            short(circle.r),
             photo.width(),
             photo.height()
         ));
@@ -91,8 +109,8 @@ fn ball(path: &Path, given: Option<Circle>, ev: f32) -> Result<(image::RgbImage,
 
 /// Runs the command on `args` (after `probe`); the paths written, or a
 /// one-line error. Nothing is written unless everything was read.
-pub fn run(args: Vec<String>) -> Result<Vec<PathBuf>, String> {
-    let argv = std::iter::once("reflection probe".to_string()).chain(args);
+pub fn run(args: Vec<std::ffi::OsString>) -> Result<Vec<PathBuf>, String> {
+    let argv = std::iter::once("reflection probe".into()).chain(args);
     let a = Args::try_parse_from(argv).map_err(|e| {
         if e.use_stderr() {
             // One line: clap's first, and the names it lists under it.
@@ -125,6 +143,8 @@ pub fn run(args: Vec<String>) -> Result<Vec<PathBuf>, String> {
             a.exposure
         ));
     }
+    // Stopped half-way (Ctrl-C, SIGTERM, SIGHUP), it leaves nothing of its own.
+    command::remove_unfinished_on_signal();
     let (first, circle) = ball(&a.photo, a.circle, a.exposure)?;
     let front = DMat3::IDENTITY;
     let map: CubeMap = match &a.second {
@@ -139,20 +159,64 @@ pub fn run(args: Vec<String>) -> Result<Vec<PathBuf>, String> {
             )
         }
     };
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| format!("cannot create {}: {e}", canvas::quoted(&a.out)))?;
-    let mut written = Vec::new();
-    for f in cubemap::Face::ALL {
-        let path = a.out.join(f.file_name());
-        canvas::Picture::Rgb8(map.face_image(f).clone())
-            .save(&path)
+    write_all(&a.out, &map)
+}
+
+/// Writes the six faces and the cross into `out`, all or nothing: every
+/// place is checked first, the seven files are written into a staging
+/// folder inside `out` (removed on an error or a signal), then moved in.
+/// A failed run leaves no folder it created.
+fn write_all(out: &Path, map: &CubeMap) -> Result<Vec<PathBuf>, String> {
+    let mut pictures: Vec<(String, image::RgbImage)> = cubemap::Face::ALL
+        .iter()
+        .map(|f| (f.file_name().to_string(), map.face_image(*f).clone()))
+        .collect();
+    pictures.push(("cross.png".to_string(), map.to_cross([0, 0, 0])));
+    if out.exists() && !out.is_dir() {
+        return Err(format!(
+            "cannot write into {}: it is not a folder",
+            canvas::quoted(out)
+        ));
+    }
+    for (name, _) in &pictures {
+        let path = out.join(name);
+        if std::fs::symlink_metadata(&path).is_ok_and(|m| !m.is_file()) {
+            return Err(format!(
+                "cannot write {}: something that is not a regular file is there",
+                canvas::quoted(&path)
+            ));
+        }
+    }
+    let created = !out.exists();
+    let written = stage_and_move(out, pictures);
+    if written.is_err() && created {
+        let _ = std::fs::remove_dir(out);
+    }
+    written
+}
+
+fn stage_and_move(
+    out: &Path,
+    pictures: Vec<(String, image::RgbImage)>,
+) -> Result<Vec<PathBuf>, String> {
+    std::fs::create_dir_all(out)
+        .map_err(|e| format!("cannot create {}: {e}", canvas::quoted(out)))?;
+    let staging = tempfile::Builder::new()
+        .prefix(".probe-new-")
+        .tempdir_in(out)
+        .map_err(|e| format!("cannot write in {}: {e}", canvas::quoted(out)))?;
+    let _listed = canvas::unfinished::Unfinished::new(staging.path());
+    for (name, picture) in &pictures {
+        canvas::Picture::Rgb8(picture.clone())
+            .save(&staging.path().join(name))
             .map_err(|e| e.to_string())?;
+    }
+    let mut written = Vec::new();
+    for (name, _) in &pictures {
+        let path = out.join(name);
+        std::fs::rename(staging.path().join(name), &path)
+            .map_err(|e| format!("cannot write {}: {e}", canvas::quoted(&path)))?;
         written.push(path);
     }
-    let cross = a.out.join("cross.png");
-    canvas::Picture::Rgb8(map.to_cross([0, 0, 0]))
-        .save(&cross)
-        .map_err(|e| e.to_string())?;
-    written.push(cross);
     Ok(written)
 }

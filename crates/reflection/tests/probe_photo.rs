@@ -185,6 +185,49 @@ fn bad_photographs_are_one_line_and_write_nothing() {
     }
 }
 
+/// The six faces and the cross are written all or nothing: with
+/// `cross.png` a folder (or `ny.png` a FIFO) the probe says so in one
+/// line, exit 2, and writes no face; a radius under 4 pixels is named as
+/// such; a huge one is not printed in 301 digits.
+#[test]
+fn the_faces_and_the_cross_are_written_all_or_nothing() {
+    let dir = scratch("probe-all");
+    framed(DMat3::IDENTITY, 0.0)
+        .save(dir.join("ball.png"))
+        .unwrap();
+    std::fs::create_dir_all(dir.join("cube/cross.png")).unwrap();
+    let r = probe(&dir, &["ball.png", "--out", "cube", "--size", "16"]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert!(err.contains("not a regular file"), "{err}");
+    let left: Vec<_> = std::fs::read_dir(dir.join("cube"))
+        .unwrap()
+        .flatten()
+        .collect();
+    assert_eq!(left.len(), 1, "faces were written: {left:?}");
+    #[cfg(unix)]
+    {
+        std::fs::remove_dir(dir.join("cube/cross.png")).unwrap();
+        let fifo = std::process::Command::new("mkfifo")
+            .arg(dir.join("cube/ny.png"))
+            .status();
+        if fifo.is_ok_and(|s| s.success()) {
+            let r = probe(&dir, &["ball.png", "--out", "cube", "--size", "16"]);
+            assert_eq!(r.status.code(), Some(2));
+            assert_eq!(std::fs::read_dir(dir.join("cube")).unwrap().count(), 1);
+        }
+    }
+    let small = probe(&dir, &["ball.png", "--out", "o", "--circle", "30,30,2"]);
+    assert!(String::from_utf8_lossy(&small.stderr).contains("under 4 pixels"));
+    let huge = probe(
+        &dir,
+        &["ball.png", "--out", "o", "--circle", "256,256,1e300"],
+    );
+    let err = String::from_utf8_lossy(&huge.stderr);
+    assert!(err.contains("1.000000e300") && err.len() < 200, "{err}");
+    assert!(!dir.join("o").exists());
+}
+
 /// A Radiance `.hdr` photograph reads as linear light, tone-mapped as
 /// stated (`canvas::tone_map`): its cube map is the one of the 8-bit
 /// photograph that tone map makes of the file's own values, exactly; +1 EV

@@ -18,9 +18,7 @@ pub fn write(path: &Path) -> Result<(), String> {
         _ => Path::new("."),
     };
     // Created exclusively under an unpredictable name, removed on any error.
-    let tmp = tempfile::Builder::new()
-        .prefix(".ch15-gif-")
-        .tempfile_in(dir)
+    let tmp = canvas::unfinished::temporary_in(dir, ".ch15-gif-", "")
         .map_err(|e| format!("cannot write in {}: {e}", dir.display()))?;
     let _listed = canvas::unfinished::Unfinished::new(tmp.path());
     let mut encoder = GifEncoder::new_with_speed(tmp.as_file(), 30);

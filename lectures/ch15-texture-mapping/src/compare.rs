@@ -71,7 +71,17 @@ fn draw(root: &Path, krate: &str, yours: bool, flags: &[&str], out: &Path) -> Re
 pub fn compare(root: &Path, krate: &str) -> Result<(), String> {
     crate::exercises::chosen(&[krate.to_string()])?;
     let dir = root.join("out/compare");
-    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let created = !dir.exists();
+    let result = compare_in(root, krate, &dir);
+    if result.is_err() && created {
+        // A failed first run leaves no empty folder behind.
+        let _ = std::fs::remove_dir(&dir);
+    }
+    result
+}
+
+fn compare_in(root: &Path, krate: &str, dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let mut differing = 0;
     for (view, flags) in views(krate) {
         for panel in ["affine", "correct"] {

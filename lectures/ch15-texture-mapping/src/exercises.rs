@@ -106,6 +106,11 @@ pub fn statuses(root: &Path, crates: &[&str], limit: Duration) -> Result<Vec<Row
     Ok(out)
 }
 
+/// The student file of `krate`.
+pub fn student_file(root: &Path, krate: &str) -> std::path::PathBuf {
+    root.join("crates").join(krate).join("src/exercise.rs")
+}
+
 /// The statuses as JSON: an array of `{"crate", "number", "function",
 /// "status", "report"}` (`report` empty when passing).
 pub fn json(rows: &[Row]) -> String {

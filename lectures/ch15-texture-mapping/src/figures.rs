@@ -178,9 +178,72 @@ impl Figure {
     }
 }
 
-/// The file in `out/ch15/` that lists what `ch15` wrote there, one name
-/// a line: the next run removes those names and no others.
+/// The file in `out/ch15/` that lists what `ch15` wrote there, a name
+/// and its fingerprint a line: the next run removes those of them that are
+/// still as it wrote them, and nothing else.
 pub const MANIFEST: &str = ".ch15-wrote";
+
+/// Every name `ch15` writes in `out/ch15/`: the figures, the animation
+/// and the page.
+fn known() -> Vec<String> {
+    let mut names: Vec<String> = FIGURES
+        .iter()
+        .enumerate()
+        .map(|(k, f)| f.file(k + 1))
+        .collect();
+    names.push(format!(
+        "{:02}-{}",
+        FIGURES.len() + 1,
+        crate::animation::NAME
+    ));
+    names.push("index.html".to_string());
+    names
+}
+
+/// The first bytes of a GIF file.
+const GIF_SIGNATURES: [&[u8]; 2] = [b"GIF89a", b"GIF87a"];
+
+/// Removes the staging folders (`.ch15-new-XXXXXX`) a killed run left in
+/// `dir`: only a real folder, older than `canvas::unfinished::STALE_AFTER`,
+/// that holds nothing but regular files `ch15` writes (figures, the page,
+/// their temporaries).
+fn remove_stale_staging(dir: &Path) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    let known = known();
+    let ours = |name: &str| {
+        known.iter().any(|k| k == name)
+            || (name.starts_with(".ch15-gif-") || name.starts_with('.') && name.ends_with(".tmp"))
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let Some(middle) = name.to_str().and_then(|n| n.strip_prefix(".ch15-new-")) else {
+            continue;
+        };
+        let Ok(meta) = std::fs::symlink_metadata(entry.path()) else {
+            continue;
+        };
+        let old = meta
+            .modified()
+            .ok()
+            .and_then(|t| t.elapsed().ok())
+            .is_some_and(|age| age > canvas::unfinished::STALE_AFTER);
+        let named = middle.len() == 6 && middle.bytes().all(|b| b.is_ascii_alphanumeric());
+        if !(named && meta.is_dir() && old) {
+            continue;
+        }
+        let inside = std::fs::read_dir(entry.path()).map(|e| {
+            e.flatten().all(|f| {
+                let regular = f.file_type().is_ok_and(|t| t.is_file());
+                regular && f.file_name().to_str().is_some_and(ours)
+            })
+        });
+        if inside.unwrap_or(false) {
+            let _ = std::fs::remove_dir_all(entry.path());
+        }
+    }
+}
 
 /// Writes every figure under `dir`, all or nothing: the new set is drawn
 /// into a fresh folder inside `dir` first, so an error leaves the old set
@@ -188,10 +251,32 @@ pub const MANIFEST: &str = ".ch15-wrote";
 /// the new ones moved in, and each path printed. Files `ch15` did not
 /// write are never touched.
 pub fn write_all(dir: &Path) -> Result<(), String> {
+    let created = !dir.exists();
+    let result = write_all_in(dir);
+    if result.is_err() && created {
+        // Nothing is left of a run that failed: not even the folder.
+        let _ = std::fs::remove_dir(dir);
+        let _ = dir.parent().map(std::fs::remove_dir);
+    }
+    result
+}
+
+fn write_all_in(dir: &Path) -> Result<(), String> {
+    // Every place a figure goes takes a file: found before anything is
+    // drawn or moved, so that a refusal leaves the old set whole.
+    for name in known() {
+        let path = dir.join(&name);
+        if std::fs::symlink_metadata(&path).is_ok_and(|m| !m.is_file()) {
+            return Err(format!(
+                "cannot write {}: something that is not a regular file is there",
+                path.display()
+            ));
+        }
+    }
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     // What a killed run left (Ctrl-C and SIGTERM remove their own).
-    canvas::unfinished::remove_stale(dir, ".ch15-new-", "");
-    canvas::unfinished::remove_stale(dir, ".ch15-gif-", "");
+    remove_stale_staging(dir);
+    canvas::unfinished::remove_stale(dir, ".ch15-gif-", "", &GIF_SIGNATURES);
     let staging = tempfile::Builder::new()
         .prefix(".ch15-new-")
         .tempdir_in(dir)
@@ -235,28 +320,74 @@ pub fn write_all(dir: &Path) -> Result<(), String> {
     record(dir, &names)
 }
 
-/// The names the last run wrote in `dir`, from its [`MANIFEST`]; only
-/// plain names (no folder, no `..`), so a planted manifest removes
-/// nothing outside `dir`.
+/// FNV-1a, 64 bits, of `bytes`: the manifest's proof that a file is the
+/// one `ch15` wrote (not a cryptographic hash: it guards against
+/// mistakes, not against someone who can write the manifest).
+fn fingerprint(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// The fingerprint of the regular file `name` in `dir`, if it is one.
+fn fingerprint_of(dir: &Path, name: &str) -> Option<u64> {
+    let path = dir.join(name);
+    let regular = std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_file());
+    regular
+        .then(|| canvas::read_file(&path).ok().map(|b| fingerprint(&b)))
+        .flatten()
+}
+
+/// A name `ch15` could have written in `out/ch15/`: `NN-....png`,
+/// `NN-....gif` or `index.html`, no folder, not hidden.
+fn figure_like(name: &str) -> bool {
+    let numbered = name.len() > 3
+        && name.as_bytes()[..2].iter().all(u8::is_ascii_digit)
+        && name.as_bytes()[2] == b'-'
+        && (name.ends_with(".png") || name.ends_with(".gif"));
+    (numbered || name == "index.html") && !name.contains(['/', '\\'])
+}
+
+/// The names the last run wrote in `dir` that are still as it wrote them,
+/// from its [`MANIFEST`] (`NAME FINGERPRINT` a line): a figure-like name
+/// whose file's fingerprint is the one recorded. So a planted or corrupt
+/// manifest, or a file the student changed or made, never counts. A
+/// manifest that cannot be read (a link, a FIFO, too large, not UTF-8)
+/// is ignored with a one-line warning.
 fn wrote_before(dir: &Path) -> Vec<String> {
-    let text = std::fs::read_to_string(dir.join(MANIFEST)).unwrap_or_default();
+    let path = dir.join(MANIFEST);
+    let text = match crate::state::read(&path) {
+        Ok(text) => text.unwrap_or_default(),
+        Err(why) => {
+            eprintln!("ch15: ignoring {}: {why}", path.display());
+            String::new()
+        }
+    };
     text.lines()
-        .filter(|n| !n.is_empty() && !n.contains('/') && !n.contains('\\') && !n.starts_with('.'))
-        .map(str::to_string)
+        .filter_map(|line| {
+            let (name, hash) = line.rsplit_once(' ')?;
+            let hash = u64::from_str_radix(hash, 16).ok()?;
+            (figure_like(name) && fingerprint_of(dir, name) == Some(hash)).then(|| name.to_string())
+        })
         .collect()
 }
 
-/// Writes the [`MANIFEST`]: `names`, and what the last run wrote that is
-/// still there (a figure written alone, `ch15 figure NN`).
+/// Writes the [`MANIFEST`]: `names` and their fingerprints, and what the
+/// last run wrote that is still as it wrote it (a figure written alone,
+/// `ch15 figure NN`).
 fn record(dir: &Path, names: &[String]) -> Result<(), String> {
     let mut all: Vec<String> = names.to_vec();
     for old in wrote_before(dir) {
-        if !all.contains(&old) && dir.join(&old).is_file() {
+        if !all.contains(&old) {
             all.push(old);
         }
     }
+    let lines: Vec<String> = all
+        .iter()
+        .filter_map(|n| Some(format!("{n} {:016x}", fingerprint_of(dir, n)?)))
+        .collect();
     let path = dir.join(MANIFEST);
-    std::fs::write(&path, all.join("\n") + "\n")
+    crate::state::write(&path, &(lines.join("\n") + "\n"))
         .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
@@ -311,18 +442,31 @@ pub fn write_one(dir: &Path, number: &str) -> Result<(), String> {
                 FIGURES.len() + 1
             )
         })?;
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let create = || {
+        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))
+    };
     if k == FIGURES.len() + 1 {
+        if TEXTURE.get().is_some() {
+            return Err(format!("figure {k:02} (the animation) takes no --texture"));
+        }
         // The last is the animation, as `ch15` numbers it.
         let name = format!("{k:02}-{}", crate::animation::NAME);
         let gif = dir.join(&name);
+        create()?;
         crate::animation::write(&gif)?;
         say!("{}", gif.display());
         return record(dir, &[name]);
     }
     let figure = &FIGURES[k - 1];
     let path = dir.join(figure.file(k));
-    (figure.draw)()?.save(&path).map_err(|e| e.to_string())?;
+    let picture = (figure.draw)()?;
+    if TEXTURE.get().is_some() && !TEXTURE_TAKEN.load(std::sync::atomic::Ordering::Relaxed) {
+        return Err(format!(
+            "figure {k:02} draws no textured quad or floor: --texture would change nothing in it"
+        ));
+    }
+    create()?;
+    picture.save(&path).map_err(|e| e.to_string())?;
     say!("{}", path.display());
     record(dir, &[figure.file(k)])
 }
@@ -443,6 +587,7 @@ fn figure_of(comparison: &dyn Comparison, mut view: View) -> Result<Picture, Str
     let uv_scene = matches!(view.scene, SceneRequest::Quad(_) | SceneRequest::Floor(_));
     if uv_scene && view.shade != Shade::Uv {
         view.texture = TEXTURE.get().cloned();
+        TEXTURE_TAKEN.store(view.texture.is_some(), std::sync::atomic::Ordering::Relaxed);
     }
     comparison.figure(&view).map_err(|e| e.to_string())
 }
@@ -503,6 +648,9 @@ fn bumps_close(side: u32) -> View {
 /// comparisons draw in place of the checkerboard.
 pub static TEXTURE: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
 
+/// Whether a figure drawn since the start took [`TEXTURE`].
+static TEXTURE_TAKEN: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -519,18 +667,52 @@ mod tests {
         );
     }
 
-    /// The manifest names only what ch15 wrote: a name with a folder in
-    /// it, or a hidden one, is not taken from it.
+    /// The manifest is trusted only for figure-like names whose files are
+    /// still as ch15 wrote them: a user's file, a changed figure, a name
+    /// with a folder in it, or a hidden one is never taken from it.
     #[test]
-    fn the_manifest_names_plain_files_only() {
-        let dir = std::env::temp_dir().join(format!("ch15-manifest-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        std::fs::write(
-            dir.join(MANIFEST),
-            "07-old.png\n../outside.png\n/etc/passwd\n.hidden\né1-mine.png\n",
-        )
-        .unwrap();
-        assert_eq!(wrote_before(&dir), ["07-old.png", "é1-mine.png"]);
-        let _ = std::fs::remove_dir_all(dir);
+    fn the_manifest_names_only_what_ch15_wrote() {
+        let dir = tempfile::tempdir().unwrap();
+        let put = |name: &str, text: &str| std::fs::write(dir.path().join(name), text).unwrap();
+        for name in ["01-a.png", "02-b.png", "notes.txt", "07-changed.png"] {
+            put(name, name);
+        }
+        let line =
+            |name: &str, text: &str| format!("{name} {:016x}\n", fingerprint(text.as_bytes()));
+        let manifest = [
+            line("01-a.png", "01-a.png"),
+            line("notes.txt", "notes.txt"),
+            line("07-changed.png", "what ch15 wrote before"),
+            line("../02-b.png", "02-b.png"),
+            "02-b.png\n".to_string(),
+            line(".hidden.png", ""),
+        ]
+        .concat();
+        put(MANIFEST, &manifest);
+        assert_eq!(wrote_before(dir.path()), ["01-a.png"]);
+        assert!(figure_like("24-slides-7-9-walk.gif") && !figure_like("thesis.tex"));
+    }
+
+    /// A stale staging folder is removed only when it holds nothing but
+    /// what ch15 writes; a user's folder that looks like one stays.
+    #[test]
+    fn only_a_staging_folder_of_ch15_s_own_is_swept() {
+        let dir = tempfile::tempdir().unwrap();
+        let old = std::time::SystemTime::now() - 2 * canvas::unfinished::STALE_AFTER;
+        let make = |name: &str, inside: &str| {
+            let folder = dir.path().join(name);
+            std::fs::create_dir(&folder).unwrap();
+            std::fs::write(folder.join(inside), b"x").unwrap();
+            std::fs::File::open(&folder)
+                .unwrap()
+                .set_modified(old)
+                .unwrap();
+            folder
+        };
+        let ours = make(".ch15-new-ABC123", &FIGURES[2].file(3));
+        let users = make(".ch15-new-XYZ789", "my-notes.txt");
+        remove_stale_staging(dir.path());
+        assert!(!ours.exists());
+        assert!(users.join("my-notes.txt").exists());
     }
 }

@@ -49,36 +49,52 @@ pub fn of(krate: &str, number: u32) -> Result<&'static [&'static str], String> {
 }
 
 /// Prints hint `level` (1-based) of the exercise, or the next one not
-/// yet seen (remembered in `seen_file`), with how many there are.
+/// yet seen (remembered in `seen_file`), with how many there are. A
+/// `seen_file` that cannot be read or written (a link, a FIFO, too large,
+/// not UTF-8, an unwritable folder) costs a one-line warning, never the
+/// hint.
 pub fn show(krate: &str, number: u32, level: Option<u32>, seen_file: &Path) -> Result<(), String> {
     let hints = of(krate, number)?;
     let key = format!("{krate} {number} ");
-    let seen = std::fs::read_to_string(seen_file).unwrap_or_default();
+    let seen = crate::state::read(seen_file).unwrap_or_else(|why| {
+        eprintln!(
+            "ch15: ignoring {} (the hints seen): {why}",
+            seen_file.display()
+        );
+        None
+    });
+    let seen = seen.unwrap_or_default();
+    let count = hints.len() as u32;
     let last = seen
         .lines()
         .filter_map(|l| l.strip_prefix(&key)?.parse::<u32>().ok())
+        .map(|k| k.min(count))
         .max()
         .unwrap_or(0);
     let k = match level {
-        Some(k) if k == 0 || k as usize > hints.len() => {
-            return Err(format!(
-                "{krate} {number} has hint levels 1 to {}",
-                hints.len()
-            ));
+        Some(k) if k == 0 || k > count => {
+            return Err(format!("{krate} {number} has hint levels 1 to {count}"));
         }
         Some(k) => k,
-        None => (last + 1).min(hints.len() as u32),
+        None => last.saturating_add(1).min(count),
     };
-    say!("exercise {number} of {krate}, hint {k} of {}:", hints.len());
+    say!("exercise {number} of {krate}, hint {k} of {count}:");
     say!("  {}", hints[k as usize - 1]);
-    if (k as usize) < hints.len() {
+    if k < count {
         say!("(ask again for the next one)");
     }
     if k > last {
-        if let Some(dir) = seen_file.parent() {
-            let _ = std::fs::create_dir_all(dir);
+        let remembered = seen_file
+            .parent()
+            .map_or(Ok(()), std::fs::create_dir_all)
+            .map_err(|e| e.to_string())
+            .and_then(|()| crate::state::write(seen_file, &format!("{seen}{key}{k}\n")));
+        if let Err(why) = remembered {
+            eprintln!(
+                "ch15: could not remember this hint in {}: {why}",
+                seen_file.display()
+            );
         }
-        let _ = std::fs::write(seen_file, format!("{seen}{key}{k}\n"));
     }
     Ok(())
 }
@@ -109,5 +125,26 @@ mod tests {
         assert_eq!(text, "rational 3 1\nrational 3 2\nrational 3 3\n");
         assert!(show("rational", 3, Some(4), &seen).is_err());
         let _ = std::fs::remove_dir_all(dir);
+    }
+
+    /// A level stored past the last, a huge one, a file that is a link to
+    /// a picture, or not UTF-8: the hint is shown, the picture untouched.
+    #[test]
+    fn a_hostile_seen_file_never_stops_a_hint() {
+        let dir = tempfile::tempdir().unwrap();
+        let seen = dir.path().join("seen.txt");
+        std::fs::write(&seen, "rational 3 4294967295\n").unwrap();
+        show("rational", 3, None, &seen).unwrap();
+        std::fs::write(&seen, b"\xff\xfe").unwrap();
+        show("rational", 3, None, &seen).unwrap();
+        #[cfg(unix)]
+        {
+            let picture = dir.path().join("photo.png");
+            std::fs::write(&picture, b"\x89PNG a picture").unwrap();
+            std::fs::remove_file(&seen).unwrap();
+            std::os::unix::fs::symlink(&picture, &seen).unwrap();
+            show("rational", 3, None, &seen).unwrap();
+            assert_eq!(std::fs::read(&picture).unwrap(), b"\x89PNG a picture");
+        }
     }
 }

@@ -33,6 +33,7 @@ mod plots;
 mod reset;
 mod scanline;
 mod slides;
+mod state;
 mod watch;
 
 use clap::{Parser, Subcommand};
@@ -109,6 +110,16 @@ enum Command {
     },
 }
 
+/// `--texture PATH`, read once first: a picture that cannot be read is
+/// refused before anything is drawn.
+fn take_texture(texture: Option<std::path::PathBuf>) -> Result<(), String> {
+    if let Some(path) = texture {
+        canvas::read_texture(&path, "texture")?;
+        let _ = figures::TEXTURE.set(path);
+    }
+    Ok(())
+}
+
 /// A time limit in seconds: a positive number, at most a day.
 fn seconds(text: &str) -> Result<f64, String> {
     match text.parse::<f64>() {
@@ -166,16 +177,10 @@ fn main() -> ExitCode {
     }
     let result = match command {
         Command::Figures { texture } => {
-            if let Some(path) = texture {
-                let _ = figures::TEXTURE.set(path);
-            }
-            figures::write_all(Path::new("out/ch15"))
+            take_texture(texture).and_then(|()| figures::write_all(Path::new("out/ch15")))
         }
         Command::Figure { number, texture } => {
-            if let Some(path) = texture {
-                let _ = figures::TEXTURE.set(path);
-            }
-            figures::write_one(Path::new("out/ch15"), &number)
+            take_texture(texture).and_then(|()| figures::write_one(Path::new("out/ch15"), &number))
         }
         Command::DocFigures => figures::write_doc_figures(Path::new(ROOT)),
         Command::Hint {

@@ -108,7 +108,7 @@ pub fn reset(root: &Path, krate: &str, number: Option<u32>) -> Result<(), String
     std::fs::write(&backup, &current)
         .map_err(|e| format!("cannot keep your file as {}: {e}", backup.display()))?;
     let dir = file.parent().unwrap_or(root);
-    let mut staged = tempfile::NamedTempFile::new_in(dir)
+    let mut staged = canvas::unfinished::temporary_in(dir, ".exercise.rs.", ".tmp")
         .map_err(|e| format!("cannot write in {}: {e}", dir.display()))?;
     std::io::Write::write_all(&mut staged, new.as_bytes())
         .map_err(|e| format!("cannot write {path}: {e}"))?;

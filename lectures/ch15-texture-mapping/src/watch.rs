@@ -84,8 +84,14 @@ pub fn watch(root: &Path, filter: &[String], limit: Duration) -> Result<(), Stri
             None
         }
     };
-    let text =
-        |c: &str| std::fs::read_to_string(root.join("crates").join(c).join("src/exercise.rs")).ok();
+    // Only a regular file is read (a FIFO would block), and not past 1 MiB.
+    let text = |c: &str| {
+        let file = crate::exercises::student_file(root, c);
+        let regular = std::fs::metadata(&file).is_ok_and(|m| m.is_file() && m.len() <= 1 << 20);
+        regular
+            .then(|| std::fs::read_to_string(&file).ok())
+            .flatten()
+    };
     let mut judged: Vec<(&'static str, Option<String>)> =
         crates.iter().map(|&c| (c, text(c))).collect();
     let mut all = statuses(root, &crates, limit)?;

@@ -106,13 +106,35 @@ fn the_figure_set_is_written_all_or_nothing() {
         "{}",
         String::from_utf8_lossy(&first.stderr)
     );
-    // A figure an older ch15 wrote and this one does not make.
+    // A figure an older ch15 wrote and this one does not make, and a
+    // student's files the manifest names without their fingerprints (as a
+    // planted manifest would).
     std::fs::write(figures.join("99-gone.png"), "old").unwrap();
+    std::fs::write(figures.join("notes.txt"), "mine").unwrap();
+    std::fs::write(figures.join("08-mine.png"), "mine").unwrap();
     let manifest = figures.join(".ch15-wrote");
     let mut names = std::fs::read_to_string(&manifest).unwrap();
-    names.push_str("99-gone.png\n");
+    names.push_str(&format!("99-gone.png {:016x}\n", fnv(b"old")));
+    names.push_str("notes.txt\n08-mine.png 0123456789abcdef\n");
     std::fs::write(&manifest, names).unwrap();
     let before = listing();
+
+    // A folder where figure 05 goes: refused before anything is drawn or
+    // moved, and nothing changes.
+    let name05 = before
+        .iter()
+        .map(|(n, _)| n.clone())
+        .find(|n| n.starts_with("05-"))
+        .unwrap();
+    std::fs::remove_file(figures.join(&name05)).unwrap();
+    std::fs::create_dir(figures.join(&name05)).unwrap();
+    let refused = ch15(&["figures"]);
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("not a regular file"));
+    std::fs::remove_dir(figures.join(&name05)).unwrap();
+    let kept = before.iter().find(|(n, _)| *n == name05).unwrap();
+    std::fs::write(figures.join(&name05), &kept.1).unwrap();
+    assert!(listing() == before, "a refused run changed the figure set");
 
     let failed = ch15(&["figures", "--texture", "missing.png"]);
     assert_eq!(failed.status.code(), Some(2));
@@ -123,10 +145,12 @@ fn the_figure_set_is_written_all_or_nothing() {
     let again = ch15(&["figures"]);
     assert!(again.status.success());
     let after: Vec<String> = listing().into_iter().map(|(n, _)| n).collect();
-    assert!(
-        after.contains(&"07-mine.png".to_string()),
-        "the student's file went"
-    );
+    for mine in ["07-mine.png", "08-mine.png", "notes.txt"] {
+        assert!(
+            after.contains(&mine.to_string()),
+            "the student's {mine} went"
+        );
+    }
     assert!(
         !after.contains(&"99-gone.png".to_string()),
         "a stale figure stayed"
@@ -138,6 +162,13 @@ fn the_figure_set_is_written_all_or_nothing() {
         "a temporary was left: {after:?}"
     );
     let _ = std::fs::remove_dir_all(dir);
+}
+
+/// FNV-1a, 64 bits, as ch15's manifest fingerprints a file.
+fn fnv(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
 }
 
 /// Stopped by Ctrl-C half-way, `ch15` removes its unfinished set (the
