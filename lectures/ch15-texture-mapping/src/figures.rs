@@ -306,8 +306,9 @@ fn write_all_in(dir: &Path) -> Result<(), String> {
     std::fs::write(staging.path().join("index.html"), index_html())
         .map_err(|e| format!("cannot write index.html in {}: {e}", dir.display()))?;
     names.push("index.html".to_string());
-    for old in wrote_before(dir) {
-        if !names.contains(&old) {
+    let before = wrote_before(dir);
+    for old in &before {
+        if !names.contains(old) {
             let _ = std::fs::remove_file(dir.join(old));
         }
     }
@@ -317,7 +318,7 @@ fn write_all_in(dir: &Path) -> Result<(), String> {
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         say!("{}", path.display());
     }
-    record(dir, &names)
+    record(dir, &names, before)
 }
 
 /// FNV-1a, 64 bits, of `bytes`: the manifest's proof that a file is the
@@ -372,12 +373,12 @@ fn wrote_before(dir: &Path) -> Vec<String> {
         .collect()
 }
 
-/// Writes the [`MANIFEST`]: `names` and their fingerprints, and what the
-/// last run wrote that is still as it wrote it (a figure written alone,
-/// `ch15 figure NN`).
-fn record(dir: &Path, names: &[String]) -> Result<(), String> {
+/// Writes the [`MANIFEST`]: `names` and their fingerprints, and of
+/// `before` (what the last run wrote, still as it wrote it) those still
+/// there (a figure written alone, `ch15 figure NN`).
+fn record(dir: &Path, names: &[String], before: Vec<String>) -> Result<(), String> {
     let mut all: Vec<String> = names.to_vec();
-    for old in wrote_before(dir) {
+    for old in before {
         if !all.contains(&old) {
             all.push(old);
         }
@@ -455,7 +456,7 @@ pub fn write_one(dir: &Path, number: &str) -> Result<(), String> {
         create()?;
         crate::animation::write(&gif)?;
         say!("{}", gif.display());
-        return record(dir, &[name]);
+        return record(dir, &[name], wrote_before(dir));
     }
     let figure = &FIGURES[k - 1];
     let path = dir.join(figure.file(k));
@@ -468,7 +469,7 @@ pub fn write_one(dir: &Path, number: &str) -> Result<(), String> {
     create()?;
     picture.save(&path).map_err(|e| e.to_string())?;
     say!("{}", path.display());
-    record(dir, &[figure.file(k)])
+    record(dir, &[figure.file(k)], wrote_before(dir))
 }
 
 /// A page that shows the figures in order, each under its caption.
