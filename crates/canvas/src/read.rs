@@ -119,7 +119,25 @@ pub fn decode_image(bytes: &[u8], max_w: u32, max_h: u32) -> Result<image::Dynam
     limits.max_image_height = Some(max_h);
     limits.max_alloc = Some(alloc);
     reader.limits(limits);
-    let image = reader.decode().map_err(|e| why(e, alloc))?;
+    let decoder = reader.into_decoder().map_err(|e| why(e, alloc))?;
+    // The decoded image and the 8-bit RGB copy every reader here makes of
+    // it ([`rgb8`]) are alive together: both count against the limit.
+    let (w, h) = image::ImageDecoder::dimensions(&decoder);
+    let colour = image::ImageDecoder::color_type(&decoder);
+    let decoded = image::ImageDecoder::total_bytes(&decoder);
+    let copy = match colour {
+        image::ColorType::Rgb8 => 0,
+        _ => u64::from(w) * u64::from(h) * 3,
+    };
+    if decoded.saturating_add(copy) > alloc {
+        return Err(format!(
+            "{w}x{h} pixels of {colour:?} take {} MiB decoded and {} MiB more in 8-bit RGB: over the {} MiB an image may take",
+            decoded >> 20,
+            copy >> 20,
+            alloc >> 20
+        ));
+    }
+    let image = image::DynamicImage::from_decoder(decoder).map_err(|e| why(e, alloc))?;
     if image.width() == 0 || image.height() == 0 {
         return Err(format!(
             "its header says {}x{} pixels: an image needs at least one pixel each way",
@@ -285,6 +303,56 @@ mod tests {
         assert!(!why.is_empty(), "{why}");
         let hdr = b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 5 +X 0\n";
         assert!(decode_image(hdr, 64, 64).is_err());
+    }
+
+    /// A PNG of `w x h` pixels of colour type `ct` and bit depth `depth`
+    /// whose pixel data is a token: what a header check reads.
+    fn header_only_png(w: u32, h: u32, ct: u8, depth: u8) -> Vec<u8> {
+        let crc = |bytes: &[u8]| {
+            !bytes.iter().fold(!0u32, |c, &b| {
+                (0..8).fold(c ^ u32::from(b), |c, _| {
+                    (c >> 1) ^ (0xEDB8_8320 & (c & 1).wrapping_neg())
+                })
+            })
+        };
+        let chunk = |kind: &[u8], data: &[u8]| {
+            let body = [kind, data].concat();
+            [
+                &(data.len() as u32).to_be_bytes()[..],
+                &body,
+                &crc(&body).to_be_bytes(),
+            ]
+            .concat()
+        };
+        let ihdr = [
+            &w.to_be_bytes()[..],
+            &h.to_be_bytes(),
+            &[depth, ct, 0, 0, 0],
+        ]
+        .concat();
+        let idat = [0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01];
+        [
+            &b"\x89PNG\r\n\x1a\n"[..],
+            &chunk(b"IHDR", &ihdr),
+            &chunk(b"IDAT", &idat),
+            &chunk(b"IEND", b""),
+        ]
+        .concat()
+    }
+
+    /// An image whose decoded pixels and their 8-bit RGB copy together
+    /// outgrow the limit is refused from its header, before a pixel is
+    /// decoded: a grey 16384 x 12288 cross (192 MiB, then 576 MiB in RGB),
+    /// a 16-bit 8192 x 8192 photograph; an 8-bit RGB one of that size is
+    /// within it (no copy).
+    #[test]
+    fn the_8_bit_copy_counts_against_the_limit() {
+        let grey = decode_image(&header_only_png(16384, 12288, 0, 8), 16384, 12288).unwrap_err();
+        assert!(grey.contains("576 MiB more in 8-bit RGB"), "{grey}");
+        let deep = decode_image(&header_only_png(8192, 8192, 2, 16), 8192, 8192).unwrap_err();
+        assert!(deep.contains("over the 511 MiB"), "{deep}");
+        let rgb = decode_image(&header_only_png(8192, 8192, 2, 8), 8192, 8192).unwrap_err();
+        assert!(!rgb.contains("over the"), "{rgb}");
     }
 
     #[test]

@@ -188,7 +188,8 @@ fn write_all(out: &Path, map: &CubeMap) -> Result<Vec<PathBuf>, String> {
         }
     }
     let created = !out.exists();
-    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", canvas::quoted(out)))?;
+    std::fs::create_dir_all(out)
+        .map_err(|e| format!("cannot create {}: {e}", canvas::quoted(out)))?;
     // A folder this run made goes too if a signal stops it before the end.
     let _made = created.then(|| canvas::unfinished::Unfinished::new(out));
     let written = stage_and_move(out, pictures);
