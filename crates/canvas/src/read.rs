@@ -148,26 +148,37 @@ pub fn decode_image(bytes: &[u8], max_w: u32, max_h: u32) -> Result<image::Dynam
     Ok(image)
 }
 
-/// Whether a JPEG's markers run from its start to its end-of-image marker
-/// (`FF D9`): each segment skipped by its length, each scan's coded data
-/// by its markers (`FF 00` is a byte of data, `FF D0`-`FF D7` a restart),
-/// through every scan of a progressive file. A file cut short ends first.
+/// Whether a JPEG is whole: its markers run from its start to its
+/// end-of-image marker (`FF D9`), each segment skipped by its length,
+/// each scan's coded data by its markers (`FF 00` is a byte of data,
+/// `FF D0`-`FF D7` a restart), through every scan of a progressive file;
+/// and its coded data can hold the blocks its frame header promises: every
+/// 8 x 8 block of every component takes at least one bit (its DC code; a
+/// baseline block two, with its end of block), so a header that claims
+/// 8192² pixels over the data of 256² is cut short too.
 pub fn jpeg_is_whole(bytes: &[u8]) -> bool {
     let mut k = 2; // past the start-of-image marker
     let at = |k: usize| bytes.get(k).copied();
+    let mut coded = 0u64;
+    let mut blocks = 0u64;
     while let (Some(0xFF), Some(marker)) = (at(k), at(k + 1)) {
         match marker {
-            0xD9 => return true,
+            0xD9 => return coded.saturating_mul(8) >= blocks,
             0xFF => k += 1, // fill byte
             0x01 | 0xD0..=0xD7 => k += 2,
             _ => {
                 let (Some(hi), Some(lo)) = (at(k + 2), at(k + 3)) else {
                     return false;
                 };
-                k += 2 + usize::from(u16::from_be_bytes([hi, lo]));
+                let length = usize::from(u16::from_be_bytes([hi, lo]));
+                if matches!(marker, 0xC0..=0xC2) {
+                    blocks = frame_blocks(bytes.get(k + 4..k + 2 + length).unwrap_or(&[]));
+                }
+                k += 2 + length;
                 if marker == 0xDA {
                     // The scan's coded data: up to the next marker that is
                     // not a stuffed byte or a restart.
+                    let start = k;
                     loop {
                         match (at(k), at(k + 1)) {
                             (Some(0xFF), Some(0x00 | 0xD0..=0xD7)) => k += 2,
@@ -176,11 +187,31 @@ pub fn jpeg_is_whole(bytes: &[u8]) -> bool {
                             (None, _) => return false,
                         }
                     }
+                    coded += (k - start) as u64;
                 }
             }
         }
     }
     false
+}
+
+/// The 8 x 8 blocks a JPEG frame header (the segment after its length:
+/// precision, height, width, then each component's id, sampling factors
+/// and table) promises: for each component, its share of the image
+/// (by its sampling factors against the largest) in blocks.
+fn frame_blocks(header: &[u8]) -> u64 {
+    let field = |k: usize| header.get(k).copied().map_or(0, u64::from);
+    let (h, w) = (field(1) << 8 | field(2), field(3) << 8 | field(4));
+    let factors: Vec<(u64, u64)> = (0..field(5) as usize)
+        .map(|c| (field(7 + 3 * c) >> 4, field(7 + 3 * c) & 15))
+        .collect();
+    let (hmax, vmax) = factors
+        .iter()
+        .fold((1, 1), |(a, b), &(x, y)| (a.max(x), b.max(y)));
+    factors
+        .iter()
+        .map(|&(x, y)| (w * x).div_ceil(hmax).div_ceil(8) * (h * y).div_ceil(vmax).div_ceil(8))
+        .sum()
 }
 
 /// What a decoder may allocate for an image of `format`: for OpenEXR half
@@ -298,6 +329,16 @@ mod tests {
             let why = decode_image(&jpeg[..cut], 64, 64).unwrap_err();
             assert!(why.contains("cut short"), "{why}");
         }
+        // The same data under a header that claims 8192 x 8192 pixels.
+        let sof = jpeg.windows(2).position(|w| w == [0xFF, 0xC0]).unwrap();
+        let mut claimed = jpeg.clone();
+        claimed[sof + 5..sof + 9].copy_from_slice(&[0x20, 0x00, 0x20, 0x00]);
+        assert!(!jpeg_is_whole(&claimed));
+        assert!(
+            decode_image(&claimed, 8192, 8192)
+                .unwrap_err()
+                .contains("cut short")
+        );
         let hdr = b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 0 +X 0\n";
         let why = decode_image(hdr, 64, 64).map(|_| ()).unwrap_err();
         assert!(!why.is_empty(), "{why}");

@@ -44,8 +44,8 @@ pub fn remove_unfinished() {
     }
 }
 
-/// A new temporary file in `dir`, named `prefix`, six letters or digits,
-/// then `suffix`, created exclusively (never through a link planted
+/// A new temporary file in `dir`, named `prefix`, this process's id, `-`,
+/// six letters or digits, then `suffix`, created exclusively (never through a link planted
 /// there), with the permissions any new file gets (`0666` less the
 /// umask), so that the file it is renamed to follows the umask like every
 /// other tool's output. Dropped, it is removed.
@@ -55,7 +55,8 @@ pub fn temporary_in(
     suffix: &str,
 ) -> std::io::Result<tempfile::NamedTempFile> {
     let mut builder = tempfile::Builder::new();
-    builder.prefix(prefix).suffix(suffix);
+    let prefix = format!("{prefix}{}-", std::process::id());
+    builder.prefix(&prefix).suffix(suffix);
     #[cfg(unix)]
     {
         use std::os::unix::fs::PermissionsExt;
@@ -80,44 +81,61 @@ pub const PNG_SIGNATURE: &[u8] = b"\x89PNG\r\n\x1a\n";
 /// writer finishes long before.
 pub const STALE_AFTER: Duration = Duration::from_secs(600);
 
-/// Removes from `dir` the regular files (never folders or links) named
-/// `prefix`, six letters or digits, then `suffix`, as [`temporary_in`]
-/// names them, last modified more than [`STALE_AFTER`] ago, whose first bytes
-/// are what a writer of this workspace starts with, one of `signatures`
-/// (an empty file too: a writer killed before its first byte): a file
-/// that only looks like a temporary is left alone.
+/// Removes from `dir` the regular files (never folders or links) that
+/// are [`stale`] temporaries of `prefix` and `suffix` and whose first
+/// bytes are what a writer of this workspace starts with, one of
+/// `signatures` (an empty file too: a writer killed before its first
+/// byte): a file that only looks like a temporary is left alone.
 pub fn remove_stale(dir: &Path, prefix: &str, suffix: &str, signatures: &[&[u8]]) {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return;
     };
-    let now = SystemTime::now();
     for entry in entries.flatten() {
-        let name = entry.file_name();
-        let Some(name) = name.to_str() else { continue };
-        let Some(middle) = name
-            .strip_prefix(prefix)
-            .and_then(|rest| rest.strip_suffix(suffix))
-        else {
-            continue;
-        };
-        if middle.len() != 6 || !middle.bytes().all(|b| b.is_ascii_alphanumeric()) {
-            continue;
-        }
         let Ok(meta) = std::fs::symlink_metadata(entry.path()) else {
             continue;
         };
-        let old = meta
-            .modified()
-            .ok()
-            .and_then(|t| now.duration_since(t).ok())
-            .is_some_and(|age| age > STALE_AFTER);
-        if !old {
-            continue;
-        }
-        if meta.is_file() && starts_with_one_of(&entry.path(), signatures) {
+        let name = entry.file_name();
+        let ours = name
+            .to_str()
+            .is_some_and(|n| stale(n, prefix, suffix, &meta));
+        if ours && meta.is_file() && starts_with_one_of(&entry.path(), signatures) {
             let _ = std::fs::remove_file(entry.path());
         }
     }
+}
+
+/// Whether `name` is a temporary's name as [`temporary_in`] makes it with
+/// `prefix` and `suffix` (the writer's process id, `-`, six letters or
+/// digits; or the six alone, as older runs named them) left by a run
+/// that has ended: its process is gone (where `/proc` shows processes),
+/// or it was last modified more than [`STALE_AFTER`] ago.
+pub fn stale(name: &str, prefix: &str, suffix: &str, meta: &std::fs::Metadata) -> bool {
+    let Some(middle) = name
+        .strip_prefix(prefix)
+        .and_then(|rest| rest.strip_suffix(suffix))
+    else {
+        return false;
+    };
+    let (pid, random) = match middle.split_once('-') {
+        Some((pid, random)) => (pid.parse::<u32>().ok(), random),
+        None => (None, middle),
+    };
+    if random.len() != 6 || !random.bytes().all(|b| b.is_ascii_alphanumeric()) {
+        return false;
+    }
+    if middle.contains('-') && pid.is_none() {
+        return false;
+    }
+    let proc = Path::new("/proc/self").exists();
+    let gone = pid.is_some_and(|p| {
+        proc && p != std::process::id() && !Path::new(&format!("/proc/{p}")).exists()
+    });
+    let old = meta
+        .modified()
+        .ok()
+        .and_then(|t| SystemTime::now().duration_since(t).ok())
+        .is_some_and(|age| age > STALE_AFTER);
+    gone || old
 }
 
 #[cfg(test)]
@@ -141,12 +159,24 @@ mod tests {
             age(&at(&format!(".affine.png.{n}.tmp")));
         }
         std::fs::write(at(".affine.png.CCCCCC.tmp"), PNG_SIGNATURE).unwrap(); // young
+        // A young one of a process that has ended (killed), and one of a
+        // live process (this one).
+        let dead = std::process::Command::new("true").spawn().unwrap();
+        let gone = dead.id();
+        let _ = { dead }.wait();
+        std::fs::write(at(&format!(".affine.png.{gone}-DDDDDD.tmp")), PNG_SIGNATURE).unwrap();
+        let live = format!(".affine.png.{}-EEEEEE.tmp", std::process::id());
+        std::fs::write(at(&live), PNG_SIGNATURE).unwrap();
         remove_stale(dir.path(), ".affine.png.", ".tmp", &[PNG_SIGNATURE]);
         assert!(!at(".affine.png.AAAAAA.tmp").exists());
         assert!(!at(".affine.png.BBBBBB.tmp").exists());
         assert!(at(".affine.png.XYZ789.tmp").exists());
         assert!(at(".affine.png.ABC123.tmp/inside").exists());
         assert!(at(".affine.png.CCCCCC.tmp").exists());
+        if Path::new("/proc/self").exists() {
+            assert!(!at(&format!(".affine.png.{gone}-DDDDDD.tmp")).exists());
+        }
+        assert!(at(&live).exists());
     }
 
     /// A temporary gets the permissions any new file gets here (the

@@ -199,14 +199,46 @@ fn write_all(out: &Path, map: &CubeMap) -> Result<Vec<PathBuf>, String> {
     written
 }
 
+/// Removes what a killed probe left in `out`: a staging folder of a run
+/// that has ended (`canvas::unfinished::stale`) holding nothing but the
+/// pictures a probe writes and their temporaries.
+fn sweep_stale_staging(out: &Path, pictures: &[(String, image::RgbImage)]) {
+    let Ok(entries) = std::fs::read_dir(out) else {
+        return;
+    };
+    let ours =
+        |n: &str| pictures.iter().any(|(p, _)| p == n) || n.starts_with('.') && n.ends_with(".tmp");
+    for entry in entries.flatten() {
+        let Ok(meta) = std::fs::symlink_metadata(entry.path()) else {
+            continue;
+        };
+        let name = entry.file_name();
+        let stale = name
+            .to_str()
+            .is_some_and(|n| canvas::unfinished::stale(n, ".probe-new-", "", &meta));
+        let only_ours = || {
+            std::fs::read_dir(entry.path()).is_ok_and(|e| {
+                e.flatten().all(|f| {
+                    f.file_type().is_ok_and(|t| t.is_file())
+                        && f.file_name().to_str().is_some_and(ours)
+                })
+            })
+        };
+        if stale && meta.is_dir() && only_ours() {
+            let _ = std::fs::remove_dir_all(entry.path());
+        }
+    }
+}
+
 fn stage_and_move(
     out: &Path,
     pictures: Vec<(String, image::RgbImage)>,
 ) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(out)
         .map_err(|e| format!("cannot create {}: {e}", canvas::quoted(out)))?;
+    sweep_stale_staging(out, &pictures);
     let staging = tempfile::Builder::new()
-        .prefix(".probe-new-")
+        .prefix(&format!(".probe-new-{}-", std::process::id()))
         .tempdir_in(out)
         .map_err(|e| format!("cannot write in {}: {e}", canvas::quoted(out)))?;
     let _listed = canvas::unfinished::Unfinished::new(staging.path());

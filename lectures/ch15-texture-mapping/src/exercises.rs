@@ -82,7 +82,17 @@ pub fn statuses(root: &Path, crates: &[&str], limit: Duration) -> Result<Vec<Row
             k + 1,
             crates.len()
         );
-        match harness::build(root, name) {
+        let student = student_file(root, name);
+        let built = match std::fs::metadata(&student) {
+            // The compiler would wait forever on a FIFO.
+            Ok(m) if !m.is_file() => Err(Ok(format!(
+                "{}: not a regular file (the student file must be one)",
+                student.display()
+            ))),
+            Err(e) => Err(Ok(format!("{}: {e}", student.display()))),
+            Ok(_) => harness::build(root, name),
+        };
+        match built {
             Ok(exe) => {
                 let dir = root.join("crates").join(name);
                 for ex in exercises {

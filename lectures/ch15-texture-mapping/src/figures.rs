@@ -203,10 +203,10 @@ fn known() -> Vec<String> {
 /// The first bytes of a GIF file.
 const GIF_SIGNATURES: [&[u8]; 2] = [b"GIF89a", b"GIF87a"];
 
-/// Removes the staging folders (`.ch15-new-XXXXXX`) a killed run left in
-/// `dir`: only a real folder, older than `canvas::unfinished::STALE_AFTER`,
-/// that holds nothing but regular files `ch15` writes (figures, the page,
-/// their temporaries).
+/// Removes the staging folders (`.ch15-new-PID-XXXXXX`) a killed run left
+/// in `dir`: only a real folder that is [`canvas::unfinished::stale`]
+/// (its run has ended, or it is old) and holds nothing but regular files
+/// `ch15` writes (figures, the page, their temporaries).
 fn remove_stale_staging(dir: &Path) {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return;
@@ -217,20 +217,14 @@ fn remove_stale_staging(dir: &Path) {
             || (name.starts_with(".ch15-gif-") || name.starts_with('.') && name.ends_with(".tmp"))
     };
     for entry in entries.flatten() {
-        let name = entry.file_name();
-        let Some(middle) = name.to_str().and_then(|n| n.strip_prefix(".ch15-new-")) else {
-            continue;
-        };
         let Ok(meta) = std::fs::symlink_metadata(entry.path()) else {
             continue;
         };
-        let old = meta
-            .modified()
-            .ok()
-            .and_then(|t| t.elapsed().ok())
-            .is_some_and(|age| age > canvas::unfinished::STALE_AFTER);
-        let named = middle.len() == 6 && middle.bytes().all(|b| b.is_ascii_alphanumeric());
-        if !(named && meta.is_dir() && old) {
+        let name = entry.file_name();
+        let stale = name
+            .to_str()
+            .is_some_and(|n| canvas::unfinished::stale(n, ".ch15-new-", "", &meta));
+        if !(stale && meta.is_dir()) {
             continue;
         }
         let inside = std::fs::read_dir(entry.path()).map(|e| {
@@ -278,7 +272,7 @@ fn write_all_in(dir: &Path) -> Result<(), String> {
     remove_stale_staging(dir);
     canvas::unfinished::remove_stale(dir, ".ch15-gif-", "", &GIF_SIGNATURES);
     let staging = tempfile::Builder::new()
-        .prefix(".ch15-new-")
+        .prefix(&format!(".ch15-new-{}-", std::process::id()))
         .tempdir_in(dir)
         .map_err(|e| format!("cannot write in {}: {e}", dir.display()))?;
     let _listed = canvas::unfinished::Unfinished::new(staging.path());

@@ -243,6 +243,45 @@ fn crashes_exits_loops_and_compile_errors_are_never_passing() {
     let _ = std::fs::remove_dir_all(&root);
 }
 
+/// A student file that is a FIFO is refused in one row each, not handed
+/// to the compiler (which would wait on it forever).
+#[test]
+fn a_student_file_that_is_a_fifo_never_hangs_the_runner() {
+    let root = workspace("fifo", &["cubemap"]);
+    let file = root.join("crates/cubemap/src/exercise.rs");
+    std::fs::remove_file(&file).unwrap();
+    let made = Command::new("mkfifo").arg(&file).status();
+    if !made.is_ok_and(|s| s.success()) {
+        eprintln!("skipped: mkfifo is not available here");
+        return;
+    }
+    let started = Instant::now();
+    let out = ch15(&root)
+        .args(["exercises", "cubemap", "--json"])
+        .output()
+        .unwrap();
+    assert!(started.elapsed() < Duration::from_secs(20));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(
+        text.matches(r#""status": "does_not_compile""#).count(),
+        2,
+        "{text}"
+    );
+    assert!(text.contains("not a regular file"), "{text}");
+    assert_eq!(runs(&root), 0, "cargo was run on a FIFO");
+    let _ = std::fs::remove_dir_all(&root);
+}
+
+/// The watching runner, killed if the test fails before it stops it.
+struct Watcher(std::process::Child);
+
+impl Drop for Watcher {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
 /// Waits until a line of `lines` contains `text`, keeping every line seen.
 fn until(lines: &mpsc::Receiver<String>, text: &str, seen: &mut Vec<String>) {
     let deadline = Instant::now() + Duration::from_secs(30);
@@ -261,13 +300,16 @@ fn until(lines: &mpsc::Receiver<String>, text: &str, seen: &mut Vec<String>) {
 #[test]
 fn watch_judges_a_saved_file_again_and_stops_on_ctrl_c() {
     let root = workspace("watch", &["cubemap"]);
-    let mut child = ch15(&root)
-        .args(["exercises", "cubemap", "--watch"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = Watcher(
+        ch15(&root)
+            .args(["exercises", "cubemap", "--watch"])
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap(),
+    );
+    let child = &mut child.0;
     let (tx, lines) = mpsc::channel();
     let stdout = child.stdout.take().unwrap();
     std::thread::spawn(move || {
