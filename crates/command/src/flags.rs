@@ -98,25 +98,25 @@ struct Flags {
     height: Option<u32>,
     /// quad, mirror, bumps: degrees the top edge tips away, in (-90, 90)
     #[arg(long, allow_hyphen_values = true, value_parser = number)]
-    tilt: Option<f32>,
+    tilt: Option<Number>,
     /// quad, mirror, bumps: distance from the eye to the quad's centre
     #[arg(long, allow_hyphen_values = true, value_parser = number)]
-    distance: Option<f32>,
+    distance: Option<Number>,
     /// floor, skybox: degrees the view looks down, in [-90, 90]
     #[arg(long, allow_hyphen_values = true, value_parser = number)]
-    pitch: Option<f32>,
+    pitch: Option<Number>,
     /// floor: half the side of the floor
     #[arg(long, allow_hyphen_values = true, value_parser = number)]
-    extent: Option<f32>,
+    extent: Option<Number>,
     /// Vertical field of view in degrees, in [0.01, 180)
     #[arg(long, allow_hyphen_values = true, value_parser = number)]
-    fov: Option<f32>,
+    fov: Option<Number>,
     /// quad, floor, bumps: squares along each side of the texture
     #[arg(long, allow_hyphen_values = true)]
     checks: Option<u32>,
     /// skybox: degrees the view turns right
     #[arg(long, allow_hyphen_values = true, value_parser = number)]
-    yaw: Option<f32>,
+    yaw: Option<Number>,
     /// skybox, mirror: a folder with px.png nx.png py.png ny.png pz.png nz.png (or .hdr, .exr faces), or one horizontal-cross image [default: procedural]
     #[arg(long)]
     cubemap: Option<PathBuf>,
@@ -125,7 +125,7 @@ struct Flags {
     material: Option<Material>,
     /// mirror: ratio of refractive indices for glass
     #[arg(long, allow_hyphen_values = true, value_parser = number)]
-    eta: Option<f32>,
+    eta: Option<Number>,
     /// bumps: a tangent-space normal map (PNG, JPEG, GIF, .hdr or .exr; 8 bits a channel after conversion) [default: procedural]
     #[arg(long)]
     normal_map: Option<PathBuf>,
@@ -134,7 +134,7 @@ struct Flags {
     texture: Option<PathBuf>,
     /// skybox, mirror: an HDR cube map's (Radiance .hdr, OpenEXR .exr) light times 2^EV, then Reinhard's x / (1 + x) and sRGB [default: 0]
     #[arg(long, allow_hyphen_values = true, value_parser = number)]
-    exposure: Option<f32>,
+    exposure: Option<Number>,
     /// bumps: how the normal map stores y [default: gl]
     #[arg(long, value_enum)]
     convention: Option<Convention>,
@@ -456,7 +456,8 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
     };
     let fov = ranged(
         "fov",
-        f.fov.unwrap_or(fov_default),
+        &f.fov,
+        fov_default,
         // A tiny positive field of view underflows: 1e-45 degrees is 0 in
         // f32 radians, 1/tan(fov/2) is infinite and nothing is drawn.
         // 0.01 degrees is far below any view a lesson needs.
@@ -465,47 +466,54 @@ fn request(offer: &Offer, f: &Flags) -> Result<Request, String> {
     )?;
     let tilt = ranged(
         "tilt",
-        f.tilt.unwrap_or(q.tilt_deg),
+        &f.tilt,
+        q.tilt_deg,
         |x| x.abs() < 90.0,
         "lie strictly between -90 and 90 degrees",
     )?;
     let distance = ranged(
         "distance",
-        f.distance.unwrap_or(q.distance),
+        &f.distance,
+        q.distance,
         |x| x > 0.0 && x <= 1000.0,
         "lie in (0, 1000]",
     )?;
     let pitch = ranged(
         "pitch",
-        f.pitch.unwrap_or(if scene == SceneName::Skybox {
+        &f.pitch,
+        if scene == SceneName::Skybox {
             sky.pitch_deg
         } else {
             fl.pitch_deg
-        }),
+        },
         |x| x.abs() <= 90.0,
         "lie in [-90, 90] degrees",
     )?;
     let extent = ranged(
         "extent",
-        f.extent.unwrap_or(fl.extent),
+        &f.extent,
+        fl.extent,
         |x| x > 0.0 && x <= 1e6,
         "lie in (0, 1e6]",
     )?;
     let yaw = ranged(
         "yaw",
-        f.yaw.unwrap_or(sky.yaw_deg),
+        &f.yaw,
+        sky.yaw_deg,
         |x| x.abs() <= 3600.0,
         "lie in [-3600, 3600] degrees",
     )?;
     let eta = ranged(
         "eta",
-        f.eta.unwrap_or(GLASS_ETA),
+        &f.eta,
+        GLASS_ETA,
         |x| x > 0.0 && x <= 10.0,
         "lie in (0, 10]",
     )?;
     let exposure = ranged(
         "exposure",
-        f.exposure.unwrap_or(0.0),
+        &f.exposure,
+        0.0,
         |x| x.abs() <= 20.0,
         "lie in [-20, 20] stops",
     )?;
@@ -651,7 +659,7 @@ fn size(flag: &str, value: Option<u32>) -> Result<u32, String> {
 /// A number as typed: refused, as typed, when a 32-bit float cannot hold
 /// it (`1e308` would be infinity, `1e-300` zero), so that no message
 /// shows a value nobody typed.
-fn number(text: &str) -> Result<f32, String> {
+fn number(text: &str) -> Result<Number, String> {
     let wide: f64 = text
         .trim()
         .parse()
@@ -666,15 +674,36 @@ fn number(text: &str) -> Result<f32, String> {
     if wide != 0.0 && narrow == 0.0 {
         return Err("too close to 0 for a 32-bit float (it would be 0)".to_string());
     }
-    Ok(narrow)
+    Ok(Number {
+        value: narrow,
+        typed: text.to_string(),
+    })
 }
 
-fn ranged(flag: &str, v: f32, ok: impl Fn(f32) -> bool, what: &str) -> Result<f32, String> {
+/// A number flag's value, and its text as typed (for messages).
+#[derive(Clone, Debug)]
+struct Number {
+    value: f32,
+    typed: String,
+}
+
+/// The value of `--flag` (`default` when not given), if `ok` takes it;
+/// else a message that quotes it as typed.
+fn ranged(
+    flag: &str,
+    given: &Option<Number>,
+    default: f32,
+    ok: impl Fn(f32) -> bool,
+    what: &str,
+) -> Result<f32, String> {
+    let v = given.as_ref().map_or(default, |n| n.value);
     if v.is_finite() && ok(v) {
-        Ok(v)
-    } else {
-        Err(format!("--{flag} {v}: must {what}"))
+        return Ok(v);
     }
+    let typed = given
+        .as_ref()
+        .map_or_else(|| v.to_string(), |n| n.typed.clone());
+    Err(format!("--{flag} {typed}: must {what}"))
 }
 
 fn name(s: SceneName) -> &'static str {

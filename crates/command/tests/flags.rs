@@ -143,6 +143,11 @@ fn values_are_refused_as_typed_naming_the_flag() {
             "{width}"
         );
     }
+    let tilt = invalid(&["--tilt", "90.0000001"]);
+    assert!(
+        tilt.contains("--tilt 90.0000001:"),
+        "as typed, not as parsed: {tilt}"
+    );
     let fov = invalid(&["--fov", "1e-45"]);
     assert!(
         fov.contains("--fov") && fov.contains("[0.01, 180)"),
