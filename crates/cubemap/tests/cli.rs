@@ -78,6 +78,29 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
     assert_refuses(Path::new(BIN), &cases);
 }
 
+/// A `--cubemap` that is a FIFO, a device or a link loop is said to be
+/// what it is (not "does not exist"), in one line, without waiting on it.
+#[cfg(unix)]
+#[test]
+fn a_cube_map_that_is_no_file_says_what_it_is() {
+    let dir = scratch("cubemap-special");
+    let made = std::process::Command::new("mkfifo")
+        .arg(dir.join("fifo"))
+        .status();
+    std::os::unix::fs::symlink("loop", dir.join("loop")).unwrap();
+    let say = |arg: &str| {
+        let r = command::check::run(Path::new(BIN), &dir, &["--cubemap", arg, "--out", "x.png"]);
+        assert_eq!(r.status.code(), Some(2));
+        String::from_utf8_lossy(&r.stderr).into_owned()
+    };
+    if made.is_ok_and(|s| s.success()) {
+        assert!(say("fifo").contains("neither a folder of faces nor a regular file"));
+    }
+    assert!(say("/dev/zero").contains("neither a folder of faces nor a regular file"));
+    assert!(say("loop").contains("cannot read cube map"));
+    assert!(!dir.join("x.png").exists());
+}
+
 #[test]
 fn raw_panels_and_users_cube_maps() {
     let dir = scratch("cubemap-user");

@@ -28,6 +28,16 @@ fn bad_input_is_one_line_exit_2_and_no_file() {
     assert_refuses(Path::new(BIN), more);
 }
 
+/// `--help` names the probe command, which the binary also runs.
+#[test]
+fn help_names_the_probe() {
+    let r = std::process::Command::new(BIN)
+        .arg("--help")
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&r.stdout).contains("reflection probe PHOTO --out DIR"));
+}
+
 #[test]
 fn raw_panels_have_exactly_the_panel_size() {
     assert_writes_raw_panel(

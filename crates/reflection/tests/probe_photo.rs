@@ -217,6 +217,23 @@ fn the_faces_and_the_cross_are_written_all_or_nothing() {
             assert_eq!(std::fs::read_dir(dir.join("cube")).unwrap().count(), 1);
         }
     }
+    // A folder name that is not UTF-8 is written as named.
+    #[cfg(unix)]
+    {
+        use std::os::unix::ffi::OsStrExt;
+        let name = std::ffi::OsStr::from_bytes(b"cube\xff");
+        let r = std::process::Command::new(env!("CARGO_BIN_EXE_reflection"))
+            .arg("probe")
+            .arg("ball.png")
+            .arg("--out")
+            .arg(name)
+            .args(["--size", "8"])
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        assert!(dir.join(name).join("cross.png").is_file());
+    }
     let small = probe(&dir, &["ball.png", "--out", "o", "--circle", "30,30,2"]);
     assert!(String::from_utf8_lossy(&small.stderr).contains("under 4 pixels"));
     let huge = probe(

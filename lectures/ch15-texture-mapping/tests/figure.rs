@@ -171,6 +171,49 @@ fn fnv(bytes: &[u8]) -> u64 {
     })
 }
 
+/// Refusals are one line, exit 2, and leave nothing, not even an empty
+/// `out/ch15`: a `--texture` for a figure it would not change, one that
+/// cannot be read (found before anything is drawn), a missing argument
+/// (named).
+#[test]
+fn refusals_name_what_is_wrong_and_leave_nothing() {
+    let dir = std::env::temp_dir().join(format!("ch15-refusals-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let photo = dir.join("photo.png");
+    image::RgbImage::from_pixel(4, 4, image::Rgb([1, 2, 3]))
+        .save(&photo)
+        .unwrap();
+    let ch15 = |args: &[&str]| {
+        Command::new(BIN)
+            .args(args)
+            .current_dir(&dir)
+            .output()
+            .unwrap()
+    };
+    let photo = photo.to_str().unwrap();
+    for (args, says) in [
+        (
+            vec!["figure", "01", "--texture", photo],
+            "would change nothing",
+        ),
+        (
+            vec!["figures", "--texture", "/dev/zero"],
+            "not a regular file",
+        ),
+        (vec!["compare"], "<CRATE>"),
+        (vec!["reset"], "<CRATE>"),
+    ] {
+        let r = ch15(&args);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+        assert!(!dir.join("out").exists(), "{args:?} left out/");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
 /// Stopped by Ctrl-C half-way, `ch15` removes its unfinished set (the
 /// folder it draws into) and exits with 130.
 #[test]
