@@ -178,14 +178,9 @@ impl Figure {
     }
 }
 
-/// The file in `out/ch15/` that lists what `ch15` wrote there, a name
-/// and its fingerprint a line: the next run removes those of them that are
-/// still as it wrote them, and nothing else.
-pub const MANIFEST: &str = ".ch15-wrote";
-
 /// Every name `ch15` writes in `out/ch15/`: the figures, the animation
 /// and the page.
-fn known() -> Vec<String> {
+pub fn known() -> Vec<String> {
     let mut names: Vec<String> = FIGURES
         .iter()
         .enumerate()
@@ -200,48 +195,9 @@ fn known() -> Vec<String> {
     names
 }
 
-/// The first bytes of a GIF file.
-const GIF_SIGNATURES: [&[u8]; 2] = [b"GIF89a", b"GIF87a"];
-
-/// Removes the staging folders (`.ch15-new-PID-XXXXXX`) a killed run left
-/// in `dir`: only a real folder that is [`canvas::unfinished::stale`]
-/// (its run has ended, or it is old) and holds nothing but regular files
-/// `ch15` writes (figures, the page, their temporaries).
-fn remove_stale_staging(dir: &Path) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    let known = known();
-    let ours = |name: &str| {
-        known.iter().any(|k| k == name)
-            || (name.starts_with(".ch15-gif-") || name.starts_with('.') && name.ends_with(".tmp"))
-    };
-    for entry in entries.flatten() {
-        let Ok(meta) = std::fs::symlink_metadata(entry.path()) else {
-            continue;
-        };
-        let name = entry.file_name();
-        let stale = name
-            .to_str()
-            .is_some_and(|n| canvas::unfinished::stale(n, ".ch15-new-", "", &meta));
-        if !(stale && meta.is_dir()) {
-            continue;
-        }
-        let inside = std::fs::read_dir(entry.path()).map(|e| {
-            e.flatten().all(|f| {
-                let regular = f.file_type().is_ok_and(|t| t.is_file());
-                regular && f.file_name().to_str().is_some_and(ours)
-            })
-        });
-        if inside.unwrap_or(false) {
-            let _ = std::fs::remove_dir_all(entry.path());
-        }
-    }
-}
-
 /// Writes every figure under `dir`, all or nothing: the new set is drawn
 /// into a fresh folder inside `dir` first, so an error leaves the old set
-/// whole; then the files the last run wrote ([`MANIFEST`]) are removed,
+/// whole; then the files the last run wrote (its manifest, [`crate::manifest`]) are removed,
 /// the new ones moved in, and each path printed. Files `ch15` did not
 /// write are never touched.
 pub fn write_all(dir: &Path) -> Result<(), String> {
@@ -269,8 +225,8 @@ fn write_all_in(dir: &Path) -> Result<(), String> {
     }
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     // What a killed run left (Ctrl-C and SIGTERM remove their own).
-    remove_stale_staging(dir);
-    canvas::unfinished::remove_stale(dir, ".ch15-gif-", "", &GIF_SIGNATURES);
+    crate::manifest::remove_stale_staging(dir, &known());
+    canvas::unfinished::remove_stale(dir, ".ch15-gif-", "", &crate::manifest::GIF_SIGNATURES);
     let staging = tempfile::Builder::new()
         .prefix(&format!(".ch15-new-{}-", std::process::id()))
         .tempdir_in(dir)
@@ -300,7 +256,7 @@ fn write_all_in(dir: &Path) -> Result<(), String> {
     std::fs::write(staging.path().join("index.html"), index_html())
         .map_err(|e| format!("cannot write index.html in {}: {e}", dir.display()))?;
     names.push("index.html".to_string());
-    let before = wrote_before(dir);
+    let before = crate::manifest::wrote_before(dir);
     for old in &before {
         if !names.contains(old) {
             let _ = std::fs::remove_file(dir.join(old));
@@ -312,78 +268,7 @@ fn write_all_in(dir: &Path) -> Result<(), String> {
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         say!("{}", path.display());
     }
-    record(dir, &names, before)
-}
-
-/// FNV-1a, 64 bits, of `bytes`: the manifest's proof that a file is the
-/// one `ch15` wrote (not a cryptographic hash: it guards against
-/// mistakes, not against someone who can write the manifest).
-fn fingerprint(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-    })
-}
-
-/// The fingerprint of the regular file `name` in `dir`, if it is one.
-fn fingerprint_of(dir: &Path, name: &str) -> Option<u64> {
-    let path = dir.join(name);
-    let regular = std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_file());
-    regular
-        .then(|| canvas::read_file(&path).ok().map(|b| fingerprint(&b)))
-        .flatten()
-}
-
-/// A name `ch15` could have written in `out/ch15/`: `NN-....png`,
-/// `NN-....gif` or `index.html`, no folder, not hidden.
-fn figure_like(name: &str) -> bool {
-    let numbered = name.len() > 3
-        && name.as_bytes()[..2].iter().all(u8::is_ascii_digit)
-        && name.as_bytes()[2] == b'-'
-        && (name.ends_with(".png") || name.ends_with(".gif"));
-    (numbered || name == "index.html") && !name.contains(['/', '\\'])
-}
-
-/// The names the last run wrote in `dir` that are still as it wrote them,
-/// from its [`MANIFEST`] (`NAME FINGERPRINT` a line): a figure-like name
-/// whose file's fingerprint is the one recorded. So a planted or corrupt
-/// manifest, or a file the student changed or made, never counts. A
-/// manifest that cannot be read (a link, a FIFO, too large, not UTF-8)
-/// is ignored with a one-line warning.
-fn wrote_before(dir: &Path) -> Vec<String> {
-    let path = dir.join(MANIFEST);
-    let text = match crate::state::read(&path) {
-        Ok(text) => text.unwrap_or_default(),
-        Err(why) => {
-            eprintln!("ch15: ignoring {}: {why}", path.display());
-            String::new()
-        }
-    };
-    text.lines()
-        .filter_map(|line| {
-            let (name, hash) = line.rsplit_once(' ')?;
-            let hash = u64::from_str_radix(hash, 16).ok()?;
-            (figure_like(name) && fingerprint_of(dir, name) == Some(hash)).then(|| name.to_string())
-        })
-        .collect()
-}
-
-/// Writes the [`MANIFEST`]: `names` and their fingerprints, and of
-/// `before` (what the last run wrote, still as it wrote it) those still
-/// there (a figure written alone, `ch15 figure NN`).
-fn record(dir: &Path, names: &[String], before: Vec<String>) -> Result<(), String> {
-    let mut all: Vec<String> = names.to_vec();
-    for old in before {
-        if !all.contains(&old) {
-            all.push(old);
-        }
-    }
-    let lines: Vec<String> = all
-        .iter()
-        .filter_map(|n| Some(format!("{n} {:016x}", fingerprint_of(dir, n)?)))
-        .collect();
-    let path = dir.join(MANIFEST);
-    crate::state::write(&path, &(lines.join("\n") + "\n"))
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+    crate::manifest::record(dir, &names, before)
 }
 
 /// `05-slide-22-along-one-column.png` as `5. Slide 22: along one column`,
@@ -450,7 +335,7 @@ pub fn write_one(dir: &Path, number: &str) -> Result<(), String> {
         create()?;
         crate::animation::write(&gif)?;
         say!("{}", gif.display());
-        return record(dir, &[name], wrote_before(dir));
+        return crate::manifest::record(dir, &[name], crate::manifest::wrote_before(dir));
     }
     let figure = &FIGURES[k - 1];
     let path = dir.join(figure.file(k));
@@ -463,7 +348,7 @@ pub fn write_one(dir: &Path, number: &str) -> Result<(), String> {
     create()?;
     picture.save(&path).map_err(|e| e.to_string())?;
     say!("{}", path.display());
-    record(dir, &[figure.file(k)], wrote_before(dir))
+    crate::manifest::record(dir, &[figure.file(k)], crate::manifest::wrote_before(dir))
 }
 
 /// A page that shows the figures in order, each under its caption.
@@ -660,54 +545,5 @@ mod tests {
             title("13-slide-24-beyond-the-slides-filtering-at-grazing-angles.png"),
             "13. Slide 24: beyond the slides: filtering at grazing angles"
         );
-    }
-
-    /// The manifest is trusted only for figure-like names whose files are
-    /// still as ch15 wrote them: a user's file, a changed figure, a name
-    /// with a folder in it, or a hidden one is never taken from it.
-    #[test]
-    fn the_manifest_names_only_what_ch15_wrote() {
-        let dir = tempfile::tempdir().unwrap();
-        let put = |name: &str, text: &str| std::fs::write(dir.path().join(name), text).unwrap();
-        for name in ["01-a.png", "02-b.png", "notes.txt", "07-changed.png"] {
-            put(name, name);
-        }
-        let line =
-            |name: &str, text: &str| format!("{name} {:016x}\n", fingerprint(text.as_bytes()));
-        let manifest = [
-            line("01-a.png", "01-a.png"),
-            line("notes.txt", "notes.txt"),
-            line("07-changed.png", "what ch15 wrote before"),
-            line("../02-b.png", "02-b.png"),
-            "02-b.png\n".to_string(),
-            line(".hidden.png", ""),
-        ]
-        .concat();
-        put(MANIFEST, &manifest);
-        assert_eq!(wrote_before(dir.path()), ["01-a.png"]);
-        assert!(figure_like("24-slides-7-9-walk.gif") && !figure_like("thesis.tex"));
-    }
-
-    /// A stale staging folder is removed only when it holds nothing but
-    /// what ch15 writes; a user's folder that looks like one stays.
-    #[test]
-    fn only_a_staging_folder_of_ch15_s_own_is_swept() {
-        let dir = tempfile::tempdir().unwrap();
-        let old = std::time::SystemTime::now() - 2 * canvas::unfinished::STALE_AFTER;
-        let make = |name: &str, inside: &str| {
-            let folder = dir.path().join(name);
-            std::fs::create_dir(&folder).unwrap();
-            std::fs::write(folder.join(inside), b"x").unwrap();
-            std::fs::File::open(&folder)
-                .unwrap()
-                .set_modified(old)
-                .unwrap();
-            folder
-        };
-        let ours = make(".ch15-new-ABC123", &FIGURES[2].file(3));
-        let users = make(".ch15-new-XYZ789", "my-notes.txt");
-        remove_stale_staging(dir.path());
-        assert!(!ours.exists());
-        assert!(users.join("my-notes.txt").exists());
     }
 }

@@ -29,6 +29,7 @@ mod filtering;
 mod harness;
 mod hints;
 mod history;
+mod manifest;
 mod plots;
 mod reset;
 mod scanline;
