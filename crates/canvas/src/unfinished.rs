@@ -104,6 +104,34 @@ pub fn remove_stale(dir: &Path, prefix: &str, suffix: &str, signatures: &[&[u8]]
     }
 }
 
+/// Removes from `dir` the staging folders (never links) that are
+/// [`stale`] for `prefix` and hold nothing but regular files whose names
+/// `ours` takes: what a killed writer of several files left. A folder of
+/// that name that holds anything else stays.
+pub fn remove_stale_folders(dir: &Path, prefix: &str, ours: impl Fn(&str) -> bool) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let Ok(meta) = std::fs::symlink_metadata(entry.path()) else {
+            continue;
+        };
+        let name = entry.file_name();
+        let stale = name.to_str().is_some_and(|n| stale(n, prefix, "", &meta));
+        let only_ours = || {
+            std::fs::read_dir(entry.path()).is_ok_and(|e| {
+                e.flatten().all(|f| {
+                    f.file_type().is_ok_and(|t| t.is_file())
+                        && f.file_name().to_str().is_some_and(&ours)
+                })
+            })
+        };
+        if stale && meta.is_dir() && only_ours() {
+            let _ = std::fs::remove_dir_all(entry.path());
+        }
+    }
+}
+
 /// Whether `name` is a temporary's name as [`temporary_in`] makes it with
 /// `prefix` and `suffix` (the writer's process id, `-`, six letters or
 /// digits; or the six alone, as older runs named them) left by a run

@@ -200,34 +200,12 @@ fn write_all(out: &Path, map: &CubeMap) -> Result<Vec<PathBuf>, String> {
 }
 
 /// Removes what a killed probe left in `out`: a staging folder of a run
-/// that has ended (`canvas::unfinished::stale`) holding nothing but the
-/// pictures a probe writes and their temporaries.
+/// that has ended holding nothing but the pictures a probe writes and
+/// their temporaries (`canvas::unfinished::remove_stale_folders`).
 fn sweep_stale_staging(out: &Path, pictures: &[(String, image::RgbImage)]) {
-    let Ok(entries) = std::fs::read_dir(out) else {
-        return;
-    };
-    let ours =
-        |n: &str| pictures.iter().any(|(p, _)| p == n) || n.starts_with('.') && n.ends_with(".tmp");
-    for entry in entries.flatten() {
-        let Ok(meta) = std::fs::symlink_metadata(entry.path()) else {
-            continue;
-        };
-        let name = entry.file_name();
-        let stale = name
-            .to_str()
-            .is_some_and(|n| canvas::unfinished::stale(n, ".probe-new-", "", &meta));
-        let only_ours = || {
-            std::fs::read_dir(entry.path()).is_ok_and(|e| {
-                e.flatten().all(|f| {
-                    f.file_type().is_ok_and(|t| t.is_file())
-                        && f.file_name().to_str().is_some_and(ours)
-                })
-            })
-        };
-        if stale && meta.is_dir() && only_ours() {
-            let _ = std::fs::remove_dir_all(entry.path());
-        }
-    }
+    canvas::unfinished::remove_stale_folders(out, ".probe-new-", |n| {
+        pictures.iter().any(|(p, _)| p == n) || n.starts_with('.') && n.ends_with(".tmp")
+    });
 }
 
 fn stage_and_move(

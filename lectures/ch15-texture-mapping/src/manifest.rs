@@ -18,34 +18,11 @@ pub const GIF_SIGNATURES: [&[u8]; 2] = [b"GIF89a", b"GIF87a"];
 /// (its run has ended, or it is old) and holds nothing but regular files
 /// `ch15` writes (`known`: figures, the page; and their temporaries).
 pub fn remove_stale_staging(dir: &Path, known: &[String]) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    let ours = |name: &str| {
+    canvas::unfinished::remove_stale_folders(dir, ".ch15-new-", |name| {
         known.iter().any(|k| k == name)
-            || (name.starts_with(".ch15-gif-") || name.starts_with('.') && name.ends_with(".tmp"))
-    };
-    for entry in entries.flatten() {
-        let Ok(meta) = std::fs::symlink_metadata(entry.path()) else {
-            continue;
-        };
-        let name = entry.file_name();
-        let stale = name
-            .to_str()
-            .is_some_and(|n| canvas::unfinished::stale(n, ".ch15-new-", "", &meta));
-        if !(stale && meta.is_dir()) {
-            continue;
-        }
-        let inside = std::fs::read_dir(entry.path()).map(|e| {
-            e.flatten().all(|f| {
-                let regular = f.file_type().is_ok_and(|t| t.is_file());
-                regular && f.file_name().to_str().is_some_and(ours)
-            })
-        });
-        if inside.unwrap_or(false) {
-            let _ = std::fs::remove_dir_all(entry.path());
-        }
-    }
+            || name.starts_with(".ch15-gif-")
+            || name.starts_with('.') && name.ends_with(".tmp")
+    });
 }
 
 /// FNV-1a, 64 bits, of `bytes`: the manifest's proof that a file is the
