@@ -126,12 +126,12 @@ mod tests {
     const FILE: &str = "\
 /// Exercise 1.
 pub fn face(r: DVec3) -> Option<Face> {
-    todo!(\"exercise 1\")
+    panic!(\"exercise 1 as it came\")
 }
 
 /// Exercise 2.
 pub fn face_coordinates(face: Face, r: DVec3) -> (f64, f64) {
-    todo!(\"exercise 2\")
+    panic!(\"exercise 2 as it came\")
 }
 ";
 
@@ -156,14 +156,14 @@ pub fn face_coordinates(face: Face, r: DVec3) -> (f64, f64) {
         git(&["add", "."]);
         git(&["commit", "-q", "-m", "untouched"]);
         let mine = FILE
-            .replace("todo!(\"exercise 1\")", "None")
-            .replace("todo!(\"exercise 2\")", "(0.5, 0.5)");
+            .replace("panic!(\"exercise 1 as it came\")", "None")
+            .replace("panic!(\"exercise 2 as it came\")", "(0.5, 0.5)");
         std::fs::write(&file, &mine).unwrap();
 
         reset(root, "cubemap", Some(1)).unwrap();
         let now = std::fs::read_to_string(&file).unwrap();
         assert!(
-            now.contains("todo!(\"exercise 1\")") && now.contains("(0.5, 0.5)"),
+            now.contains("panic!(\"exercise 1 as it came\")") && now.contains("(0.5, 0.5)"),
             "{now}"
         );
         let kept = || std::fs::read_dir(root.join("out/backups")).unwrap().count();
