@@ -354,14 +354,19 @@ pub fn write_one(dir: &Path, number: &str) -> Result<(), String> {
 /// A page that shows the figures in order, each under its caption.
 fn index_html() -> String {
     let mut html = String::from(
-        "<!doctype html>\n<meta charset=\"utf-8\">\n<title>Chapter 15: texture mapping</title>\n\
-         <style>body{font-family:sans-serif;max-width:60em;margin:2em auto}\
-         .fig{overflow-x:auto;margin:0 0 2em}.fig img{max-width:none}</style>\n\
+        "<!doctype html>\n<meta charset=\"utf-8\">\n\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
+         <title>Chapter 15: texture mapping</title>\n\
+         <style>body{font-family:sans-serif;margin:1em;line-height:1.4}\
+         h1,h2,p,pre{max-width:60rem;margin-left:auto;margin-right:auto}\
+         pre{overflow-x:auto}code{overflow-wrap:anywhere}\
+         .fig{margin:0 auto 2em;text-align:center}\
+         .fig img{max-width:100%;height:auto}</style>\n\
          <h1>Chapter 15: texture mapping</h1>\n\
          <p>Every figure below is a still; <code>cargo run --release -p viewer</code> opens the same scenes \
          in a window, to tilt with the mouse and flip between affine and correct with the space bar. \
-         The figures are shown at their own size, so that their labels stay readable: scroll a wide one \
-         sideways, or click it to open it alone.</p>\n",
+         Each figure is scaled to fit the page, every panel in view; click one to open it alone at its \
+         own size, where the labels are sharpest.</p>\n",
     );
     for (k, f) in FIGURES.iter().enumerate() {
         let (file, command) = (f.file(k + 1), f.command_line(k + 1));
@@ -374,12 +379,16 @@ fn index_html() -> String {
             file,
             f.caption
         );
+        // Slide 28's walk through one pixel follows the last figure of
+        // slides 24-30, where the page reaches slide 28.
+        if f.name.contains("24-30") && !FIGURES[k + 1..].iter().any(|g| g.name.contains("24-30")) {
+            html += &one_pixel_html();
+        }
     }
-    html += &one_pixel_html();
     let k = FIGURES.len() + 1;
     let gif = format!("{k:02}-{}", crate::animation::NAME);
     html += &format!(
-        "<h2>{k}. Slides 7-9, beyond the slides: the quad tilting</h2>\n<p>The quad tilting from 0 to 80 degrees: at 0 the two panels agree; the further it tilts, the more the affine panel bends.</p>\n<p><code>cargo run --release -p ch15</code></p>\n<img src=\"{gif}\" alt=\"the quad tilting\">\n"
+        "<h2>{k}. Slides 7-9, beyond the slides: the quad tilting</h2>\n<p>The quad tilting from 0 to 80 degrees: at 0 the two panels agree; the further it tilts, the more the affine panel bends.</p>\n<p><code>cargo run --release -p ch15</code></p>\n<div class=\"fig\"><a href=\"{gif}\"><img src=\"{gif}\" alt=\"the quad tilting\"></a></div>\n"
     );
     html
 }
