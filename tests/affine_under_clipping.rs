@@ -1,6 +1,7 @@
 //! The affine panel is GLSL's `noperspective`: linear in window
-//! coordinates, also at the vertices clipping makes (SCENES.md; OpenGL
-//! 4.6, section 13.7.1). Where every vertex lies in front of the eye,
+//! coordinates, also at the vertices clipping makes (SCENES.md; the GL
+//! core specification's "Clipping Shader Outputs", section 13.5.1 of GL
+//! 4.5). Where every vertex lies in front of the eye,
 //! clipping only cuts the picture at the view volume, so the pipeline's
 //! affine panel, which clips, must equal (a) the `affine` crate's, which
 //! never clips, and (b) a reference written here from SCENES.md alone:

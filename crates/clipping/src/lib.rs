@@ -7,7 +7,7 @@
 //! A vertex behind the eye has `w_c < 0`. Divide by it and it lands on the
 //! wrong side of the screen, mirrored through the centre: a triangle with
 //! one such vertex is drawn as a shape that has nothing to do with what
-//! the eye sees (the middle panel below). So OpenGL clips every triangle
+//! the eye sees (the left panel below). So OpenGL clips every triangle
 //! *before* the divide, in clip coordinates, against the view volume
 //!
 //! ```text
@@ -47,8 +47,10 @@
 //! *window* coordinates instead, and clip-space `t` is not the window
 //! parameter along the edge: the new vertex lands in the window at `s = t
 //! w_b / ((1 - t) w_a + t w_b)`. OpenGL therefore gives it `v_a + s (v_b -
-//! v_a)` (GL 4.6, section 13.7.1), which is clipping `v w` linearly and
-//! dividing by the new `w` ([`clip_triangle_for`]). So clipping never bends
+//! v_a)` (the GL core specification's "Clipping Shader Outputs",
+//! section 13.5.1 of GL 4.5, under "Primitive Clipping"), which is
+//! clipping `v w` linearly and dividing by the new `w`
+//! ([`clip_triangle_for`]). So clipping never bends
 //! a `noperspective` picture of a triangle in front of the eye; it only
 //! cuts it at the edges of the view volume. (Interpolated with the
 //! clip-space `t`, the wrong panel of a quad that crosses the sides of
@@ -141,7 +143,8 @@ pub fn clip_triangle<const N: usize>(t: [ClipVertex<N>; 3]) -> Polygon<N> {
 /// `smooth` varyings are affine in clip coordinates, so a new vertex at
 /// `t` along the edge from `a` to `b` gets `v_a + t (v_b - v_a)` (slide 24).
 /// A `noperspective` varying is linear in *window* coordinates instead,
-/// and OpenGL keeps it so (GL 4.6, section 13.7.1): the new vertex gets
+/// and OpenGL keeps it so ("Clipping Shader Outputs", section 13.5.1
+/// of the GL 4.5 core specification): the new vertex gets
 /// `v_a + s (v_b - v_a)` with the window parameter
 /// `s = t w_b / ((1 - t) w_a + t w_b)`. That is what clipping `v w`
 /// linearly and dividing the result by the new vertex's `w` gives, which

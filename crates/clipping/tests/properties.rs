@@ -211,7 +211,7 @@ proptest! {
     }
 
     /// `noperspective` varyings stay linear in window coordinates through
-    /// clipping (OpenGL 4.6, 13.7.1): for a triangle wholly in front of the
+    /// clipping ("Clipping Shader Outputs", GL 4.5 core section 13.5.1): for a triangle wholly in front of the
     /// eye, every vertex of the clipped polygon carries the value that the
     /// triangle's window-linear interpolant has at its window position.
     #[test]

@@ -17,8 +17,8 @@
 //! onto that face at distance 1, where OpenGL's table turns them into
 //! `(s, t)` in `[0, 1]²` ([`face_coordinates`]), and `(s, t)` picks a texel
 //! as for any 2D texture, with row 0 at the top of the face's file.
-//! OpenGL's table (the GL specification's cube-map face selection, and
-//! `SCENES.md`):
+//! OpenGL's table (the GL specification's "Cube Map Texture Selection",
+//! section 8.13 of GL 4.6, copied in `SCENES.md`):
 //!
 //! | major axis | face | `sc` | `tc` | `ma` |
 //! | --- | --- | --- | --- | --- |
@@ -29,8 +29,10 @@
 //! | `+z` | `pz` | `+r_x` | `-r_y` | `r_z` |
 //! | `-z` | `nz` | `-r_x` | `-r_y` | `r_z` |
 //!
-//! with `s = (sc / |ma| + 1) / 2` and `t = (tc / |ma| + 1) / 2`; where two
-//! magnitudes tie, `z` wins, then `y`. The
+//! with `s = (sc / |ma| + 1) / 2` and `t = (tc / |ma| + 1) / 2`. Where two
+//! magnitudes tie, the GL specification leaves the face to the
+//! implementation; `SCENES.md` fixes it, so that pictures compare pixel
+//! for pixel: `z` wins, then `y`. The
 //! lookup is the same for `r` and `k r` (`k > 0`): only the direction
 //! matters. [`direction`] goes back from a face point to its direction;
 //! bilinear filtering that crosses an edge fetches its missing texels from

@@ -18,7 +18,7 @@ const LARGEST_SIGNED: Mistake = Mistake {
 };
 const TIES: Mistake = Mistake {
     name: "broke a tie the wrong way",
-    why: "where two magnitudes tie, OpenGL's table (SCENES.md) prefers z, then y",
+    why: "where two magnitudes tie, SCENES.md prefers z, then y (the GL specification leaves ties to the implementation)",
 };
 const ZERO: Mistake = Mistake {
     name: "gave the zero vector (or a NaN or infinite one) a face",

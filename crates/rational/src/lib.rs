@@ -66,12 +66,12 @@
 //! scene ([`demo`]); it refuses a quad that reaches the near plane, which
 //! needs step 2.
 //!
-//! ## One pixel, number by number (slide 28)
+//! ## One pixel, number by number (slides 28-29)
 //!
 //! `cargo run -p rational -- --inspect 256,256` prints what [`demo`] held
 //! when it wrote the centre pixel of the default quad ([`inspect`];
-//! `--json` for a program). Slide 28's formula at a pixel with window
-//! weights `λ`:
+//! `--json` for a program). Slides 28 (the blend) and 29 (the divide)
+//! at a pixel with window weights `λ`:
 //!
 //! ```text
 //! v = (Σ λ_k v_k / w_k) / (Σ λ_k / w_k)
@@ -117,9 +117,12 @@
 //! ## How real hardware does this
 //!
 //! The path above is one pixel at a time, as the slides argue it. A GPU
-//! runs the same arithmetic on many pixels at once and never blends
-//! weights: `1/w` and `v/w` are affine in window coordinates, so it sets
-//! each up once per triangle and steps it. [`lanes`] draws the
+//! runs the same arithmetic on many pixels at once. Many set up `1/w` and
+//! `v/w` once per triangle, as planes in window coordinates, and step
+//! them; others blend weights after all: AMD's GCN interpolates each
+//! attribute from the perspective-corrected barycentrics `I` and `J`
+//! (`V_INTERP_P1_F32` and `V_INTERP_P2_F32`), and Intel's hardware hands
+//! such barycentrics to the shader. [`lanes`] draws the
 //! checkerboard that way, four pixels a step in `f32` lanes, side by side
 //! with this path in its notes; it covers the same pixels and reads the
 //! same texels but at texel boundaries, and is about six times as fast

@@ -38,7 +38,7 @@ const W_NOT_INV: Mistake = Mistake {
 };
 const NO_DIVIDE: Mistake = Mistake {
     name: "blended v/w but never divided by the blended 1/w",
-    why: "Σ λ v/w is v/w at the pixel, not v; the last step is v = (v/w) / (1/w) (slide 28)",
+    why: "Σ λ v/w is v/w at the pixel, not v; the last step is v = (v/w) / (1/w) (slide 29)",
 };
 const BACK_TO_V: Mistake = Mistake {
     name: "turned each vertex back into v before blending",
@@ -46,7 +46,7 @@ const BACK_TO_V: Mistake = Mistake {
 };
 const TIMES_INV_W: Mistake = Mistake {
     name: "multiplied by the blended 1/w instead of dividing by it",
-    why: "v = (v/w) / (1/w) (slide 28)",
+    why: "v = (v/w) / (1/w) (slide 29)",
 };
 
 const AFFINE_INVERSE: Mistake = Mistake {

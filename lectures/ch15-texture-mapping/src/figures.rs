@@ -393,7 +393,7 @@ fn index_html() -> String {
     html
 }
 
-/// The walk through one pixel of the default quad (slide 28), as
+/// The walk through one pixel of the default quad (slides 28-29), as
 /// `cargo run -p rational -- --inspect 256,256` prints it: the values
 /// [`rational::demo`] held when it drew that pixel.
 fn one_pixel_html() -> String {
@@ -406,7 +406,7 @@ fn one_pixel_html() -> String {
         .replace('<', "&lt;")
         .replace('>', "&gt;");
     format!(
-        "<h2>Slide 28 at one pixel: the centre of the quad, number by number</h2>\n         <p>What the rasterizer and the interpolation hold at pixel (256, 256) of the default quad: \
+        "<h2>Slides 28-29 at one pixel: the centre of the quad, number by number</h2>\n         <p>What the rasterizer and the interpolation hold at pixel (256, 256) of the default quad: \
          its window weights &lambda;, then <code>noperspective</code>, which blends the vertices' (u, v) \
          with &lambda; as they are, and <code>smooth</code>, which blends v/w and 1/w and divides, \
          v = (&Sigma; &lambda;<sub>k</sub> v<sub>k</sub>/w<sub>k</sub>) / (&Sigma; &lambda;<sub>k</sub>/w<sub>k</sub>). \

@@ -1,5 +1,6 @@
-//! Slides 18-23 as pictures: one line of pixels through the tilted quad,
-//! and the error of the affine mode over the whole quad.
+//! Slide 22 and slides 24-30 as pictures: one line of pixels through the
+//! tilted quad (figure 08), and the error of the affine mode over the
+//! whole quad (figure 10).
 
 use crate::plots::{line, mix};
 use canvas::tiny_skia::Pixmap;
