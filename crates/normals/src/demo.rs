@@ -14,8 +14,10 @@ use scenes::{
 
 /// Texels a checker square in the procedural map.
 pub const TILE_TEXELS: u32 = 32;
-/// The direction to the light, in eye space (up, left, towards the eye).
-pub const LIGHT: DVec3 = DVec3::new(-0.45, 0.55, 0.70);
+/// The direction to the light, in eye space: up, left, a little towards
+/// the eye. Its component along the quad's `B` (0.49 at tilt 40) is what
+/// makes a flipped green channel visible.
+pub const LIGHT: DVec3 = DVec3::new(-0.45, 0.85, 0.25);
 
 /// How the fragment shader turns a texel into a normal: right, or one of
 /// the two mistakes students make.

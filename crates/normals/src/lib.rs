@@ -30,8 +30,12 @@
 //! `T = ∂p/∂u` and `B = ∂p/∂v` come from a triangle's positions and texture
 //! coordinates ([`tangent_frame`]). Two conventions exist: OpenGL and glTF
 //! store `+y` in green, DirectX stores `-y` ([`flip_green`], its own
-//! inverse). Reading one as the other turns bumps into dents wherever light
-//! comes from above or below.
+//! inverse). Reading one as the other negates the `v` component of every
+//! normal: the slopes that face up or down the texture swap their
+//! lighting, those that face left or right keep theirs. Under a light with
+//! a component along `B` the bevels along `v` look dented; under a light
+//! with none (`l · B = 0`) the mistake cannot be seen at all, which is why
+//! the figure's light comes from above (`l · B ≈ 0.49`).
 //!
 //! ## Precision, beyond the slides
 //!

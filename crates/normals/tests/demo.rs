@@ -139,3 +139,53 @@ fn the_mistakes_show() {
         assert!((*n - expected).length() < 1e-12);
     }
 }
+
+/// Figure 20's claim: read in the wrong convention, the bevels that face
+/// up or down the quad (`|n_t · y| > 0.3`, the ones flipping green
+/// inverts) are lit plainly differently: by 40/255 or more on at least
+/// three quarters of their pixels, as the figure shows them (`--tilt 40
+/// --distance 1.9 --checks 4`, 512 px).
+#[test]
+fn flipping_green_relights_the_bevels_that_face_up_or_down() {
+    let quad = Quad {
+        tilt_deg: 40.0,
+        distance: 1.9,
+        checks: 4,
+        ..Quad::default()
+    };
+    let map = normals::demo::map_for(&quad, None).unwrap();
+    let frame = normals::demo::quad_frame(&quad);
+    let lit = |d: Decoding| {
+        let normals = render(&quad, &map, Convention::Gl, d, Interpolation::Smooth).unwrap();
+        normals::demo::colour(&normals, scenes::Shade::Lit, quad.checks)
+    };
+    let (right, flipped) = (lit(Decoding::Right), lit(Decoding::GreenFlipped));
+    let normals = render(
+        &quad,
+        &map,
+        Convention::Gl,
+        Decoding::Right,
+        Interpolation::Smooth,
+    )
+    .unwrap();
+    let mut apart: Vec<u8> = Vec::new();
+    for (k, p) in normals.pixels().iter().enumerate() {
+        let Some((n, _)) = p else { continue };
+        if n.dot(frame.b).abs() > 0.3 {
+            let (a, b) = (right.pixels()[k], flipped.pixels()[k]);
+            apart.push((0..3).map(|c| a[c].abs_diff(b[c])).max().unwrap());
+        }
+    }
+    apart.sort_unstable();
+    let quarter = apart[apart.len() / 4];
+    eprintln!(
+        "{} bevel pixels; 25th percentile {quarter}, median {}",
+        apart.len(),
+        apart[apart.len() / 2]
+    );
+    assert!(apart.len() > 10_000, "{} bevel pixels", apart.len());
+    assert!(
+        quarter >= 40,
+        "a quarter of the inverted bevels differ by less than {quarter}/255"
+    );
+}
