@@ -54,3 +54,21 @@ fn the_floor_reaches_the_horizon_at_any_pitch_and_fov() {
         }
     }
 }
+
+/// The left panel's thin strip, as the figure's caption explains it: the
+/// default floor's near corners (`w_c = -46.6`) divide to the mirrored
+/// side at `y_w = 428`, next to the far corners at `y_w = 407`, so
+/// everything divided first lies within those rows.
+#[test]
+fn divided_first_the_floor_is_a_strip_of_rows() {
+    let scene = Floor::default().scene();
+    let naive = divided_before_clipping(&scene);
+    let rows: Vec<u32> = (0..naive.height())
+        .filter(|&j| (0..naive.width()).any(|i| naive.get(i, j).is_some()))
+        .collect();
+    let (first, last) = (rows[0], rows[rows.len() - 1]);
+    assert!(
+        (405..=409).contains(&first) && (426..=430).contains(&last),
+        "rows {first}..={last}"
+    );
+}

@@ -2,8 +2,8 @@
 //! clipping, in NDC, and in the window.
 
 use barycentric::{Fragment, rasterize};
-use canvas::tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
-use canvas::{Raster, from_pixmap, to_pixmap};
+use canvas::tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};
+use canvas::{Raster, draw_label, from_pixmap, text_width, to_pixmap};
 use clipping::clip_triangle;
 use clipping::demo::{clip_triangles, window};
 use glam::{DVec2, DVec4};
@@ -82,6 +82,27 @@ pub fn stages(scene: &Scene) -> [Raster<[u8; 3]>; 3] {
         }
     }
     dot(&mut eye, top(0.0, 0.0), [200, 40, 40]);
+    let k = label_scale(w);
+    let floor_left = triangles
+        .iter()
+        .flat_map(|t| t.iter().map(|v| top(eye_of(v.clip).x, eye_of(v.clip).z)))
+        .fold(DVec2::splat(f64::MAX), DVec2::min);
+    label(&mut eye, top(0.0, 0.0) + DVec2::new(10.0, -4.0), k, "eye");
+    label(
+        &mut eye,
+        floor_left.max(DVec2::ZERO) + DVec2::new(6.0, 6.0),
+        k,
+        "floor (grey)",
+    );
+    let side = top(-half_x * reach * 1.2, -reach * 1.2);
+    label(&mut eye, side + DVec2::new(8.0, 0.0), k, "view volume");
+    label(&mut eye, DVec2::new(6.0, 8.0), k, "x_e across, -z_e up");
+    label(
+        &mut eye,
+        DVec2::new(6.0, 8.0 + 12.0 * k as f64),
+        k,
+        "colour: kept",
+    );
 
     // 2. NDC: the square [-1, 1]², each clipped piece in its colour.
     let square =
@@ -89,6 +110,15 @@ pub fn stages(scene: &Scene) -> [Raster<[u8; 3]>; 3] {
     let mut ndc = to_pixmap(&blank).expect("panel");
     let corners = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].map(|(x, y)| square(x, y));
     polyline(&mut ndc, &corners, [90, 90, 90], true);
+    label(&mut ndc, corners[0] + DVec2::new(0.0, 6.0), k, "(-1, -1)");
+    let one = "(1, 1)";
+    let right = corners[2].x - text_width(one, k) as f64;
+    label(
+        &mut ndc,
+        DVec2::new(right, corners[2].y - 6.0 - 8.0 * k as f64),
+        k,
+        one,
+    );
     let mut piece = 0;
     for t in &triangles {
         for fan in clip_triangle(*t).fan() {
@@ -119,7 +149,77 @@ pub fn stages(scene: &Scene) -> [Raster<[u8; 3]>; 3] {
             piece += 1;
         }
     }
-    [from_pixmap(&eye), from_pixmap(&ndc), pixels]
+    let mut window_panel = to_pixmap(&pixels).expect("panel");
+    inset(&mut window_panel, &pixels, k);
+    label(
+        &mut window_panel,
+        DVec2::new(4.0, ph - 14.0 * k as f64),
+        k,
+        "(0, 0)",
+    );
+    let size = format!("({w}, {h})");
+    label(
+        &mut window_panel,
+        DVec2::new(pw - text_width(&size, k) as f64 - 4.0, 4.0),
+        k,
+        &size,
+    );
+    [
+        from_pixmap(&eye),
+        from_pixmap(&ndc),
+        from_pixmap(&window_panel),
+    ]
+}
+
+/// Font pixels a label's pixel takes: 2 on panels 384 wide or more.
+fn label_scale(width: u32) -> u32 {
+    if width >= 384 { 2 } else { 1 }
+}
+
+/// A label with its top-left corner at `at` (pixmap rows, y down).
+fn label(pixmap: &mut Pixmap, at: DVec2, scale: u32, text: &str) {
+    let (x, y) = (at.x.max(2.0) as u32, at.y.max(2.0) as u32);
+    draw_label(pixmap, x, y, scale, text, [20, 20, 20], PAPER);
+}
+
+/// The window's pixels, 24 x 24 of them around the first edge between two
+/// pieces on the middle row blown up in the panel's top-left corner, so
+/// that the staircase of whole pixels the rasterizer fills shows.
+fn inset(pixmap: &mut Pixmap, pixels: &Raster<[u8; 3]>, scale: u32) {
+    let (n, zoom) = (24u32, 3 * scale);
+    let j = pixels.height() / 2;
+    let edge = (1..pixels.width())
+        .find(|&i| pixels.get(i, j) != pixels.get(i - 1, j))
+        .unwrap_or(pixels.width() / 2);
+    let i0 = edge
+        .saturating_sub(n / 2)
+        .min(pixels.width().saturating_sub(n));
+    let j0 = j.saturating_sub(n / 2);
+    let (x0, y0) = (8.0, 8.0 + 12.0 * scale as f64);
+    if pixels.width() < 4 * n || pixels.height() < 4 * n {
+        return;
+    }
+    for dj in 0..n {
+        for di in 0..n {
+            let c = pixels.get(i0 + di, j0 + dj);
+            let (x, y) = (x0 + (di * zoom) as f64, y0 + ((n - 1 - dj) * zoom) as f64);
+            let mut paint = paint(c);
+            paint.anti_alias = false;
+            if let Some(r) = Rect::from_xywh(x as f32, y as f32, zoom as f32, zoom as f32) {
+                pixmap.fill_rect(r, &paint, Transform::identity(), None);
+            }
+        }
+    }
+    let side = (n * zoom) as f64;
+    let frame = [(0.0, 0.0), (side, 0.0), (side, side), (0.0, side)]
+        .map(|(a, b)| DVec2::new(x0 + a, y0 + b));
+    polyline(pixmap, &frame, [40, 40, 40], true);
+    label(
+        pixmap,
+        DVec2::new(x0, 4.0),
+        scale,
+        &format!("pixels x{zoom}"),
+    );
 }
 
 fn paint(rgb: [u8; 3]) -> Paint<'static> {

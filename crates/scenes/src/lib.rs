@@ -19,6 +19,20 @@
 //! their texture coordinates, the triangles, the model-view matrix, `P`
 //! and the viewport.
 //!
+//! ## Slides 4-6: a texture glued to triangles
+//!
+//! A [`Scene`] is the lecture's starting point in data: every vertex
+//! carries, beside its position `(x_o, y_o, z_o)`, the texture coordinates
+//! `(u, v)` of the image point glued to it ([`Scene::tex_coords`]). The
+//! vertex shader passes `(u, v)` on as a varying; at each pixel the
+//! fragment shader reads the texel at `(floor(u W), floor(v H))` of a
+//! `W x H` image ([`canvas::sample_nearest`]; [`canvas::checker`] is the
+//! procedural board's rule). What it does with the texel is its
+//! choice: send it to the frame buffer as it is (slide 5), or use it as
+//! the surface's diffuse colour and light it (slide 6). Figure 01 of
+//! `cargo run --release -p ch15` shows both; everything after slide 6 is
+//! about which `(u, v)` a pixel should get.
+//!
 //! [`vocabulary`] holds the lecture's words, each written once
 //! ([`Interpolation`], [`SceneName`], [`Shade`], [`Material`],
 //! [`Convention`]) and a [`View`], which is all of them with the files a
