@@ -14,15 +14,15 @@
 //!
 //! | slides | crate | what it teaches | figures |
 //! | --- | --- | --- | --- |
-//! | 4-9 | [`scenes`], [`canvas`] | the scenes, texture coordinates, the wrong and the right picture | 01-03, 24 |
-//! | 10-17 | [`affine`] | affine functions `v = a x + b y + c`, interpolants, incremental evaluation, 3D | 04, 06 |
-//! | 12-17 | [`barycentric`] | barycentric coordinates, edge functions, the watertight rasterizer | 05 |
-//! | 18-30 | [`rational`] | `v/w` and `1/w` are affine in window coordinates: `v = (v/w) / (1/w)` | 07-11 |
-//! | 24 | [`clipping`] | clipping in clip space before the divide, varyings carried linearly | 12-13 |
-//! | 24-30 | [`pipeline`] | the stages assembled: shaders, clipping, divide, viewport, rasterizer, interpolation, depth test | 14 |
-//! | 32-33 | [`normals`] | normal maps: `n = 2 rgb - 1`, tangent frames, the two conventions | 15-16 |
-//! | 34-36, 40-43 | [`reflection`] | the mirror bounce `B(w) = 2 (w · n) n - w`, refraction, light probes | 17, 20-23 |
-//! | 37-39 | [`cubemap`] | cube maps looked up with a direction, `textureCube` | 18-19 |
+//! | 4-9 | [`scenes`], [`canvas`] | the scenes, texture coordinates, the wrong and the right picture | 01-04 |
+//! | 10-17 | [`affine`] | affine functions `v = a x + b y + c`, interpolants, incremental evaluation, 3D, any varying | 05, 07-08 |
+//! | 12-17 | [`barycentric`] | barycentric coordinates, edge functions, the watertight rasterizer | 06 |
+//! | 18-30 | [`rational`] | `v/w` and `1/w` are affine in window coordinates: `v = (v/w) / (1/w)` | 09-13 |
+//! | 24 | [`clipping`] | clipping in clip space before the divide, varyings carried linearly | 14 |
+//! | 24-30 | [`pipeline`] | the stages assembled: shaders, clipping, divide, viewport, rasterizer, interpolation, depth test, filtering | 15-18 |
+//! | 32-33 | [`normals`] | normal maps: `n = 2 rgb - 1`, tangent frames, the two conventions | 19-20 |
+//! | 34-36, 40-43 | [`reflection`] | the mirror bounce `B(w) = 2 (w · n) n - w`, refraction, light probes | 21, 24-27 |
+//! | 37-39 | [`cubemap`] | cube maps looked up with a direction, `textureCube` | 22-23 |
 //!
 //! Run the lecture with `cargo run --release -p ch15`; run the exercises
 //! with `cargo test -p <crate> --features exercise`; tilt the quad

@@ -90,7 +90,7 @@ fn sampled_three_ways() -> Result<[Raster<[u8; 3]>; 3], String> {
 mod tests {
     use super::*;
 
-    /// Figure 13's claim, from its panels: in the enlarged strip's top rows
+    /// Figure 18's claim, from its panels: in the enlarged strip's top rows
     /// (the farthest floor) nearest and bilinear sampling still show
     /// full-contrast checks (aliasing), the mipmap blurs them towards grey.
     #[test]

@@ -212,7 +212,7 @@ fn log_plot(
 mod tests {
     use super::*;
 
-    /// Figure 11's claims, from its data: the largest error falls as
+    /// Figure 13's claims, from its data: the largest error falls as
     /// `1/k²` with subdivision and as `L²` with the span length (each
     /// halving divides it by about 4).
     #[test]

@@ -35,6 +35,7 @@ mod reset;
 mod scanline;
 mod slides;
 mod state;
+mod varyings;
 mod watch;
 
 use clap::{Parser, Subcommand};

@@ -221,17 +221,24 @@ pub fn normal_map() -> Result<Picture, String> {
     )
     .map_err(|e| e.to_string())?
     .map(|p| p.map_or(canvas::BACKGROUND, |(n, _)| normals::demo::normal_colour(n)));
+    // Each texel as 2 x 2 pixels: the map as tall as the quad's panel, and
+    // the labels drawn at the larger scale.
+    let shown = Raster::new(2 * map.width(), 2 * map.height(), [0u8; 3])
+        .par_map(|i, j, _| map.get(i / 2, j / 2));
     let title = "slides 32-33: a texture of directions, rgb = n / 2 + 0.5";
     Ok(Picture::Rgb8(figure(
         title,
         &[
-            ("the normal map (tangent space, OpenGL convention)", &map),
+            (
+                "the normal map (tangent space, OpenGL convention), a texel 2 x 2 pixels",
+                &shown,
+            ),
             ("the quad's eye-space normals, --shade normal", &eye),
         ],
     )))
 }
 
-/// Figure 17's data: the probe photographed from the front, the cross of
+/// Figure 21's data: the probe photographed from the front, the cross of
 /// the cube map made from it, and the cross of the one made from it and a
 /// second probe 90° away.
 fn probe_pictures() -> [image::RgbImage; 3] {
@@ -295,7 +302,8 @@ pub fn spheres() -> Result<Picture, String> {
 
 /// Slide 42: the mirror seen by a camera turned 50 degrees right (`V =`
 /// `rotation_y(50°)`, as `SCENES.md`'s yaw),
-/// its direction turned back by `V⁻¹` (right) or not (wrong).
+/// its direction not turned back (wrong, left) or turned back by `V⁻¹`
+/// (correct, right), as every figure puts the wrong panel first.
 pub fn camera_turned() -> Result<Picture, String> {
     use glam::DMat3;
     use scenes::Material;
@@ -313,8 +321,8 @@ pub fn camera_turned() -> Result<Picture, String> {
     Ok(Picture::Rgb8(figure(
         "slide 42: the camera turned 50 deg right (V = rotation_y(50 deg), as the skybox's yaw), the mirror in front of it",
         &[
-            ("textureCube(env, V^-1 B(w)) (correct)", &right),
             ("V^-1 forgotten: textureCube(env, B(w)) (wrong)", &forgot),
+            ("textureCube(env, V^-1 B(w)) (correct)", &right),
         ],
     )))
 }
@@ -328,7 +336,7 @@ pub fn spheres_sized(size: u32) -> Result<Picture, String> {
     Ok(Picture::Rgb8(figure(
         "slides 40-43: a sphere in the cube map",
         &[
-            ("mirror: B(w) = 2 (w . n) n - w", &mirror),
+            ("mirror: 2 (w . n) n - w", &mirror),
             ("glass ball: refracted in, then out", &glass),
         ],
     )))
@@ -338,7 +346,7 @@ pub fn spheres_sized(size: u32) -> Result<Picture, String> {
 mod tests {
     use super::*;
 
-    /// Figure 04's claims, from its data: the white row's values, stepped
+    /// Figure 05's claims, from its data: the white row's values, stepped
     /// by `a` from one plug-in, are the function's values there; and `E_k`
     /// vanishes on the edge opposite `v_k` and is positive at `v_k`.
     #[test]
@@ -360,7 +368,7 @@ mod tests {
         }
     }
 
-    /// Figure 15's claim, from its data: the map's most common texel is
+    /// Figure 19's claim, from its data: the map's most common texel is
     /// the flat top, `(128, 128, 255)`, and the quad's most common eye-space
     /// colour is its own normal `R (0, 0, 1)` encoded.
     #[test]
@@ -392,7 +400,7 @@ mod tests {
         assert_eq!(commonest(eye.pixels()), Some(own));
     }
 
-    /// Figure 18's claim, from its data: the cross holds -X +Z +X -Z
+    /// Figure 22's claim, from its data: the cross holds -X +Z +X -Z
     /// across the middle, +Y above +Z and -Y below it.
     #[test]
     fn the_cross_lays_the_faces_out_as_labelled() {
@@ -417,7 +425,7 @@ mod tests {
         }
     }
 
-    /// Figure 17's cube maps have clean face borders: hardly a border texel
+    /// Figure 21's cube maps have clean face borders: hardly a border texel
     /// differs from the texel two inside it (a map resampled straight from
     /// the environment has none; from a 384-px probe, one in seven did).
     #[test]
@@ -445,7 +453,7 @@ mod tests {
         }
     }
 
-    /// Figure 17's claim, from its data: the camera (black) shows in the
+    /// Figure 21's claim, from its data: the camera (black) shows in the
     /// cube map made from one probe, and nowhere in the one made from two.
     #[test]
     fn two_probes_remove_the_camera() {

@@ -1,6 +1,6 @@
 //! Slide 22 and slides 24-30 as pictures: one line of pixels through the
-//! tilted quad (figure 08), and the error of the affine mode over the
-//! whole quad (figure 10).
+//! tilted quad (figure 10), and the error of the affine mode over the
+//! whole quad (figure 12).
 
 use crate::plots::{line, mix};
 use canvas::tiny_skia::Pixmap;
@@ -107,7 +107,7 @@ pub fn along_a_column() -> Result<Picture, String> {
     )))
 }
 
-/// Figure 08's data: every covered pixel of the default quad's centre
+/// Figure 10's data: every covered pixel of the default quad's centre
 /// column, with `v` both ways and `v/w`, `1/w` at the point it sees.
 fn column_samples() -> Result<Vec<Sample>, String> {
     let quad = Quad::default();
@@ -252,7 +252,7 @@ fn ramp(t: f64) -> [u8; 3] {
 mod tests {
     use super::*;
 
-    /// Figure 08's claim, from its data: along the column `1/w` and `v/w`
+    /// Figure 10's claim, from its data: along the column `1/w` and `v/w`
     /// are straight (their second differences vanish, to the rounding of
     /// an f32 `v`), the affine `v` is straight too except where the column
     /// crosses the diagonal, and the correct `v` is curved.
@@ -277,7 +277,7 @@ mod tests {
         assert!(largest(second(&|x| x.v_correct)) > 1e-5);
     }
 
-    /// Figure 10's claims, from its own data: the error is zero at the
+    /// Figure 12's claims, from its own data: the error is zero at the
     /// quad's corners and largest inside; it is not a function of the row
     /// alone (the crease along the diagonal, where the two triangles'
     /// affine panels meet, shows in u); and it is symmetric about the

@@ -112,7 +112,7 @@ pub fn varyings_as_colour() -> Result<Picture, String> {
     )))
 }
 
-/// Figure 06's data: a triangle `t`, its unit normal `n` and centroid,
+/// Figure 07's data: a triangle `t`, its unit normal `n` and centroid,
 /// and three affine functions of `(x, y, z)` that take the same values at
 /// its corners (and different ones at the point `n` above the centroid).
 struct Three {
@@ -261,7 +261,7 @@ fn plot_lines(
     Ok(from_pixmap(&plot))
 }
 
-/// Figure 07's data: `(v, 1/w)` at every covered pixel of `quad`'s first
+/// Figure 09's data: `(v, 1/w)` at every covered pixel of `quad`'s first
 /// triangle's plane (the whole quad), `v` as drawn and `w` at the point
 /// the pixel sees.
 fn window_field(quad: &Quad) -> Result<Raster<Option<(f64, f64)>>, String> {
@@ -320,11 +320,11 @@ pub fn planes_in_window_space() -> Result<Picture, String> {
     let v_over_w = shade(&|(v, inv_w)| v * inv_w / max_inv_w);
     let inv_w = shade(&|(_, inv_w)| inv_w / max_inv_w);
     Ok(Picture::Rgb8(figure(
-        "slides 19-23: what is affine in window coordinates (level lines every 0.1)",
+        "slides 19-23: what is affine in window coordinates (level lines every 0.1 of each value as shown)",
         &[
             ("v: not affine, its levels crowd", &v),
-            ("v / w: affine", &v_over_w),
-            ("1 / w: affine", &inv_w),
+            ("v / w, over the largest 1 / w: affine", &v_over_w),
+            ("1 / w, over its largest: affine", &inv_w),
         ],
     )))
 }
@@ -336,7 +336,7 @@ mod tests {
     /// Figure 01: the lit panel is the fetched panel's own colours, each
     /// scaled by the light there (`k` in `(0, 1]`), and the light changes
     /// visibly across the quad.
-    /// Figure 07's claim, from its data: `1/w` and `v/w` are affine in
+    /// Figure 09's claim, from its data: `1/w` and `v/w` are affine in
     /// window coordinates (fixed by three pixels, they predict every other
     /// one), `v` is not.
     #[test]
@@ -369,7 +369,7 @@ mod tests {
         assert!(worst(&|(v, _)| v) > 0.05);
     }
 
-    /// Figure 06: the three functions agree on the triangle's plane (here
+    /// Figure 07: the three functions agree on the triangle's plane (here
     /// along the line through v0 and v1, and at random points of the
     /// plane) and differ off it.
     #[test]

@@ -54,16 +54,16 @@ fn the_last_number_is_the_animation() {
             .output()
             .unwrap()
     };
-    let r = run("24");
+    let r = run("04");
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     let path = String::from_utf8(r.stdout).unwrap();
     assert!(path.trim().ends_with(".gif"), "{path}");
     assert!(dir.join(path.trim()).is_file());
-    let r = run("25");
+    let r = run("28");
     assert_eq!(r.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&r.stderr);
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
-    assert!(stderr.contains("01 to 24"), "{stderr}");
+    assert!(stderr.contains("01 to 27"), "{stderr}");
     let _ = std::fs::remove_dir_all(dir);
 }
 

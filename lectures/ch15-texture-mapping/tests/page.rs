@@ -105,7 +105,7 @@ fn every_figure_is_whole_on_the_page_at_every_width() {
     let index = std::fs::read_to_string(figures.join("index.html")).unwrap();
     std::fs::write(figures.join("measured.html"), format!("{index}{MEASURE}")).unwrap();
     let images = index.matches("<img ").count();
-    assert!(images >= 24, "{images} images on the page");
+    assert!(images >= 27, "{images} images on the page");
     for width in [1400, 1920, 390] {
         let measured = measure(browser, &figures, "measured.html", width);
         let mut seen = 0;
