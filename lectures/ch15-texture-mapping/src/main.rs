@@ -1,9 +1,39 @@
-//! `cargo run --release -p ch15`: every figure of the lecture, in slide order.
+//! # Chapter 15, texture mapping: the lecture's table of contents
 //!
 //! *Floor: top. Draws the figures through each crate's `demo::COMPARISON` and its plots; runs the exercises.*
 //!
+//! Texture coordinates glued to a triangle's vertices must be filled in
+//! as functions affine in object coordinates; filled in linearly across
+//! the window they bend (left), and OpenGL gets them right (right) by
+//! interpolating `v/w` and `1/w` in the window and dividing.
+//!
+#![doc = include_str!("../../../crates/affine/doc/figure.md")]
+//!
+//! Read the slides with this table: each row's crate holds the notes
+//! (the formula, its derivation, its figure), `cargo run --release -p ch15`
+//! writes the figures under `out/ch15/` (`index.html` shows them in order),
+//! and `cargo run -p ch15 -- exercises` judges the exercises.
+//!
+//! | slides | the idea | notes | figures | exercises |
+//! | --- | --- | --- | --- | --- |
+//! | 4-6 | a texture glued to triangles by texture coordinates; the texel as colour or as diffuse colour | [`scenes`] | 01 | |
+//! | 7-9 | texture coordinates interpolated in the window (bent) and on the surface (foreshortened) | [`affine`] | 02-04 | rational 1 `noperspective` |
+//! | 10-15 | affine functions `v = a x + b y + c`, fixed by three values; incremental evaluation; in 3D | [`affine`] | 05, 07 | affine 1 `interpolant_2d`, 2 `eval_row`, 3 `interpolant_3d` |
+//! | 12-17 | barycentric coordinates, the three affine functions that are 1 at one vertex; the rasterizer | [`barycentric`] | 06 | barycentric 1 `barycentric_functions`, 2 `is_top_left`, 3 `barycentric_3d` |
+//! | 16-18 | every varying (colours, even positions) affine in object or eye coordinates | [`affine`] | 08 | |
+//! | 19-23 | `v/w` and `1/w` are affine in window coordinates | [`rational`] | 09-10 | rational 4 `window_fraction` |
+//! | 24 | clipping in clip space, before the divide | [`clipping`] | 14 | clipping 1 `signed_distance`, 2 `intersect`, 3 `clip_against` |
+//! | 24-30 | OpenGL's stages: internal variables, divide, viewport, rasterizer, depth test, the divide per pixel | [`rational`], [`pipeline`] | 11-13, 15-18 | rational 2 `internal`, 3 `smooth` |
+//! | 32-33 | normal maps, `n = 2 rgb - 1` | [`normals`] | 19-20 | normals 1 `encode`, 2 `decode`, 3 `tangent_frame` |
+//! | 34-36 | environment maps from a mirrored ball, the camera removed | [`reflection`] | 21 | reflection 1 `bounce` |
+//! | 37-39 | cube maps looked up with a direction | [`cubemap`] | 22-23 | cubemap 1 `face`, 2 `face_coordinates` |
+//! | 40-43 | the mirror `B(w) = 2 (w · n) n - w`, the frame change `V⁻¹`, glass | [`reflection`] | 24-27 | reflection 2 `refract` |
+//!
+//! The commands:
+//!
 //! ```text
 //! cargo run --release -p ch15                  # all figures, under out/ch15/
+//! cargo run --release -p ch15 -- figure 16     # one of them
 //! cargo run --release -p ch15 -- doc-figures   # the figures the README and the docs embed
 //! cargo run -p ch15 -- exercises                # every exercise, its status, and the next one
 //! cargo run -p ch15 -- exercises rational --json  # one crate's, as JSON
@@ -11,7 +41,12 @@
 //! cargo run -p ch15 -- hint rational 3            # a hint, one level more each time
 //! cargo run -p ch15 -- compare rational           # your picture against the reference's
 //! cargo run -p ch15 -- reset rational 3           # exercise 3 as it came (yours kept under out/backups/)
+//! cargo run -p ch15 -- notes                      # these notes, built in order, opened
 //! ```
+//!
+//! The notes of the lecture, section by section (the package's README):
+//!
+#![doc = include_str!("../README.md")]
 
 /// `println!` that does not panic when the reader has gone (`... | head`).
 macro_rules! say {
@@ -30,6 +65,7 @@ mod harness;
 mod hints;
 mod history;
 mod manifest;
+mod notes;
 mod plots;
 mod reset;
 mod scanline;
@@ -63,6 +99,12 @@ enum Command {
     },
     /// Rewrite the small figures committed for the README and the crate docs
     DocFigures,
+    /// Build the notes (cargo doc, crate after crate so every link resolves) and open them here
+    Notes {
+        /// Only build them and print where this page is
+        #[arg(long)]
+        no_open: bool,
+    },
     /// List every exercise with its status (runs each crate's tests on your files)
     Exercises {
         /// Only these crates (all of them when none is named)
@@ -185,6 +227,7 @@ fn main() -> ExitCode {
             take_texture(texture).and_then(|()| figures::write_one(Path::new("out/ch15"), &number))
         }
         Command::DocFigures => figures::write_doc_figures(Path::new(ROOT)),
+        Command::Notes { no_open } => notes::build(Path::new(ROOT), !no_open),
         Command::Hint {
             krate,
             number,
