@@ -24,7 +24,7 @@ pub const FLOORS: &[&[&str]] = &[
     &["pipeline"],
     &["cubemap", "normals"],
     &["reflection"],
-    &["ch15", "texture-mapping", "viewer"],
+    &["ch15", "opengl", "texture-mapping", "viewer"],
 ];
 
 /// Runs `cargo doc --no-deps` once per floor in the workspace at `root`,

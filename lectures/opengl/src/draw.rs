@@ -1,0 +1,473 @@
+//! A canonical scene drawn by OpenGL: the view prepared on the caller's
+//! thread (its files read, its matrices set), then drawn on the GL thread
+//! into a framebuffer object of the panel's size and read back.
+
+use crate::context::{Gl, Unavailable, error, with_gl};
+use crate::shaders::{self, Source};
+use canvas::{BACKGROUND, Picture, Raster};
+use glam::{Mat4, Vec3};
+use glow::HasContext;
+use scenes::{DrawError, Interpolation, Material, SceneRequest, Shade, View};
+
+/// A mesh and its two matrices: positions, texture coordinates (or none),
+/// triangles, `P` and the model-view matrix.
+#[derive(Clone)]
+struct Mesh {
+    positions: Vec<Vec3>,
+    tex_coords: Vec<glam::Vec2>,
+    triangles: Vec<[u32; 3]>,
+    projection: Mat4,
+    model_view: Mat4,
+    size: (u32, u32),
+}
+
+/// What the fragment shader reads.
+#[derive(Clone)]
+enum Fragment {
+    /// The checkerboard of `checks` squares a side.
+    Checker(u32),
+    /// A 2D texture, nearest.
+    Texture(Raster<[u8; 3]>),
+    /// `(u, v)` into 16 bits.
+    Uv,
+    /// The normal map: its texels, DirectX green, lit, the frame, checks.
+    NormalMap {
+        map: Raster<[u8; 3]>,
+        directx: bool,
+        lit: bool,
+        frame: [Vec3; 3],
+        checks: u32,
+    },
+    /// A cube map (its six faces, `Face::ALL`'s order, rows from the top)
+    /// looked up with the object-space position.
+    Skybox(Vec<image::RgbImage>),
+    /// The cube map looked up with the mirror's bounce, or glass's `eta`.
+    Mirror {
+        faces: Vec<image::RgbImage>,
+        normal: Vec3,
+        eta: Option<f32>,
+    },
+}
+
+/// A view ready to draw: its mesh and what its fragment shader reads.
+#[derive(Clone)]
+pub struct Prepared {
+    mesh: Mesh,
+    material: Fragment,
+}
+
+fn mesh_of(scene: &scenes::Scene) -> Mesh {
+    Mesh {
+        positions: scene.positions.clone(),
+        tex_coords: scene.tex_coords.clone(),
+        triangles: scene
+            .triangles
+            .iter()
+            .map(|t| t.map(|k| k as u32))
+            .collect(),
+        projection: scene.projection,
+        model_view: scene.model_view,
+        size: (scene.viewport.width, scene.viewport.height),
+    }
+}
+
+fn faces(map: &cubemap::CubeMap) -> Vec<image::RgbImage> {
+    cubemap::Face::ALL
+        .iter()
+        .map(|&f| map.face_image(f).clone())
+        .collect()
+}
+
+/// `view` prepared: its textures read, as the CPU comparison reads them.
+pub fn prepare(view: &View) -> Result<Prepared, DrawError> {
+    let refused = |e: &dyn std::fmt::Display| DrawError::Refused(e.to_string());
+    Ok(match &view.scene {
+        SceneRequest::Quad(_) | SceneRequest::Floor(_) => {
+            let scene = scenes::comparison::uv_scene(view)?;
+            let material = match (&view.shade, &view.texture) {
+                (Shade::Uv, _) => Fragment::Uv,
+                (_, Some(path)) => Fragment::Texture(
+                    canvas::read_texture(path, "texture").map_err(DrawError::Refused)?,
+                ),
+                _ => Fragment::Checker(scene.checks),
+            };
+            Prepared {
+                mesh: mesh_of(&scene),
+                material,
+            }
+        }
+        SceneRequest::Bumps(quad, path, convention) => {
+            let map = normals::demo::map_for(quad, path.as_deref()).map_err(|e| refused(&e))?;
+            let frame = normals::demo::quad_frame(quad);
+            let lit = match view.shade {
+                Shade::Lit => true,
+                Shade::Normal => false,
+                other => {
+                    return Err(DrawError::Refused(format!(
+                        "--shade {}: the GL bumps draw normal and lit",
+                        other.name()
+                    )));
+                }
+            };
+            Prepared {
+                mesh: mesh_of(&quad.scene()),
+                material: Fragment::NormalMap {
+                    map,
+                    directx: *convention == scenes::Convention::Dx,
+                    lit,
+                    frame: [frame.t, frame.b, frame.n].map(|v| v.as_vec3()),
+                    checks: quad.checks,
+                },
+            }
+        }
+        SceneRequest::Skybox(sky, path) => {
+            let map = cubemap::demo::map_for_exposed(path.as_deref(), view.exposure)
+                .map_err(|e| refused(&e))?;
+            let (corners, triangles) = cubemap::demo::cube();
+            let viewport = scenes::Viewport {
+                width: sky.width,
+                height: sky.height,
+            };
+            Prepared {
+                mesh: Mesh {
+                    positions: corners.iter().map(|c| c.as_vec3()).collect(),
+                    tex_coords: Vec::new(),
+                    triangles: triangles.iter().map(|t| t.map(|k| k as u32)).collect(),
+                    projection: scenes::perspective(sky.fov_deg, viewport.aspect()),
+                    model_view: sky.view(),
+                    size: (sky.width, sky.height),
+                },
+                material: Fragment::Skybox(faces(&map)),
+            }
+        }
+        SceneRequest::Mirror(quad, material, eta, path) => {
+            let map = cubemap::demo::map_for_exposed(path.as_deref(), view.exposure)
+                .map_err(|e| refused(&e))?;
+            Prepared {
+                mesh: mesh_of(&quad.scene()),
+                material: Fragment::Mirror {
+                    faces: faces(&map),
+                    normal: reflection::demo::quad_normal(quad).as_vec3(),
+                    eta: (*material == Material::Glass).then_some(*eta),
+                },
+            }
+        }
+    })
+}
+
+/// The raw panel of `prepared`, its varyings qualified by
+/// `interpolation`, drawn by GL; `Err` where GL cannot be had (or refuses
+/// a shader).
+pub fn panel(prepared: Prepared, interpolation: Interpolation) -> Result<Picture, DrawError> {
+    with_gl(move |gl| draw(gl, &prepared, interpolation))
+        .map_err(|Unavailable(why)| DrawError::Refused(why))?
+        .map_err(DrawError::Refused)
+}
+
+/// The name of the renderer, or why there is none.
+pub fn renderer() -> Result<String, Unavailable> {
+    crate::context::available()
+}
+
+fn shaders_of(material: &Fragment) -> (Source, Source) {
+    match material {
+        Fragment::Checker(_) => (shaders::UV_VERT, shaders::CHECKER_FRAG),
+        Fragment::Texture(_) => (shaders::UV_VERT, shaders::TEXTURE_FRAG),
+        Fragment::Uv => (shaders::UV_VERT, shaders::UV_FRAG),
+        Fragment::NormalMap { .. } => (shaders::UV_VERT, shaders::NORMAL_MAP_FRAG),
+        Fragment::Skybox(_) => (shaders::POSITION_VERT, shaders::SKYBOX_FRAG),
+        Fragment::Mirror { eta: None, .. } => (shaders::POSITION_VERT, shaders::MIRROR_FRAG),
+        Fragment::Mirror { eta: Some(_), .. } => (shaders::POSITION_VERT, shaders::GLASS_FRAG),
+    }
+}
+
+/// Draws on the GL thread: program, buffers, textures, framebuffer,
+/// `glDrawElements`, `glReadPixels`; everything made is deleted again.
+fn draw(gl: &Gl, prepared: &Prepared, interpolation: Interpolation) -> Result<Picture, String> {
+    let gl = &gl.gl;
+    let (vertex, fragment) = shaders_of(&prepared.material);
+    let program = shaders::program(gl, vertex, fragment, interpolation)?;
+    let mesh = &prepared.mesh;
+    let (width, height) = mesh.size;
+    let sixteen = matches!(prepared.material, Fragment::Uv);
+    // SAFETY: GL calls on the current context, with objects made here and
+    // slices that outlive the calls.
+    unsafe {
+        let fbo = gl.create_framebuffer()?;
+        gl.bind_framebuffer(glow::FRAMEBUFFER, Some(fbo));
+        let colour = gl.create_renderbuffer()?;
+        gl.bind_renderbuffer(glow::RENDERBUFFER, Some(colour));
+        let format = if sixteen { glow::RGBA16 } else { glow::RGBA8 };
+        gl.renderbuffer_storage(glow::RENDERBUFFER, format, width as i32, height as i32);
+        gl.framebuffer_renderbuffer(
+            glow::FRAMEBUFFER,
+            glow::COLOR_ATTACHMENT0,
+            glow::RENDERBUFFER,
+            Some(colour),
+        );
+        let depth = gl.create_renderbuffer()?;
+        gl.bind_renderbuffer(glow::RENDERBUFFER, Some(depth));
+        gl.renderbuffer_storage(
+            glow::RENDERBUFFER,
+            glow::DEPTH_COMPONENT24,
+            width as i32,
+            height as i32,
+        );
+        gl.framebuffer_renderbuffer(
+            glow::FRAMEBUFFER,
+            glow::DEPTH_ATTACHMENT,
+            glow::RENDERBUFFER,
+            Some(depth),
+        );
+        let complete = gl.check_framebuffer_status(glow::FRAMEBUFFER) == glow::FRAMEBUFFER_COMPLETE;
+
+        gl.viewport(0, 0, width as i32, height as i32);
+        gl.enable(glow::DEPTH_TEST);
+        gl.depth_func(glow::LESS);
+        gl.disable(glow::CULL_FACE);
+        gl.disable(glow::BLEND);
+        gl.disable(glow::DITHER);
+        if sixteen {
+            gl.clear_color(0.0, 0.0, 1.0, 1.0);
+        } else {
+            let [r, g, b] = BACKGROUND.map(|c| c as f32 / 255.0);
+            gl.clear_color(r, g, b, 1.0);
+        }
+        gl.clear_depth_f64(1.0);
+        gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
+
+        gl.use_program(Some(program));
+        let vao = gl.create_vertex_array()?;
+        gl.bind_vertex_array(Some(vao));
+        let mut buffers = Vec::new();
+        let mut attribute = |name: &str, data: &[f32], size: i32| -> Result<(), String> {
+            let Some(at) = gl.get_attrib_location(program, name) else {
+                return Ok(()); // not used by this program
+            };
+            let buffer = gl.create_buffer()?;
+            gl.bind_buffer(glow::ARRAY_BUFFER, Some(buffer));
+            gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, bytes(data), glow::STATIC_DRAW);
+            gl.enable_vertex_attrib_array(at);
+            gl.vertex_attrib_pointer_f32(at, size, glow::FLOAT, false, 0, 0);
+            buffers.push(buffer);
+            Ok(())
+        };
+        let positions: Vec<f32> = mesh.positions.iter().flat_map(|p| p.to_array()).collect();
+        attribute("aPosition", &positions, 3)?;
+        if !mesh.tex_coords.is_empty() {
+            let uv: Vec<f32> = mesh.tex_coords.iter().flat_map(|t| t.to_array()).collect();
+            attribute("aTexCoord", &uv, 2)?;
+        }
+        let indices: Vec<u32> = mesh.triangles.iter().flatten().copied().collect();
+        let elements = gl.create_buffer()?;
+        gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(elements));
+        gl.buffer_data_u8_slice(
+            glow::ELEMENT_ARRAY_BUFFER,
+            bytes_u32(&indices),
+            glow::STATIC_DRAW,
+        );
+
+        let uniform = |name: &str| gl.get_uniform_location(program, name);
+        gl.uniform_matrix_4_f32_slice(
+            uniform("uProjection").as_ref(),
+            false,
+            &mesh.projection.to_cols_array(),
+        );
+        gl.uniform_matrix_4_f32_slice(
+            uniform("uModelView").as_ref(),
+            false,
+            &mesh.model_view.to_cols_array(),
+        );
+        let vec3 = |name: &str, v: Vec3| gl.uniform_3_f32(uniform(name).as_ref(), v.x, v.y, v.z);
+        let mut textures = Vec::new();
+        match &prepared.material {
+            Fragment::Checker(checks) => {
+                gl.uniform_1_f32(uniform("uChecks").as_ref(), *checks as f32)
+            }
+            Fragment::Texture(texture) => {
+                textures.push(texture_2d(gl, texture)?);
+                gl.uniform_1_i32(uniform("uTexture").as_ref(), 0);
+            }
+            Fragment::Uv => {}
+            Fragment::NormalMap {
+                map,
+                directx,
+                lit,
+                frame,
+                checks,
+            } => {
+                textures.push(texture_2d(gl, map)?);
+                gl.uniform_1_i32(uniform("uNormalMap").as_ref(), 0);
+                gl.uniform_1_i32(uniform("uDirectX").as_ref(), *directx as i32);
+                gl.uniform_1_i32(uniform("uLit").as_ref(), *lit as i32);
+                vec3("uT", frame[0]);
+                vec3("uB", frame[1]);
+                vec3("uN", frame[2]);
+                vec3("uLight", normals::demo::LIGHT.normalize().as_vec3());
+                gl.uniform_1_f32(uniform("uChecks").as_ref(), *checks as f32);
+            }
+            Fragment::Skybox(faces) => {
+                textures.push(cube_map(gl, faces)?);
+                gl.uniform_1_i32(uniform("uEnvironment").as_ref(), 0);
+                gl.uniform_1_i32(uniform("uEyeSpace").as_ref(), 0);
+            }
+            Fragment::Mirror { faces, normal, eta } => {
+                textures.push(cube_map(gl, faces)?);
+                gl.uniform_1_i32(uniform("uEnvironment").as_ref(), 0);
+                gl.uniform_1_i32(uniform("uEyeSpace").as_ref(), 1);
+                vec3("uNormal", *normal);
+                if let Some(eta) = eta {
+                    gl.uniform_1_f32(uniform("uEta").as_ref(), *eta);
+                }
+            }
+        }
+        gl.draw_elements(glow::TRIANGLES, indices.len() as i32, glow::UNSIGNED_INT, 0);
+
+        gl.pixel_store_i32(glow::PACK_ALIGNMENT, 1);
+        let picture = if sixteen {
+            let mut data = vec![0u16; (width * height * 4) as usize];
+            gl.read_pixels(
+                0,
+                0,
+                width as i32,
+                height as i32,
+                glow::RGBA,
+                glow::UNSIGNED_SHORT,
+                glow::PixelPackData::Slice(Some(bytes_mut_u16(&mut data))),
+            );
+            let mut raster = Raster::new(width, height, [0u16; 3]);
+            for (p, q) in raster.pixels_mut().iter_mut().zip(data.chunks_exact(4)) {
+                *p = [q[0], q[1], q[2]];
+            }
+            Picture::from(&raster)
+        } else {
+            let mut data = vec![0u8; (width * height * 4) as usize];
+            gl.read_pixels(
+                0,
+                0,
+                width as i32,
+                height as i32,
+                glow::RGBA,
+                glow::UNSIGNED_BYTE,
+                glow::PixelPackData::Slice(Some(&mut data)),
+            );
+            let mut raster = Raster::new(width, height, [0u8; 3]);
+            for (p, q) in raster.pixels_mut().iter_mut().zip(data.chunks_exact(4)) {
+                *p = [q[0], q[1], q[2]];
+            }
+            Picture::from(&raster)
+        };
+        let failed = error(gl);
+        for t in textures {
+            gl.delete_texture(t);
+        }
+        for b in buffers.into_iter().chain([elements]) {
+            gl.delete_buffer(b);
+        }
+        gl.delete_vertex_array(vao);
+        gl.delete_program(program);
+        gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+        gl.delete_framebuffer(fbo);
+        gl.delete_renderbuffer(colour);
+        gl.delete_renderbuffer(depth);
+        if !complete {
+            return Err(format!(
+                "the driver cannot render a {width} x {height} framebuffer"
+            ));
+        }
+        match failed {
+            Some(e) => Err(format!("drawing failed: {e}")),
+            None => Ok(picture),
+        }
+    }
+}
+
+/// `texture`, row 0 first (the bottom row, as `SCENES.md` uploads 2D
+/// textures), nearest, clamped to the edge, on unit 0.
+///
+/// # Safety
+/// GL must be current on this thread.
+unsafe fn texture_2d(
+    gl: &glow::Context,
+    texture: &Raster<[u8; 3]>,
+) -> Result<glow::Texture, String> {
+    // SAFETY: the caller's context; the slice outlives the upload.
+    unsafe {
+        let t = gl.create_texture()?;
+        gl.active_texture(glow::TEXTURE0);
+        gl.bind_texture(glow::TEXTURE_2D, Some(t));
+        gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+        let data: Vec<u8> = texture.pixels().iter().flatten().copied().collect();
+        gl.tex_image_2d(
+            glow::TEXTURE_2D,
+            0,
+            glow::RGB8 as i32,
+            texture.width() as i32,
+            texture.height() as i32,
+            0,
+            glow::RGB,
+            glow::UNSIGNED_BYTE,
+            glow::PixelUnpackData::Slice(Some(&data)),
+        );
+        nearest_clamped(gl, glow::TEXTURE_2D);
+        Ok(t)
+    }
+}
+
+/// The six faces, each uploaded top row first (`SCENES.md`), nearest.
+///
+/// # Safety
+/// GL must be current on this thread.
+unsafe fn cube_map(gl: &glow::Context, faces: &[image::RgbImage]) -> Result<glow::Texture, String> {
+    // SAFETY: the caller's context; each face outlives its upload.
+    unsafe {
+        let t = gl.create_texture()?;
+        gl.active_texture(glow::TEXTURE0);
+        gl.bind_texture(glow::TEXTURE_CUBE_MAP, Some(t));
+        gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+        for (k, face) in faces.iter().enumerate() {
+            gl.tex_image_2d(
+                glow::TEXTURE_CUBE_MAP_POSITIVE_X + k as u32,
+                0,
+                glow::RGB8 as i32,
+                face.width() as i32,
+                face.height() as i32,
+                0,
+                glow::RGB,
+                glow::UNSIGNED_BYTE,
+                glow::PixelUnpackData::Slice(Some(face.as_raw())),
+            );
+        }
+        nearest_clamped(gl, glow::TEXTURE_CUBE_MAP);
+        Ok(t)
+    }
+}
+
+/// # Safety
+/// GL must be current on this thread, `target` bound.
+unsafe fn nearest_clamped(gl: &glow::Context, target: u32) {
+    // SAFETY: the caller's context and binding.
+    unsafe {
+        gl.tex_parameter_i32(target, glow::TEXTURE_MIN_FILTER, glow::NEAREST as i32);
+        gl.tex_parameter_i32(target, glow::TEXTURE_MAG_FILTER, glow::NEAREST as i32);
+        gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE as i32);
+        gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE as i32);
+        gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE as i32);
+        gl.tex_parameter_i32(target, glow::TEXTURE_MAX_LEVEL, 0);
+    }
+}
+
+fn bytes(data: &[f32]) -> &[u8] {
+    // SAFETY: f32 has no padding and any bytes are valid u8.
+    unsafe { std::slice::from_raw_parts(data.as_ptr().cast(), std::mem::size_of_val(data)) }
+}
+
+fn bytes_u32(data: &[u32]) -> &[u8] {
+    // SAFETY: as above.
+    unsafe { std::slice::from_raw_parts(data.as_ptr().cast(), std::mem::size_of_val(data)) }
+}
+
+fn bytes_mut_u16(data: &mut [u16]) -> &mut [u8] {
+    // SAFETY: u16 has no padding, and any bytes written are a valid u16.
+    unsafe { std::slice::from_raw_parts_mut(data.as_mut_ptr().cast(), std::mem::size_of_val(data)) }
+}
