@@ -134,6 +134,20 @@ impl Mipmap {
         rgb(a + f * (b - a))
     }
 
+    /// How many levels: level 0, the texture, down to 1 x 1.
+    pub fn levels(&self) -> usize {
+        self.levels.len()
+    }
+
+    /// Level `k` as 8-bit colours, each channel rounded (what a program
+    /// uploads to a GPU as level `k`); `None` past the last.
+    pub fn level_rgb8(&self, k: usize) -> Option<Raster<[u8; 3]>> {
+        let byte = |x: f32| (x.clamp(0.0, 255.0) + 0.5) as u8;
+        self.levels
+            .get(k)
+            .map(|l| l.map(|t| [byte(t.x), byte(t.y), byte(t.z)]))
+    }
+
     /// The texture's (longer) side at level 0.
     pub fn size(&self) -> u32 {
         self.levels[0].width().max(self.levels[0].height())

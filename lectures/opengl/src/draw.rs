@@ -7,7 +7,7 @@ use crate::shaders::{self, Source};
 use canvas::{BACKGROUND, Picture, Raster};
 use glam::{Mat4, Vec3};
 use glow::HasContext;
-use scenes::{DrawError, Interpolation, Material, SceneRequest, Shade, View};
+use scenes::{DrawError, Filter, Interpolation, Material, SceneRequest, Shade, View};
 
 /// A mesh and its two matrices: positions, texture coordinates (or none),
 /// triangles, `P` and the model-view matrix.
@@ -28,6 +28,8 @@ enum Fragment {
     Checker(u32),
     /// A 2D texture, nearest.
     Texture(Raster<[u8; 3]>),
+    /// A 2D texture with its mipmap levels (8-bit), read through a filter.
+    Filtered(Vec<Raster<[u8; 3]>>, Filter),
     /// `(u, v)` into 16 bits.
     Uv,
     /// The normal map: its texels, DirectX green, lit, the frame, checks.
@@ -53,7 +55,7 @@ enum Fragment {
 #[derive(Clone)]
 pub struct Prepared {
     mesh: Mesh,
-    material: Fragment,
+    fragment: Fragment,
 }
 
 fn mesh_of(scene: &scenes::Scene) -> Mesh {
@@ -93,7 +95,7 @@ pub fn prepare(view: &View) -> Result<Prepared, DrawError> {
             };
             Prepared {
                 mesh: mesh_of(&scene),
-                material,
+                fragment: material,
             }
         }
         SceneRequest::Bumps(quad, path, convention) => {
@@ -111,7 +113,7 @@ pub fn prepare(view: &View) -> Result<Prepared, DrawError> {
             };
             Prepared {
                 mesh: mesh_of(&quad.scene()),
-                material: Fragment::NormalMap {
+                fragment: Fragment::NormalMap {
                     map,
                     directx: *convention == scenes::Convention::Dx,
                     lit,
@@ -137,7 +139,7 @@ pub fn prepare(view: &View) -> Result<Prepared, DrawError> {
                     model_view: sky.view(),
                     size: (sky.width, sky.height),
                 },
-                material: Fragment::Skybox(faces(&map)),
+                fragment: Fragment::Skybox(faces(&map)),
             }
         }
         SceneRequest::Mirror(quad, material, eta, path) => {
@@ -145,7 +147,7 @@ pub fn prepare(view: &View) -> Result<Prepared, DrawError> {
                 .map_err(|e| refused(&e))?;
             Prepared {
                 mesh: mesh_of(&quad.scene()),
-                material: Fragment::Mirror {
+                fragment: Fragment::Mirror {
                     faces: faces(&map),
                     normal: reflection::demo::quad_normal(quad).as_vec3(),
                     eta: (*material == Material::Glass).then_some(*eta),
@@ -164,15 +166,65 @@ pub fn panel(prepared: Prepared, interpolation: Interpolation) -> Result<Picture
         .map_err(DrawError::Refused)
 }
 
+/// A `quad` or `floor` panel with the checker shading read from
+/// `mipmap` through `filter`, drawn by GL (the viewer's filters, `F`).
+pub fn filtered_panel(
+    view: &View,
+    interpolation: Interpolation,
+    mipmap: &canvas::Mipmap,
+    filter: Filter,
+) -> Result<Picture, DrawError> {
+    let scene = scenes::comparison::uv_scene(view)?;
+    // Nearest is `SCENES.md`'s checkerboard, as in the viewer: computed
+    // from (u, v), not read from the texture (whose texels do not line up
+    // with the squares).
+    let fragment = match filter {
+        Filter::Nearest => Fragment::Checker(scene.checks),
+        _ => Fragment::Filtered(
+            (0..mipmap.levels())
+                .filter_map(|k| mipmap.level_rgb8(k))
+                .collect(),
+            filter,
+        ),
+    };
+    let prepared = Prepared {
+        mesh: mesh_of(&scene),
+        fragment,
+    };
+    panel(prepared, interpolation)
+}
+
+/// [`filtered_panel`] drawn by the CPU pipeline: its texture coordinates
+/// with their steps across each pixel's quad, read as the viewer reads
+/// them ([`pipeline::live::Texture::shade`]).
+pub fn cpu_filtered_panel(
+    view: &View,
+    interpolation: Interpolation,
+    mipmap: &canvas::Mipmap,
+    filter: Filter,
+) -> Result<Picture, DrawError> {
+    let scene = scenes::comparison::uv_scene(view)?;
+    let steps = pipeline::demo::render_steps(&scene, interpolation)?;
+    let texture = pipeline::live::Texture {
+        nearest: pipeline::live::Nearest::Checks(scene.checks),
+        mipmap,
+    };
+    Ok(Picture::from(&texture.shade(
+        &steps,
+        Shade::Checker,
+        filter,
+    )))
+}
+
 /// The name of the renderer, or why there is none.
 pub fn renderer() -> Result<String, Unavailable> {
     crate::context::available()
 }
 
-fn shaders_of(material: &Fragment) -> (Source, Source) {
-    match material {
+fn shaders_of(fragment: &Fragment) -> (Source, Source) {
+    match fragment {
         Fragment::Checker(_) => (shaders::UV_VERT, shaders::CHECKER_FRAG),
-        Fragment::Texture(_) => (shaders::UV_VERT, shaders::TEXTURE_FRAG),
+        Fragment::Texture(_) | Fragment::Filtered(..) => (shaders::UV_VERT, shaders::TEXTURE_FRAG),
         Fragment::Uv => (shaders::UV_VERT, shaders::UV_FRAG),
         Fragment::NormalMap { .. } => (shaders::UV_VERT, shaders::NORMAL_MAP_FRAG),
         Fragment::Skybox(_) => (shaders::POSITION_VERT, shaders::SKYBOX_FRAG),
@@ -185,11 +237,11 @@ fn shaders_of(material: &Fragment) -> (Source, Source) {
 /// `glDrawElements`, `glReadPixels`; everything made is deleted again.
 fn draw(gl: &Gl, prepared: &Prepared, interpolation: Interpolation) -> Result<Picture, String> {
     let gl = &gl.gl;
-    let (vertex, fragment) = shaders_of(&prepared.material);
-    let program = shaders::program(gl, vertex, fragment, interpolation)?;
+    let (vertex_shader, fragment_shader) = shaders_of(&prepared.fragment);
+    let program = shaders::program(gl, vertex_shader, fragment_shader, interpolation)?;
     let mesh = &prepared.mesh;
     let (width, height) = mesh.size;
-    let sixteen = matches!(prepared.material, Fragment::Uv);
+    let sixteen = matches!(prepared.fragment, Fragment::Uv);
     // SAFETY: GL calls on the current context, with objects made here and
     // slices that outlive the calls.
     unsafe {
@@ -280,12 +332,16 @@ fn draw(gl: &Gl, prepared: &Prepared, interpolation: Interpolation) -> Result<Pi
         );
         let vec3 = |name: &str, v: Vec3| gl.uniform_3_f32(uniform(name).as_ref(), v.x, v.y, v.z);
         let mut textures = Vec::new();
-        match &prepared.material {
+        match &prepared.fragment {
             Fragment::Checker(checks) => {
                 gl.uniform_1_f32(uniform("uChecks").as_ref(), *checks as f32)
             }
             Fragment::Texture(texture) => {
                 textures.push(texture_2d(gl, texture)?);
+                gl.uniform_1_i32(uniform("uTexture").as_ref(), 0);
+            }
+            Fragment::Filtered(levels, filter) => {
+                textures.push(mipmapped(gl, levels, *filter)?);
                 gl.uniform_1_i32(uniform("uTexture").as_ref(), 0);
             }
             Fragment::Uv => {}
@@ -410,6 +466,53 @@ unsafe fn texture_2d(
             glow::PixelUnpackData::Slice(Some(&data)),
         );
         nearest_clamped(gl, glow::TEXTURE_2D);
+        Ok(t)
+    }
+}
+
+/// `levels` as one texture's mipmap, read through `filter`: `GL_NEAREST`,
+/// `GL_LINEAR`, or `GL_LINEAR_MIPMAP_LINEAR` (magnified: `GL_LINEAR`).
+///
+/// # Safety
+/// GL must be current on this thread.
+unsafe fn mipmapped(
+    gl: &glow::Context,
+    levels: &[Raster<[u8; 3]>],
+    filter: Filter,
+) -> Result<glow::Texture, String> {
+    // SAFETY: the caller's context; each level outlives its upload.
+    unsafe {
+        let t = gl.create_texture()?;
+        gl.active_texture(glow::TEXTURE0);
+        gl.bind_texture(glow::TEXTURE_2D, Some(t));
+        gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+        for (k, level) in levels.iter().enumerate() {
+            let data: Vec<u8> = level.pixels().iter().flatten().copied().collect();
+            gl.tex_image_2d(
+                glow::TEXTURE_2D,
+                k as i32,
+                glow::RGB8 as i32,
+                level.width() as i32,
+                level.height() as i32,
+                0,
+                glow::RGB,
+                glow::UNSIGNED_BYTE,
+                glow::PixelUnpackData::Slice(Some(&data)),
+            );
+        }
+        nearest_clamped(gl, glow::TEXTURE_2D);
+        let (min, mag) = match filter {
+            Filter::Nearest => (glow::NEAREST, glow::NEAREST),
+            Filter::Bilinear => (glow::LINEAR, glow::LINEAR),
+            Filter::Mipmapped => (glow::LINEAR_MIPMAP_LINEAR, glow::LINEAR),
+        };
+        gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MIN_FILTER, min as i32);
+        gl.tex_parameter_i32(glow::TEXTURE_2D, glow::TEXTURE_MAG_FILTER, mag as i32);
+        gl.tex_parameter_i32(
+            glow::TEXTURE_2D,
+            glow::TEXTURE_MAX_LEVEL,
+            levels.len() as i32 - 1,
+        );
         Ok(t)
     }
 }

@@ -38,7 +38,9 @@
 //! ## The CPU pipeline held to the driver
 //!
 //! `tests/driver.rs` draws every canonical panel by GL and by the CPU
-//! comparison of its scene ([`cpu`]) and holds them to four rules. Where
+//! comparison of its scene ([`cpu`]), and each filter the viewer offers
+//! ([`draw::filtered_panel`] beside [`draw::cpu_filtered_panel`]), and
+//! holds them to five rules. Where
 //! two pictures differ, the difference must be one of these:
 //!
 //! 1. **Coverage** may differ only where a pixel centre lies within
@@ -54,6 +56,13 @@
 //! 4. **The cube-map and normal-map scenes** (skybox, mirror, glass,
 //!    bumps lit and normal, both conventions) must be equal: on llvmpipe
 //!    they are, pixel for pixel, so any difference is a finding.
+//! 5. **Filtered colours** (the viewer's `F`: bilinear, and trilinear
+//!    from the mipmap) may differ by one code a channel for bilinear and
+//!    four for trilinear, on at most a twentieth and a tenth of the
+//!    pixels: the driver stores the levels as 8-bit texels (the CPU blends
+//!    its float levels, which [`canvas::Mipmap::level_rgb8`] rounds for the
+//!    upload), blends with its own fixed-point weights, and takes its level
+//!    of detail from its own derivatives of each 2 x 2 quad.
 //!
 //! Measured on `llvmpipe (LLVM 15.0.6, 256 bits)`, Mesa 22.3.6, 512 x 512
 //! panels (`cargo run -p opengl -- --against-cpu` prints the same counts):
@@ -67,6 +76,9 @@
 //! | quad, uv, both panels | 640 and 481 | one code (rule 3) |
 //! | floor, uv, smooth | 2,759 | one code (rule 3) |
 //! | skybox, smooth; mirror and glass, both; bumps, both | 0 | |
+//! | quad, 64-texel mipmap, bilinear or trilinear (magnified: level 0) | 2,122 | one code (rule 5) |
+//! | floor, 1024-texel mipmap, bilinear | 9,367 | one code (rule 5) |
+//! | floor, trilinear | 21,528 | four codes at most (rule 5) |
 //!
 //! ## Where llvmpipe departs from the specification
 //!

@@ -309,3 +309,54 @@ fn the_binary_draws_refuses_and_says_what_is_missing() {
         false,
     );
 }
+
+/// The viewer's three filters on the quad and the floor, the checkerboard
+/// as the viewer makes it (a power-of-two texture of 8 texels a square,
+/// with its mipmap), uploaded as its 8-bit levels: nearest equal but at
+/// ties; bilinear within one code and trilinear within four (rule 5: the
+/// driver blends 8-bit texels with its own fixed-point weights, and picks
+/// its mipmap level from its own derivatives); the counts printed.
+#[test]
+fn the_viewer_s_filters_agree_within_the_stated_codes() {
+    if renderer().is_none() {
+        return;
+    }
+    use scenes::Filter;
+    let views = [
+        (
+            View::of(SceneRequest::Quad(Quad::default())),
+            canvas::Mipmap::checkerboard(64, 8),
+        ),
+        (
+            View::of(SceneRequest::Floor(Floor::default())),
+            canvas::Mipmap::checkerboard(1024, 100),
+        ),
+    ];
+    for (view, mipmap) in &views {
+        for filter in [Filter::Nearest, Filter::Bilinear, Filter::Mipmapped] {
+            let mode = Interpolation::Smooth;
+            let gl = opengl::draw::filtered_panel(view, mode, mipmap, filter).unwrap();
+            let cpu = opengl::draw::cpu_filtered_panel(view, mode, mipmap, filter).unwrap();
+            let (a, _) = apart(&gl, &cpu, canvas::BACKGROUND.map(u16::from)).unwrap();
+            eprintln!("{:?} {filter:?}: {a:?}", view.scene.name());
+            let (codes, share) = match filter {
+                Filter::Nearest => (0, 0),
+                Filter::Bilinear => (1, 20),
+                Filter::Mipmapped => (4, 10),
+            };
+            assert_eq!(a.coverage, 0, "{filter:?}");
+            // Nearest: rule 2's ties alone (the floor's two).
+            if filter == Filter::Nearest {
+                assert!(a.differ <= 2, "{:?} {filter:?}: {a:?}", view.scene.name());
+            } else {
+                assert!(a.most <= codes, "{:?} {filter:?}: {a:?}", view.scene.name());
+                // And at most one pixel in `share` off at all.
+                assert!(
+                    a.differ <= a.pixels / share,
+                    "{:?} {filter:?}: {a:?}",
+                    view.scene.name()
+                );
+            }
+        }
+    }
+}
