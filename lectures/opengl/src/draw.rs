@@ -3,7 +3,7 @@
 //! into a framebuffer object of the panel's size and read back.
 
 use crate::context::{Gl, Unavailable, error, with_gl};
-use crate::shaders::{self, Source};
+use crate::shaders::{self, Shader, Source};
 use canvas::{BACKGROUND, Picture, Raster};
 use glam::{Mat4, Vec3};
 use glow::HasContext;
@@ -51,11 +51,24 @@ enum Fragment {
     },
 }
 
-/// A view ready to draw: its mesh and what its fragment shader reads.
+/// A view ready to draw: its mesh, what its fragment shader reads, and
+/// the shaders, if not the crate's own for it.
 #[derive(Clone)]
 pub struct Prepared {
     mesh: Mesh,
     fragment: Fragment,
+    shaders: Option<(Shader, Shader)>,
+}
+
+impl Prepared {
+    /// The same view drawn by `vertex` and `fragment` (a student's), which
+    /// read the uniforms and attributes the crate's own shaders for it read.
+    pub fn with_shaders(self, vertex: Shader, fragment: Shader) -> Prepared {
+        Prepared {
+            shaders: Some((vertex, fragment)),
+            ..self
+        }
+    }
 }
 
 fn mesh_of(scene: &scenes::Scene) -> Mesh {
@@ -96,6 +109,7 @@ pub fn prepare(view: &View) -> Result<Prepared, DrawError> {
             Prepared {
                 mesh: mesh_of(&scene),
                 fragment: material,
+                shaders: None,
             }
         }
         SceneRequest::Bumps(quad, path, convention) => {
@@ -120,6 +134,7 @@ pub fn prepare(view: &View) -> Result<Prepared, DrawError> {
                     frame: [frame.t, frame.b, frame.n].map(|v| v.as_vec3()),
                     checks: quad.checks,
                 },
+                shaders: None,
             }
         }
         SceneRequest::Skybox(sky, path) => {
@@ -140,6 +155,7 @@ pub fn prepare(view: &View) -> Result<Prepared, DrawError> {
                     size: (sky.width, sky.height),
                 },
                 fragment: Fragment::Skybox(faces(&map)),
+                shaders: None,
             }
         }
         SceneRequest::Mirror(quad, material, eta, path) => {
@@ -152,6 +168,7 @@ pub fn prepare(view: &View) -> Result<Prepared, DrawError> {
                     normal: reflection::demo::quad_normal(quad).as_vec3(),
                     eta: (*material == Material::Glass).then_some(*eta),
                 },
+                shaders: None,
             }
         }
     })
@@ -190,6 +207,7 @@ pub fn filtered_panel(
     let prepared = Prepared {
         mesh: mesh_of(&scene),
         fragment,
+        shaders: None,
     };
     panel(prepared, interpolation)
 }
@@ -237,8 +255,14 @@ fn shaders_of(fragment: &Fragment) -> (Source, Source) {
 /// `glDrawElements`, `glReadPixels`; everything made is deleted again.
 fn draw(gl: &Gl, prepared: &Prepared, interpolation: Interpolation) -> Result<Picture, String> {
     let gl = &gl.gl;
-    let (vertex_shader, fragment_shader) = shaders_of(&prepared.fragment);
-    let program = shaders::program(gl, vertex_shader, fragment_shader, interpolation)?;
+    let (vertex_shader, fragment_shader) = match &prepared.shaders {
+        Some((v, f)) => (v.clone(), f.clone()),
+        None => {
+            let (v, f) = shaders_of(&prepared.fragment);
+            (Shader::from(v), Shader::from(f))
+        }
+    };
+    let program = shaders::program(gl, &vertex_shader, &fragment_shader, interpolation)?;
     let mesh = &prepared.mesh;
     let (width, height) = mesh.size;
     let sixteen = matches!(prepared.fragment, Fragment::Uv);

@@ -107,9 +107,12 @@
 //! they fail).
 
 pub mod against;
+mod registry;
 pub mod context;
 pub mod draw;
 pub mod shaders;
+
+pub use registry::{EXERCISES, STUDENT_FILES};
 
 use canvas::{Picture, Raster};
 use scenes::{Comparison, DrawError, Interpolation, Memory, Offer, SceneName, View};

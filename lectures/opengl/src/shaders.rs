@@ -41,6 +41,10 @@ pub const SKYBOX_FRAG: Source = shader!("skybox.frag");
 pub const MIRROR_FRAG: Source = shader!("mirror.frag");
 /// `refract(-w, n, eta)`.
 pub const GLASS_FRAG: Source = shader!("glass.frag");
+/// Exercise 1's reference, the vertex half: `v/w` and `1/w` by hand.
+pub const PERSPECTIVE_VERT: Source = shader!("perspective.vert");
+/// Exercise 1's reference, the fragment half: the divide.
+pub const PERSPECTIVE_FRAG: Source = shader!("perspective.frag");
 /// Slide 41's shader as printed, with its three bugs.
 pub const SLIDE_41_FRAG: Source = shader!("slide41.frag");
 
@@ -88,12 +92,36 @@ pub fn first_message(file: &str, log: &str, added_lines: u32) -> String {
     }
 }
 
+/// A shader's file name and text, owned: a student's file, read when it
+/// is judged.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Shader {
+    /// Its file name, as the messages give it.
+    pub file: String,
+    /// Its text.
+    pub text: String,
+}
+
+impl From<Source> for Shader {
+    fn from(s: Source) -> Self {
+        Shader {
+            file: s.file.to_string(),
+            text: s.text.to_string(),
+        }
+    }
+}
+
+/// What a failed compile or link says first: `does not compile: ` and
+/// the driver's first message ([`first_message`]).
+pub const DOES_NOT_COMPILE: &str = "does not compile: ";
+
 /// A linked program of `vertex` and `fragment`, their varyings qualified
-/// by `interpolation`; `Err` is the first compile or link message.
+/// by `interpolation`; `Err` is [`DOES_NOT_COMPILE`] and the first
+/// compile or link message.
 pub fn program(
     gl: &glow::Context,
-    vertex: Source,
-    fragment: Source,
+    vertex: &Shader,
+    fragment: &Shader,
     interpolation: Interpolation,
 ) -> Result<glow::Program, String> {
     // SAFETY: GL calls on the current context with objects it made.
@@ -105,13 +133,13 @@ pub fn program(
             (glow::FRAGMENT_SHADER, fragment),
         ] {
             let shader = gl.create_shader(kind)?;
-            gl.shader_source(shader, &with_interpolation(source.text, interpolation));
+            gl.shader_source(shader, &with_interpolation(&source.text, interpolation));
             gl.compile_shader(shader);
             if !gl.get_shader_compile_status(shader) {
                 let log = gl.get_shader_info_log(shader);
                 gl.delete_shader(shader);
                 gl.delete_program(program);
-                return Err(first_message(source.file, &log, 1));
+                return Err(DOES_NOT_COMPILE.to_string() + &first_message(&source.file, &log, 1));
             }
             gl.attach_shader(program, shader);
             made.push(shader);
@@ -124,11 +152,8 @@ pub fn program(
         if !gl.get_program_link_status(program) {
             let log = gl.get_program_info_log(program);
             gl.delete_program(program);
-            return Err(first_message(
-                &format!("{} + {}", vertex.file, fragment.file),
-                &log,
-                1,
-            ));
+            return Err(DOES_NOT_COMPILE.to_string()
+                + &first_message(&format!("{} + {}", vertex.file, fragment.file), &log, 1));
         }
         Ok(program)
     }
