@@ -10,7 +10,7 @@ use std::path::Path;
 use std::time::Duration;
 
 /// The concept crates with exercises, in the order the lecture teaches them.
-pub const CRATES: [&str; 7] = [
+pub const CRATES: [&str; 8] = [
     "affine",
     "barycentric",
     "rational",
@@ -18,10 +18,11 @@ pub const CRATES: [&str; 7] = [
     "normals",
     "cubemap",
     "reflection",
+    "opengl",
 ];
 
 /// Each crate's registry, in the order of [`CRATES`].
-const REGISTRIES: [&[Exercise]; 7] = [
+const REGISTRIES: [&[Exercise]; 8] = [
     affine::EXERCISES,
     barycentric::EXERCISES,
     rational::EXERCISES,
@@ -29,6 +30,7 @@ const REGISTRIES: [&[Exercise]; 7] = [
     normals::EXERCISES,
     cubemap::EXERCISES,
     reflection::EXERCISES,
+    opengl::EXERCISES,
 ];
 
 /// The exercises of `krate`, as its registry lists them.
@@ -82,19 +84,24 @@ pub fn statuses(root: &Path, crates: &[&str], limit: Duration) -> Result<Vec<Row
             k + 1,
             crates.len()
         );
-        let student = student_file(root, name);
-        let built = match std::fs::metadata(&student) {
-            // The compiler would wait forever on a FIFO.
-            Ok(m) if !m.is_file() => Err(Ok(format!(
-                "{}: not a regular file (the student file must be one)",
-                student.display()
-            ))),
-            Err(e) => Err(Ok(format!("{}: {e}", student.display()))),
-            Ok(_) => harness::build(root, name),
+        let unreadable = student_files(root, name).into_iter().find_map(|student| {
+            match std::fs::metadata(&student) {
+                // The compiler (or the judge) would wait forever on a FIFO.
+                Ok(m) if !m.is_file() => Some(format!(
+                    "{}: not a regular file (the student file must be one)",
+                    student.display()
+                )),
+                Err(e) => Some(format!("{}: {e}", student.display())),
+                Ok(_) => None,
+            }
+        });
+        let built = match unreadable {
+            Some(why) => Err(Ok(why)),
+            None => harness::build(root, name),
         };
         match built {
             Ok(exe) => {
-                let dir = root.join("crates").join(name);
+                let dir = crate_dir(root, name);
                 for ex in exercises {
                     let Judged { status, report } =
                         harness::judge(&exe, &dir, &ex.test_name(), limit);
@@ -116,9 +123,42 @@ pub fn statuses(root: &Path, crates: &[&str], limit: Duration) -> Result<Vec<Row
     Ok(out)
 }
 
-/// The student file of `krate`.
-pub fn student_file(root: &Path, krate: &str) -> std::path::PathBuf {
-    root.join("crates").join(krate).join("src/exercise.rs")
+/// Where `krate`'s package is: `crates/KRATE`, or `lectures/opengl` for
+/// the shader exercises.
+pub fn crate_dir(root: &Path, krate: &str) -> std::path::PathBuf {
+    match krate {
+        "opengl" => root.join("lectures/opengl"),
+        _ => root.join("crates").join(krate),
+    }
+}
+
+/// The student's files of `krate`, from the root: `src/exercise.rs`, or
+/// the shader exercises' GLSL files.
+pub fn student_paths(krate: &str) -> Vec<String> {
+    match krate {
+        "opengl" => opengl::STUDENT_FILES
+            .iter()
+            .map(|f| format!("lectures/opengl/{f}"))
+            .collect(),
+        _ => vec![format!("crates/{krate}/src/exercise.rs")],
+    }
+}
+
+/// [`student_paths`] under `root`.
+pub fn student_files(root: &Path, krate: &str) -> Vec<std::path::PathBuf> {
+    student_paths(krate).iter().map(|p| root.join(p)).collect()
+}
+
+/// Where exercise `ex` is written: its file or files, from the root.
+pub fn written_in(ex: &Exercise) -> String {
+    match ex.krate {
+        "opengl" => student_paths("opengl")
+            .into_iter()
+            .filter(|p| p.contains(&format!("/exercise/{}-", ex.number)))
+            .collect::<Vec<_>>()
+            .join(" and "),
+        krate => format!("crates/{krate}/src/exercise.rs"),
+    }
 }
 
 /// The statuses as JSON: an array of `{"crate", "number", "function",
@@ -192,6 +232,7 @@ pub fn report(crates: &[&str], all: &[Row]) -> bool {
     for r in all {
         let shown = match r.status {
             Status::DoesNotCompile => "does not compile",
+            Status::NotWritten if r.exercise.krate == "opengl" => "not written (#error)",
             Status::NotWritten => "not written (todo!)",
             Status::Failing => "FAILING",
             Status::Passing => "passing",
@@ -213,7 +254,18 @@ pub fn report(crates: &[&str], all: &[Row]) -> bool {
     {
         let ex = r.exercise;
         if r.status == Status::DoesNotCompile {
-            if !compiler_said.contains(&ex.krate) {
+            // A Rust student file fails once for all its exercises; a
+            // shader, exercise by exercise.
+            if ex.krate == "opengl" {
+                say!();
+                say!(
+                    "{}: exercise {}, {}, does not compile; the driver says first:",
+                    ex.krate,
+                    ex.number,
+                    written_in(ex)
+                );
+                say!("  {}", r.report.trim_start_matches("does not compile: "));
+            } else if !compiler_said.contains(&ex.krate) {
                 compiler_said.push(ex.krate);
                 say!();
                 say!(
@@ -240,6 +292,11 @@ pub fn report(crates: &[&str], all: &[Row]) -> bool {
     }
     for name in passing(crates, all) {
         say!();
+        if name == "opengl" {
+            say!("{name}: every shader exercise passes; the references, to compare with yours:");
+            say!("      lectures/opengl/shaders/ (perspective, normal_map, mirror, glass)");
+            continue;
+        }
         say!("{name}: every exercise passes. Your own picture, drawn with your code:");
         say!("      cargo run -p {name} --features exercise");
         say!(
@@ -252,11 +309,12 @@ pub fn report(crates: &[&str], all: &[Row]) -> bool {
             let (name, ex) = (r.exercise.krate, r.exercise);
             say!();
             say!(
-                "next: exercise {} of {name}, `{}` in crates/{name}/src/exercise.rs",
+                "next: exercise {} of {name}, `{}` in {}",
                 ex.number,
-                ex.function
+                ex.function,
+                written_in(ex)
             );
-            say!("      its task is in its doc comment; check it with");
+            say!("      its task is in its comments; check it with");
             say!(
                 "      cargo test -p {name} --features exercise --test exercises exercise_{}",
                 ex.number
@@ -306,7 +364,7 @@ mod tests {
     #[test]
     fn the_reference_file_holds_each_crates_exercises() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-        for name in CRATES {
+        for name in CRATES.iter().filter(|c| **c != "opengl") {
             let file = root
                 .join("crates")
                 .join(name)

@@ -228,6 +228,10 @@ pub fn read_outcome(test: &str, stdout: &str, stderr: &str, signal: Option<i32>)
     let report = verdict(test, stdout);
     let status = if report.starts_with("not written: ") {
         Status::NotWritten
+    } else if report.starts_with("does not compile: ") {
+        // The shader exercises: the driver's first message (a Rust
+        // student file that does not compile never gets this far).
+        Status::DoesNotCompile
     } else {
         Status::Failing
     };

@@ -23,11 +23,11 @@
 //! | 16-18 | every varying (colours, even positions) affine in object or eye coordinates | [`affine`] | 08 | |
 //! | 19-23 | `v/w` and `1/w` are affine in window coordinates | [`rational`] | 09-10 | rational 4 `window_fraction` |
 //! | 24 | clipping in clip space, before the divide | [`clipping`] | 14 | clipping 1 `signed_distance`, 2 `intersect`, 3 `clip_against` |
-//! | 24-30 | OpenGL's stages: internal variables, divide, viewport, rasterizer, depth test, the divide per pixel | [`rational`], [`pipeline`] | 11-13, 15-18 | rational 2 `internal`, 3 `smooth` |
-//! | 32-33 | normal maps, `n = 2 rgb - 1` | [`normals`] | 19-20 | normals 1 `encode`, 2 `decode`, 3 `tangent_frame` |
+//! | 24-30 | OpenGL's stages: internal variables, divide, viewport, rasterizer, depth test, the divide per pixel | [`rational`], [`pipeline`], [`opengl`] | 11-13, 15-18 | rational 2 `internal`, 3 `smooth`; opengl 1 `perspective_by_hand` (GLSL) |
+//! | 32-33 | normal maps, `n = 2 rgb - 1` | [`normals`], [`opengl`] | 19-20 | normals 1 `encode`, 2 `decode`, 3 `tangent_frame`; opengl 2 `normal_map` (GLSL) |
 //! | 34-36 | environment maps from a mirrored ball, the camera removed | [`reflection`] | 21 | reflection 1 `bounce` |
 //! | 37-39 | cube maps looked up with a direction | [`cubemap`] | 22-23 | cubemap 1 `face`, 2 `face_coordinates` |
-//! | 40-43 | the mirror `B(w) = 2 (w · n) n - w`, the frame change `V⁻¹`, glass | [`reflection`] | 24-27 | reflection 2 `refract` |
+//! | 40-43 | the mirror `B(w) = 2 (w · n) n - w`, the frame change `V⁻¹`, glass | [`reflection`], [`opengl`] | 24-27 | reflection 2 `refract`; opengl 3 `mirror`, 4 `glass` (GLSL) |
 //!
 //! The commands:
 //!
@@ -42,6 +42,7 @@
 //! cargo run -p ch15 -- compare rational           # your picture against the reference's
 //! cargo run -p ch15 -- reset rational 3           # exercise 3 as it came (yours kept under out/backups/)
 //! cargo run -p ch15 -- notes                      # these notes, built in order, opened
+//! cargo run -p opengl -- --scene floor            # a scene drawn by OpenGL from the lecture's GLSL
 //! ```
 //!
 //! The notes of the lecture, section by section (the package's README):

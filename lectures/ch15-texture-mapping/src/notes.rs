@@ -24,7 +24,8 @@ pub const FLOORS: &[&[&str]] = &[
     &["pipeline"],
     &["cubemap", "normals"],
     &["reflection"],
-    &["ch15", "opengl", "texture-mapping", "viewer"],
+    &["opengl"],
+    &["ch15", "texture-mapping", "viewer"],
 ];
 
 /// Runs `cargo doc --no-deps` once per floor in the workspace at `root`,

@@ -69,6 +69,23 @@ pub fn reset(root: &Path, krate: &str, number: Option<u32>) -> Result<(), String
             crate::exercises::CRATES.join(", ")
         )
     })?;
+    if krate == "opengl" {
+        // The shader exercises: whole files, exercise `number`'s or all.
+        let paths: Vec<String> = crate::exercises::student_paths(krate)
+            .into_iter()
+            .filter(|p| number.is_none_or(|n| p.contains(&format!("/exercise/{n}-"))))
+            .collect();
+        if paths.is_empty() {
+            return Err(format!("{krate} has no exercise {}", number.unwrap_or(0)));
+        }
+        for path in paths {
+            let current = std::fs::read_to_string(root.join(&path))
+                .map_err(|e| format!("cannot read {path}: {e}"))?;
+            let (rev, pristine) = untouched(root, &path)?;
+            replace(root, krate, &path, &current, &pristine, rev, &path)?;
+        }
+        return Ok(());
+    }
     let path = format!("crates/{krate}/src/exercise.rs");
     let file = root.join(&path);
     let current = std::fs::read_to_string(&file).map_err(|e| format!("cannot read {path}: {e}"))?;
@@ -86,6 +103,25 @@ pub fn reset(root: &Path, krate: &str, number: Option<u32>) -> Result<(), String
             )
         }
     };
+    replace(root, krate, &path, &current, &new, rev, &what)
+}
+
+/// Writes `new` over the student file at `path` (from `root`), keeping
+/// `current` under `out/backups/` first; nothing when they are equal.
+fn replace(
+    root: &Path,
+    krate: &str,
+    path: &str,
+    current: &str,
+    new: &str,
+    rev: &str,
+    what: &str,
+) -> Result<(), String> {
+    let file = root.join(path);
+    let stem = Path::new(path)
+        .file_name()
+        .map_or("exercise.rs".into(), |n| n.to_string_lossy().into_owned());
+    let (base, ext) = stem.rsplit_once('.').unwrap_or((&stem, "rs"));
     if new == current {
         say!("{what} is already as it came (git's {rev}): nothing to do");
         return Ok(());
@@ -99,13 +135,13 @@ pub fn reset(root: &Path, krate: &str, number: Option<u32>) -> Result<(), String
     // A name not taken yet: a backup is never written over.
     let name = (1..)
         .map(|k| match k {
-            1 => format!("{krate}-exercise-{stamp}.rs"),
-            k => format!("{krate}-exercise-{stamp}-{k}.rs"),
+            1 => format!("{krate}-{base}-{stamp}.{ext}"),
+            k => format!("{krate}-{base}-{stamp}-{k}.{ext}"),
         })
         .find(|n| !backups.join(n).exists())
         .unwrap_or_default();
     let backup = backups.join(&name);
-    std::fs::write(&backup, &current)
+    std::fs::write(&backup, current)
         .map_err(|e| format!("cannot keep your file as {}: {e}", backup.display()))?;
     let dir = file.parent().unwrap_or(root);
     let mut staged = canvas::unfinished::temporary_in(dir, ".exercise.rs.", ".tmp")

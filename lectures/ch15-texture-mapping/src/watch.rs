@@ -30,13 +30,12 @@ enum Wake {
 
 /// The crate whose student file `path` is, among `crates`.
 fn student_crate(path: &Path, crates: &[&'static str]) -> Option<&'static str> {
-    if path.file_name()? != "exercise.rs" {
-        return None;
-    }
-    let src = path.parent()?;
-    let krate = src.parent()?.file_name()?.to_str()?;
-    (src.file_name()? == "src").then_some(())?;
-    crates.iter().copied().find(|c| *c == krate)
+    let name = path.file_name()?;
+    crates.iter().copied().find(|c| {
+        crate::exercises::student_paths(c)
+            .iter()
+            .any(|p| Path::new(p).file_name() == Some(name) && path.ends_with(p))
+    })
 }
 
 /// Watches the student files of the crates in `filter` (every crate when
@@ -71,11 +70,16 @@ pub fn watch(root: &Path, filter: &[String], limit: Duration) -> Result<(), Stri
     );
     let _debouncer = match debouncer {
         Ok(mut d) => {
-            for c in &crates {
-                let src = root.join("crates").join(c).join("src");
+            let mut folders: Vec<std::path::PathBuf> = crates
+                .iter()
+                .flat_map(|c| crate::exercises::student_files(root, c))
+                .filter_map(|f| f.parent().map(Path::to_path_buf))
+                .collect();
+            folders.dedup();
+            for folder in folders {
                 d.watcher()
-                    .watch(&src, RecursiveMode::NonRecursive)
-                    .map_err(|e| format!("cannot watch {}: {e}", src.display()))?;
+                    .watch(&folder, RecursiveMode::NonRecursive)
+                    .map_err(|e| format!("cannot watch {}: {e}", folder.display()))?;
             }
             Some(d)
         }
@@ -86,11 +90,14 @@ pub fn watch(root: &Path, filter: &[String], limit: Duration) -> Result<(), Stri
     };
     // Only a regular file is read (a FIFO would block), and not past 1 MiB.
     let text = |c: &str| {
-        let file = crate::exercises::student_file(root, c);
-        let regular = std::fs::metadata(&file).is_ok_and(|m| m.is_file() && m.len() <= 1 << 20);
-        regular
-            .then(|| std::fs::read_to_string(&file).ok())
-            .flatten()
+        let mut all = String::new();
+        for file in crate::exercises::student_files(root, c) {
+            let regular = std::fs::metadata(&file).is_ok_and(|m| m.is_file() && m.len() <= 1 << 20);
+            all += &regular
+                .then(|| std::fs::read_to_string(&file).ok())
+                .flatten()?;
+        }
+        Some(all)
     };
     let mut judged: Vec<(&'static str, Option<String>)> =
         crates.iter().map(|&c| (c, text(c))).collect();
@@ -157,8 +164,15 @@ pub fn watch(root: &Path, filter: &[String], limit: Duration) -> Result<(), Stri
 
 fn watching(crates: &[&str]) -> String {
     format!(
-        "watching crates/{{{}}}/src/exercise.rs: save to judge again, Enter for all, Ctrl-C to stop",
-        crates.join(",")
+        "watching {}: save to judge again, Enter for all, Ctrl-C to stop",
+        crates
+            .iter()
+            .map(|c| match *c {
+                "opengl" => "lectures/opengl/exercise/*".to_string(),
+                c => format!("crates/{c}/src/exercise.rs"),
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
     )
 }
 
@@ -177,5 +191,13 @@ mod tests {
         assert_eq!(at("/w/crates/rational/src/perspective.rs"), None);
         assert_eq!(at("/w/crates/affine/src/exercise.rs"), None);
         assert_eq!(at("/w/crates/rational/tests/exercise.rs"), None);
+        let shaders = ["opengl"];
+        let at = |p: &str| student_crate(Path::new(p), &shaders);
+        assert_eq!(
+            at("/w/lectures/opengl/exercise/3-mirror.frag"),
+            Some("opengl")
+        );
+        assert_eq!(at("/w/lectures/opengl/exercise/.exercise.rs.x.tmp"), None);
+        assert_eq!(at("/w/lectures/opengl/shaders/mirror.frag"), None);
     }
 }

@@ -107,9 +107,9 @@
 //! they fail).
 
 pub mod against;
-mod registry;
 pub mod context;
 pub mod draw;
+mod registry;
 pub mod shaders;
 
 pub use registry::{EXERCISES, STUDENT_FILES};

@@ -9,7 +9,7 @@
 //! student's files; without the feature the same tests judge the reference
 //! shaders, and one test per mistake checks that the judge names it.
 
-use opengl::shaders::{self, DOES_NOT_COMPILE, Shader};
+use opengl::shaders::{self, Shader};
 use scenes::{Convention, GLASS_ETA, Interpolation, Material, Quad, SceneRequest, Shade, View};
 
 /// At most this share of a view's pixels may differ for two pictures to
@@ -192,7 +192,11 @@ fn student_file(path: &str) -> Result<Shader, String> {
     let full = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
     match std::fs::metadata(&full) {
         Ok(m) if m.is_file() && m.len() < 1 << 20 => {}
-        Ok(_) => return Err(format!("{path}: not a regular file under 1 MB (the student file must be one)")),
+        Ok(_) => {
+            return Err(format!(
+                "{path}: not a regular file under 1 MB (the student file must be one)"
+            ));
+        }
         Err(e) => return Err(format!("{path}: {e}")),
     }
     let text = std::fs::read_to_string(&full).map_err(|e| format!("{path}: {e}"))?;
@@ -210,13 +214,20 @@ fn not_written(shader: &Shader) -> Option<String> {
 }
 
 /// Pictures of `vertex` and `fragment` on every view of `task`.
-fn pictures(task: &Task, vertex: &Shader, fragment: &Shader) -> Result<Vec<canvas::Picture>, String> {
+fn pictures(
+    task: &Task,
+    vertex: &Shader,
+    fragment: &Shader,
+) -> Result<Vec<canvas::Picture>, String> {
     task.views
         .iter()
         .map(|view| {
             let prepared = opengl::draw::prepare(view).map_err(|e| e.to_string())?;
-            opengl::draw::panel(prepared.with_shaders(vertex.clone(), fragment.clone()), Interpolation::Smooth)
-                .map_err(|e| e.to_string())
+            opengl::draw::panel(
+                prepared.with_shaders(vertex.clone(), fragment.clone()),
+                Interpolation::Smooth,
+            )
+            .map_err(|e| e.to_string())
         })
         .collect()
 }
@@ -243,7 +254,7 @@ fn same(a: &canvas::Picture, b: &canvas::Picture) -> bool {
 }
 
 fn describe(view: &View) -> String {
-    let what = match &view.scene {
+    match &view.scene {
         SceneRequest::Quad(q) => format!("the quad at tilt {}, {} checks", q.tilt_deg, q.checks),
         SceneRequest::Bumps(q, _, c) => format!(
             "the bumps at tilt {}, {} map, --shade {}",
@@ -256,8 +267,7 @@ fn describe(view: &View) -> String {
         ),
         SceneRequest::Mirror(q, m, ..) => format!("the {} at tilt {}", m.name(), q.tilt_deg),
         other => other.name().name().to_string(),
-    };
-    what
+    }
 }
 
 /// The judgement of `vertex` and `fragment` as task's answer: `Ok` when
@@ -295,7 +305,10 @@ fn judge(task: &Task, vertex: &Shader, fragment: &Shader) -> Result<(), String> 
         let is_it = theirs.iter().zip(&model).all(|(a, b)| same(a, b));
         let differs = model.iter().zip(&reference).any(|(a, b)| !same(a, b));
         if is_it && differs {
-            return Err(format!("{report}.\nIt is the picture of a classic mistake, {}: {}.", m.name, m.why));
+            return Err(format!(
+                "{report}.\nIt is the picture of a classic mistake, {}: {}.",
+                m.name, m.why
+            ));
         }
     }
     Err(format!(
@@ -304,14 +317,25 @@ fn judge(task: &Task, vertex: &Shader, fragment: &Shader) -> Result<(), String> 
     ))
 }
 
+/// A judgement's report, printed by the test harness as it is (its
+/// `Debug` is the text): what `cargo run -p ch15 -- exercises` reads.
+struct Report(String);
+
+impl std::fmt::Debug for Report {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
 /// Judges exercise `number`: the student's files in exercise mode, the
 /// reference's otherwise.
-fn judge_exercise(number: usize) {
+fn judge_exercise(number: usize) -> Result<(), Report> {
     let ex = &opengl::EXERCISES[number - 1];
+    assert_eq!(ex.test_name(), format!("exercise_{number}_{}", ex.function));
     match opengl_here() {
         Ok(true) => {}
-        Ok(false) => return,
-        Err(e) => panic!("exercise {number}: {e}"),
+        Ok(false) => return Ok(()),
+        Err(e) => return Err(Report(format!("exercise {number}: {e}"))),
     }
     let task = task(number);
     let (vertex, fragment) = if cfg!(feature = "exercise") {
@@ -319,37 +343,37 @@ fn judge_exercise(number: usize) {
             Some(p) => student_file(p),
             None => Ok(reference.clone()),
         };
-        match (read(task.student.0, &task.vertex), read(task.student.1, &task.fragment)) {
+        match (
+            read(task.student.0, &task.vertex),
+            read(task.student.1, &task.fragment),
+        ) {
             (Ok(v), Ok(f)) => (v, f),
-            (Err(e), _) | (_, Err(e)) => panic!("{e}"),
+            (Err(e), _) | (_, Err(e)) => return Err(Report(e)),
         }
     } else {
         (task.vertex.clone(), task.fragment.clone())
     };
-    if let Err(report) = judge(&task, &vertex, &fragment) {
-        panic!("{report}");
-    }
-    assert_eq!(ex.test_name(), format!("exercise_{number}_{}", ex.function));
+    judge(&task, &vertex, &fragment).map_err(Report)
 }
 
 #[test]
-fn exercise_1_perspective_by_hand() {
-    judge_exercise(1);
+fn exercise_1_perspective_by_hand() -> Result<(), Report> {
+    judge_exercise(1)
 }
 
 #[test]
-fn exercise_2_normal_map() {
-    judge_exercise(2);
+fn exercise_2_normal_map() -> Result<(), Report> {
+    judge_exercise(2)
 }
 
 #[test]
-fn exercise_3_mirror() {
-    judge_exercise(3);
+fn exercise_3_mirror() -> Result<(), Report> {
+    judge_exercise(3)
 }
 
 #[test]
-fn exercise_4_glass() {
-    judge_exercise(4);
+fn exercise_4_glass() -> Result<(), Report> {
+    judge_exercise(4)
 }
 
 /// The judge itself: each mistake's model is named as that mistake; a
@@ -367,20 +391,37 @@ fn the_judge_names_each_mistake_and_reads_the_driver() {
             let v = m.vertex.as_ref().unwrap_or(&task.vertex);
             let f = m.fragment.as_ref().unwrap_or(&task.fragment);
             let report = judge(&task, v, f).unwrap_err();
-            assert!(report.contains(&format!("classic mistake, {}:", m.name)), "{report}");
+            assert!(
+                report.contains(&format!("classic mistake, {}:", m.name)),
+                "{report}"
+            );
         }
         let read = |p: Option<&str>, r: &Shader| p.map_or(Ok(r.clone()), student_file).unwrap();
-        let (v, f) = (read(task.student.0, &task.vertex), read(task.student.1, &task.fragment));
+        let (v, f) = (
+            read(task.student.0, &task.vertex),
+            read(task.student.1, &task.fragment),
+        );
         let report = judge(&task, &v, &f).unwrap_err();
-        assert!(report.starts_with(&format!("not written: exercise {number}: ")), "{report}");
+        assert!(
+            report.starts_with(&format!("not written: exercise {number}: ")),
+            "{report}"
+        );
     }
     // Slide 41's shader as printed: `vNormal` undeclared, at its own line.
     let task = task(3);
     let slide = Shader::from(shaders::SLIDE_41_FRAG);
     let report = judge(&task, &task.vertex, &slide).unwrap_err();
-    let line = slide.text.lines().position(|l| l.contains("normalize(vNormal)")).unwrap() + 1;
-    assert!(report.starts_with(DOES_NOT_COMPILE), "{report}");
-    assert!(report.contains(&format!("slide41.frag:{line}:")), "{report} (line {line})");
+    let line = slide
+        .text
+        .lines()
+        .position(|l| l.contains("normalize(vNormal)"))
+        .unwrap()
+        + 1;
+    assert!(report.starts_with(shaders::DOES_NOT_COMPILE), "{report}");
+    assert!(
+        report.contains(&format!("slide41.frag:{line}:")),
+        "{report} (line {line})"
+    );
     assert_eq!(report.lines().count(), 1, "{report}");
     // A wrong answer the catalogue does not know is told so.
     let mut odd = task.fragment.clone();
@@ -388,4 +429,3 @@ fn the_judge_names_each_mistake_and_reads_the_driver() {
     let report = judge(&task, &task.vertex, &odd).unwrap_err();
     assert!(report.contains("none of the mistakes"), "{report}");
 }
-
