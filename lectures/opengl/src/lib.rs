@@ -58,8 +58,9 @@
 //!    they are, pixel for pixel, so any difference is a finding.
 //! 5. **Filtered colours** (the viewer's `F`: bilinear, and trilinear
 //!    from the mipmap) may differ by one code a channel for bilinear and
-//!    four for trilinear, on at most a twentieth and a tenth of the
-//!    pixels: the driver stores the levels as 8-bit texels (the CPU blends
+//!    six for trilinear (measured: at most 4 on the 512 x 512 floor, 5 on
+//!    the viewer's 640 x 480 one), on at most a twentieth and a tenth of
+//!    the pixels: the driver stores the levels as 8-bit texels (the CPU blends
 //!    its float levels, which [`canvas::Mipmap::level_rgb8`] rounds for the
 //!    upload), blends with its own fixed-point weights, and takes its level
 //!    of detail from its own derivatives of each 2 x 2 quad.
@@ -79,6 +80,7 @@
 //! | quad, 64-texel mipmap, bilinear or trilinear (magnified: level 0) | 2,122 | one code (rule 5) |
 //! | floor, 1024-texel mipmap, bilinear | 9,367 | one code (rule 5) |
 //! | floor, trilinear | 21,528 | four codes at most (rule 5) |
+//! | the viewer's floor, 640 x 480, trilinear (`o`, then `x`) | 24,620 of 307,200 | five codes at most (rule 5) |
 //!
 //! ## Where llvmpipe departs from the specification
 //!

@@ -3,7 +3,7 @@
 //! through the workspace's pipeline, so a state shows exactly what the
 //! matching comparison binary writes; [`live`] is the one choice by scene.
 
-use crate::state::{Panel, State};
+use crate::state::{DrawnBy, Panel, State};
 use canvas::{Mipmap, Picture, Raster};
 use cubemap::CubeMap;
 use cubemap::demo::LiveSkybox;
@@ -108,7 +108,7 @@ pub fn live<'a>(state: &'a State, assets: &'a Assets) -> Box<dyn Live + 'a> {
 
 /// The 2D texture of `quad` and `floor`: the `--texture` file's texels and
 /// mipmap, or the scene's checkerboard.
-fn texture<'a>(state: &State, assets: &'a Assets) -> Texture<'a> {
+pub fn texture<'a>(state: &State, assets: &'a Assets) -> Texture<'a> {
     match (&assets.texture, state.scene) {
         (Some((texels, mipmap)), _) => Texture {
             nearest: Nearest::Texels(texels),
@@ -125,8 +125,36 @@ fn texture<'a>(state: &State, assets: &'a Assets) -> Texture<'a> {
     }
 }
 
-/// The picture for `state`, in window coordinates (row 0 at the bottom).
+/// The picture for `state`, in window coordinates (row 0 at the bottom):
+/// drawn by the CPU pipeline, by OpenGL ([`crate::gl`]), or both, shown
+/// where they differ.
 pub fn render(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
+    render_noted(state, assets).0
+}
+
+/// [`render`], and the overlay's line for it where OpenGL draws: who
+/// renders, or how many pixels differ.
+pub fn render_noted(
+    state: &State,
+    assets: &Assets,
+) -> (Result<Raster<[u8; 3]>, String>, Option<String>) {
+    match state.drawn_by {
+        DrawnBy::Cpu => (drawn(state, assets), None),
+        DrawnBy::OpenGl => {
+            let who = opengl::draw::renderer().map(|r| format!("o: drawn by OpenGL, {r}"));
+            (crate::gl::render(state, assets), who.ok())
+        }
+        DrawnBy::Apart => {
+            match drawn(state, assets).and_then(|cpu| crate::gl::apart(state, assets, &cpu)) {
+                Ok((map, line)) => (Ok(map), Some(line)),
+                Err(e) => (Err(e), None),
+            }
+        }
+    }
+}
+
+/// The picture for `state` drawn by the CPU pipeline.
+pub fn drawn(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
     match state.panel {
         Panel::Affine => colour(state, assets, Interpolation::NoPerspective),
         Panel::Correct => colour(state, assets, Interpolation::Smooth),

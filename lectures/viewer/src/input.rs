@@ -1,7 +1,7 @@
 //! Input: the window's events as [`Input`]s, and what each does to the
 //! [`State`]. Nothing here needs a window, so all of it is tested.
 
-use crate::state::{Panel, State};
+use crate::state::{DrawnBy, Panel, State};
 use scenes::{Convention, Material, SceneName, Shade};
 use winit::event::MouseScrollDelta;
 use winit::keyboard::{Key as WinitKey, NamedKey};
@@ -98,6 +98,8 @@ pub const KEYS: &[(&str, &str)] = &[
     ("g", "bumps: green up (OpenGL) or down (DirectX)"),
     ("click, i", "inspect a pixel (i again: let go)"),
     ("ctrl+c", "copy the inspected pixel's values"),
+    ("o", "draw by OpenGL (llvmpipe) or by the CPU pipeline"),
+    ("x", "where OpenGL and the CPU pipeline differ"),
     ("r", "reset the camera"),
     ("s", "save PNG, print its command lines"),
     ("h F1", "this help"),
@@ -244,6 +246,18 @@ fn press(state: &mut State, key: Key) -> Action {
             let step = if key == Char(']') { 1.0 } else { -1.0 };
             state.exposure = (state.exposure + step).clamp(-20.0, 20.0);
             return Action::Reload;
+        }
+        Char('o') => {
+            state.drawn_by = match state.drawn_by {
+                DrawnBy::Cpu => DrawnBy::OpenGl,
+                _ => DrawnBy::Cpu,
+            }
+        }
+        Char('x') => {
+            state.drawn_by = match state.drawn_by {
+                DrawnBy::Apart => DrawnBy::Cpu,
+                _ => DrawnBy::Apart,
+            }
         }
         Char('r') => reset(state),
         Char('+') | Char('=') => state.set_fov_deg((state.fov_deg() - 5.0).max(FOV_RANGE.0)),

@@ -128,6 +128,7 @@
 pub mod cli;
 pub mod dropped;
 pub mod frame;
+pub mod gl;
 pub mod input;
 pub mod overlay;
 pub mod state;

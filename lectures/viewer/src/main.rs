@@ -10,7 +10,7 @@ use std::rc::Rc;
 use std::time::Instant;
 use viewer::input::{key_from_winit, key_with_ctrl, repeats, scroll_lines};
 use viewer::overlay::FrameTime;
-use viewer::state::shell_line;
+use viewer::state::{DrawnBy, shell_line};
 use viewer::{Action, Assets, Input, Key, Pointer, State, apply, frame, overlay};
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
@@ -76,7 +76,7 @@ impl App {
             return Ok(()); // minimised
         };
         let start = Instant::now();
-        let picture = frame::render(&self.state, &self.assets);
+        let (picture, note) = frame::render_noted(&self.state, &self.assets);
         let drawn = start.elapsed();
         let showing = Instant::now();
         surface
@@ -91,7 +91,7 @@ impl App {
         let message = match &picture {
             Ok(p) => {
                 overlay::present(p, &mut buffer, width, height);
-                self.message.clone()
+                self.message.clone().or(note)
             }
             Err(e) => {
                 buffer.fill(overlay::pack(canvas::BACKGROUND));
@@ -127,7 +127,19 @@ impl App {
     }
 
     fn input(&mut self, event_loop: &ActiveEventLoop, input: Input) {
-        match apply(&mut self.state, input) {
+        let action = apply(&mut self.state, input);
+        // `o` and `x` without OpenGL: the overlay says why, nothing changes.
+        if self.state.drawn_by != DrawnBy::Cpu
+            && let Err(e) = opengl::draw::renderer()
+        {
+            self.state.drawn_by = DrawnBy::Cpu;
+            self.message = Some(format!("o, x: {e}"));
+            if let Some((window, _)) = &self.window {
+                window.request_redraw();
+            }
+            return;
+        }
+        match action {
             Action::Nothing => return,
             Action::Redraw => self.message = None,
             Action::Quit => {

@@ -70,6 +70,20 @@ pub struct State {
     /// from the bottom (`SCENES.md`); its panel is drawn over the picture,
     /// not part of it.
     pub pinned: Option<(u32, u32)>,
+    /// Who draws the picture: the CPU pipeline, OpenGL, or both, shown
+    /// where they differ (`o`, `x`).
+    pub drawn_by: DrawnBy,
+}
+
+/// Who draws the picture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DrawnBy {
+    /// The workspace's pipeline, on the CPU (the default).
+    Cpu,
+    /// OpenGL from the lecture's GLSL (the `opengl` crate), read back.
+    OpenGl,
+    /// Both, and the picture shows where they differ.
+    Apart,
 }
 
 /// The window's size when the command line names none.
@@ -108,6 +122,7 @@ impl Default for State {
             exposure: 0.0,
             help: false,
             pinned: None,
+            drawn_by: DrawnBy::Cpu,
         }
     }
 }

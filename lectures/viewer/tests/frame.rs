@@ -444,3 +444,83 @@ fn every_view_is_the_same_whatever_the_thread_count() {
         }
     }
 }
+
+/// `o`: every scene drawn by OpenGL is the CPU pipeline's picture, but
+/// for the pixels the opengl crate's rules allow (ties at edges and
+/// texels); `x`: the map of where, with its count. Skipped in one line
+/// without OpenGL (failed under CI).
+#[test]
+fn opengl_draws_the_cpu_pipelines_picture() {
+    use viewer::state::DrawnBy;
+    if let Err(e) = opengl::draw::renderer() {
+        assert!(
+            std::env::var("CI").map_or(true, |v| v != "true"),
+            "CI must have OpenGL: {e}"
+        );
+        eprintln!("skipped: {e}");
+        return;
+    }
+    for scene in SCENES {
+        for panel in [Panel::Correct, Panel::Split] {
+            let state = State {
+                panel,
+                ..small(scene)
+            };
+            let assets = Assets::load(&state).unwrap();
+            let cpu = frame::render(&state, &assets).unwrap();
+            let gl = frame::render(
+                &State {
+                    drawn_by: DrawnBy::OpenGl,
+                    ..state.clone()
+                },
+                &assets,
+            )
+            .unwrap();
+            let (map, line) = viewer::gl::apart(&state, &assets, &cpu).unwrap();
+            let all = cpu
+                .pixels()
+                .iter()
+                .zip(gl.pixels())
+                .filter(|(a, b)| a != b)
+                .count();
+            let white = map
+                .pixels()
+                .iter()
+                .filter(|p| **p == [255, 255, 255])
+                .count();
+            eprintln!("{scene:?} {panel:?}: {line}");
+            assert_eq!(
+                white + all,
+                map.pixels().len(),
+                "the map shows each pixel that differs"
+            );
+            // The floor's and the skybox's affine panels reach behind the
+            // eye, where no noperspective picture is canonical and
+            // llvmpipe's differs (the opengl crate's notes): their split is
+            // held on its correct half.
+            let behind =
+                matches!(scene, SceneName::Floor | SceneName::Skybox) && panel == Panel::Split;
+            let half = if behind { cpu.width() / 2 } else { 0 };
+            let differ = (0..cpu.height())
+                .flat_map(|j| (half..cpu.width()).map(move |i| (i, j)))
+                .filter(|&(i, j)| cpu.get(i, j) != gl.get(i, j))
+                .count();
+            // At most one pixel in 500 is a tie.
+            assert!(
+                differ <= cpu.pixels().len() / 500,
+                "{scene:?} {panel:?}: {line}"
+            );
+        }
+    }
+    let mut state = small(SceneName::Quad);
+    state.panel = Panel::Difference;
+    let assets = Assets::load(&state).unwrap();
+    let gl = frame::render(
+        &State {
+            drawn_by: DrawnBy::OpenGl,
+            ..state
+        },
+        &assets,
+    );
+    assert!(gl.unwrap_err().contains("heat map"));
+}

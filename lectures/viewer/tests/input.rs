@@ -285,6 +285,8 @@ fn every_key_in_the_help_does_something() {
         (key('f'), SceneName::Quad),
         (key('m'), SceneName::Mirror),
         (key('g'), SceneName::Bumps),
+        (key('o'), SceneName::Quad),
+        (key('x'), SceneName::Quad),
         (key('r'), SceneName::Quad),
         (key('h'), SceneName::Quad),
         (Input::Key(Key::F1), SceneName::Quad),
@@ -489,4 +491,20 @@ fn ctrl_c_copies() {
     assert_eq!(key_with_ctrl(&ch("C")), Some(Key::Copy));
     assert_eq!(key_with_ctrl(&ch("a")), None);
     assert_eq!(key_with_ctrl(&WinitKey::Named(NamedKey::Space)), None);
+}
+
+#[test]
+fn o_draws_by_opengl_and_x_shows_where_it_differs() {
+    use viewer::state::DrawnBy;
+    let mut state = on(SceneName::Quad);
+    assert_eq!(state.drawn_by, DrawnBy::Cpu);
+    assert_eq!(apply(&mut state, key('o')), Action::Redraw);
+    assert_eq!(state.drawn_by, DrawnBy::OpenGl);
+    assert_eq!(apply(&mut state, key('x')), Action::Redraw);
+    assert_eq!(state.drawn_by, DrawnBy::Apart);
+    assert_eq!(apply(&mut state, key('o')), Action::Redraw);
+    assert_eq!(state.drawn_by, DrawnBy::Cpu);
+    assert_eq!(apply(&mut state, key('x')), Action::Redraw);
+    assert_eq!(apply(&mut state, key('x')), Action::Redraw);
+    assert_eq!(state.drawn_by, DrawnBy::Cpu);
 }

@@ -1,0 +1,85 @@
+//! `o` and `x`: the view drawn by OpenGL from the lecture's GLSL (the
+//! `opengl` crate: headless, read back), and where that picture differs
+//! from the CPU pipeline's, so that what the workspace draws can be seen
+//! to be what a GPU draws.
+
+use crate::frame::Assets;
+use crate::state::{Panel, State, name_of_scene};
+use canvas::Raster;
+use scenes::{Comparison, Filter, Interpolation, SceneName, View};
+
+/// The view `state` shows, as the flags of `SCENES.md` give it.
+fn view(state: &State) -> Result<View, String> {
+    let mut args = vec![
+        "--scene".to_string(),
+        name_of_scene(state.scene).to_string(),
+    ];
+    args.extend(state.scene_flags());
+    command::parse(&opengl::COMPARISON.offer(), args)
+        .map(|r| r.view)
+        .map_err(|e| e.to_string())
+}
+
+/// One panel by GL: the scene's own shaders, or for `quad` and `floor`
+/// with a filter on, their mipmapped texture read through it.
+fn panel(state: &State, assets: &Assets, mode: Interpolation) -> Result<Raster<[u8; 3]>, String> {
+    let view = view(state)?;
+    let filtered = matches!(state.scene, SceneName::Quad | SceneName::Floor)
+        && state.filter() != Filter::Nearest
+        && state.shade() == Some(scenes::Shade::Checker);
+    let picture = if filtered {
+        let mipmap = crate::frame::texture(state, assets).mipmap;
+        opengl::draw::filtered_panel(&view, mode, mipmap, state.filter())
+    } else {
+        opengl::COMPARISON.panel(&view, mode)
+    };
+    picture
+        .map(|p| opengl::eight_bit(&p))
+        .map_err(|e| e.to_string())
+}
+
+/// The picture for `state` drawn by OpenGL: a panel, or the split's two
+/// halves (the left of the affine panel, the right of the correct one).
+/// The heat map is the CPU's alone.
+pub fn render(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
+    match state.panel {
+        Panel::Affine => panel(state, assets, Interpolation::NoPerspective),
+        Panel::Correct => panel(state, assets, Interpolation::Smooth),
+        Panel::Split => {
+            let mut left = panel(state, assets, Interpolation::NoPerspective)?;
+            let right = panel(state, assets, Interpolation::Smooth)?;
+            let half = left.width() / 2;
+            for j in 0..left.height() {
+                for i in half..left.width() {
+                    left.set(i, j, right.get(i, j));
+                }
+            }
+            Ok(left)
+        }
+        Panel::Difference => Err(
+            "OpenGL draws the panels (a, c, b); the heat map d is the CPU pipeline's: press o to go back".to_string(),
+        ),
+    }
+}
+
+/// Where OpenGL's picture and the CPU's (`cpu`) differ: white where equal,
+/// black where one covers a pixel the other does not, red growing with
+/// the difference elsewhere; and the overlay's line with the count.
+pub fn apart(
+    state: &State,
+    assets: &Assets,
+    cpu: &Raster<[u8; 3]>,
+) -> Result<(Raster<[u8; 3]>, String), String> {
+    let gl = render(state, assets)?;
+    let (a, map) = opengl::against::apart(
+        &canvas::Picture::from(&gl),
+        &canvas::Picture::from(cpu),
+        canvas::BACKGROUND.map(u16::from),
+    )
+    .ok_or("the two pictures have different sizes")?;
+    let line = format!(
+        "x: white where OpenGL = CPU; {} of {} px differ, max {}/255, {} coverage",
+        a.differ, a.pixels, a.most, a.coverage
+    );
+    Ok((map, line))
+}
