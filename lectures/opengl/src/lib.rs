@@ -63,7 +63,10 @@
 //!    the pixels: the driver stores the levels as 8-bit texels (the CPU blends
 //!    its float levels, which [`canvas::Mipmap::level_rgb8`] rounds for the
 //!    upload), blends with its own fixed-point weights, and takes its level
-//!    of detail from its own derivatives of each 2 x 2 quad.
+//!    of detail from its own derivatives of each 2 x 2 quad. A cube map
+//!    read bilinear (seamless across the faces, as the CPU's is) may differ
+//!    by more only within two texels of an edge between faces, where both
+//!    read the next face's texels, each by its own rule.
 //!
 //! Measured on `llvmpipe (LLVM 15.0.6, 256 bits)`, Mesa 22.3.6, 512 x 512
 //! panels (`cargo run -p opengl -- --against-cpu` prints the same counts):
@@ -81,6 +84,7 @@
 //! | floor, 1024-texel mipmap, bilinear | 9,367 | one code (rule 5) |
 //! | floor, trilinear | 21,528 | four codes at most (rule 5) |
 //! | the viewer's floor, 640 x 480, trilinear (`o`, then `x`) | 24,620 of 307,200 | five codes at most (rule 5) |
+//! | skybox, bilinear | 17 | up to 8 codes, all at the faces' seams (rule 5) |
 //!
 //! ## Where llvmpipe departs from the specification
 //!

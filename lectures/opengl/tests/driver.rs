@@ -360,3 +360,59 @@ fn the_viewer_s_filters_agree_within_the_stated_codes() {
         }
     }
 }
+
+/// The viewer's bilinear filter on a cube map: GL's `GL_LINEAR` with
+/// seamless cube maps against the CPU's `CubeMap::sample_bilinear`,
+/// within rule 5's one code.
+#[test]
+fn a_cube_map_read_bilinear_agrees_within_a_code() {
+    if renderer().is_none() {
+        return;
+    }
+    let sky = Skybox::default();
+    let map = cubemap::demo::map_for(None).unwrap();
+    let view = View::of(SceneRequest::Skybox(sky, None));
+    let mode = Interpolation::Smooth;
+    let prepared = opengl::draw::prepare(&view)
+        .unwrap()
+        .with_cube_filter(scenes::Filter::Bilinear);
+    let gl = opengl::draw::panel(prepared, mode).unwrap();
+    let cpu = Picture::from(&cubemap::demo::render_with(
+        &sky,
+        &map,
+        mode,
+        cubemap::CubeMap::sample_bilinear,
+    ));
+    let (a, _) = apart(&gl, &cpu, canvas::BACKGROUND.map(u16::from)).unwrap();
+    eprintln!("skybox bilinear: {a:?}");
+    assert_eq!(a.coverage, 0);
+    assert!(a.differ <= a.pixels / 20, "{a:?}");
+    // Off by more than a code only where the ray meets the cube within
+    // two texels of an edge between faces: there both read the next face,
+    // each by its own rule for the texels past the edge.
+    let world_from_clip = cubemap::demo::clip_from_world(&sky).inverse();
+    let texel = 2.0 / map.size() as f64;
+    for j in 0..sky.height {
+        for i in 0..sky.width {
+            let (p, q) = (gl.channels(i, j).unwrap(), cpu.channels(i, j).unwrap());
+            if (0..3).all(|c| p[c].abs_diff(q[c]) <= 1) {
+                continue;
+            }
+            let ndc = scenes::Viewport {
+                width: sky.width,
+                height: sky.height,
+            }
+            .ndc(DVec2::new(i as f64 + 0.5, j as f64 + 0.5));
+            let far = world_from_clip * glam::DVec4::new(ndc.x, ndc.y, 1.0, 1.0);
+            let d = (far.truncate() / far.w).abs();
+            let mut m = [d.x, d.y, d.z];
+            m.sort_by(f64::total_cmp);
+            // On the face of the largest component, the next one is within
+            // two texels of that face's edge.
+            assert!(
+                m[2] - m[1] < 2.0 * texel * m[2],
+                "pixel ({i}, {j}): {p:?} vs {q:?}, far from a seam"
+            );
+        }
+    }
+}

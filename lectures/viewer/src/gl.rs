@@ -20,20 +20,26 @@ fn view(state: &State) -> Result<View, String> {
         .map_err(|e| e.to_string())
 }
 
-/// One panel by GL: the scene's own shaders, or for `quad` and `floor`
-/// with a filter on, their mipmapped texture read through it.
-fn panel(state: &State, assets: &Assets, mode: Interpolation) -> Result<Raster<[u8; 3]>, String> {
+/// `state`'s view prepared for GL: for `quad` and `floor` with a filter
+/// on, their mipmapped texture read through it; a cube map through its
+/// filter.
+pub fn prepared(state: &State, assets: &Assets) -> Result<opengl::draw::Prepared, String> {
     let view = view(state)?;
     let filtered = matches!(state.scene, SceneName::Quad | SceneName::Floor)
         && state.filter() != Filter::Nearest
         && state.shade() == Some(scenes::Shade::Checker);
-    let picture = if filtered {
+    let prepared = if filtered {
         let mipmap = crate::frame::texture(state, assets).mipmap;
-        opengl::draw::filtered_panel(&view, mode, mipmap, state.filter())
+        opengl::draw::prepare_filtered(&view, mipmap, state.filter())
     } else {
-        opengl::COMPARISON.panel(&view, mode)
+        opengl::draw::prepare(&view).map(|p| p.with_cube_filter(state.filter()))
     };
-    picture
+    prepared.map_err(|e| e.to_string())
+}
+
+/// One panel by GL.
+fn panel(state: &State, assets: &Assets, mode: Interpolation) -> Result<Raster<[u8; 3]>, String> {
+    opengl::draw::panel(prepared(state, assets)?, mode)
         .map(|p| opengl::eight_bit(&p))
         .map_err(|e| e.to_string())
 }
