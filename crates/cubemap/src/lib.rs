@@ -40,6 +40,17 @@
 //!
 #![doc = include_str!("../doc/figure.md")]
 //!
+//! ## In GLSL
+//!
+//! A shader never picks the face: `texture(samplerCube, d)` (GLSL 1.30's
+//! `textureCube`) does the lookup above in the driver. The `opengl`
+//! crate's `shaders/skybox.frag`, whose Rust is [`CubeMap::sample_nearest`]:
+//!
+//! ```glsl
+//! uniform samplerCube uEnvironment;
+//! fragColor = vec4(texture(uEnvironment, vPosition).rgb, 1.0);
+//! ```
+//!
 //! ## The figure
 //!
 //! `cargo run -p cubemap` draws the `skybox` scene of `SCENES.md`

@@ -37,6 +37,18 @@
 //! with none (`l · B = 0`) the mistake cannot be seen at all, which is why
 //! the figure's light comes from above (`l · B ≈ 0.49`).
 //!
+//! ## In GLSL
+//!
+//! The `opengl` crate's `shaders/normal_map.frag`, the fragment shader that
+//! [`decode`] and [`TangentFrame::to_frame`] are the Rust of (slide 33):
+//!
+//! ```glsl
+//! vec3 c = texture(uNormalMap, vTexCoord).rgb;   // each channel in [0, 1]
+//! vec3 n_t = 2.0 * c - 1.0;                      // n = 2 rgb - 1
+//! if (uDirectX) n_t.y = -n_t.y;                  // green stored down
+//! vec3 n = normalize(n_t.x * uT + n_t.y * uB + n_t.z * uN);
+//! ```
+//!
 //! ## Precision, beyond the slides
 //!
 //! Rounding a channel to the nearest code moves it by at most half a

@@ -66,6 +66,24 @@
 //! scene ([`demo`]); it refuses a quad that reaches the near plane, which
 //! needs step 2.
 //!
+//! ## In GLSL
+//!
+//! The qualifier is all a shader writes: `smooth` (the default) asks the
+//! rasterizer for [`smooth`], `noperspective` for [`noperspective`]. The
+//! `opengl` crate's `shaders/uv.vert` declares its varying with either,
+//! and `shaders/perspective.vert` and `.frag` do `smooth`'s work by hand
+//! with two `noperspective` varyings, [`internal`] in the vertex shader and
+//! the divide in the fragment shader (the shader exercise 1):
+//!
+//! ```glsl
+//! noperspective out vec2 vUvOverW;          // vertex shader: v/w ...
+//! noperspective out float vInvW;            // ... and 1/w (slide 25)
+//! vUvOverW = aTexCoord / gl_Position.w;
+//! vInvW = 1.0 / gl_Position.w;
+//!
+//! vec2 uv = vUvOverW / vInvW;               // fragment shader: slide 29
+//! ```
+//!
 //! ## One pixel, number by number (slides 28-29)
 //!
 //! `cargo run -p rational -- --inspect 256,256` prints what [`demo`] held

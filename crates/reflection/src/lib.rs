@@ -98,6 +98,21 @@
 //!
 #![doc = include_str!("../doc/figure.md")]
 //!
+//! ## In GLSL
+//!
+//! Slide 41's shader as the `opengl` crate runs it (`shaders/mirror.frag`;
+//! the slide's own text, with its three bugs marked, is `slide41.frag`
+//! beside it), with [`bounce`] as its Rust, and glass with [`refract`]:
+//!
+//! ```glsl
+//! vec3 w = normalize(-vPosition);                      // towards the eye
+//! vec3 d = 2.0 * dot(w, uNormal) * uNormal - w;        // B(w), slide 34
+//! fragColor = vec4(texture(uEnvironment, d).rgb, 1.0);
+//!
+//! vec3 d = refract(-w, uNormal, uEta);                 // glass, slide 43
+//! if (d == vec3(0.0)) d = 2.0 * dot(w, uNormal) * uNormal - w;
+//! ```
+//!
 //! ## The figure
 //!
 //! `cargo run -p reflection` draws the `mirror` scene ([`demo`]): the quad
