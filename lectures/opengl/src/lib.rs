@@ -19,12 +19,12 @@
 //!
 //! | file | slides | what it computes | Rust twin |
 //! | --- | --- | --- | --- |
-//! | `uv.vert` | 24-25 | `gl_Position = P M p`, `(u, v)` as a `smooth` or `noperspective` varying | `pipeline::demo` |
+//! | `uv.vert` | 24-25 | `gl_Position = P M p`, `(u, v)` as a `smooth` or `noperspective` varying | [`pipeline::demo`] |
 //! | `checker.frag` | 4-9 | `k = floor(u n) + floor(v n)`, light where even | [`canvas::checker`] |
 //! | `texture.frag` | 4-6 | the texel at `(u, v)`, nearest | [`canvas::sample_nearest`] |
 //! | `uv.frag` | | `(u, v)` into a 16-bit frame buffer | [`canvas::uv_rgb16`] |
 //! | `normal_map.frag` | 32-33 | `n = 2 c - 1`, the tangent frame, `n / 2 + 0.5` or lit | [`normals::decode`], [`normals::demo::lit_colour`] |
-//! | `position.vert` | 37-43 | the position as the varying | `cubemap::demo`, `reflection::demo` |
+//! | `position.vert` | 37-43 | the position as the varying | [`cubemap::demo`], [`reflection::demo`] |
 //! | `skybox.frag` | 37-39 | `texture(samplerCube, p)` | [`cubemap::CubeMap::sample_nearest`] |
 //! | `mirror.frag` | 40-42 | slide 41's shader corrected: `B(w) = 2 (w . n) n - w` | [`reflection::bounce`] |
 //! | `glass.frag` | 43 | `refract(-w, n, eta)`, `B(w)` where it is impossible | [`reflection::refract`] |
