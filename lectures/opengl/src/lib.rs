@@ -52,7 +52,8 @@
 //!    ties to f32 rounding, and the two pipelines round differently.
 //! 3. **The 16-bit uv image** may differ by one code in a channel: GL
 //!    turns a float into a normalized integer by "rounding to nearest
-//!    preferred" (GL 4.5 core, section 2.3.5.2), not required.
+//!    preferred", not required (GL 4.5 core, "Conversion from
+//!    Floating-Point to Normalized Fixed-Point", section 2.3.5.2).
 //! 4. **The cube-map and normal-map scenes** (skybox, mirror, glass,
 //!    bumps lit and normal, both conventions) must be equal: on llvmpipe
 //!    they are, pixel for pixel, so any difference is a finding.
