@@ -116,8 +116,11 @@
 pub mod against;
 pub mod context;
 pub mod draw;
+mod prepare;
 mod registry;
+mod resident;
 pub mod shaders;
+mod textures;
 
 pub use registry::{EXERCISES, STUDENT_FILES};
 
