@@ -58,6 +58,7 @@ macro_rules! say {
 }
 
 mod animation;
+mod catalogue;
 mod compare;
 mod exercises;
 mod figures;

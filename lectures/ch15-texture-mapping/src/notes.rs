@@ -159,7 +159,7 @@ mod tests {
             listed.extend(ends[0]..=*ends.last().unwrap());
         }
         listed.sort_unstable();
-        let all: Vec<usize> = (1..=crate::figures::FIGURES.len()).collect();
+        let all: Vec<usize> = (1..=crate::catalogue::FIGURES.len()).collect();
         assert_eq!(listed, all, "each figure in one row");
         for krate in crate::exercises::CRATES {
             for e in crate::exercises::registry(krate).unwrap() {
