@@ -372,6 +372,18 @@ mod tests {
         assert_eq!(named, written);
     }
 
+    /// The page in slide order: the walk through one pixel (slides 28-29)
+    /// after the depth test (slide 28) and before filtering (slide 30).
+    #[test]
+    fn the_page_walks_one_pixel_at_slide_28() {
+        let page = index_html();
+        let at = |heading: &str| page.find(heading).unwrap_or_else(|| panic!("{heading}"));
+        let walk = at("<h2>Slides 28-29 at one pixel");
+        assert!(at("<h2>17. Slide 28: the depth test") < walk);
+        assert!(walk < at("<h2>18. Slide 30: beyond the slides: filtering"));
+        assert!(at("<h2>3. Slides 7-9") < at("<h2>4. Slides 7-9: beyond the slides: the quad tilting"));
+    }
+
     #[test]
     fn the_figures_are_in_slide_order() {
         let slides: Vec<u32> = FIGURES.iter().map(Figure::first_slide).collect();
