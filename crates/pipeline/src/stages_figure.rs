@@ -276,3 +276,32 @@ fn dot(pixmap: &mut Pixmap, at: DVec2, rgb: [u8; 3]) {
         );
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The window panel's inset is what its label says: 24 x 24 window
+    /// pixels around an edge between two pieces, each a square of
+    /// `3 scale` identical pixels, with both pieces' colours in it.
+    #[test]
+    fn the_inset_blows_up_the_pixels_at_an_edge() {
+        let scene = scenes::Floor::default().scene();
+        let [_, _, window] = stages(&scene);
+        let (zoom, h) = (6u32, window.height());
+        let (x0, y0) = (8u32, 8 + 12 * 2);
+        // Pixmap rows run down from the top; the raster's run up.
+        let at = |x: u32, y: u32| window.get(x, h - 1 - y);
+        let mut colours = std::collections::BTreeSet::new();
+        for by in 0..24 {
+            for bx in 0..24 {
+                // Inside each square, away from the frame's stroke.
+                let (x, y) = (x0 + bx * zoom + 2, y0 + by * zoom + 2);
+                let c = at(x, y);
+                assert_eq!(at(x + 1, y + 1), c, "square ({bx}, {by})");
+                colours.insert(c);
+            }
+        }
+        assert!(colours.iter().filter(|c| PIECES.contains(c)).count() >= 2, "{colours:?}");
+    }
+}
