@@ -302,6 +302,9 @@ mod tests {
                 colours.insert(c);
             }
         }
-        assert!(colours.iter().filter(|c| PIECES.contains(c)).count() >= 2, "{colours:?}");
+        assert!(
+            colours.iter().filter(|c| PIECES.contains(c)).count() >= 2,
+            "{colours:?}"
+        );
     }
 }

@@ -381,7 +381,9 @@ mod tests {
         let walk = at("<h2>Slides 28-29 at one pixel");
         assert!(at("<h2>17. Slide 28: the depth test") < walk);
         assert!(walk < at("<h2>18. Slide 30: beyond the slides: filtering"));
-        assert!(at("<h2>3. Slides 7-9") < at("<h2>4. Slides 7-9: beyond the slides: the quad tilting"));
+        assert!(
+            at("<h2>3. Slides 7-9") < at("<h2>4. Slides 7-9: beyond the slides: the quad tilting")
+        );
     }
 
     #[test]

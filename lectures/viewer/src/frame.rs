@@ -173,6 +173,9 @@ pub fn picture(state: &State, assets: &Assets) -> Result<Picture, String> {
         _ => None,
     };
     match (mode, state.shade()) {
+        (Some(mode), _) if state.drawn_by == DrawnBy::OpenGl => {
+            crate::gl::picture(state, assets, mode)
+        }
         (Some(mode), Some(Shade::Uv)) => {
             let uv = live(state, assets)
                 .uv(mode)

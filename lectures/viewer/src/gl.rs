@@ -37,11 +37,19 @@ pub fn prepared(state: &State, assets: &Assets) -> Result<opengl::draw::Prepared
     prepared.map_err(|e| e.to_string())
 }
 
-/// One panel by GL.
+/// One raw panel by GL, as the `opengl` binary writes it (16-bit for
+/// the uv shading).
+pub fn picture(
+    state: &State,
+    assets: &Assets,
+    mode: Interpolation,
+) -> Result<canvas::Picture, String> {
+    opengl::draw::panel(prepared(state, assets)?, mode).map_err(|e| e.to_string())
+}
+
+/// One panel by GL, in 8 bits for the window.
 fn panel(state: &State, assets: &Assets, mode: Interpolation) -> Result<Raster<[u8; 3]>, String> {
-    opengl::draw::panel(prepared(state, assets)?, mode)
-        .map(|p| opengl::eight_bit(&p))
-        .map_err(|e| e.to_string())
+    picture(state, assets, mode).map(|p| opengl::eight_bit(&p))
 }
 
 /// The picture for `state` drawn by OpenGL: a panel, or the split's two

@@ -299,7 +299,7 @@ fn save(state: &State, assets: &Assets) -> String {
             say!("saved {}", path.display());
             let viewer = shell_line("cargo run --release -p viewer --", &state.viewer_args());
             say!("  this view:   {viewer}");
-            match state.binary_args() {
+            match state.drawn_by_args() {
                 Some((binary, args)) => {
                     let command = format!("cargo run -p {binary} --");
                     say!("  same pixels: {}", shell_line(&command, &args));

@@ -267,6 +267,24 @@ impl State {
         args
     }
 
+    /// The binary, and its arguments, that draws the picture on screen
+    /// pixel for pixel: the scene's comparison binary ([`State::binary_args`]),
+    /// or, drawn by OpenGL (`o`), the `opengl` binary with the same flags;
+    /// `None` where none does (the split, the heat map, a filter, `x`'s map).
+    pub fn drawn_by_args(&self) -> Option<(&'static str, Vec<String>)> {
+        match self.drawn_by {
+            DrawnBy::Cpu => self.binary_args(),
+            DrawnBy::Apart => None,
+            DrawnBy::OpenGl => {
+                let (_, _) = self.binary_args()?; // one panel, nearest
+                let mut args = vec!["--scene".to_string(), name_of_scene(self.scene).into()];
+                args.extend(self.scene_flags());
+                args.extend(["--panel".into(), name_of_panel(self.panel).into()]);
+                Some(("opengl", args))
+            }
+        }
+    }
+
     /// The comparison binary, and its arguments, whose raw panel is the
     /// same picture pixel for pixel; `None` where no binary draws it (the
     /// split view, the heat map, a filter other than nearest).

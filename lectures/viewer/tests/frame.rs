@@ -512,6 +512,26 @@ fn opengl_draws_the_cpu_pipelines_picture() {
             );
         }
     }
+    // What S prints under `o`: the opengl binary's line, the same pixels.
+    for (scene, shade) in SCENES
+        .map(|s| (s, Shade::Checker))
+        .into_iter()
+        .chain([(SceneName::Floor, Shade::Uv)])
+    {
+        let state = State {
+            panel: Panel::Correct,
+            drawn_by: DrawnBy::OpenGl,
+            shade,
+            ..small(scene)
+        };
+        let assets = Assets::load(&state).unwrap();
+        let (binary, args) = state.drawn_by_args().expect("one panel, nearest");
+        assert_eq!(binary, "opengl");
+        let request = cli::parse(&scenes::Comparison::offer(&opengl::COMPARISON), &args).unwrap();
+        let written = cli::draw(&opengl::COMPARISON, &request).unwrap();
+        let shown = frame::picture(&state, &assets).unwrap();
+        assert!(written == shown, "{scene:?}: {args:?}");
+    }
     let mut state = small(SceneName::Quad);
     state.panel = Panel::Difference;
     let assets = Assets::load(&state).unwrap();
