@@ -15,27 +15,8 @@ pub(crate) unsafe fn texture_2d(
     gl: &glow::Context,
     texture: &Raster<[u8; 3]>,
 ) -> Result<glow::Texture, String> {
-    // SAFETY: the caller's context; the slice outlives the upload.
-    unsafe {
-        let t = gl.create_texture()?;
-        gl.active_texture(glow::TEXTURE0);
-        gl.bind_texture(glow::TEXTURE_2D, Some(t));
-        gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
-        let data: Vec<u8> = texture.pixels().iter().flatten().copied().collect();
-        gl.tex_image_2d(
-            glow::TEXTURE_2D,
-            0,
-            glow::RGB8 as i32,
-            texture.width() as i32,
-            texture.height() as i32,
-            0,
-            glow::RGB,
-            glow::UNSIGNED_BYTE,
-            glow::PixelUnpackData::Slice(Some(&data)),
-        );
-        nearest_clamped(gl, glow::TEXTURE_2D);
-        Ok(t)
-    }
+    // SAFETY: the caller's context; one level, read nearest.
+    unsafe { mipmapped(gl, std::slice::from_ref(texture), Filter::Nearest) }
 }
 
 /// `levels` as one texture's mipmap, read through `filter`: `GL_NEAREST`,
