@@ -18,7 +18,7 @@ import os, random, shutil, stat, subprocess, sys, tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PROFILE = os.environ.get("HOSTILE_PROFILE", "release")  # debug: what cargo test built
 BIN = os.path.join(os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target")), PROFILE)
-BINARIES = ["affine", "barycentric", "rational", "clipping", "pipeline", "normals", "cubemap", "reflection"]
+BINARIES = ["affine", "barycentric", "rational", "clipping", "pipeline", "normals", "cubemap", "reflection", "opengl"]
 NUMBERS = ["0", "-0", "1", "-1", "2", "7", "-.5", "-1e-3", "-1e1", "1e9", "1e-45", "89.999", "90", "-90",
            "179.9", "180", "nan", "NaN", "inf", "-inf", "0x10", " 5", "5 ", "abc", "", "½", "3.", ".5e1",
            "99999999999999999999", "4096", "8192", "8193"]
@@ -60,6 +60,8 @@ OWN = {
     "normals": ["--tilt", "--distance", "--fov", "--checks", "--normal-map", "--convention", "--shade", "--panel"],
     "cubemap": ["--yaw", "--pitch", "--fov", "--cubemap", "--exposure", "--panel"],
     "reflection": ["--tilt", "--distance", "--fov", "--material", "--eta", "--cubemap", "--exposure", "--panel"],
+    "opengl": ["--scene", "--tilt", "--pitch", "--yaw", "--fov", "--checks", "--material", "--eta",
+               "--cubemap", "--normal-map", "--convention", "--texture", "--shade", "--panel"],
 }
 SANE = ["1", "2", "3", "5", "10", "30", "45", "-30", "0.5", "-0.25", "60", "75"]
 
