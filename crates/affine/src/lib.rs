@@ -87,6 +87,7 @@
 //! spoil in the 16-bit uv panels.
 
 pub mod demo;
+mod drawing;
 mod function;
 pub mod inspect;
 // The reference solution. Exercise mode keeps it compiled: while one

@@ -4,7 +4,7 @@
 //! Every value comes from [`crate::demo::render_seen`], the code that
 //! draws the panels.
 
-use crate::demo::{Seen, render_seen};
+use crate::drawing::{Seen, render_seen};
 use scenes::inspection::{Line, UvPanelAt, Value, texel_line};
 use scenes::{Interpolation, NeedsClipping, Scene};
 

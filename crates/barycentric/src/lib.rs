@@ -88,6 +88,7 @@ mod judged;
 #[cfg(all(feature = "exercise", not(doctest)))]
 pub use judged::{barycentric_3d, barycentric_functions, is_top_left};
 pub mod demo;
+mod drawing;
 pub mod inspect;
 mod raster;
 

@@ -5,7 +5,7 @@
 //! panels.
 
 use crate::ClipVertex;
-use crate::demo::{Seen, render_seen};
+use crate::drawing::{Seen, render_seen};
 use scenes::inspection::{Line, UvPanelAt, Value};
 use scenes::{Interpolation, NeedsClipping, Scene};
 

@@ -99,6 +99,7 @@ mod judged;
 #[cfg(all(feature = "exercise", not(doctest)))]
 pub use judged::{clip_against, intersect, signed_distance};
 pub mod demo;
+mod drawing;
 pub mod inspect;
 mod polygon;
 

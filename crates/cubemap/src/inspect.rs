@@ -8,7 +8,7 @@
 //! [`CubeMap::sample_nearest`]) applied to the varying the pipeline
 //! handed it.
 
-use crate::demo::draw_observed_with;
+use crate::drawing::draw_observed_with;
 use crate::{CubeMap, face, face_coordinates};
 use canvas::BACKGROUND;
 use glam::DVec3;

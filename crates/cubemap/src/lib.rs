@@ -76,6 +76,7 @@
 //! ```
 
 pub mod demo;
+mod drawing;
 mod face;
 pub mod inspect;
 // The reference solution. Exercise mode keeps it compiled: while one

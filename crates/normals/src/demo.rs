@@ -1,193 +1,21 @@
-//! The `bumps` scene: the tilted quad with a tangent-space normal map,
-//! through the pipeline, its fragment shader decoding `n = 2 rgb - 1`.
+//! What `cargo run -p normals` draws: [`COMPARISON`], the panels of
+//! this crate's drawing (its functions, re-exported here) labelled and
+//! inspected as the comparison binaries show them.
 
-use crate::{TangentFrame, bevelled_tiles, decode, flip_green, read_normal_map, sample_nearest};
-use canvas::{Picture, Raster, UvBuffer, checker, shade_uv};
-use clipping::ClipVertex;
-use glam::{DVec3, Mat4, Vec2, Vec3};
+pub use crate::drawing::{
+    Decoding, LIGHT, TILE_TEXELS, colour, draw_normals, draw_normals_observed, lit_colour, map_for,
+    normal_at, normal_colour, pixel_colour, quad_frame, render,
+};
+
+use crate::drawing::draw_bumps;
+use canvas::{Picture, Raster, UvBuffer, shade_uv};
+use glam::{DVec3, Vec2};
+use pipeline::Framebuffer;
 use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise};
-use pipeline::{Framebuffer, Seen, draw_observed};
 use scenes::{
     Comparison, Convention, DrawError, Filter, Interpolation, Memory, NeedsClipping, Offer, Quad,
     SceneName, SceneRequest, Shade, View, Viewport,
 };
-
-/// Texels a checker square in the procedural map.
-pub const TILE_TEXELS: u32 = 32;
-/// The direction to the light, in eye space: up, left, a little towards
-/// the eye. Its component along the quad's `B` (0.49 at tilt 40) is what
-/// makes a flipped green channel visible.
-pub const LIGHT: DVec3 = DVec3::new(-0.45, 0.85, 0.25);
-
-/// How the fragment shader turns a texel into a normal: right, or one of
-/// the two mistakes students make.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Decoding {
-    /// `n_t = 2 c - 1` in the map's own convention.
-    Right,
-    /// `n_t = c`: the `2 c - 1` forgotten, every normal tipped to `+x +y`.
-    Without2cMinus1,
-    /// The green channel read in the other convention (a DirectX map read as OpenGL).
-    GreenFlipped,
-}
-
-/// The `bumps` scene's tangent frame, the same at every point of the quad
-/// (`SCENES.md`): `T = R (1,0,0)`, `B = R (0,1,0)`, `N = R (0,0,1)` with
-/// `R = rotation_x(-tilt)`, in eye space.
-pub fn quad_frame(quad: &Quad) -> TangentFrame {
-    let r = Mat4::from_rotation_x(-quad.tilt_deg.to_radians());
-    let axis = |v: Vec3| r.transform_vector3(v).as_dvec3();
-    TangentFrame {
-        t: axis(Vec3::X),
-        b: axis(Vec3::Y),
-        n: axis(Vec3::Z),
-        mirrored: false,
-    }
-}
-
-/// The eye-space normal at texture coordinates `uv`: the texel, decoded
-/// as `decoding` says (`convention` is the map's), out of tangent space.
-pub fn normal_at(
-    map: &Raster<[u8; 3]>,
-    frame: &TangentFrame,
-    uv: Vec2,
-    convention: Convention,
-    decoding: Decoding,
-) -> DVec3 {
-    let texel = sample_nearest(map, uv);
-    let mut n_t = match decoding {
-        Decoding::Without2cMinus1 => DVec3::from_array(texel.map(|c| c as f64 / 255.0)),
-        _ => decode(texel.map(u32::from), 255).unwrap_or(DVec3::Z),
-    };
-    let dx = convention == Convention::Dx;
-    if dx != (decoding == Decoding::GreenFlipped) {
-        n_t = flip_green(n_t);
-    }
-    frame.to_frame(n_t).unwrap_or(frame.n)
-}
-
-/// The eye-space normal at every pixel of the quad (`None` off it), the
-/// texture coordinates interpolated as `mode` says; and the coordinates.
-pub fn render(
-    quad: &Quad,
-    map: &Raster<[u8; 3]>,
-    convention: Convention,
-    decoding: Decoding,
-    mode: Interpolation,
-) -> Result<Raster<Option<(DVec3, Vec2)>>, NeedsClipping> {
-    let mut fb = Framebuffer::new(quad.scene().viewport, None);
-    draw_normals(&mut fb, quad, map, convention, decoding, mode)?;
-    Ok(fb.color)
-}
-
-/// [`render`] into `fb` (its scissor rectangle, its depth test).
-pub fn draw_normals(
-    fb: &mut Framebuffer<Option<(DVec3, Vec2)>>,
-    quad: &Quad,
-    map: &Raster<[u8; 3]>,
-    convention: Convention,
-    decoding: Decoding,
-    mode: Interpolation,
-) -> Result<(), NeedsClipping> {
-    draw_normals_observed(fb, quad, map, convention, decoding, mode, |_| {})
-}
-
-/// [`draw_normals`], handing `observe` what the pipeline holds at each
-/// fragment it writes ([`pipeline::draw_observed`]; the pixel inspector's
-/// source).
-pub fn draw_normals_observed(
-    fb: &mut Framebuffer<Option<(DVec3, Vec2)>>,
-    quad: &Quad,
-    map: &Raster<[u8; 3]>,
-    convention: Convention,
-    decoding: Decoding,
-    mode: Interpolation,
-    observe: impl FnMut(&Seen<2>),
-) -> Result<(), NeedsClipping> {
-    let frame = quad_frame(quad);
-    let shader = |uv: Vec2| Some((normal_at(map, &frame, uv, convention, decoding), uv));
-    draw_bumps(fb, quad, mode, shader, observe)
-}
-
-/// The bumps' pipeline: the quad's vertex shader (`gl_Position = P M p`,
-/// the texture coordinates as the varying), and `shader` of the
-/// interpolated `(u, v)` making each pixel.
-fn draw_bumps<P: Copy>(
-    fb: &mut Framebuffer<Option<P>>,
-    quad: &Quad,
-    mode: Interpolation,
-    shader: impl Fn(Vec2) -> Option<P>,
-    observe: impl FnMut(&Seen<2>),
-) -> Result<(), NeedsClipping> {
-    let scene = quad.scene();
-    scene.ensure_unclipped()?; // defined only in front of the near plane
-    let pm = scene.clip_from_object().as_dmat4();
-    let vertices: Vec<(Vec3, Vec2)> = scene
-        .positions
-        .iter()
-        .copied()
-        .zip(scene.tex_coords.iter().copied())
-        .collect();
-    draw_observed(
-        fb,
-        mode,
-        &vertices,
-        &scene.triangles,
-        |&(p, uv)| ClipVertex {
-            clip: pm * p.as_dvec3().extend(1.0),
-            varyings: uv.as_dvec2().to_array(),
-        },
-        |varying_uv| Some(shader(Vec2::from_array(varying_uv))),
-        observe,
-    );
-    Ok(())
-}
-
-/// `round((n / 2 + 0.5) 255)` per channel (`--shade normal`).
-pub fn normal_colour(n: DVec3) -> [u8; 3] {
-    (n / 2.0 + 0.5)
-        .to_array()
-        .map(|c| (c * 255.0).round().clamp(0.0, 255.0) as u8)
-}
-
-/// The lit colour: the checkerboard as diffuse colour, `albedo (0.25 +
-/// 0.75 max(0, n · l))` with the directional light [`LIGHT`].
-pub fn lit_colour(n: DVec3, uv: Vec2, checks: u32) -> [u8; 3] {
-    let albedo = if checker(uv, checks) == canvas::LIGHT {
-        [235.0, 225.0, 200.0]
-    } else {
-        [150.0, 70.0, 60.0]
-    };
-    let diffuse = 0.25 + 0.75 * n.dot(LIGHT.normalize()).max(0.0);
-    albedo.map(|a| (a * diffuse).round().clamp(0.0, 255.0) as u8)
-}
-
-/// The normal map a request names, or the procedural one: `checks` tiles
-/// a side of [`TILE_TEXELS`] texels each, fewer where that would pass
-/// [`crate::MAX_SIDE`] texels a side (more than 256 checks), and refused,
-/// before anything is allocated, where a tile would have fewer than 4.
-pub fn map_for(
-    quad: &Quad,
-    path: Option<&std::path::Path>,
-) -> Result<Raster<[u8; 3]>, crate::MapError> {
-    match path {
-        Some(p) => read_normal_map(p),
-        None => {
-            let texels = TILE_TEXELS.min(crate::MAX_SIDE / quad.checks.max(1));
-            if texels < 4 {
-                return Err(crate::MapError(format!(
-                    "--checks {}: the procedural normal map needs 4 texels a tile, {} x {} texels in all; at most {} a side: lower --checks to {} or less",
-                    quad.checks,
-                    4 * quad.checks as u64,
-                    4 * quad.checks as u64,
-                    crate::MAX_SIDE,
-                    crate::MAX_SIDE / 4
-                )));
-            }
-            Ok(bevelled_tiles(quad.checks, texels))
-        }
-    }
-}
 
 /// What `cargo run -p normals` draws: the `bumps` scene, through
 /// [`render`], shaded as the view says.
@@ -235,30 +63,6 @@ impl<'a> Bumps<'a> {
     /// Each pixel coloured as the view's shading says.
     fn colour(&self, normals: &Raster<Option<(DVec3, Vec2)>>) -> Raster<[u8; 3]> {
         colour(normals, self.shade, self.quad.checks)
-    }
-}
-
-/// `bumps`' normals and texture coordinates coloured by `shade`: lit, the
-/// normal image, the checkerboard of `checks` squares, or the uv image in
-/// 8 bits.
-pub fn colour(
-    normals: &Raster<Option<(DVec3, Vec2)>>,
-    shade: Shade,
-    checks: u32,
-) -> Raster<[u8; 3]> {
-    normals.map(|p| pixel_colour(p, shade, checks))
-}
-
-/// One pixel of [`colour`].
-pub fn pixel_colour(p: Option<(DVec3, Vec2)>, shade: Shade, checks: u32) -> [u8; 3] {
-    match p {
-        None => canvas::BACKGROUND,
-        Some((n, uv)) => match shade {
-            Shade::Normal => normal_colour(n),
-            Shade::Checker => checker(uv, checks),
-            Shade::Uv => canvas::uv_rgb16(uv).map(|c| (c >> 8) as u8),
-            Shade::Lit => lit_colour(n, uv, checks),
-        },
     }
 }
 

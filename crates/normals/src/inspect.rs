@@ -8,7 +8,7 @@
 //! ([`crate::sample_nearest`], [`crate::decode`], [`crate::demo::normal_at`],
 //! [`crate::demo::colour`]) applied to the varying the pipeline handed it.
 
-use crate::demo::{Decoding, LIGHT, colour, draw_normals_observed, normal_at, quad_frame};
+use crate::drawing::{Decoding, LIGHT, colour, draw_normals_observed, normal_at, quad_frame};
 use crate::{decode, flip_green, sample_nearest};
 use canvas::Raster;
 use glam::{DVec3, Vec2};

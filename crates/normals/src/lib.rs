@@ -89,6 +89,7 @@
 //! ```
 
 pub mod demo;
+mod drawing;
 pub mod inspect;
 // The reference solution. Exercise mode keeps it compiled: while one
 // exercise is judged, the others are the reference's (`judge::yours`).

@@ -3,7 +3,8 @@
 //! computed while drawing the pixel ([`crate::draw_observed`]), never
 //! computed a second time.
 
-use crate::{Framebuffer, Seen, demo};
+use crate::drawing::{LABELS, draw_uv_observed};
+use crate::{Framebuffer, Seen};
 use scenes::inspection::{Inspection, Line, UvPanelAt, Value, two_panels};
 use scenes::{Interpolation, Scene, Viewport};
 use std::convert::Infallible;
@@ -23,7 +24,7 @@ pub struct Pixel {
 /// the fragment written last there (the one the picture shows), or `None`.
 pub fn seen(scene: &Scene, mode: Interpolation, at: (u32, u32)) -> Option<Seen<2>> {
     last_seen(scene.viewport, None, at, |fb, observe| {
-        demo::draw_uv_observed(fb, scene, mode, observe)
+        draw_uv_observed(fb, scene, mode, observe)
     })
 }
 
@@ -102,7 +103,7 @@ pub fn panel(
 /// Both panels at pixel `at` as `cargo run -p pipeline -- --inspect X,Y`
 /// prints them (`texels`: the texture's size), without the colour lines.
 pub fn inspection(scene: &Scene, texels: (u32, u32), at: (u32, u32)) -> Inspection {
-    let titles = demo::COMPARISON.labels;
+    let titles = LABELS;
     let covered = |mode| {
         Ok::<_, Infallible>(seen(scene, mode, at).map(|s| (lines(mode, &s, texels), s.value)))
     };

@@ -91,6 +91,7 @@
 
 pub mod both;
 pub mod demo;
+mod drawing;
 pub mod inspect;
 pub mod live;
 mod stages;

@@ -4,7 +4,7 @@
 //! the panels, at the moment it writes the pixel.
 
 use crate::TriangleVaryings;
-use crate::demo::{Seen, fill_seen};
+use crate::drawing::{Seen, fill_seen};
 use scenes::inspection::{Inspection, Line, UvPanelAt, Value, texel_line, two_panels};
 use scenes::{Interpolation, NeedsClipping, Scene};
 
@@ -182,6 +182,6 @@ pub fn inspection(
     texels: (u32, u32),
     at: (u32, u32),
 ) -> Result<Inspection, NeedsClipping> {
-    let titles = crate::demo::COMPARISON.labels;
+    let titles = crate::drawing::LABELS;
     two_panels(at, titles, texels, |mode| panel(scene, mode, at, texels))
 }

@@ -163,6 +163,7 @@
 //! ```
 
 pub mod demo;
+mod drawing;
 pub mod inspect;
 pub mod lanes;
 // The reference solution. Exercise mode keeps it compiled: while one

@@ -9,7 +9,7 @@
 //! [`crate::demo::world_from_eye`], [`cubemap::inspect::lookup_lines`])
 //! applied to the varying the pipeline handed it.
 
-use crate::demo::{draw_observed, environment_direction, quad_normal, world_from_eye};
+use crate::drawing::{draw_observed, environment_direction, quad_normal, world_from_eye};
 use canvas::BACKGROUND;
 use cubemap::CubeMap;
 use cubemap::inspect::lookup_lines;

@@ -151,6 +151,7 @@ mod judged;
 #[cfg(all(feature = "exercise", not(doctest)))]
 pub use judged::{bounce, refract};
 pub mod demo;
+mod drawing;
 pub mod inspect;
 pub mod probe;
 

@@ -69,7 +69,7 @@ fn draw(root: &Path, krate: &str, yours: bool, flags: &[&str], out: &Path) -> Re
 /// student's code and the reference under `out/compare/`, and the number
 /// of pixels that differ (0 for a correct solution).
 pub fn compare(root: &Path, krate: &str) -> Result<(), String> {
-    crate::exercises::chosen(&[krate.to_string()])?;
+    crate::registry::chosen(&[krate.to_string()])?;
     if krate == "opengl" {
         return Err("the shader exercises are judged by their pictures already: `cargo run -p ch15 -- exercises opengl` says where yours differs".to_string());
     }

@@ -69,6 +69,7 @@ mod history;
 mod manifest;
 mod notes;
 mod plots;
+mod registry;
 mod reset;
 mod scanline;
 mod slides;

@@ -83,7 +83,7 @@ fn child() {
         let (_, state) = &views[k];
         let answer = (|| -> Result<String, String> {
             let assets = Assets::load(state)?;
-            let prepared = viewer::gl::prepared(state, &assets)?;
+            let prepared = viewer::gl::prepared(state, frame::texture(state, &assets).mipmap)?;
             let passes = match state.panel {
                 Panel::Affine => opengl::draw::Passes::Whole(scenes::Interpolation::NoPerspective),
                 Panel::Split => opengl::draw::Passes::Split,

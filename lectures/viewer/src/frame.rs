@@ -142,10 +142,15 @@ pub fn render_noted(
         DrawnBy::Cpu => (drawn(state, assets), None),
         DrawnBy::OpenGl => {
             let who = opengl::draw::renderer().map(|r| format!("o: drawn by OpenGL, {r}"));
-            (crate::gl::render(state, assets), who.ok())
+            (
+                crate::gl::render(state, texture(state, assets).mipmap),
+                who.ok(),
+            )
         }
         DrawnBy::Apart => {
-            match drawn(state, assets).and_then(|cpu| crate::gl::apart(state, assets, &cpu)) {
+            match drawn(state, assets)
+                .and_then(|cpu| crate::gl::apart(state, texture(state, assets).mipmap, &cpu))
+            {
                 Ok((map, line)) => (Ok(map), Some(line)),
                 Err(e) => (Err(e), None),
             }
@@ -174,7 +179,7 @@ pub fn picture(state: &State, assets: &Assets) -> Result<Picture, String> {
     };
     match (mode, state.shade()) {
         (Some(mode), _) if state.drawn_by == DrawnBy::OpenGl => {
-            crate::gl::picture(state, assets, mode)
+            crate::gl::picture(state, texture(state, assets).mipmap, mode)
         }
         (Some(mode), Some(Shade::Uv)) => {
             let uv = live(state, assets)

@@ -3,9 +3,8 @@
 //! from the CPU pipeline's, so that what the workspace draws can be seen
 //! to be what a GPU draws.
 
-use crate::frame::Assets;
 use crate::state::{Panel, State, name_of_scene};
-use canvas::Raster;
+use canvas::{Mipmap, Raster};
 use scenes::{Comparison, Filter, Interpolation, SceneName, View};
 
 /// The view `state` shows, as the flags of `SCENES.md` give it.
@@ -21,15 +20,14 @@ fn view(state: &State) -> Result<View, String> {
 }
 
 /// `state`'s view prepared for GL: for `quad` and `floor` with a filter
-/// on, their mipmapped texture read through it; a cube map through its
-/// filter.
-pub fn prepared(state: &State, assets: &Assets) -> Result<opengl::draw::Prepared, String> {
+/// on, `mipmap` (their 2D texture's, as the viewer holds it) read through
+/// it; a cube map through its filter.
+pub fn prepared(state: &State, mipmap: &Mipmap) -> Result<opengl::draw::Prepared, String> {
     let view = view(state)?;
     let filtered = matches!(state.scene, SceneName::Quad | SceneName::Floor)
         && state.filter() != Filter::Nearest
         && state.shade() == Some(scenes::Shade::Checker);
     let prepared = if filtered {
-        let mipmap = crate::frame::texture(state, assets).mipmap;
         opengl::draw::prepare_filtered(&view, mipmap, state.filter())
     } else {
         opengl::draw::prepare(&view).map(|p| p.with_cube_filter(state.filter()))
@@ -41,27 +39,27 @@ pub fn prepared(state: &State, assets: &Assets) -> Result<opengl::draw::Prepared
 /// the uv shading).
 pub fn picture(
     state: &State,
-    assets: &Assets,
+    mipmap: &Mipmap,
     mode: Interpolation,
 ) -> Result<canvas::Picture, String> {
-    opengl::draw::panel(prepared(state, assets)?, mode).map_err(|e| e.to_string())
+    opengl::draw::panel(prepared(state, mipmap)?, mode).map_err(|e| e.to_string())
 }
 
 /// One panel by GL, in 8 bits for the window.
-fn panel(state: &State, assets: &Assets, mode: Interpolation) -> Result<Raster<[u8; 3]>, String> {
-    picture(state, assets, mode).map(|p| opengl::eight_bit(&p))
+fn panel(state: &State, mipmap: &Mipmap, mode: Interpolation) -> Result<Raster<[u8; 3]>, String> {
+    picture(state, mipmap, mode).map(|p| opengl::eight_bit(&p))
 }
 
 /// The picture for `state` drawn by OpenGL: a panel, or the split's two
 /// halves (the left of the affine panel, the right of the correct one).
 /// The heat map is the CPU's alone.
-pub fn render(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
+pub fn render(state: &State, mipmap: &Mipmap) -> Result<Raster<[u8; 3]>, String> {
     match state.panel {
-        Panel::Affine => panel(state, assets, Interpolation::NoPerspective),
-        Panel::Correct => panel(state, assets, Interpolation::Smooth),
+        Panel::Affine => panel(state, mipmap, Interpolation::NoPerspective),
+        Panel::Correct => panel(state, mipmap, Interpolation::Smooth),
         Panel::Split => {
-            let mut left = panel(state, assets, Interpolation::NoPerspective)?;
-            let right = panel(state, assets, Interpolation::Smooth)?;
+            let mut left = panel(state, mipmap, Interpolation::NoPerspective)?;
+            let right = panel(state, mipmap, Interpolation::Smooth)?;
             let half = left.width() / 2;
             for j in 0..left.height() {
                 for i in half..left.width() {
@@ -81,10 +79,10 @@ pub fn render(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String>
 /// the difference elsewhere; and the overlay's line with the count.
 pub fn apart(
     state: &State,
-    assets: &Assets,
+    mipmap: &Mipmap,
     cpu: &Raster<[u8; 3]>,
 ) -> Result<(Raster<[u8; 3]>, String), String> {
-    let gl = render(state, assets)?;
+    let gl = render(state, mipmap)?;
     let (a, map) = opengl::against::apart(
         &canvas::Picture::from(&gl),
         &canvas::Picture::from(cpu),

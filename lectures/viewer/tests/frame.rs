@@ -476,7 +476,8 @@ fn opengl_draws_the_cpu_pipelines_picture() {
                 &assets,
             )
             .unwrap();
-            let (map, line) = viewer::gl::apart(&state, &assets, &cpu).unwrap();
+            let (map, line) =
+                viewer::gl::apart(&state, frame::texture(&state, &assets).mipmap, &cpu).unwrap();
             let all = cpu
                 .pixels()
                 .iter()
