@@ -17,14 +17,19 @@
 //! A concept crate's `main.rs` is therefore one line,
 //! `command::run(&crate::demo::COMPARISON)`.
 
+mod budget;
 #[cfg(feature = "testing")]
 pub mod check;
 mod flags;
+mod grammar;
+mod output;
+mod request;
 
-pub use flags::{
-    CliError, INPUT_BYTES, MAX_CHECKS, MAX_REQUEST_BYTES, MAX_SIZE, Panel, Request, fail, parse,
-    parse_or_exit, write,
-};
+pub use budget::{INPUT_BYTES, MAX_REQUEST_BYTES};
+pub use flags::{CliError, parse, parse_or_exit};
+pub use grammar::Panel;
+pub use output::{fail, write};
+pub use request::{MAX_CHECKS, MAX_SIZE, Request};
 use scenes::Comparison;
 use std::process::ExitCode;
 
