@@ -92,6 +92,7 @@
 pub mod both;
 pub mod demo;
 mod drawing;
+mod heat;
 pub mod inspect;
 pub mod live;
 mod stages;

@@ -11,10 +11,12 @@
 
 use crate::{Framebuffer, Scissor, demo, inspect};
 use canvas::{BACKGROUND, Mipmap, Raster, UV_BACKGROUND, UvBuffer, UvLod, UvSteps, uv_rgb16};
-use glam::{Vec2, Vec4};
+use glam::Vec2;
 use scenes::inspection::{Inspection, Line, Value};
 use scenes::{DrawError, Filter, Interpolation, Scene, Shade, Viewport};
 use std::ops::Range;
+
+pub use crate::heat::{HEAT_DECADES, ONE_PANEL_ONLY, decades, heat, heat_map, heat_pixel};
 
 /// One pass: the pixels of `scissor`, the varyings interpolated as
 /// `interpolation` says.
@@ -378,44 +380,6 @@ impl LiveUv<'_> {
     }
 }
 
-/// The heat map's scale, one decade a colour: black up to 1/100 apart, red
-/// at 1/10, yellow at 1, white from 10 up; in checks for texture
-/// coordinates (the quad parts by about a check, the floor by tens), in
-/// degrees for directions (a texel of the procedural cube map is about a
-/// third of a degree).
-pub const HEAT_DECADES: [f32; 4] = [0.01, 0.1, 1.0, 10.0];
-/// A pixel covered in one panel and not in the other.
-pub const ONE_PANEL_ONLY: [u8; 3] = [220, 0, 220];
-
-/// The heat map of two panels' texture reads `a` and `c`: each pixel
-/// where both read coloured by how far apart they are (`apart`, on the
-/// decades of [`HEAT_DECADES`]), [`ONE_PANEL_ONLY`] where one panel covers
-/// it and the other does not, the background elsewhere.
-pub fn heat_map<T: Copy>(
-    a: &Raster<Option<T>>,
-    c: &Raster<Option<T>>,
-    apart: impl Fn(T, T) -> f32,
-) -> Raster<[u8; 3]> {
-    let mut out = Raster::new(a.width(), a.height(), BACKGROUND);
-    for j in 0..a.height() {
-        let row = a.row(j).iter().zip(c.row(j));
-        for (pixel, (&p, &q)) in out.row_mut(j).iter_mut().zip(row) {
-            *pixel = heat_pixel(p, q, &apart);
-        }
-    }
-    out
-}
-
-/// One pixel of [`heat_map`]: the heat of `apart(p, q)` where both panels
-/// read, [`ONE_PANEL_ONLY`] where one does, the background where neither.
-pub fn heat_pixel<T>(p: Option<T>, q: Option<T>, apart: impl Fn(T, T) -> f32) -> [u8; 3] {
-    match (p, q) {
-        (Some(p), Some(q)) => heat(decades(apart(p, q))),
-        (None, None) => BACKGROUND,
-        _ => ONE_PANEL_ONLY,
-    }
-}
-
 /// [`heat_map`] drawn in bands on every core, as [`banded`] draws a
 /// frame: each band drawn by `draw` in both modes at once
 /// ([`crate::both::draw_both`]: `noperspective` into the first frame
@@ -433,68 +397,4 @@ pub fn banded_heat_map<T: Copy + Send + Sync, E: Send>(
         let pixels = a.color.pixels().iter().zip(c.color.pixels());
         Ok(pixels.map(|(&p, &q)| heat_pixel(p, q, &apart)).collect())
     })
-}
-
-/// Where `x` falls on the heat map's scale: 0 up to the first of
-/// [`HEAT_DECADES`], 1 from the last on, a third a decade, linear within
-/// each (no logarithm per pixel).
-pub fn decades(x: f32) -> f32 {
-    for k in 0..3 {
-        let (lo, hi) = (HEAT_DECADES[k], HEAT_DECADES[k + 1]);
-        if x < hi {
-            return (k as f32 + ((x - lo) / (hi - lo)).max(0.0)) / 3.0;
-        }
-    }
-    1.0
-}
-
-/// The heat map's colours at `t` = 0, 1/3, 2/3 and 1 (red, green, blue,
-/// and a lane unused).
-const HEAT_STOPS: [Vec4; 4] = [
-    Vec4::new(0.0, 0.0, 0.0, 0.0),
-    Vec4::new(190.0, 20.0, 30.0, 0.0),
-    Vec4::new(255.0, 200.0, 0.0, 0.0),
-    Vec4::new(255.0, 255.0, 255.0, 0.0),
-];
-
-/// The heat map's colour for `t` (0: black, then red, yellow, and white from 1 up).
-pub fn heat(t: f32) -> [u8; 3] {
-    let x = t.clamp(0.0, 1.0) * 3.0;
-    // `(x as usize).min(2)` for x in [0, 3] and NaN, by two comparisons
-    // (a float's saturating conversion to usize is a dozen instructions).
-    let k = usize::from(x >= 1.0) + usize::from(x >= 2.0);
-    let f = x - k as f32;
-    let (a, b) = (HEAT_STOPS[k], HEAT_STOPS[k + 1]);
-    let [r, g, b, _] = canvas::round_bytes(a + f * (b - a));
-    [r, g, b]
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// [`heat`] (its segment by comparisons, its channels in lanes) is the
-    /// ramp written channel by channel with the truncation it stands for:
-    /// the same colour at every 2^-20 of [-1, 2] and at the specials.
-    #[test]
-    fn heat_is_the_truncated_segment() {
-        let reference = |t: f32| {
-            let x = t.clamp(0.0, 1.0) * 3.0;
-            let k = (x as usize).min(2);
-            let (a, b) = (HEAT_STOPS[k].to_array(), HEAT_STOPS[k + 1].to_array());
-            let f = x - k as f32;
-            [0, 1, 2].map(|c| canvas::round_byte(a[c] + f * (b[c] - a[c])))
-        };
-        let sweep = (-(1 << 20)..=(2 << 20)).map(|n| n as f32 / (1 << 20) as f32);
-        let specials = [
-            f32::NAN,
-            f32::INFINITY,
-            f32::NEG_INFINITY,
-            1.0 / 3.0,
-            2.0 / 3.0,
-        ];
-        for t in sweep.chain(specials) {
-            assert_eq!(heat(t), reference(t), "t = {t}");
-        }
-    }
 }
