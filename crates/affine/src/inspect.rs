@@ -4,7 +4,7 @@
 //! [`crate::demo::render_seen`], the code that draws the panels.
 
 use crate::drawing::{Seen, render_seen};
-use scenes::inspection::{Line, UvPanelAt, Value, texel_line};
+use scenes::inspection::{Line, UvPanelAt, Value, last_at, texel_line};
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// What [`crate::demo::render`] wrote last at pixel `at` in `mode`, or `None`.
@@ -13,13 +13,7 @@ pub fn seen(
     mode: Interpolation,
     at: (u32, u32),
 ) -> Result<Option<Seen>, NeedsClipping> {
-    let mut last = None;
-    render_seen(scene, mode, |s| {
-        if s.at == at {
-            last = Some(*s);
-        }
-    })?;
-    Ok(last)
+    last_at(at, |observe| render_seen(scene, mode, observe))
 }
 
 /// One panel's lines at the fragment `s`.
@@ -94,4 +88,11 @@ pub fn panel(
     texels: (u32, u32),
 ) -> Result<UvPanelAt, NeedsClipping> {
     Ok(seen(scene, mode, at)?.map(|s| (lines(mode, &s, texels), s.value)))
+}
+
+/// The inspector finds a fragment by its pixel ([`last_at`]).
+impl scenes::inspection::Observed for Seen {
+    fn pixel(&self) -> (u32, u32) {
+        self.at
+    }
 }

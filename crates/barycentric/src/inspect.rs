@@ -5,7 +5,7 @@
 //! draws the panels.
 
 use crate::drawing::{Seen, render_seen};
-use scenes::inspection::{Line, UvPanelAt, Value, texel_line};
+use scenes::inspection::{Line, UvPanelAt, Value, last_at, texel_line};
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// What [`crate::demo::render`] wrote last at pixel `at` in `mode`, or `None`.
@@ -14,13 +14,7 @@ pub fn seen(
     mode: Interpolation,
     at: (u32, u32),
 ) -> Result<Option<Seen>, NeedsClipping> {
-    let mut last = None;
-    render_seen(scene, mode, |s| {
-        if (s.fragment.i, s.fragment.j) == at {
-            last = Some(*s);
-        }
-    })?;
-    Ok(last)
+    last_at(at, |observe| render_seen(scene, mode, observe))
 }
 
 /// One panel's lines at the fragment `s`.
@@ -92,4 +86,11 @@ pub fn panel(
     texels: (u32, u32),
 ) -> Result<UvPanelAt, NeedsClipping> {
     Ok(seen(scene, mode, at)?.map(|s| (lines(mode, &s, texels), s.value)))
+}
+
+/// The inspector finds a fragment by its pixel ([`last_at`]).
+impl scenes::inspection::Observed for Seen {
+    fn pixel(&self) -> (u32, u32) {
+        (self.fragment.i, self.fragment.j)
+    }
 }

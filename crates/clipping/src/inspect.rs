@@ -6,18 +6,17 @@
 
 use crate::ClipVertex;
 use crate::drawing::{Seen, render_seen};
-use scenes::inspection::{Line, UvPanelAt, Value};
+use scenes::inspection::{Line, UvPanelAt, Value, last_at};
 use scenes::{Interpolation, NeedsClipping, Scene};
+use std::convert::Infallible;
 
 /// What [`crate::demo::render`] wrote last at pixel `at` in `mode`, or `None`.
 pub fn seen(scene: &Scene, mode: Interpolation, at: (u32, u32)) -> Option<Seen> {
-    let mut last = None;
-    render_seen(scene, mode, |s| {
-        if (s.fragment.i, s.fragment.j) == at {
-            last = Some(*s);
-        }
+    let Ok(seen) = last_at::<_, Infallible>(at, |observe| {
+        render_seen(scene, mode, observe);
+        Ok(())
     });
-    last
+    seen
 }
 
 /// A clipped piece's lines: its triangle, which piece of how many, and
@@ -79,4 +78,11 @@ pub fn panel(
     texels: (u32, u32),
 ) -> Result<UvPanelAt, NeedsClipping> {
     Ok(seen(scene, mode, at).map(|s| (lines(mode, &s, texels), s.value)))
+}
+
+/// The inspector finds a fragment by its pixel ([`last_at`]).
+impl scenes::inspection::Observed for Seen {
+    fn pixel(&self) -> (u32, u32) {
+        (self.fragment.i, self.fragment.j)
+    }
 }

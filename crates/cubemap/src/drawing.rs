@@ -6,7 +6,7 @@ use crate::CubeMap;
 use canvas::{BACKGROUND, Raster};
 use clipping::ClipVertex;
 use glam::{DMat4, DVec3, Vec3};
-use pipeline::{Framebuffer, Seen, draw_observed};
+use pipeline::{Framebuffer, Seen};
 use scenes::{Filter, Interpolation, Skybox, Viewport, perspective};
 
 /// The side of the procedural cube map's faces.
@@ -79,13 +79,13 @@ pub fn draw_with<P: Copy>(
     mode: Interpolation,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
 ) {
-    draw_observed_with(fb, sky, map, mode, sample, |_| {});
+    draw_observed(fb, sky, map, mode, sample, |_| {});
 }
 
 /// [`draw_with`], handing `observe` what the pipeline holds at each
 /// fragment it writes ([`pipeline::draw_observed`]; the pixel inspector's
 /// source).
-pub fn draw_observed_with<P: Copy>(
+pub fn draw_observed<P: Copy>(
     fb: &mut Framebuffer<P>,
     sky: &Skybox,
     map: &CubeMap,
@@ -94,7 +94,7 @@ pub fn draw_observed_with<P: Copy>(
     observe: impl FnMut(&Seen<3>),
 ) {
     let (corners, triangles) = cube();
-    draw_observed(
+    pipeline::draw_observed(
         fb,
         mode,
         &corners,

@@ -2,13 +2,13 @@
 //! pixel of the skybox, the pipeline's stages, the direction varying `p`
 //! interpolated both ways (slides 24-29), and `textureCube(map, p)` taken
 //! apart (slides 37-38): the face, `(s, t)`, the texel. The pipeline's
-//! values come from [`crate::demo::draw_observed_with`], the code that
+//! values come from [`crate::demo::draw_observed`], the code that
 //! draws the panels; the lookup's from the fragment shader's own
 //! functions ([`crate::face`], [`crate::face_coordinates`],
 //! [`CubeMap::sample_nearest`]) applied to the varying the pipeline
 //! handed it.
 
-use crate::drawing::draw_observed_with;
+use crate::drawing::draw_observed;
 use crate::{CubeMap, face, face_coordinates};
 use canvas::BACKGROUND;
 use glam::DVec3;
@@ -34,7 +34,7 @@ pub fn seen(sky: &Skybox, map: &CubeMap, mode: Interpolation, at: (u32, u32)) ->
         height: sky.height,
     };
     last_seen(viewport, BACKGROUND, at, |fb, observe| {
-        draw_observed_with(fb, sky, map, mode, CubeMap::sample_nearest, observe)
+        draw_observed(fb, sky, map, mode, CubeMap::sample_nearest, observe)
     })
 }
 

@@ -5,7 +5,7 @@ use crate::{TangentFrame, bevelled_tiles, decode, flip_green, read_normal_map, s
 use canvas::{Raster, checker};
 use clipping::ClipVertex;
 use glam::{DVec3, Mat4, Vec2, Vec3};
-use pipeline::{Framebuffer, Seen, draw_observed};
+use pipeline::{Framebuffer, Seen};
 use scenes::{Convention, Interpolation, NeedsClipping, Quad, Shade};
 
 /// Texels a checker square in the procedural map.
@@ -85,13 +85,13 @@ pub fn draw_normals(
     decoding: Decoding,
     mode: Interpolation,
 ) -> Result<(), NeedsClipping> {
-    draw_normals_observed(fb, quad, map, convention, decoding, mode, |_| {})
+    draw_observed(fb, quad, map, convention, decoding, mode, |_| {})
 }
 
 /// [`draw_normals`], handing `observe` what the pipeline holds at each
 /// fragment it writes ([`pipeline::draw_observed`]; the pixel inspector's
 /// source).
-pub fn draw_normals_observed(
+pub fn draw_observed(
     fb: &mut Framebuffer<Option<(DVec3, Vec2)>>,
     quad: &Quad,
     map: &Raster<[u8; 3]>,
@@ -124,7 +124,7 @@ pub(crate) fn draw_bumps<P: Copy>(
         .copied()
         .zip(scene.tex_coords.iter().copied())
         .collect();
-    draw_observed(
+    pipeline::draw_observed(
         fb,
         mode,
         &vertices,

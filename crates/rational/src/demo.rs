@@ -2,7 +2,7 @@
 //! this crate's drawing (its functions, re-exported here) labelled and
 //! inspected as the comparison binaries show them.
 
-pub use crate::drawing::{LABELS, Seen, fill, fill_seen, render};
+pub use crate::drawing::{LABELS, Seen, fill, render, render_seen};
 use scenes::comparison::UvComparison;
 use scenes::{Memory, Offer, SceneName};
 

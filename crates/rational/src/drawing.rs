@@ -34,13 +34,13 @@ pub fn fill(
     mode: Interpolation,
     mut fragment: impl FnMut(u32, u32, Vec2),
 ) -> Result<(), NeedsClipping> {
-    fill_seen(scene, mode, |s| {
+    render_seen(scene, mode, |s| {
         fragment(s.fragment.i, s.fragment.j, Vec2::from_array(s.value))
     })
 }
 
 /// [`fill`], handing `observe` everything it holds at each pixel.
-pub fn fill_seen(
+pub fn render_seen(
     scene: &Scene,
     mode: Interpolation,
     mut observe: impl FnMut(&Seen),

@@ -1,11 +1,11 @@
 //! The pixel inspector of `cargo run -p rational -- --inspect X,Y`:
 //! slides 25-29 at one pixel of the quad, number by number, in both modes.
-//! Every value comes from [`crate::demo::fill_seen`], the code that draws
+//! Every value comes from [`crate::demo::render_seen`], the code that draws
 //! the panels, at the moment it writes the pixel.
 
 use crate::TriangleVaryings;
-use crate::drawing::{Seen, fill_seen};
-use scenes::inspection::{Inspection, Line, UvPanelAt, Value, texel_line, two_panels};
+use crate::drawing::{Seen, render_seen};
+use scenes::inspection::{Inspection, Line, UvPanelAt, Value, last_at, texel_line, two_panels};
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// What [`crate::demo::render`] wrote last at pixel `at` in `mode` (the
@@ -15,13 +15,7 @@ pub fn seen(
     mode: Interpolation,
     at: (u32, u32),
 ) -> Result<Option<Seen>, NeedsClipping> {
-    let mut last = None;
-    fill_seen(scene, mode, |s| {
-        if (s.fragment.i, s.fragment.j) == at {
-            last = Some(*s);
-        }
-    })?;
-    Ok(last)
+    last_at(at, |observe| render_seen(scene, mode, observe))
 }
 
 /// How the inspector writes a varying: its JSON key, and its symbol at
@@ -184,4 +178,11 @@ pub fn inspection(
 ) -> Result<Inspection, NeedsClipping> {
     let titles = crate::drawing::LABELS;
     two_panels(at, titles, texels, |mode| panel(scene, mode, at, texels))
+}
+
+/// The inspector finds a fragment by its pixel ([`last_at`]).
+impl scenes::inspection::Observed for Seen {
+    fn pixel(&self) -> (u32, u32) {
+        (self.fragment.i, self.fragment.j)
+    }
 }
