@@ -6,7 +6,8 @@
 //!
 //! - [`parse`] reads `SCENES.md`'s flag table against a binary's
 //!   [`Offer`](scenes::Offer) and gives a [`Request`]: the
-//!   [`View`](scenes::View) to draw, the panel, the file;
+//!   [`View`](scenes::View) to draw, the panel, the file; [`args`] is
+//!   its inverse, a view's flags written out (tested as a round trip);
 //! - [`run`] is a comparison binary's whole `main`: parse, draw through
 //!   the crate's [`Comparison`], write, or say why not in one line with
 //!   exit status 2 (stopped by a signal, it removes its unfinished file
@@ -17,6 +18,7 @@
 //! A concept crate's `main.rs` is therefore one line,
 //! `command::run(&crate::demo::COMPARISON)`.
 
+mod args;
 mod budget;
 #[cfg(feature = "testing")]
 pub mod check;
@@ -25,6 +27,7 @@ mod grammar;
 mod output;
 mod request;
 
+pub use args::args;
 pub use budget::{INPUT_BYTES, MAX_REQUEST_BYTES};
 pub use flags::{CliError, parse, parse_or_exit};
 pub use grammar::Panel;

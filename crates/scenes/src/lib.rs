@@ -36,7 +36,8 @@
 //! [`vocabulary`] holds the lecture's words, each written once
 //! ([`Interpolation`], [`SceneName`], [`Shade`], [`Material`],
 //! [`Convention`]) and a [`View`], which is all of them with the files a
-//! scene reads. [`comparison`] is the one seam between a concept crate and
+//! scene reads; its methods are the moves a student makes live (turn,
+//! zoom, reset, the next shading: `camera.rs`). [`comparison`] is the one seam between a concept crate and
 //! the programs: the [`Comparison`] interface each crate's demonstration
 //! offers, and the one error, [`DrawError`].
 //!
@@ -44,11 +45,13 @@
 //! crate depends on it. The command line, the binaries' `main` and their
 //! test harness are the `command` crate's, on the top floor.
 
+mod camera;
 pub mod comparison;
 pub mod inspection;
 mod scene;
 pub mod vocabulary;
 
+pub use camera::{FOV_RANGE, MAX_TILT};
 pub use comparison::{Comparison, DrawError, Memory, Offer};
 pub use scene::{
     FAR, Floor, NEAR, NeedsClipping, Projected, Quad, Scene, Skybox, Viewport, perspective,

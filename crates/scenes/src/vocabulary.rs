@@ -63,6 +63,21 @@ impl SceneName {
             SceneName::Bumps => "bumps",
         }
     }
+
+    /// Its place in [`SceneName::ALL`].
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The varying whose interpolation its two panels compare: the
+    /// texture coordinates, the sky's direction, the mirror's position.
+    pub fn varying(self) -> &'static str {
+        match self {
+            SceneName::Skybox => "direction",
+            SceneName::Mirror => "position",
+            _ => "uv",
+        }
+    }
 }
 
 /// How a raw panel is coloured.
@@ -183,6 +198,18 @@ pub enum SceneRequest {
 }
 
 impl SceneRequest {
+    /// `scene` with `SCENES.md`'s defaults and its procedural textures.
+    pub fn default_for(scene: SceneName) -> SceneRequest {
+        let quad = crate::Quad::default();
+        match scene {
+            SceneName::Quad => SceneRequest::Quad(quad),
+            SceneName::Floor => SceneRequest::Floor(crate::Floor::default()),
+            SceneName::Skybox => SceneRequest::Skybox(crate::Skybox::default(), None),
+            SceneName::Mirror => SceneRequest::Mirror(quad, Material::Mirror, GLASS_ETA, None),
+            SceneName::Bumps => SceneRequest::Bumps(quad, None, Convention::Gl),
+        }
+    }
+
     /// The panel's size in pixels, `(width, height)`.
     pub fn size(&self) -> (u32, u32) {
         match self {

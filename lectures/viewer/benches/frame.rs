@@ -28,13 +28,15 @@ fn bench<const T: usize>(
     filter: Filter,
     shade: Shade,
 ) {
-    let state = State {
+    let mut state = State {
         scene,
         panel,
         filter,
-        shade,
         ..State::default()
     };
+    if state.view().has_texture() {
+        state.view_mut().shade = shade; // bumps keeps its lit shading
+    }
     let assets = Assets::load(&state).expect("procedural textures");
     let (w, h) = state.size();
     let mut buffer = vec![0u32; (w * h) as usize];

@@ -38,9 +38,11 @@ fn views() -> Vec<(String, State)> {
             scene,
             panel,
             filter,
-            shade: Shade::Checker,
             ..State::default()
         };
+        if state.view().has_texture() {
+            state.view_mut().shade = Shade::Checker;
+        }
         state.resize(w, h);
         out.push((
             format!("{name} {}", viewer::state::name_of_scene(scene)),
@@ -83,7 +85,7 @@ fn child() {
         let (_, state) = &views[k];
         let answer = (|| -> Result<String, String> {
             let assets = Assets::load(state)?;
-            let prepared = viewer::gl::prepared(state, frame::texture(state, &assets).mipmap)?;
+            let prepared = viewer::gl::prepared(state, assets.mipmap())?;
             let passes = match state.panel {
                 Panel::Affine => opengl::draw::Passes::Whole(scenes::Interpolation::NoPerspective),
                 Panel::Split => opengl::draw::Passes::Split,

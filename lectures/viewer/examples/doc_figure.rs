@@ -16,8 +16,9 @@ fn main() -> ExitCode {
         help: false,
         ..State::default()
     };
-    state.quad.tilt_deg = 70.0;
-    state.quad.fov_deg = 40.0;
+    if let Some(quad) = state.view_mut().quad_mut() {
+        (quad.tilt_deg, quad.fov_deg) = (70.0, 40.0);
+    }
     state.resize(800, 560);
     let (w, h) = state.size();
     let assets = match Assets::load(&state) {

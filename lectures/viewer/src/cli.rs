@@ -5,7 +5,7 @@
 use crate::state::{DEFAULT_SIZE, Filter, Panel, State};
 use command as cli;
 use command::CliError;
-use scenes::{Offer, SceneName, SceneRequest};
+use scenes::{Offer, SceneName};
 
 /// What the viewer offers to the shared parser: every scene.
 pub const OFFER: Offer = Offer {
@@ -91,44 +91,9 @@ pub fn parse<S: AsRef<str>>(args: &[S]) -> Result<State, CliError> {
         filter: filter.unwrap_or(Filter::Nearest),
         ..State::default()
     };
-    let shade = request.view.shade;
-    state.texture = request.view.texture.clone();
-    state.exposure = request.view.exposure;
-    let size = match &request.view.scene {
-        SceneRequest::Floor(f) => (f.width, f.height),
-        SceneRequest::Skybox(s, _) => (s.width, s.height),
-        SceneRequest::Quad(q) | SceneRequest::Mirror(q, ..) | SceneRequest::Bumps(q, ..) => {
-            (q.width, q.height)
-        }
-    };
-    match request.view.scene {
-        SceneRequest::Quad(q) => {
-            state.quad = q;
-            state.shade = shade;
-        }
-        SceneRequest::Floor(f) => {
-            state.scene = SceneName::Floor;
-            state.floor = f;
-            state.shade = shade;
-        }
-        SceneRequest::Skybox(s, path) => {
-            state.scene = SceneName::Skybox;
-            state.skybox = s;
-            state.cubemap = path;
-        }
-        SceneRequest::Mirror(q, material, eta, path) => {
-            state.scene = SceneName::Mirror;
-            state.quad = q;
-            (state.material, state.eta, state.cubemap) = (material, eta, path);
-        }
-        SceneRequest::Bumps(q, path, convention) => {
-            state.scene = SceneName::Bumps;
-            state.quad = q;
-            (state.normal_map, state.convention) = (path, convention);
-            state.bumps_shade = shade;
-        }
-    }
-    state.resize(size.0, size.1);
+    let (width, height) = request.view.size();
+    state.resize(width, height);
+    state.show(request.view);
     if !state.filters().contains(&state.filter) {
         return Err(invalid(format!(
             "--filter {}: the {} scene offers {}",

@@ -56,15 +56,15 @@ fn is_environment(path: &Path) -> bool {
 pub fn dropped(state: &State, path: &Path) -> Result<(State, Assets), String> {
     let mut next = state.clone();
     if is_environment(path) {
-        next.cubemap = Some(path.to_path_buf());
-        if !matches!(next.scene, SceneName::Skybox | SceneName::Mirror) {
+        if !next.view().has_environment() {
             next.scene = SceneName::Skybox;
         }
+        next.view_mut().set_environment(Some(path.to_path_buf()));
     } else {
-        next.texture = Some(path.to_path_buf());
-        if !matches!(next.scene, SceneName::Quad | SceneName::Floor) {
+        if !next.view().has_texture() {
             next.scene = SceneName::Quad;
         }
+        next.view_mut().texture = Some(path.to_path_buf());
     }
     let assets = Assets::load(&next)?;
     Ok((next, assets))

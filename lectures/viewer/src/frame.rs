@@ -13,23 +13,50 @@ use pipeline::live::{Live, LiveUv, Nearest, Pass, Texture};
 use reflection::demo::LiveMirror;
 use scenes::comparison::raw;
 use scenes::inspection::{Inspection, Line, Value};
-use scenes::{Interpolation, SceneName, Shade};
+use scenes::{Interpolation, SceneName, SceneRequest, Shade, View};
+use std::path::PathBuf;
 
-/// The textures the scenes read, loaded once.
+/// The textures the view shown reads, loaded once for as long as it
+/// reads the same ones ([`Assets::source`]).
 pub struct Assets {
+    /// What they were read for: the view's scene, files, exposure and
+    /// checks. When the view shown asks for others, they are read again.
+    pub source: Source,
     /// `skybox`'s and `mirror`'s environment.
-    pub cube: CubeMap,
+    pub cube: Option<CubeMap>,
     /// `bumps`' tangent-space normal map.
-    pub normal_map: Raster<[u8; 3]>,
-    /// The checkerboard of `quad` (and `bumps`) as a mipmapped texture.
-    pub quad_checker: Mipmap,
-    /// The checkerboard of `floor` as a mipmapped texture.
-    pub floor_checker: Mipmap,
+    pub normal_map: Option<Raster<[u8; 3]>>,
+    /// The view's checkerboard as a mipmapped texture.
+    pub checker: Mipmap,
     /// `--texture`: the file's texels (for nearest, as the binaries read
-    /// them) and its mipmap (for the filters), in place of both checkerboards.
+    /// them) and its mipmap (for the filters), in place of the checkerboard.
     pub texture: Option<(Raster<[u8; 3]>, Mipmap)>,
-    /// The exposure the environment was tone-mapped with.
-    pub exposure: f32,
+}
+
+/// What a view's textures are read from: the scene, its files, its
+/// exposure and its checks (the procedural textures' size).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Source {
+    scene: SceneName,
+    files: [Option<PathBuf>; 3],
+    exposure: f32,
+    checks: u32,
+}
+
+impl Source {
+    /// What `view` reads.
+    pub fn of(view: &View) -> Source {
+        Source {
+            scene: view.scene.name(),
+            files: [
+                view.texture.clone(),
+                view.environment().map(PathBuf::from),
+                view.normal_map().map(PathBuf::from),
+            ],
+            exposure: view.exposure,
+            checks: view.checks(),
+        }
+    }
 }
 
 /// Texels a checker square in the mipmapped checkerboards (at most).
@@ -38,29 +65,49 @@ pub const TEXELS_PER_CHECK: u32 = 8;
 pub const MAX_CHECKER_TEXTURE: u32 = 2048;
 
 impl Assets {
-    /// The textures `state` names: its cube map and normal map files, or
-    /// the procedural ones; a one-line error if a file cannot be read.
+    /// The mipmap the view's filters read: its texture's, or its checkerboard's.
+    pub fn mipmap(&self) -> &Mipmap {
+        self.texture.as_ref().map_or(&self.checker, |(_, m)| m)
+    }
+
+    /// The textures the view `state` shows names: its files, or the
+    /// procedural ones; a one-line error if a file cannot be read.
     pub fn load(state: &State) -> Result<Assets, String> {
-        let cube = cubemap::demo::map_for_exposed(state.cubemap.as_deref(), state.exposure)
-            .map_err(|e| e.to_string())?;
-        let normal_map = normals::demo::map_for(&state.quad, state.normal_map.as_deref())
-            .map_err(|e| e.to_string())?;
-        let texture = match &state.texture {
-            Some(path) => {
+        let view = state.view();
+        let source = Source::of(view);
+        let cube = match view.has_environment() {
+            true => Some(
+                cubemap::demo::map_for_exposed(view.environment(), view.exposure)
+                    .map_err(|e| e.to_string())?,
+            ),
+            false => None,
+        };
+        let normal_map = match (&view.scene, view.normal_map()) {
+            (SceneRequest::Bumps(quad, ..), path) => {
+                Some(normals::demo::map_for(quad, path).map_err(|e| e.to_string())?)
+            }
+            _ => None,
+        };
+        let texture = match (&view.texture, view.has_texture()) {
+            (Some(path), true) => {
                 let t = canvas::read_texture(path, "texture")?;
                 let mip = Mipmap::from_texture(&t);
                 Some((t, mip))
             }
-            None => None,
+            _ => None,
         };
         Ok(Assets {
+            checker: checker_texture(source.checks.max(1)),
+            source,
             cube,
             normal_map,
-            quad_checker: checker_texture(state.quad.checks),
-            floor_checker: checker_texture(state.floor.checks),
             texture,
-            exposure: state.exposure,
         })
+    }
+
+    /// Whether these are the textures `state`'s view reads.
+    pub fn serve(&self, state: &State) -> bool {
+        self.source == Source::of(state.view())
     }
 }
 
@@ -73,54 +120,52 @@ pub fn checker_texture(checks: u32) -> Mipmap {
     Mipmap::checkerboard(size, checks)
 }
 
-/// The scene `state` shows, as the crate that draws it offers it live
+/// The view `state` shows, as the crate that draws it offers it live
 /// ([`pipeline::live::Live`]): the one place the viewer chooses by scene.
-pub fn live<'a>(state: &'a State, assets: &'a Assets) -> Box<dyn Live + 'a> {
-    match state.scene {
-        SceneName::Quad => Box::new(LiveUv {
-            scene: state.quad.scene(),
-            shade: state.shade,
-            texture: texture(state, assets),
+pub fn live<'a>(state: &'a State, assets: &'a Assets) -> Result<Box<dyn Live + 'a>, String> {
+    let missing = || "the textures of this view are not loaded".to_string();
+    let view = state.view();
+    Ok(match &view.scene {
+        SceneRequest::Quad(q) => Box::new(LiveUv {
+            scene: q.scene(),
+            shade: view.shade,
+            texture: texture(view, assets),
         }),
-        SceneName::Floor => Box::new(LiveUv {
-            scene: state.floor.scene(),
-            shade: state.shade,
-            texture: texture(state, assets),
+        SceneRequest::Floor(f) => Box::new(LiveUv {
+            scene: f.scene(),
+            shade: view.shade,
+            texture: texture(view, assets),
         }),
-        SceneName::Skybox => Box::new(LiveSkybox {
-            sky: &state.skybox,
-            map: &assets.cube,
+        SceneRequest::Skybox(sky, _) => Box::new(LiveSkybox {
+            sky,
+            map: assets.cube.as_ref().ok_or_else(missing)?,
         }),
-        SceneName::Mirror => Box::new(LiveMirror {
-            quad: &state.quad,
-            env: &assets.cube,
-            material: state.material,
-            eta: state.eta as f64,
+        SceneRequest::Mirror(quad, material, eta, _) => Box::new(LiveMirror {
+            quad,
+            env: assets.cube.as_ref().ok_or_else(missing)?,
+            material: *material,
+            eta: *eta as f64,
         }),
-        SceneName::Bumps => Box::new(LiveBumps {
-            quad: &state.quad,
-            map: &assets.normal_map,
-            convention: state.convention,
-            shade: state.bumps_shade,
+        SceneRequest::Bumps(quad, _, convention) => Box::new(LiveBumps {
+            quad,
+            map: assets.normal_map.as_ref().ok_or_else(missing)?,
+            convention: *convention,
+            shade: view.shade,
         }),
-    }
+    })
 }
 
 /// The 2D texture of `quad` and `floor`: the `--texture` file's texels and
-/// mipmap, or the scene's checkerboard.
-pub fn texture<'a>(state: &State, assets: &'a Assets) -> Texture<'a> {
-    match (&assets.texture, state.scene) {
-        (Some((texels, mipmap)), _) => Texture {
+/// mipmap, or the view's checkerboard.
+pub fn texture<'a>(view: &View, assets: &'a Assets) -> Texture<'a> {
+    match &assets.texture {
+        Some((texels, mipmap)) => Texture {
             nearest: Nearest::Texels(texels),
             mipmap,
         },
-        (None, SceneName::Floor) => Texture {
-            nearest: Nearest::Checks(state.floor.checks),
-            mipmap: &assets.floor_checker,
-        },
-        (None, _) => Texture {
-            nearest: Nearest::Checks(state.quad.checks),
-            mipmap: &assets.quad_checker,
+        None => Texture {
+            nearest: Nearest::Checks(Source::of(view).checks),
+            mipmap: &assets.checker,
         },
     }
 }
@@ -142,14 +187,11 @@ pub fn render_noted(
         DrawnBy::Cpu => (drawn(state, assets), None),
         DrawnBy::OpenGl => {
             let who = opengl::draw::renderer().map(|r| format!("o: drawn by OpenGL, {r}"));
-            (
-                crate::gl::render(state, texture(state, assets).mipmap),
-                who.ok(),
-            )
+            (crate::gl::render(state, assets.mipmap()), who.ok())
         }
         DrawnBy::Apart => {
             match drawn(state, assets)
-                .and_then(|cpu| crate::gl::apart(state, texture(state, assets).mipmap, &cpu))
+                .and_then(|cpu| crate::gl::apart(state, assets.mipmap(), &cpu))
             {
                 Ok((map, line)) => (Ok(map), Some(line)),
                 Err(e) => (Err(e), None),
@@ -179,10 +221,10 @@ pub fn picture(state: &State, assets: &Assets) -> Result<Picture, String> {
     };
     match (mode, state.shade()) {
         (Some(mode), _) if state.drawn_by == DrawnBy::OpenGl => {
-            crate::gl::picture(state, texture(state, assets).mipmap, mode)
+            crate::gl::picture(state, assets.mipmap(), mode)
         }
         (Some(mode), Some(Shade::Uv)) => {
-            let uv = live(state, assets)
+            let uv = live(state, assets)?
                 .uv(mode)
                 .ok_or("this scene has no texture coordinates")?
                 .map_err(message)?;
@@ -198,7 +240,7 @@ pub fn colour(
     assets: &Assets,
     mode: Interpolation,
 ) -> Result<Raster<[u8; 3]>, String> {
-    let live = live(state, assets);
+    let live = live(state, assets)?;
     let whole = [Pass::whole(live.viewport(), mode)];
     live.frame(&whole, state.filter()).map_err(message)
 }
@@ -210,7 +252,7 @@ pub fn colour(
 /// mipmapped filter's level of detail, taken across each pixel's 2 x 2
 /// quad, mixes the two along the seam.
 pub fn split(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
-    let live = live(state, assets);
+    let live = live(state, assets)?;
     let halves = Pass::split(live.viewport());
     live.frame(&halves, state.filter()).map_err(message)
 }
@@ -223,7 +265,7 @@ fn message(e: impl std::fmt::Display) -> String {
 /// The heat map: how far apart the affine and the correct panel look
 /// their texture up at each pixel ([`Live::difference`]).
 pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
-    live(state, assets).difference().map_err(message)
+    live(state, assets)?.difference().map_err(message)
 }
 
 /// The inspector at the pinned pixel: the scene's own inspection (what
@@ -236,8 +278,11 @@ pub fn inspect(
     picture: Option<&Raster<[u8; 3]>>,
 ) -> Option<Result<Inspection, String>> {
     let at = state.pinned?;
-    let inspection = live(state, assets).inspect(at, state.filter());
-    Some(inspection.map_err(message).map(|mut inspection| {
+    let inspection = match live(state, assets) {
+        Ok(live) => live.inspect(at, state.filter()).map_err(message),
+        Err(e) => Err(e),
+    };
+    Some(inspection.map(|mut inspection| {
         let on_screen = picture.map(|p| p.get(at.0, at.1));
         for lines in inspection.sections.iter_mut().flat_map(|s| &mut s.lines) {
             lines.retain(|l| l.key != "colour");

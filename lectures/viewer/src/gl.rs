@@ -3,34 +3,22 @@
 //! from the CPU pipeline's, so that what the workspace draws can be seen
 //! to be what a GPU draws.
 
-use crate::state::{Panel, State, name_of_scene};
+use crate::state::{Panel, State};
 use canvas::{Mipmap, Raster};
-use scenes::{Comparison, Filter, Interpolation, SceneName, View};
-
-/// The view `state` shows, as the flags of `SCENES.md` give it.
-fn view(state: &State) -> Result<View, String> {
-    let mut args = vec![
-        "--scene".to_string(),
-        name_of_scene(state.scene).to_string(),
-    ];
-    args.extend(state.scene_flags());
-    command::parse(&opengl::COMPARISON.offer(), args)
-        .map(|r| r.view)
-        .map_err(|e| e.to_string())
-}
+use scenes::{Filter, Interpolation};
 
 /// `state`'s view prepared for GL: for `quad` and `floor` with a filter
 /// on, `mipmap` (their 2D texture's, as the viewer holds it) read through
 /// it; a cube map through its filter.
 pub fn prepared(state: &State, mipmap: &Mipmap) -> Result<opengl::draw::Prepared, String> {
-    let view = view(state)?;
-    let filtered = matches!(state.scene, SceneName::Quad | SceneName::Floor)
+    let view = state.view();
+    let filtered = view.has_texture()
         && state.filter() != Filter::Nearest
         && state.shade() == Some(scenes::Shade::Checker);
     let prepared = if filtered {
-        opengl::draw::prepare_filtered(&view, mipmap, state.filter())
+        opengl::draw::prepare_filtered(view, mipmap, state.filter())
     } else {
-        opengl::draw::prepare(&view).map(|p| p.with_cube_filter(state.filter()))
+        opengl::draw::prepare(view).map(|p| p.with_cube_filter(state.filter()))
     };
     prepared.map_err(|e| e.to_string())
 }

@@ -2,7 +2,7 @@
 //! [`State`]. Nothing here needs a window, so all of it is tested.
 
 use crate::state::{DrawnBy, Panel, State};
-use scenes::{Convention, Material, SceneName, Shade};
+use scenes::SceneName;
 use winit::event::MouseScrollDelta;
 use winit::keyboard::{Key as WinitKey, NamedKey};
 
@@ -109,9 +109,9 @@ pub const KEYS: &[(&str, &str)] = &[
 /// Degrees of field of view a line of the wheel changes.
 pub const FOV_PER_LINE: f32 = 2.5;
 /// Smallest and largest field of view the wheel reaches, in degrees.
-pub const FOV_RANGE: (f32, f32) = (5.0, 150.0);
+pub use scenes::FOV_RANGE;
 /// Largest tilt reached by dragging, in degrees (`SCENES.md`: below 90).
-pub const MAX_TILT: f32 = 89.0;
+pub use scenes::MAX_TILT;
 
 /// What `input` does to `state`.
 pub fn apply(state: &mut State, input: Input) -> Action {
@@ -122,9 +122,8 @@ pub fn apply(state: &mut State, input: Input) -> Action {
             Action::Redraw
         }
         Input::Scroll { lines } => {
-            let (lo, hi) = FOV_RANGE;
-            let fov = (state.fov_deg() - lines as f32 * FOV_PER_LINE).clamp(lo, hi);
-            state.set_fov_deg(fov);
+            let view = state.view_mut();
+            view.set_fov_deg(view.fov_deg() - lines as f32 * FOV_PER_LINE);
             Action::Redraw
         }
         Input::Resize { width, height } => {
@@ -153,39 +152,12 @@ pub fn apply(state: &mut State, input: Input) -> Action {
     }
 }
 
-/// A drag of `(dx, dy)` pixels: the quad tips with the hand (a drag
-/// across the window's height is 180 degrees); the floor and the sky
-/// follow the hand (a pixel is a pixel's worth of the field of view).
+/// A drag of `(dx, dy)` pixels: the view turns by that many pixels'
+/// worth of degrees ([`scenes::View::degrees_per_pixel`]).
 fn drag(state: &mut State, dx: f32, dy: f32) {
-    let height = state.size().1.max(1) as f32;
-    match state.scene {
-        SceneName::Quad | SceneName::Mirror | SceneName::Bumps => {
-            state.quad.tilt_deg = tilt(state.quad.tilt_deg + dy * 180.0 / height);
-        }
-        SceneName::Floor => {
-            let per_pixel = state.floor.fov_deg / height;
-            state.floor.pitch_deg = pitch(state.floor.pitch_deg - dy * per_pixel);
-        }
-        SceneName::Skybox => {
-            let per_pixel = state.skybox.fov_deg / height;
-            state.skybox.yaw_deg = yaw(state.skybox.yaw_deg - dx * per_pixel);
-            state.skybox.pitch_deg = pitch(state.skybox.pitch_deg - dy * per_pixel);
-        }
-    }
-}
-
-fn tilt(deg: f32) -> f32 {
-    deg.clamp(-MAX_TILT, MAX_TILT)
-}
-
-fn pitch(deg: f32) -> f32 {
-    deg.clamp(-90.0, 90.0)
-}
-
-/// Degrees wrapped into `(-180, 180]`.
-fn yaw(deg: f32) -> f32 {
-    let wrapped = (deg + 180.0).rem_euclid(360.0) - 180.0;
-    if wrapped == -180.0 { 180.0 } else { wrapped }
+    let view = state.view_mut();
+    let k = view.degrees_per_pixel();
+    view.turn(dx * k, dy * k);
 }
 
 fn press(state: &mut State, key: Key) -> Action {
@@ -208,43 +180,18 @@ fn press(state: &mut State, key: Key) -> Action {
         Char('c') => state.panel = Panel::Correct,
         Char('b') => state.panel = Panel::Split,
         Char('d') => state.panel = Panel::Difference,
-        Char('t') => match state.scene {
-            SceneName::Quad | SceneName::Floor => {
-                state.shade = match state.shade {
-                    Shade::Checker => Shade::Uv,
-                    _ => Shade::Checker,
-                }
-            }
-            SceneName::Bumps => {
-                state.bumps_shade = match state.bumps_shade {
-                    Shade::Lit => Shade::Normal,
-                    Shade::Normal => Shade::Checker,
-                    Shade::Checker => Shade::Uv,
-                    Shade::Uv => Shade::Lit,
-                }
-            }
-            SceneName::Skybox | SceneName::Mirror => {}
-        },
+        Char('t') => state.view_mut().next_shade(),
         Char('f') => {
             let filters = state.filters();
             let at = filters.iter().position(|&f| f == state.filter());
             state.filter = filters[at.map_or(0, |k| (k + 1) % filters.len())];
         }
-        Char('m') if state.scene == SceneName::Mirror => {
-            state.material = match state.material {
-                Material::Mirror => Material::Glass,
-                Material::Glass => Material::Mirror,
-            }
-        }
-        Char('g') if state.scene == SceneName::Bumps => {
-            state.convention = match state.convention {
-                Convention::Gl => Convention::Dx,
-                Convention::Dx => Convention::Gl,
-            }
-        }
-        Char('[') | Char(']') if matches!(state.scene, SceneName::Skybox | SceneName::Mirror) => {
+        Char('m') => state.view_mut().toggle_material(),
+        Char('g') => state.view_mut().toggle_convention(),
+        Char('[') | Char(']') if state.view().has_environment() => {
             let step = if key == Char(']') { 1.0 } else { -1.0 };
-            state.exposure = (state.exposure + step).clamp(-20.0, 20.0);
+            let view = state.view_mut();
+            view.exposure = (view.exposure + step).clamp(-20.0, 20.0);
             return Action::Reload;
         }
         Char('o') => {
@@ -259,52 +206,21 @@ fn press(state: &mut State, key: Key) -> Action {
                 _ => DrawnBy::Apart,
             }
         }
-        Char('r') => reset(state),
-        Char('+') | Char('=') => state.set_fov_deg((state.fov_deg() - 5.0).max(FOV_RANGE.0)),
-        Char('-') => state.set_fov_deg((state.fov_deg() + 5.0).min(FOV_RANGE.1)),
-        Up => drag_degrees(state, 0.0, -1.0),
-        Down => drag_degrees(state, 0.0, 1.0),
-        Left => drag_degrees(state, -1.0, 0.0),
-        Right => drag_degrees(state, 1.0, 0.0),
+        Char('r') => state.view_mut().reset_camera(),
+        Char('+') | Char('=') => zoom(state.view_mut(), -5.0),
+        Char('-') => zoom(state.view_mut(), 5.0),
+        Up => state.view_mut().turn(0.0, -1.0),
+        Down => state.view_mut().turn(0.0, 1.0),
+        Left => state.view_mut().turn(-1.0, 0.0),
+        Right => state.view_mut().turn(1.0, 0.0),
         Char(_) => return Action::Nothing,
     }
     Action::Redraw
 }
 
-/// The arrows: a degree of tilt, pitch or yaw, in the drag's directions.
-fn drag_degrees(state: &mut State, right: f32, down: f32) {
-    match state.scene {
-        SceneName::Quad | SceneName::Mirror | SceneName::Bumps => {
-            state.quad.tilt_deg = tilt(state.quad.tilt_deg + down)
-        }
-        SceneName::Floor => state.floor.pitch_deg = pitch(state.floor.pitch_deg - down),
-        SceneName::Skybox => {
-            state.skybox.yaw_deg = yaw(state.skybox.yaw_deg - right);
-            state.skybox.pitch_deg = pitch(state.skybox.pitch_deg - down);
-        }
-    }
-}
-
-/// The scene's camera (and the quad's tilt) back to `SCENES.md`'s defaults.
-fn reset(state: &mut State) {
-    let (width, height) = state.size();
-    match state.scene {
-        SceneName::Quad | SceneName::Mirror | SceneName::Bumps => {
-            let d = scenes::Quad::default();
-            (state.quad.tilt_deg, state.quad.fov_deg) = (d.tilt_deg, d.fov_deg);
-        }
-        SceneName::Floor => {
-            let d = scenes::Floor::default();
-            (state.floor.pitch_deg, state.floor.fov_deg) = (d.pitch_deg, d.fov_deg);
-        }
-        SceneName::Skybox => {
-            let d = scenes::Skybox::default();
-            state.skybox.yaw_deg = d.yaw_deg;
-            state.skybox.pitch_deg = d.pitch_deg;
-            state.skybox.fov_deg = d.fov_deg;
-        }
-    }
-    state.resize(width, height);
+/// The field of view widened by `deg` degrees (narrowed where negative).
+fn zoom(view: &mut scenes::View, deg: f32) {
+    view.set_fov_deg(view.fov_deg() + deg);
 }
 
 /// The key a window's key event names, if the viewer knows it.

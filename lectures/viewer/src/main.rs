@@ -127,6 +127,7 @@ impl App {
     }
 
     fn input(&mut self, event_loop: &ActiveEventLoop, input: Input) {
+        let before = self.state.clone();
         let action = apply(&mut self.state, input);
         // `o` and `x` without OpenGL: the overlay says why, nothing changes.
         if self.state.drawn_by != DrawnBy::Cpu
@@ -148,13 +149,14 @@ impl App {
             }
             Action::Save => self.message = Some(save(&self.state, &self.assets)),
             Action::Copy => self.message = Some(self.copy()),
-            Action::Reload => match Assets::load(&self.state) {
-                Ok(assets) => (self.assets, self.message) = (assets, None),
-                Err(e) => {
-                    self.state.exposure = self.assets.exposure; // nothing changes
-                    self.message = Some(e);
-                }
-            },
+            Action::Reload => self.message = None,
+        }
+        // Another scene, file or exposure: its textures read, or nothing changes.
+        if !self.assets.serve(&self.state) {
+            match Assets::load(&self.state) {
+                Ok(assets) => self.assets = assets,
+                Err(e) => (self.state, self.message) = (before, Some(e)),
+            }
         }
         if let Some((window, _)) = &self.window {
             window.request_redraw();

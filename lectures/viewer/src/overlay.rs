@@ -5,7 +5,6 @@
 use crate::input::KEYS;
 use crate::state::{Panel, State, name_of_filter, name_of_shade};
 use canvas::Raster;
-use scenes::{Convention, Material, SceneName};
 
 /// The frame time above which the overlay says 60 fps is not kept, in ms.
 pub const FRAME_BUDGET_MS: f64 = 1000.0 / 60.0;
@@ -61,58 +60,18 @@ impl FrameTime {
 /// The status lines: the scene and its numbers, the panel, the shading
 /// and filter, the frame time (and whether 60 fps is kept), a message.
 pub fn status(state: &State, time: Option<FrameTime>, message: Option<&str>) -> Vec<String> {
-    let q = &state.quad;
-    let scene = match state.scene {
-        SceneName::Quad => format!(
-            "quad: tilt {} deg, fov {} deg",
-            deg(q.tilt_deg),
-            deg(q.fov_deg)
-        ),
-        SceneName::Floor => format!(
-            "floor: pitch {} deg, fov {} deg",
-            deg(state.floor.pitch_deg),
-            deg(state.floor.fov_deg)
-        ),
-        SceneName::Skybox => format!(
-            "skybox: yaw {} deg, pitch {} deg, fov {} deg",
-            deg(state.skybox.yaw_deg),
-            deg(state.skybox.pitch_deg),
-            deg(state.skybox.fov_deg)
-        ),
-        SceneName::Mirror => format!(
-            "mirror: {}, tilt {} deg, fov {} deg",
-            match state.material {
-                Material::Mirror => "a mirror".to_string(),
-                Material::Glass => format!("glass, eta {}", state.eta),
-            },
-            deg(q.tilt_deg),
-            deg(q.fov_deg)
-        ),
-        SceneName::Bumps => format!(
-            "bumps: {} map, tilt {} deg, fov {} deg",
-            match state.convention {
-                Convention::Gl => "OpenGL",
-                Convention::Dx => "DirectX",
-            },
-            deg(q.tilt_deg),
-            deg(q.fov_deg)
-        ),
-    };
-    let varying = match state.scene {
-        SceneName::Skybox => "direction",
-        SceneName::Mirror => "position",
-        _ => "uv",
-    };
+    let scene = state.view().caption();
+    let varying = state.scene.varying();
     let panel = match state.panel {
         Panel::Affine => format!("affine: {varying} noperspective (wrong)"),
         Panel::Correct => format!("correct: {varying} smooth, (v/w) / (1/w)"),
         Panel::Split => "split: affine (left) | correct (right)".to_string(),
-        Panel::Difference => match state.scene {
-            SceneName::Skybox | SceneName::Mirror => {
-                "angle between lookups: red 1/10, yellow 1, white 10 deg".to_string()
-            }
-            _ => "|uv_affine - uv_correct|: red 1/10, yellow 1, white 10 checks".to_string(),
-        },
+        Panel::Difference if state.view().has_environment() => {
+            "angle between lookups: red 1/10, yellow 1, white 10 deg".to_string()
+        }
+        Panel::Difference => {
+            "|uv_affine - uv_correct|: red 1/10, yellow 1, white 10 checks".to_string()
+        }
     };
     let texture = match (state.shade(), state.filter()) {
         (Some(shade), filter) if state.filters().len() > 1 => {

@@ -1,9 +1,7 @@
 //! What the viewer shows: every number that decides the picture, and the
 //! command lines that draw the same picture again.
 
-use scenes::{Convention, Material, SceneName, Shade};
-use scenes::{Floor, Quad, Skybox};
-use std::path::PathBuf;
+use scenes::{SceneName, SceneRequest, Shade, View};
 
 /// Which picture fills the window.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,36 +32,15 @@ pub use scenes::Filter;
 /// a `State` and the textures ([`crate::Assets`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct State {
-    /// Which scene of `SCENES.md`.
+    /// Which scene of `SCENES.md` is shown.
     pub scene: SceneName,
-    /// `quad`'s geometry and camera, shared by `mirror` and `bumps`.
-    pub quad: Quad,
-    /// `floor`'s camera.
-    pub floor: Floor,
-    /// `skybox`'s camera.
-    pub skybox: Skybox,
-    /// `mirror`: what the quad is made of.
-    pub material: Material,
-    /// `mirror`: the ratio of refractive indices for glass.
-    pub eta: f32,
-    /// `bumps`: how the normal map stores `y`.
-    pub convention: Convention,
+    /// One view per scene, in [`SceneName::ALL`]'s order, each as the
+    /// student left it: its camera, shading and files.
+    pub views: [View; 5],
     /// Which picture.
     pub panel: Panel,
-    /// `quad` and `floor`: `Checker` or `Uv`.
-    pub shade: Shade,
-    /// `bumps`: `Lit`, `Normal`, `Checker` or `Uv`.
-    pub bumps_shade: Shade,
     /// The filter asked for; [`State::filter`] is the one that applies.
     pub filter: Filter,
-    /// A cube map's folder or cross (`skybox`, `mirror`), else the procedural one.
-    pub cubemap: Option<PathBuf>,
-    /// A normal map (`bumps`), else the procedural one.
-    pub normal_map: Option<PathBuf>,
-    /// A 2D texture (`quad`, `floor`) in place of the checkerboard.
-    pub texture: Option<PathBuf>,
-    /// The exposure, in stops, of an HDR environment (`skybox`, `mirror`).
-    pub exposure: f32,
     /// Whether the help overlay is shown (not part of the picture).
     pub help: bool,
     /// The pixel the inspector is pinned to, column from the left and row
@@ -92,45 +69,40 @@ pub const DEFAULT_SIZE: (u32, u32) = (1024, 768);
 impl Default for State {
     fn default() -> Self {
         let (width, height) = DEFAULT_SIZE;
-        State {
+        let mut state = State {
             scene: SceneName::Quad,
-            quad: Quad {
-                width,
-                height,
-                ..Quad::default()
-            },
-            floor: Floor {
-                width,
-                height,
-                ..Floor::default()
-            },
-            skybox: Skybox {
-                width,
-                height,
-                ..Skybox::default()
-            },
-            material: Material::Mirror,
-            eta: scenes::GLASS_ETA,
-            convention: Convention::Gl,
+            views: SceneName::ALL.map(|s| View::of(SceneRequest::default_for(s))),
             panel: Panel::Correct,
-            shade: Shade::Checker,
-            bumps_shade: Shade::Lit,
             filter: Filter::Nearest,
-            cubemap: None,
-            normal_map: None,
-            texture: None,
-            exposure: 0.0,
             help: false,
             pinned: None,
             drawn_by: DrawnBy::Cpu,
-        }
+        };
+        state.resize(width, height);
+        state
     }
 }
 
 impl State {
+    /// The view shown.
+    pub fn view(&self) -> &View {
+        &self.views[self.scene.index()]
+    }
+
+    /// The view shown, to move.
+    pub fn view_mut(&mut self) -> &mut View {
+        &mut self.views[self.scene.index()]
+    }
+
+    /// `view` shown, in place of its scene's view.
+    pub fn show(&mut self, view: View) {
+        self.scene = view.scene.name();
+        *self.view_mut() = view;
+    }
+
     /// The size of the picture, `(width, height)`.
     pub fn size(&self) -> (u32, u32) {
-        (self.quad.width, self.quad.height)
+        self.view().size()
     }
 
     /// Every scene drawn at `width x height` (a pinned pixel that falls
@@ -139,33 +111,21 @@ impl State {
         if self.pinned.is_some_and(|(i, j)| i >= width || j >= height) {
             self.pinned = None;
         }
-        (self.quad.width, self.quad.height) = (width, height);
-        (self.floor.width, self.floor.height) = (width, height);
-        (self.skybox.width, self.skybox.height) = (width, height);
+        for view in &mut self.views {
+            view.resize(width, height);
+        }
     }
 
     /// The shading that applies to the scene (`None`: `skybox` and
     /// `mirror` show the cube map's texels).
     pub fn shade(&self) -> Option<Shade> {
-        match self.scene {
-            SceneName::Quad | SceneName::Floor => Some(self.shade),
-            SceneName::Bumps => Some(self.bumps_shade),
-            SceneName::Skybox | SceneName::Mirror => None,
-        }
+        let view = self.view();
+        (!view.shades().is_empty()).then_some(view.shade)
     }
 
-    /// The filters the scene's texture offers: the checkerboard all three,
-    /// a cube map nearest and (seamless) bilinear, the uv image and the
-    /// normal map only nearest.
+    /// The filters the scene's texture offers ([`View::filters`]).
     pub fn filters(&self) -> &'static [Filter] {
-        use Filter::*;
-        match (self.scene, self.shade()) {
-            (SceneName::Quad | SceneName::Floor, Some(Shade::Checker)) => {
-                &[Nearest, Bilinear, Mipmapped]
-            }
-            (SceneName::Skybox | SceneName::Mirror, _) => &[Nearest, Bilinear],
-            _ => &[Nearest],
-        }
+        self.view().filters()
     }
 
     /// The filter that applies: the one asked for if the scene offers it, else nearest.
@@ -177,91 +137,10 @@ impl State {
         }
     }
 
-    /// The vertical field of view of the scene, in degrees.
-    pub fn fov_deg(&self) -> f32 {
-        match self.scene {
-            SceneName::Floor => self.floor.fov_deg,
-            SceneName::Skybox => self.skybox.fov_deg,
-            _ => self.quad.fov_deg,
-        }
-    }
-
-    /// The scene's field of view, set to `fov_deg`.
-    pub fn set_fov_deg(&mut self, fov_deg: f32) {
-        match self.scene {
-            SceneName::Floor => self.floor.fov_deg = fov_deg,
-            SceneName::Skybox => self.skybox.fov_deg = fov_deg,
-            _ => self.quad.fov_deg = fov_deg,
-        }
-    }
-
-    /// The flags of `SCENES.md` that set this scene exactly as it is
-    /// (every one given, defaults too), without `--panel`.
-    pub fn scene_flags(&self) -> Vec<String> {
-        let mut flags = Vec::new();
-        let mut flag = |name: &str, value: String| {
-            flags.push(format!("--{name}"));
-            flags.push(value);
-        };
-        let (width, height) = self.size();
-        flag("width", width.to_string());
-        flag("height", height.to_string());
-        let quad = &self.quad;
-        match self.scene {
-            SceneName::Quad | SceneName::Mirror | SceneName::Bumps => {
-                flag("tilt", quad.tilt_deg.to_string());
-                flag("distance", quad.distance.to_string());
-                flag("fov", quad.fov_deg.to_string());
-            }
-            SceneName::Floor => {
-                flag("pitch", self.floor.pitch_deg.to_string());
-                flag("extent", self.floor.extent.to_string());
-                flag("fov", self.floor.fov_deg.to_string());
-                flag("checks", self.floor.checks.to_string());
-            }
-            SceneName::Skybox => {
-                flag("yaw", self.skybox.yaw_deg.to_string());
-                flag("pitch", self.skybox.pitch_deg.to_string());
-                flag("fov", self.skybox.fov_deg.to_string());
-            }
-        }
-        match self.scene {
-            SceneName::Quad | SceneName::Bumps => flag("checks", quad.checks.to_string()),
-            SceneName::Mirror => {
-                flag("material", name_of_material(self.material).into());
-                flag("eta", self.eta.to_string());
-            }
-            _ => {}
-        }
-        if self.scene == SceneName::Bumps {
-            flag("convention", name_of_convention(self.convention).into());
-        }
-        if let Some(shade) = self.shade() {
-            flag("shade", name_of_shade(shade).into());
-        }
-        match (self.scene, &self.cubemap, &self.normal_map) {
-            (SceneName::Skybox | SceneName::Mirror, Some(path), _) => {
-                flag("cubemap", path.display().to_string())
-            }
-            (SceneName::Bumps, _, Some(path)) => flag("normal-map", path.display().to_string()),
-            _ => {}
-        }
-        if matches!(self.scene, SceneName::Skybox | SceneName::Mirror) && self.exposure != 0.0 {
-            flag("exposure", self.exposure.to_string());
-        }
-        if let (SceneName::Quad | SceneName::Floor, Some(path)) = (self.scene, &self.texture)
-            && self.shade() == Some(Shade::Checker)
-        {
-            flag("texture", path.display().to_string());
-        }
-        flags
-    }
-
-    /// The viewer's own command line that opens this view again:
-    /// `--scene`, the scene's flags, `--panel` and `--filter`.
+    /// The viewer's own command line that opens this view again: the
+    /// view's flags ([`command::args`]), `--panel` and `--filter`.
     pub fn viewer_args(&self) -> Vec<String> {
-        let mut args = vec!["--scene".to_string(), name_of_scene(self.scene).into()];
-        args.extend(self.scene_flags());
+        let mut args = command::args(self.view());
         args.extend(["--panel".into(), name_of_panel(self.panel).into()]);
         args.extend(["--filter".into(), name_of_filter(self.filter()).into()]);
         args
@@ -272,16 +151,11 @@ impl State {
     /// or, drawn by OpenGL (`o`), the `opengl` binary with the same flags;
     /// `None` where none does (the split, the heat map, a filter, `x`'s map).
     pub fn drawn_by_args(&self) -> Option<(&'static str, Vec<String>)> {
+        let (binary, args) = self.binary_args()?;
         match self.drawn_by {
-            DrawnBy::Cpu => self.binary_args(),
+            DrawnBy::Cpu => Some((binary, args)),
             DrawnBy::Apart => None,
-            DrawnBy::OpenGl => {
-                let (_, _) = self.binary_args()?; // one panel, nearest
-                let mut args = vec!["--scene".to_string(), name_of_scene(self.scene).into()];
-                args.extend(self.scene_flags());
-                args.extend(["--panel".into(), name_of_panel(self.panel).into()]);
-                Some(("opengl", args))
-            }
+            DrawnBy::OpenGl => Some(("opengl", args)),
         }
     }
 
@@ -297,25 +171,15 @@ impl State {
         if self.filter() != Filter::Nearest {
             return None;
         }
-        let binary = binary_of(self.scene);
-        let mut args = Vec::new();
-        if binary == "pipeline" {
-            args.extend(["--scene".to_string(), name_of_scene(self.scene).into()]);
-        }
-        args.extend(self.scene_flags());
+        let mut args = command::args(self.view());
         args.extend(["--panel".into(), panel.into()]);
-        Some((binary, args))
+        Some((binary_of(self.scene), args))
     }
 }
 
 /// The comparison binary that draws `scene` through the pipeline.
 pub fn binary_of(scene: SceneName) -> &'static str {
-    match scene {
-        SceneName::Quad | SceneName::Floor => "pipeline",
-        SceneName::Skybox => "cubemap",
-        SceneName::Mirror => "reflection",
-        SceneName::Bumps => "normals",
-    }
+    opengl::cpu(scene).offer().binary
 }
 
 /// `scene`'s name on the command line.
@@ -341,14 +205,6 @@ pub fn name_of_filter(filter: Filter) -> &'static str {
 /// `shade`'s name on the command line.
 pub fn name_of_shade(shade: Shade) -> &'static str {
     shade.name()
-}
-
-fn name_of_material(material: Material) -> &'static str {
-    material.name()
-}
-
-fn name_of_convention(convention: Convention) -> &'static str {
-    convention.name()
 }
 
 /// `args` as one line a shell reads back as the same words.

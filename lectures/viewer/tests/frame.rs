@@ -4,9 +4,36 @@
 
 use canvas::Picture;
 use command as cli;
-use scenes::{Comparison, Convention, Material, SceneName, Shade};
+use scenes::{Comparison, Convention, Material, SceneName, SceneRequest, Shade};
 use viewer::frame::{self, Assets};
 use viewer::{Filter, Input, Key, Panel, State, apply};
+
+/// The quad of the view shown (`quad`, `mirror`, `bumps`), else the `quad` scene's.
+fn quad(state: &State) -> scenes::Quad {
+    let quad = state.view().quad().or(state.views[0].quad());
+    *quad.expect("the quad scene has a quad")
+}
+
+/// The quad of the view shown, to change.
+fn quad_mut(state: &mut State) -> &mut scenes::Quad {
+    state.view_mut().quad_mut().expect("a scene with the quad")
+}
+
+/// The `floor` scene's camera.
+#[allow(dead_code)]
+fn floor(state: &State) -> scenes::Floor {
+    *state.views[SceneName::Floor.index()]
+        .floor()
+        .expect("the floor")
+}
+
+/// The `skybox` scene's camera.
+#[allow(dead_code)]
+fn sky(state: &State) -> scenes::Skybox {
+    *state.views[SceneName::Skybox.index()]
+        .skybox()
+        .expect("the sky")
+}
 
 /// The binary's picture for the arguments the state prints: parsed by the
 /// binary's own parser, drawn by the function its `main` calls.
@@ -71,9 +98,9 @@ fn quad_after_a_drag_is_the_pipeline_binarys_picture() {
     let mut state = small(SceneName::Quad);
     apply(&mut state, Input::Drag { dx: 3.0, dy: -17.0 });
     apply(&mut state, Input::Scroll { lines: 1.5 });
-    assert_ne!(state.quad.tilt_deg, 60.0);
+    assert_ne!(quad(&state).tilt_deg, 60.0);
     assert_same_as_binary(&state);
-    state.shade = Shade::Uv; // the 16-bit uv image, as the binary writes it
+    state.view_mut().shade = Shade::Uv; // the 16-bit uv image, as the binary writes it
     assert_same_as_binary(&state);
 }
 
@@ -95,7 +122,10 @@ fn skybox_looked_around_is_the_cubemap_binarys_picture() {
 fn glass_is_the_reflection_binarys_picture() {
     let mut state = small(SceneName::Mirror);
     apply(&mut state, Input::Key(Key::Char('m')));
-    assert_eq!(state.material, Material::Glass);
+    assert!(matches!(
+        state.view().scene,
+        SceneRequest::Mirror(_, Material::Glass, ..)
+    ));
     assert_same_as_binary(&state);
 }
 
@@ -103,9 +133,12 @@ fn glass_is_the_reflection_binarys_picture() {
 fn bumps_in_every_shading_is_the_normals_binarys_picture() {
     let mut state = small(SceneName::Bumps);
     apply(&mut state, Input::Key(Key::Char('g')));
-    assert_eq!(state.convention, Convention::Dx);
+    assert!(matches!(
+        state.view().scene,
+        SceneRequest::Bumps(_, _, Convention::Dx)
+    ));
     for shade in [Shade::Lit, Shade::Normal, Shade::Checker, Shade::Uv] {
-        state.bumps_shade = shade;
+        state.view_mut().shade = shade;
         assert_same_as_binary(&state);
     }
 }
@@ -130,7 +163,7 @@ fn the_viewers_own_line_opens_the_same_view() {
         let args = state.viewer_args();
         let mut again = viewer::cli::parse(&args).expect("the printed line parses");
         // Only the scene shown is on the line: compare that scene's numbers.
-        let (a, b) = (state.fov_deg(), again.fov_deg());
+        let (a, b) = (state.view().fov_deg(), again.view().fov_deg());
         assert_eq!(a, b, "{args:?}");
         assert_eq!(again.scene, state.scene);
         assert_eq!(again.panel, state.panel);
@@ -190,7 +223,7 @@ fn assert_heat_map_black_flat_and_bright_tilted(scene: SceneName) {
     let mut state = small(scene);
     state.panel = Panel::Difference;
     let assets = Assets::load(&state).expect("procedural textures");
-    state.quad.tilt_deg = 0.0;
+    quad_mut(&mut state).tilt_deg = 0.0;
     let flat = frame::render(&state, &assets).expect("drawn");
     let covered: Vec<[u8; 3]> = flat
         .pixels()
@@ -203,7 +236,7 @@ fn assert_heat_map_black_flat_and_bright_tilted(scene: SceneName) {
         covered.iter().all(|&p| p == [0, 0, 0]),
         "{scene:?}, tilt 0: no difference"
     );
-    state.quad.tilt_deg = 70.0;
+    quad_mut(&mut state).tilt_deg = 70.0;
     let tilted = frame::render(&state, &assets).expect("drawn");
     let bright = tilted
         .pixels()
@@ -227,7 +260,7 @@ fn the_heat_map_is_black_at_tilt_0_and_bright_where_the_quad_bends() {
 fn mipmapping_greys_the_far_floor_and_nearest_does_not() {
     let mut state = small(SceneName::Floor);
     state.resize(200, 200);
-    state.floor.pitch_deg = 5.0;
+    state.view_mut().floor_mut().expect("the floor").pitch_deg = 5.0;
     let assets = Assets::load(&state).expect("procedural textures");
     // Rows just below the horizon, where a pixel spans many checks.
     let far_rows = |state: &State| -> Vec<[u8; 3]> {
@@ -259,8 +292,8 @@ fn a_quad_through_the_near_plane_is_an_error_not_a_panic() {
     // mirror and bumps are defined only in front of the near plane (SCENES.md).
     for scene in [SceneName::Mirror, SceneName::Bumps] {
         let mut state = small(scene);
-        state.quad.distance = 0.5;
-        state.quad.tilt_deg = 80.0;
+        quad_mut(&mut state).distance = 0.5;
+        quad_mut(&mut state).tilt_deg = 80.0;
         let assets = Assets::load(&state).expect("procedural textures");
         for panel in Panel::ALL {
             state.panel = panel;
@@ -287,7 +320,7 @@ fn a_texture_file_is_the_pipeline_binarys_picture() {
     .unwrap();
     for scene in [SceneName::Quad, SceneName::Floor] {
         let mut state = small(scene);
-        state.texture = Some(path.clone());
+        state.view_mut().texture = Some(path.clone());
         let (_, args) = state.binary_args().unwrap();
         assert!(args.windows(2).any(|w| w[0] == "--texture"), "{args:?}");
         assert_same_as_binary(&state);
@@ -331,12 +364,12 @@ fn dropped_files_become_the_texture_or_the_environment() {
     let state = small(SceneName::Bumps);
     let (state, _) = dropped(&state, &photo).unwrap();
     assert_eq!(
-        (state.scene, state.texture.as_deref()),
+        (state.scene, state.view().texture.as_deref()),
         (SceneName::Quad, Some(photo.as_path()))
     );
     let (state, _) = dropped(&state, &cross).unwrap();
     assert_eq!(
-        (state.scene, state.cubemap.as_deref()),
+        (state.scene, state.view().environment()),
         (SceneName::Skybox, Some(cross.as_path()))
     );
     let e = dropped(&state, &broken)
@@ -416,9 +449,9 @@ fn mipmapped_the_inspector_shows_the_level_of_detail() {
     assert!(far.unwrap() > 5.0, "at the horizon: {far:?}");
     assert_eq!(level(100), None, "the sky: no triangle, no level");
     // The filter's own level there, from the whole panel's uv and steps.
-    let scene = state.floor.scene();
+    let scene = floor(&state).scene();
     let uv = pipeline::demo::render_steps(&scene, scenes::Interpolation::Smooth).unwrap();
-    let filtered = uv.get(75, 85).unwrap().lod(assets.floor_checker.size());
+    let filtered = uv.get(75, 85).unwrap().lod(assets.checker.size());
     assert_eq!(far, Some(f64::from(filtered)));
 }
 
@@ -476,8 +509,7 @@ fn opengl_draws_the_cpu_pipelines_picture() {
                 &assets,
             )
             .unwrap();
-            let (map, line) =
-                viewer::gl::apart(&state, frame::texture(&state, &assets).mipmap, &cpu).unwrap();
+            let (map, line) = viewer::gl::apart(&state, assets.mipmap(), &cpu).unwrap();
             let all = cpu
                 .pixels()
                 .iter()
@@ -519,12 +551,14 @@ fn opengl_draws_the_cpu_pipelines_picture() {
         .into_iter()
         .chain([(SceneName::Floor, Shade::Uv)])
     {
-        let state = State {
+        let mut state = State {
             panel: Panel::Correct,
             drawn_by: DrawnBy::OpenGl,
-            shade,
             ..small(scene)
         };
+        if state.view().has_texture() {
+            state.view_mut().shade = shade;
+        }
         let assets = Assets::load(&state).unwrap();
         let (binary, args) = state.drawn_by_args().expect("one panel, nearest");
         assert_eq!(binary, "opengl");

@@ -10,6 +10,33 @@ use winit::dpi::PhysicalPosition;
 use winit::event::MouseScrollDelta;
 use winit::keyboard::{Key as WinitKey, NamedKey, SmolStr};
 
+/// The quad of the view shown (`quad`, `mirror`, `bumps`), else the `quad` scene's.
+fn quad(state: &State) -> scenes::Quad {
+    let quad = state.view().quad().or(state.views[0].quad());
+    *quad.expect("the quad scene has a quad")
+}
+
+/// The quad of the view shown, to change.
+fn quad_mut(state: &mut State) -> &mut scenes::Quad {
+    state.view_mut().quad_mut().expect("a scene with the quad")
+}
+
+/// The `floor` scene's camera.
+#[allow(dead_code)]
+fn floor(state: &State) -> scenes::Floor {
+    *state.views[SceneName::Floor.index()]
+        .floor()
+        .expect("the floor")
+}
+
+/// The `skybox` scene's camera.
+#[allow(dead_code)]
+fn sky(state: &State) -> scenes::Skybox {
+    *state.views[SceneName::Skybox.index()]
+        .skybox()
+        .expect("the sky")
+}
+
 fn on(scene: SceneName) -> State {
     State {
         scene,
@@ -35,9 +62,9 @@ fn dragging_up_tips_the_quads_top_towards_the_eye_half_a_turn_a_window_height() 
         );
         assert_eq!(action, Action::Redraw);
         assert!(
-            (state.quad.tilt_deg - 30.0).abs() < 1e-4,
+            (quad(&state).tilt_deg - 30.0).abs() < 1e-4,
             "{}",
-            state.quad.tilt_deg
+            quad(&state).tilt_deg
         );
         apply(
             &mut state,
@@ -46,7 +73,7 @@ fn dragging_up_tips_the_quads_top_towards_the_eye_half_a_turn_a_window_height() 
                 dy: 10.0 * height,
             },
         );
-        assert_eq!(state.quad.tilt_deg, MAX_TILT, "held below 90 degrees");
+        assert_eq!(quad(&state).tilt_deg, MAX_TILT, "held below 90 degrees");
         apply(
             &mut state,
             Input::Drag {
@@ -54,7 +81,7 @@ fn dragging_up_tips_the_quads_top_towards_the_eye_half_a_turn_a_window_height() 
                 dy: -10.0 * height,
             },
         );
-        assert_eq!(state.quad.tilt_deg, -MAX_TILT);
+        assert_eq!(quad(&state).tilt_deg, -MAX_TILT);
     }
 }
 
@@ -72,7 +99,7 @@ fn a_sideways_drag_does_not_redraw_the_quad() {
 #[test]
 fn the_sky_follows_the_hand_and_yaw_wraps() {
     let mut state = on(SceneName::Skybox);
-    let per_pixel = state.skybox.fov_deg / state.size().1 as f32;
+    let per_pixel = sky(&state).fov_deg / state.size().1 as f32;
     apply(
         &mut state,
         Input::Drag {
@@ -80,8 +107,8 @@ fn the_sky_follows_the_hand_and_yaw_wraps() {
             dy: 50.0,
         },
     );
-    assert!((state.skybox.yaw_deg - (30.0 - 100.0 * per_pixel)).abs() < 1e-3);
-    assert!((state.skybox.pitch_deg - (20.0 - 50.0 * per_pixel)).abs() < 1e-3);
+    assert!((sky(&state).yaw_deg - (30.0 - 100.0 * per_pixel)).abs() < 1e-3);
+    assert!((sky(&state).pitch_deg - (20.0 - 50.0 * per_pixel)).abs() < 1e-3);
     for _ in 0..40 {
         apply(
             &mut state,
@@ -90,35 +117,36 @@ fn the_sky_follows_the_hand_and_yaw_wraps() {
                 dy: 0.0,
             },
         );
-        assert!(state.skybox.yaw_deg > -180.0 && state.skybox.yaw_deg <= 180.0);
+        assert!(sky(&state).yaw_deg > -180.0 && sky(&state).yaw_deg <= 180.0);
     }
     apply(&mut state, Input::Drag { dx: 0.0, dy: -1e6 });
-    assert_eq!(
-        state.skybox.pitch_deg, 90.0,
-        "looking straight down at most"
-    );
+    assert_eq!(sky(&state).pitch_deg, 90.0, "looking straight down at most");
 }
 
 #[test]
 fn the_floor_pitches_with_the_hand() {
     let mut state = on(SceneName::Floor);
     apply(&mut state, Input::Drag { dx: 0.0, dy: 64.0 });
-    assert!(state.floor.pitch_deg < 20.0, "dragging down looks up");
-    assert_eq!(state.quad, State::default().quad, "other scenes untouched");
+    assert!(floor(&state).pitch_deg < 20.0, "dragging down looks up");
+    assert_eq!(
+        quad(&state),
+        quad(&State::default()),
+        "other scenes untouched"
+    );
 }
 
 #[test]
 fn the_wheel_zooms_within_its_range() {
     let mut state = on(SceneName::Quad);
     apply(&mut state, Input::Scroll { lines: 2.0 });
-    assert_eq!(state.quad.fov_deg, 55.0);
+    assert_eq!(quad(&state).fov_deg, 55.0);
     apply(&mut state, Input::Scroll { lines: 1e3 });
-    assert_eq!(state.quad.fov_deg, FOV_RANGE.0);
+    assert_eq!(quad(&state).fov_deg, FOV_RANGE.0);
     apply(&mut state, Input::Scroll { lines: -1e3 });
-    assert_eq!(state.quad.fov_deg, FOV_RANGE.1);
+    assert_eq!(quad(&state).fov_deg, FOV_RANGE.1);
     let mut sky = on(SceneName::Skybox);
     apply(&mut sky, key('+'));
-    assert_eq!((sky.skybox.fov_deg, sky.quad.fov_deg), (85.0, 60.0));
+    assert_eq!((self::sky(&sky).fov_deg, quad(&sky).fov_deg), (85.0, 60.0));
 }
 
 #[test]
@@ -217,11 +245,12 @@ fn save_quit_help_and_reset() {
 fn arrows_step_a_degree() {
     let mut state = on(SceneName::Quad);
     apply(&mut state, Input::Key(Key::Down));
-    assert_eq!(state.quad.tilt_deg, 61.0);
+    assert_eq!(quad(&state).tilt_deg, 61.0);
     let mut sky = on(SceneName::Skybox);
     apply(&mut sky, Input::Key(Key::Right));
     apply(&mut sky, Input::Key(Key::Up));
-    assert_eq!((sky.skybox.yaw_deg, sky.skybox.pitch_deg), (29.0, 21.0));
+    let s = self::sky(&sky);
+    assert_eq!((s.yaw_deg, s.pitch_deg), (29.0, 21.0));
 }
 
 #[test]
@@ -245,7 +274,7 @@ fn resizing_resizes_every_scene_and_ignores_a_minimised_window() {
         },
     );
     assert_eq!(state.size(), (640, 480));
-    assert_eq!((state.floor.width, state.skybox.height), (640, 480));
+    assert_eq!((floor(&state).width, sky(&state).height), (640, 480));
     apply(
         &mut state,
         Input::Resize {
@@ -300,7 +329,7 @@ fn every_key_in_the_help_does_something() {
     for (input, scene) in keys {
         let mut state = on(scene);
         if input == key('r') {
-            state.quad.tilt_deg = 10.0;
+            quad_mut(&mut state).tilt_deg = 10.0;
         }
         if input == key('c') {
             state.panel = Panel::Affine;
@@ -412,7 +441,7 @@ fn brackets_expose_the_environment() {
         apply(&mut state, Input::Key(Key::Char('['))),
         Action::Reload
     );
-    assert_eq!(state.exposure, 1.0);
+    assert_eq!(state.view().exposure, 1.0);
     assert!(
         state
             .viewer_args()
@@ -424,7 +453,7 @@ fn brackets_expose_the_environment() {
         apply(&mut quad, Input::Key(Key::Char(']'))),
         Action::Nothing
     );
-    assert_eq!(quad.exposure, 0.0);
+    assert_eq!(quad.view().exposure, 0.0);
 }
 
 /// A press and release without motion is a click where the pointer is;
