@@ -53,7 +53,7 @@ impl Comparison for SkyboxComparison {
 
     fn panel(&self, view: &View, interpolation: Interpolation) -> Result<Picture, DrawError> {
         let (sky, map) = Self::skybox(view)?;
-        Ok(Picture::from(&render(sky, &map, interpolation)))
+        LiveSkybox { sky, map: &map }.panel(interpolation)
     }
 
     fn inspect(

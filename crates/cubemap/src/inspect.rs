@@ -77,7 +77,7 @@ pub fn lookup_lines(map: &CubeMap, r: DVec3) -> Vec<Line> {
 /// Both panels at `at`.
 pub fn inspection(sky: &Skybox, map: &CubeMap, at: (u32, u32)) -> Inspection {
     let mut directions = vec![];
-    let titles = pipeline::demo::COMPARISON.labels;
+    let titles = pipeline::demo::LABELS;
     let sections = Interpolation::BOTH
         .into_iter()
         .zip(titles)

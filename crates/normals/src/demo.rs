@@ -46,6 +46,16 @@ impl<'a> Bumps<'a> {
         })
     }
 
+    /// The view prepared: its normal map read, ready to draw.
+    fn live(&self) -> LiveBumps<'_> {
+        LiveBumps {
+            quad: self.quad,
+            map: &self.map,
+            convention: self.convention,
+            shade: self.shade,
+        }
+    }
+
     fn normals(
         &self,
         interpolation: Interpolation,
@@ -84,11 +94,7 @@ impl Comparison for BumpsComparison {
     /// 16-bit `uv` image.
     fn panel(&self, view: &View, interpolation: Interpolation) -> Result<Picture, DrawError> {
         let bumps = Bumps::of(view)?;
-        let normals = bumps.normals(interpolation, Decoding::Right)?;
-        Ok(match bumps.shade {
-            Shade::Uv => Picture::from(&shade_uv(&uvs(&normals))),
-            _ => Picture::from(&bumps.colour(&normals)),
-        })
+        bumps.live().panel(interpolation)
     }
 
     fn inspect(
@@ -133,10 +139,6 @@ impl Comparison for BumpsComparison {
     }
 }
 
-fn uvs(panel: &Raster<Option<(DVec3, Vec2)>>) -> UvBuffer {
-    panel.map(|p| p.map(|(_, uv)| uv))
-}
-
 /// `bumps` live: [`draw_normals`] into one frame buffer, pass after pass,
 /// then [`colour`].
 pub struct LiveBumps<'a> {
@@ -153,6 +155,16 @@ pub struct LiveBumps<'a> {
 impl Live for LiveBumps<'_> {
     fn viewport(&self) -> Viewport {
         self.quad.scene().viewport
+    }
+
+    /// `--shade normal` as `SCENES.md` defines it, `lit`, `checker` or the
+    /// 16-bit `uv` image.
+    fn panel(&self, interpolation: Interpolation) -> Result<Picture, DrawError> {
+        let whole = [Pass::whole(self.viewport(), interpolation)];
+        Ok(match self.shade {
+            Shade::Uv => Picture::from(&shade_uv(&self.uvs(interpolation)?)),
+            _ => Picture::from(&self.frame(&whole, Filter::Nearest)?),
+        })
     }
 
     /// The normal map is read nearest whatever `filter` says (it is a map

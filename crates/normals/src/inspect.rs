@@ -104,7 +104,7 @@ pub fn inspection(
     at: (u32, u32),
 ) -> Result<Inspection, NeedsClipping> {
     let mut sections = vec![];
-    let titles = pipeline::demo::COMPARISON.labels;
+    let titles = pipeline::demo::LABELS;
     for (mode, title) in Interpolation::BOTH.into_iter().zip(titles) {
         let lines = seen(quad, map, convention, mode, at)?.map(|s| {
             let mut out = stage_lines(&s);

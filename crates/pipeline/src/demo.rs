@@ -6,14 +6,61 @@ pub use crate::drawing::{
     LABELS, draw_uv, draw_uv_both, draw_uv_lod, draw_uv_observed, draw_uv_steps, render,
     render_steps,
 };
-use canvas::Raster;
-use scenes::Scene;
-use scenes::comparison::{Shading, UvComparison};
-use scenes::{Memory, Offer, SceneName};
+use crate::live::{Live, LiveUv, Nearest, Texture};
+use canvas::{Picture, Raster};
+use scenes::comparison::{Shading, Surface, UvComparison, uv_scene};
+use scenes::inspection::Inspection;
+use scenes::{Comparison, DrawError, Interpolation, Memory, Offer, Scene, SceneName, View};
 
-/// What `cargo run -p pipeline` draws: [`render`]'s panels, coloured as
-/// `SCENES.md` says.
-pub const COMPARISON: UvComparison = UvComparison {
+/// What `cargo run -p pipeline` draws: the view prepared ([`prepared`]),
+/// its panel one whole-window pass; the figure and the inspector as
+/// [`UvComparison`] lays them out from [`render`].
+pub const COMPARISON: PipelineComparison = PipelineComparison(UV_COMPARISON);
+
+/// The pipeline's comparison: [`UvComparison`]'s figure and inspector,
+/// its panels drawn by the view prepared ([`prepared`]), as the viewer
+/// draws them.
+pub struct PipelineComparison(pub UvComparison);
+
+impl Comparison for PipelineComparison {
+    fn offer(&self) -> Offer {
+        self.0.offer
+    }
+
+    fn panel(&self, view: &View, interpolation: Interpolation) -> Result<Picture, DrawError> {
+        let scene = uv_scene(view)?;
+        let shading = Shading::for_view(view, &scene)?;
+        prepared(scene, &shading).panel(interpolation)
+    }
+
+    fn figure(&self, view: &View) -> Result<Picture, DrawError> {
+        self.0.figure(view)
+    }
+
+    fn inspect(&self, view: &View, pixel: (u32, u32)) -> Option<Result<Inspection, DrawError>> {
+        self.0.inspect(view, pixel)
+    }
+}
+
+/// `quad` or `floor` prepared from its scene and shading: the texture
+/// read nearest (a binary's panel builds no mipmap).
+pub fn prepared(scene: Scene, shading: &Shading) -> LiveUv<'_> {
+    let nearest = match &shading.surface {
+        Surface::Checks(checks) => Nearest::Checks(*checks),
+        Surface::Texture(texels) => Nearest::Texels(texels),
+    };
+    LiveUv {
+        scene,
+        shade: shading.shade,
+        texture: Texture {
+            nearest,
+            mipmap: None,
+        },
+    }
+}
+
+/// The figure's and the inspector's layout of [`render`]'s panels.
+pub const UV_COMPARISON: UvComparison = UvComparison {
     offer: Offer {
         binary: "pipeline",
         about: "The quad or the floor through OpenGL's pipeline: vertex shader, clipping, divide, viewport, rasterizer, interpolation, fragment shader, depth test",

@@ -10,7 +10,9 @@
 //! pixel reads its texture, to compare the two modes' reads.
 
 use crate::{Framebuffer, Scissor, demo, inspect};
-use canvas::{BACKGROUND, Mipmap, Raster, UV_BACKGROUND, UvBuffer, UvLod, UvSteps, uv_rgb16};
+use canvas::{
+    BACKGROUND, Mipmap, Picture, Raster, UV_BACKGROUND, UvBuffer, UvLod, UvSteps, uv_rgb16,
+};
 use glam::Vec2;
 use scenes::inspection::{Inspection, Line, Value};
 use scenes::{DrawError, Filter, Interpolation, Scene, Shade, Viewport};
@@ -111,10 +113,21 @@ pub fn pixelwise<P: Copy, Q>(f: impl Fn(P) -> Q) -> impl Fn(&Raster<P>, Range<u3
     }
 }
 
-/// A scene, its textures loaded, ready to draw frame after frame.
+/// A view prepared to draw: its textures read, its matrices set. Every
+/// program draws a pipeline scene through one: a comparison binary's raw
+/// panel is its one whole-window pass ([`Live::panel`]), the viewer's
+/// frames are its passes with a filter, its heat map and its inspection.
 pub trait Live {
     /// The frame buffer's size.
     fn viewport(&self) -> Viewport;
+
+    /// One raw panel as `SCENES.md` defines it: the whole window in one
+    /// pass, `interpolation`'s, the texture read nearest. (The uv shading
+    /// overrides it with its 16-bit image.)
+    fn panel(&self, interpolation: Interpolation) -> Result<Picture, DrawError> {
+        let whole = [Pass::whole(self.viewport(), interpolation)];
+        Ok(Picture::from(&self.frame(&whole, Filter::Nearest)?))
+    }
 
     /// `passes` drawn in order into one frame buffer, each within its
     /// scissor rectangle (the depth test across them), and coloured, the
@@ -151,11 +164,27 @@ pub enum Nearest<'a> {
 pub struct Texture<'a> {
     /// What nearest sampling reads.
     pub nearest: Nearest<'a>,
-    /// What bilinear and mipmapped sampling read.
-    pub mipmap: &'a Mipmap,
+    /// What bilinear and mipmapped sampling read; `None`: the texture is
+    /// read nearest whatever the filter (a binary's panel, which never
+    /// filters, builds no mipmap).
+    pub mipmap: Option<&'a Mipmap>,
 }
 
 impl Texture<'_> {
+    /// The filter it is read through: `filter`, or nearest where it has
+    /// no mipmap.
+    pub fn filter(&self, filter: Filter) -> Filter {
+        if self.mipmap.is_some() {
+            filter
+        } else {
+            Filter::Nearest
+        }
+    }
+
+    /// The mipmap's side in texels (1 where it has none).
+    pub fn size(&self) -> u32 {
+        self.mipmap.map_or(1, Mipmap::size)
+    }
     /// The texture's squares (or texels) along a side: the heat map's unit.
     pub fn unit(&self) -> f32 {
         match self.nearest {
@@ -199,7 +228,7 @@ impl Texture<'_> {
         // Rounded by adding a half and truncating: the channels are >= 0 (no libm call per pixel).
         let byte = |x: f32| (x.clamp(0.0, 255.0) + 0.5) as u8;
         let texel = |[r, g, b]: [f32; 3]| [byte(r), byte(g), byte(b)];
-        let (mipmap, size) = (self.mipmap, self.mipmap.size());
+        let filter = self.filter(filter);
         let mut pixels = Vec::with_capacity(rows.len() * uv.width() as usize);
         let mut each = |f: &dyn Fn(T) -> [u8; 3]| {
             for j in rows.clone() {
@@ -207,18 +236,21 @@ impl Texture<'_> {
                 pixels.extend(row.map(|t| t.map_or(BACKGROUND, f)));
             }
         };
-        match (shade, filter) {
-            (Shade::Checker, Filter::Bilinear) => each(&|t| texel(mipmap.bilinear(0, t.uv()))),
+        match (shade, filter, self.mipmap) {
+            (Shade::Checker, Filter::Bilinear, Some(mipmap)) => {
+                each(&|t| texel(mipmap.bilinear(0, t.uv())))
+            }
             // The level of detail from the steps across the pixel's quad.
-            (Shade::Checker, Filter::Mipmapped) => {
+            (Shade::Checker, Filter::Mipmapped, Some(mipmap)) => {
+                let size = mipmap.size();
                 each(&|t| texel(mipmap.trilinear(t.lod(size), t.uv())))
             }
-            (Shade::Checker, Filter::Nearest) => match self.nearest {
+            (Shade::Checker, _, _) => match self.nearest {
                 Nearest::Checks(checks) => each(&|t| canvas::checker(t.uv(), checks)),
                 Nearest::Texels(texture) => each(&|t| canvas::sample_nearest(texture, t.uv())),
             },
             // The uv image, each 16-bit channel's high byte (`SCENES.md`).
-            (Shade::Uv, _) => {
+            (Shade::Uv, _, _) => {
                 for j in rows.clone() {
                     let row = uv.row(j).iter();
                     let row = row.map(|t| t.map_or(UV_BACKGROUND, |t| uv_rgb16(t.uv())));
@@ -227,7 +259,7 @@ impl Texture<'_> {
             }
             // `bumps`' shadings, which these scenes do not have: what
             // [`scenes::comparison::display`] gives them, the light square.
-            (Shade::Normal | Shade::Lit, _) => each(&|t| canvas::checker(t.uv(), 0)),
+            (Shade::Normal | Shade::Lit, _, _) => each(&|t| canvas::checker(t.uv(), 0)),
         }
         pixels
     }
@@ -289,13 +321,26 @@ impl Live for LiveUv<'_> {
         self.scene.viewport
     }
 
+    /// The checker shading's colours, or the 16-bit uv image of `SCENES.md`.
+    fn panel(&self, interpolation: Interpolation) -> Result<Picture, DrawError> {
+        let whole = [Pass::whole(self.viewport(), interpolation)];
+        Ok(match self.shade {
+            Shade::Uv => Picture::from(&canvas::shade_uv(&demo::render(
+                &self.scene,
+                interpolation,
+            )?)),
+            _ => Picture::from(&self.frame(&whole, Filter::Nearest)?),
+        })
+    }
+
     /// Drawn and read in bands on every core ([`banded`]); mipmapped,
     /// each pixel's `(u, v)` with the level its steps across its quad
     /// give ([`demo::draw_uv_lod`]).
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
+        let filter = self.texture.filter(filter);
         Ok(match filter {
             Filter::Mipmapped => {
-                let size = self.texture.mipmap.size();
+                let size = self.texture.size();
                 let draw = |fb: &mut _, scene: &_, i| demo::draw_uv_lod(fb, scene, i, size);
                 self.banded(passes, filter, draw)
             }
@@ -366,7 +411,7 @@ impl LiveUv<'_> {
         let Some(steps) = fb.color.get(i, j) else {
             return vec![];
         };
-        let size = self.texture.mipmap.size();
+        let size = self.texture.size();
         let step = |v: Vec2| Value::Numbers(vec![v.x.into(), v.y.into()]);
         vec![
             Line::new("uv_dx", "dFdx(uv), across the 2x2 quad", step(steps.dx)),

@@ -27,7 +27,7 @@ fn the_banded_heat_map_is_the_heat_map_of_the_whole_panels() {
     for scene in scenes() {
         let texture = Texture {
             nearest: Nearest::Checks(scene.checks),
-            mipmap: &mipmap,
+            mipmap: Some(&mipmap),
         };
         let live = LiveUv {
             scene: scene.clone(),
@@ -58,7 +58,7 @@ fn banded_frames_are_the_whole_buffer_shaded() {
         for shade in [Shade::Checker, Shade::Uv] {
             let texture = Texture {
                 nearest: Nearest::Checks(scene.checks),
-                mipmap: &mipmap,
+                mipmap: Some(&mipmap),
             };
             let display = scenes::comparison::display(&uv, shade, scene.checks);
             assert!(

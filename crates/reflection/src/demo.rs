@@ -55,13 +55,13 @@ impl Comparison for MirrorComparison {
 
     fn panel(&self, view: &View, interpolation: Interpolation) -> Result<Picture, DrawError> {
         let ((quad, material, eta), env) = Self::mirror(view)?;
-        Ok(Picture::from(&render(
+        let live = LiveMirror {
             quad,
-            &env,
+            env: &env,
             material,
-            eta as f64,
-            interpolation,
-        )?))
+            eta: eta as f64,
+        };
+        live.panel(interpolation)
     }
 
     fn inspect(

@@ -88,7 +88,7 @@ pub fn inspection(
 ) -> Result<Inspection, NeedsClipping> {
     let mut sections = vec![];
     let mut directions = vec![];
-    let titles = pipeline::demo::COMPARISON.labels;
+    let titles = pipeline::demo::LABELS;
     for (mode, title) in Interpolation::BOTH.into_iter().zip(titles) {
         let lines = seen(quad, env, material, eta, mode, at)?.map(|s| {
             let q = DVec3::from_array(s.value.map(f64::from));

@@ -42,7 +42,7 @@ pub fn cpu_filtered_panel(
     let steps = pipeline::demo::render_steps(&scene, interpolation)?;
     let texture = pipeline::live::Texture {
         nearest: pipeline::live::Nearest::Checks(scene.checks),
-        mipmap,
+        mipmap: Some(mipmap),
     };
     Ok(Picture::from(&texture.shade(
         &steps,

@@ -161,11 +161,11 @@ pub fn texture<'a>(view: &View, assets: &'a Assets) -> Texture<'a> {
     match &assets.texture {
         Some((texels, mipmap)) => Texture {
             nearest: Nearest::Texels(texels),
-            mipmap,
+            mipmap: Some(mipmap),
         },
         None => Texture {
             nearest: Nearest::Checks(Source::of(view).checks),
-            mipmap: &assets.checker,
+            mipmap: Some(&assets.checker),
         },
     }
 }
