@@ -1,7 +1,7 @@
 //! The lecture's figures, in slide order: what each shows, its caption,
 //! the command that makes it alone, and how it is drawn.
 
-use crate::{filtering, history, plots, scanline, slides, varyings};
+use crate::{applications, filtering, history, planes, plots, scanline, slides, varyings};
 use canvas::Picture;
 use scenes::{
     Comparison, Convention, Floor, GLASS_ETA, Material, Quad, SceneRequest, Shade, Skybox, View,
@@ -93,7 +93,7 @@ pub const FIGURES: &[Figure] = &[
         name: "slides-19-23-v-over-w-and-1-over-w-are-planes.png",
         caption: "Over the tilted quad, the level lines of v crowd towards the far edge, while those of v/w and 1/w are straight, parallel and evenly spaced: these two are affine in window coordinates, so the rasterizer may interpolate them. v/w and 1/w are both divided by the largest 1/w on the quad (0.469, at the near corners), so that each spans [0, 1] like v; a constant factor keeps a function affine, and the lines are drawn every 0.1 of each scaled value.",
         command: None,
-        draw: Drawing::Still(slides::planes_in_window_space),
+        draw: Drawing::Still(planes::planes_in_window_space),
     },
     Figure {
         name: "slide-22-along-one-column.png",
@@ -153,7 +153,7 @@ pub const FIGURES: &[Figure] = &[
         name: "slides-32-33-a-normal-map.png",
         command: None,
         caption: "A normal map is a texture whose texels are directions: rgb = n / 2 + 0.5, so the flat tops of these bevelled tiles are lilac (128, 128, 255) and each bevel takes the colour of its slope. Beside it, the eye-space normal of the tilted quad, --shade normal.",
-        draw: Drawing::Still(plots::normal_map),
+        draw: Drawing::Still(applications::normal_map),
     },
     Figure {
         name: "slides-32-33-the-lit-relief-and-two-mistakes.png",
@@ -165,13 +165,13 @@ pub const FIGURES: &[Figure] = &[
         name: "slides-34-36-a-light-probe.png",
         command: None,
         caption: "A light probe: a mirrored ball photographed from afar shows every direction d on one disk, at (d_x, d_y) / sqrt(2 (1 + d_z)), the camera at its centre and what lies behind the ball squeezed into the rim. The cube map made from one probe shows the camera on +Z, and its -Z face, which the probe holds only in a thin ring at its rim, is the softest: there the probe's resolution runs out (the probes are photographed at 1024 px and shown smaller; at 384 px that face smeared into streaks and the face borders caught the neighbours' colours). Made from two probes 90 degrees apart, it has neither flaw.",
-        draw: Drawing::Still(plots::light_probe),
+        draw: Drawing::Still(applications::light_probe),
     },
     Figure {
         name: "slides-37-39-a-cube-map-unfolded.png",
         command: None,
         caption: "A cube map unfolded as a horizontal cross, each face labelled: -X +Z +X -Z across the middle, +Y above +Z, -Y below. A direction r picks the face of its largest |r_i| and the texel at s = (sc / |ma| + 1) / 2, t = (tc / |ma| + 1) / 2.",
-        draw: Drawing::Still(plots::cube_cross),
+        draw: Drawing::Still(applications::cube_cross),
     },
     Figure {
         name: "slides-37-39-the-skybox.png",
@@ -189,13 +189,13 @@ pub const FIGURES: &[Figure] = &[
         name: "slides-40-43-a-sphere-as-mirror-and-glass.png",
         command: None,
         caption: "A sphere with smooth per-vertex normals, as a mirror (one bounce, B(w)): the whole environment in one ball, the light probe of slide 34 again; and as a ball of glass (eta = 1/1.5), refracted in at the front and out at the back: a lens, which shows what lies behind it upside down, the faces above and below swapped at its rim.",
-        draw: Drawing::Still(plots::spheres),
+        draw: Drawing::Still(applications::spheres),
     },
     Figure {
         name: "slide-42-the-camera-turned.png",
         command: None,
         caption: "Slide 42's frame change, with a camera that is not the world's: turned 50 degrees to the right, it sees the mirror where it always does, and the mirror must show the world turned with it, so the shader's direction B(w), computed in eye coordinates, goes through V^-1 before the cube-map lookup. Forget V^-1 and the reflection turns with the camera: the picture is the unturned one.",
-        draw: Drawing::Still(plots::camera_turned),
+        draw: Drawing::Still(applications::camera_turned),
     },
     Figure {
         name: "slide-43-glass.png",

@@ -1,9 +1,9 @@
 //! The lecture's figures, in slide order.
 
+use crate::applications;
 use crate::catalogue::{
     Drawing, FIGURES, TEXTURE_TAKEN, bumps_close, figure_of, floor, quad, skybox,
 };
-use crate::plots;
 use base64::Engine;
 use canvas::Picture;
 use std::path::Path;
@@ -279,7 +279,7 @@ pub fn write_doc_figures(root: &Path) -> Result<(), String> {
     let sky = figure_of(&cubemap::demo::COMPARISON, skybox(256))?;
     let alt = "Looking around inside a cube map: noperspective (left) and smooth (right)";
     inline(&sky, alt, &root.join("crates/cubemap/doc/figure.md"))?;
-    let mirror = plots::spheres_sized(200)?;
+    let mirror = applications::spheres_sized(200)?;
     let alt = "A sphere as a mirror and as glass in the procedural cube map";
     inline(&mirror, alt, &root.join("crates/reflection/doc/figure.md"))
 }

@@ -58,6 +58,7 @@ macro_rules! say {
 }
 
 mod animation;
+mod applications;
 mod catalogue;
 mod compare;
 mod exercises;
@@ -68,6 +69,7 @@ mod hints;
 mod history;
 mod manifest;
 mod notes;
+mod planes;
 mod plots;
 mod registry;
 mod reset;

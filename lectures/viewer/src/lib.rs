@@ -131,6 +131,7 @@ pub mod frame;
 pub mod gl;
 pub mod input;
 pub mod overlay;
+pub mod save;
 pub mod state;
 
 pub use frame::Assets;

@@ -4,13 +4,12 @@
 
 use command::CliError;
 use std::num::NonZeroU32;
-use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::rc::Rc;
 use std::time::Instant;
 use viewer::input::{key_from_winit, key_with_ctrl, repeats, scroll_lines};
 use viewer::overlay::FrameTime;
-use viewer::state::{DrawnBy, shell_line};
+use viewer::state::DrawnBy;
 use viewer::{Action, Assets, Input, Key, Pointer, State, apply, frame, overlay};
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
@@ -147,7 +146,7 @@ impl App {
                 self.closing = true;
                 return event_loop.exit();
             }
-            Action::Save => self.message = Some(save(&self.state, &self.assets)),
+            Action::Save => self.message = Some(viewer::save::save(&self.state, &self.assets)),
             Action::Copy => self.message = Some(self.copy()),
             Action::Reload => self.message = None,
         }
@@ -286,47 +285,6 @@ impl ApplicationHandler for App {
             _ => {}
         }
     }
-}
-
-/// Saves the picture under `out/viewer/` and prints the command lines that
-/// draw it again; returns the line for the overlay.
-fn save(state: &State, assets: &Assets) -> String {
-    let saved = frame::picture(state, assets).and_then(|picture| {
-        let path = free_path(Path::new("out/viewer"))?;
-        picture.save(&path).map_err(|e| e.to_string())?;
-        Ok(path)
-    });
-    match saved {
-        Ok(path) => {
-            say!("saved {}", path.display());
-            let viewer = shell_line("cargo run --release -p viewer --", &state.viewer_args());
-            say!("  this view:   {viewer}");
-            match state.drawn_by_args() {
-                Some((binary, args)) => {
-                    let command = format!("cargo run -p {binary} --");
-                    say!("  same pixels: {}", shell_line(&command, &args));
-                }
-                None => say!(
-                    "  (no comparison binary draws this panel or filter: only the viewer's line above)"
-                ),
-            }
-            format!("saved {} (commands in the terminal)", path.display())
-        }
-        Err(e) => {
-            eprintln!("viewer: {e}");
-            format!("not saved: {e}")
-        }
-    }
-}
-
-/// The first `view-NNN.png` under `dir` that does not exist yet (made if missing).
-fn free_path(dir: &Path) -> Result<PathBuf, String> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| format!("cannot create {}: {e}", canvas::quoted(dir)))?;
-    (1..10_000)
-        .map(|n| dir.join(format!("view-{n:03}.png")))
-        .find(|p| !p.exists())
-        .ok_or_else(|| format!("{} is full", dir.display()))
 }
 
 /// Each frame allocates tens of megabytes of frame buffers and frees them.
