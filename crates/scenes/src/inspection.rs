@@ -345,6 +345,28 @@ pub fn two_panels<E>(
     })
 }
 
+/// What an observed drawing hands its observer at each fragment it
+/// writes, as an inspector finds it: the pixel it was written at.
+pub trait Observed: Copy {
+    /// The pixel `(i, j)`, column from the left and row from the bottom.
+    fn pixel(&self) -> (u32, u32);
+}
+
+/// The fragment that `draw` hands its observer last at pixel `at` (the
+/// one its picture keeps there), or `None`: every inspector's `seen`.
+pub fn last_at<S: Observed, E>(
+    at: (u32, u32),
+    draw: impl FnOnce(&mut dyn FnMut(&S)) -> Result<(), E>,
+) -> Result<Option<S>, E> {
+    let mut last = None;
+    draw(&mut |s: &S| {
+        if s.pixel() == at {
+            last = Some(*s);
+        }
+    })?;
+    Ok(last)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -421,26 +443,4 @@ mod tests {
         );
         assert_eq!(lines.last().unwrap(), "error: 0.125000");
     }
-}
-
-/// What an observed drawing hands its observer at each fragment it
-/// writes, as an inspector finds it: the pixel it was written at.
-pub trait Observed: Copy {
-    /// The pixel `(i, j)`, column from the left and row from the bottom.
-    fn pixel(&self) -> (u32, u32);
-}
-
-/// The fragment that `draw` hands its observer last at pixel `at` (the
-/// one its picture keeps there), or `None`: every inspector's `seen`.
-pub fn last_at<S: Observed, E>(
-    at: (u32, u32),
-    draw: impl FnOnce(&mut dyn FnMut(&S)) -> Result<(), E>,
-) -> Result<Option<S>, E> {
-    let mut last = None;
-    draw(&mut |s: &S| {
-        if s.pixel() == at {
-            last = Some(*s);
-        }
-    })?;
-    Ok(last)
 }
