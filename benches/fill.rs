@@ -29,7 +29,7 @@ use clipping::ClipVertex;
 use divan::counter::ItemsCount;
 use divan::{Bencher, black_box};
 use glam::Vec2;
-use pipeline::{Framebuffer, draw};
+use pipeline::{FragmentInput, Framebuffer, draw};
 use scenes::Interpolation;
 use scenes::{Floor, Quad};
 use tiny_skia::{FillRule, Pixmap, Transform};
@@ -139,7 +139,8 @@ fn floor(bencher: Bencher, mode: Interpolation) {
                 clip: pm * p.as_dvec3().extend(1.0),
                 varyings: t.as_dvec2().to_array(),
             },
-            |uv| Some(checker(Vec2::from_array(uv), f.checks)),
+            |uv: &FragmentInput<2>| Some(checker(Vec2::from_array(uv.value), f.checks)),
+            None,
         );
     });
 }

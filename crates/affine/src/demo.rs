@@ -23,5 +23,5 @@ pub const COMPARISON: UvComparison = UvComparison {
     what: "quad",
     labels: LABELS,
     before: None,
-    inspect: Some(crate::inspect::panel),
+    inspect: Some(&crate::inspect::INSPECTOR),
 };

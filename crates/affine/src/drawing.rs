@@ -53,7 +53,7 @@ pub struct Seen {
 pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
     let vp = scene.viewport;
     let mut buffer = UvBuffer::new(vp.width, vp.height, None);
-    render_seen(scene, mode, |s| {
+    render_seen(scene, mode, &mut |s| {
         buffer.set(s.at.0, s.at.1, Some(Vec2::from_array(s.value)))
     })?;
     Ok(buffer)
@@ -63,7 +63,7 @@ pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipp
 pub fn render_seen(
     scene: &Scene,
     mode: Interpolation,
-    mut observe: impl FnMut(&Seen),
+    observe: &mut dyn FnMut(&Seen),
 ) -> Result<(), NeedsClipping> {
     let vp = scene.viewport;
     let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();

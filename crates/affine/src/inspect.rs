@@ -4,17 +4,9 @@
 //! [`crate::demo::render_seen`], the code that draws the panels.
 
 use crate::drawing::{Seen, render_seen};
-use scenes::inspection::{Line, UvPanelAt, Value, last_at, texel_line};
-use scenes::{Interpolation, NeedsClipping, Scene};
-
-/// What [`crate::demo::render`] wrote last at pixel `at` in `mode`, or `None`.
-pub fn seen(
-    scene: &Scene,
-    mode: Interpolation,
-    at: (u32, u32),
-) -> Result<Option<Seen>, NeedsClipping> {
-    last_at(at, |observe| render_seen(scene, mode, observe))
-}
+use scenes::Interpolation;
+use scenes::comparison::Inspector;
+use scenes::inspection::{Line, Value, texel_line};
 
 /// One panel's lines at the fragment `s`.
 pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
@@ -79,20 +71,19 @@ pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
     out
 }
 
-/// What the panel drawn in `mode` holds at `at`, its lines and `(u, v)`
-/// ([`scenes::comparison::Inspect`]).
-pub fn panel(
-    scene: &Scene,
-    mode: Interpolation,
-    at: (u32, u32),
-    texels: (u32, u32),
-) -> Result<UvPanelAt, NeedsClipping> {
-    Ok(seen(scene, mode, at)?.map(|s| (lines(mode, &s, texels), s.value)))
-}
+/// The pixel inspector: [`render_seen`]'s fragment at the pixel, laid out
+/// by [`lines`].
+pub const INSPECTOR: Inspector<Seen> = Inspector {
+    draw: render_seen,
+    lines,
+};
 
-/// The inspector finds a fragment by its pixel ([`last_at`]).
+/// The inspector finds a fragment by its pixel and reads its `(u, v)`.
 impl scenes::inspection::Observed for Seen {
     fn pixel(&self) -> (u32, u32) {
         self.at
+    }
+    fn uv(&self) -> [f32; 2] {
+        self.value
     }
 }

@@ -23,5 +23,5 @@ pub const COMPARISON: UvComparison = UvComparison {
     what: "quad through the rasterizer",
     labels: LABELS,
     before: None,
-    inspect: Some(crate::inspect::panel),
+    inspect: Some(&crate::inspect::INSPECTOR),
 };

@@ -27,7 +27,7 @@ pub const COMPARISON: UvComparison = UvComparison {
     what: "clip space, then the divide",
     labels: LABELS,
     before: Some(divided_first),
-    inspect: Some(crate::inspect::panel),
+    inspect: Some(&crate::inspect::INSPECTOR),
 };
 
 /// The figure's first panel: the floor divided before clipping (wrong).

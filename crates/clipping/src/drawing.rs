@@ -57,14 +57,14 @@ pub struct Seen {
 pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
     let vp = scene.viewport;
     let mut buffer = UvBuffer::new(vp.width, vp.height, None);
-    render_seen(scene, mode, |s| {
+    render_seen(scene, mode, &mut |s| {
         buffer.set(s.fragment.i, s.fragment.j, Some(Vec2::from_array(s.value)));
     });
     Ok(buffer)
 }
 
 /// [`render`], handing `observe` what it holds at each pixel it writes.
-pub fn render_seen(scene: &Scene, mode: Interpolation, mut observe: impl FnMut(&Seen)) {
+pub fn render_seen(scene: &Scene, mode: Interpolation, observe: &mut dyn FnMut(&Seen)) {
     let vp = scene.viewport;
     for (t, triangle) in clip_triangles(scene).enumerate() {
         let polygon = clip_triangle_for(triangle, mode);

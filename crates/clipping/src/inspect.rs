@@ -6,18 +6,9 @@
 
 use crate::ClipVertex;
 use crate::drawing::{Seen, render_seen};
-use scenes::inspection::{Line, UvPanelAt, Value, last_at};
+use scenes::comparison::Inspector;
+use scenes::inspection::{Line, Value};
 use scenes::{Interpolation, NeedsClipping, Scene};
-use std::convert::Infallible;
-
-/// What [`crate::demo::render`] wrote last at pixel `at` in `mode`, or `None`.
-pub fn seen(scene: &Scene, mode: Interpolation, at: (u32, u32)) -> Option<Seen> {
-    let Ok(seen) = last_at::<_, Infallible>(at, |observe| {
-        render_seen(scene, mode, observe);
-        Ok(())
-    });
-    seen
-}
 
 /// A clipped piece's lines: its triangle, which piece of how many, and
 /// its vertices in clip coordinates.
@@ -69,20 +60,29 @@ pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
     out
 }
 
-/// What the panel drawn in `mode` holds at `at`, its lines and `(u, v)`
-/// ([`scenes::comparison::Inspect`]).
-pub fn panel(
+/// Every fragment [`render_seen`] writes (clipping needs no error).
+fn observed(
     scene: &Scene,
     mode: Interpolation,
-    at: (u32, u32),
-    texels: (u32, u32),
-) -> Result<UvPanelAt, NeedsClipping> {
-    Ok(seen(scene, mode, at).map(|s| (lines(mode, &s, texels), s.value)))
+    observe: &mut dyn FnMut(&Seen),
+) -> Result<(), NeedsClipping> {
+    render_seen(scene, mode, observe);
+    Ok(())
 }
 
-/// The inspector finds a fragment by its pixel ([`last_at`]).
+/// The pixel inspector: [`render_seen`]'s fragment at the pixel, laid out
+/// by [`lines`].
+pub const INSPECTOR: Inspector<Seen> = Inspector {
+    draw: observed,
+    lines,
+};
+
+/// The inspector finds a fragment by its pixel and reads its `(u, v)`.
 impl scenes::inspection::Observed for Seen {
     fn pixel(&self) -> (u32, u32) {
         (self.fragment.i, self.fragment.j)
+    }
+    fn uv(&self) -> [f32; 2] {
+        self.value
     }
 }

@@ -90,6 +90,11 @@ pub struct LiveSkybox<'a> {
 }
 
 impl Live for LiveSkybox<'_> {
+    /// The fragment shader reads the cube map, nearest ([`render`]).
+    fn panel(&self, interpolation: Interpolation) -> Result<Picture, DrawError> {
+        Ok(Picture::from(&render(self.sky, self.map, interpolation)))
+    }
+
     fn viewport(&self) -> Viewport {
         Viewport {
             width: self.sky.width,

@@ -6,7 +6,7 @@ use crate::CubeMap;
 use canvas::{BACKGROUND, Raster};
 use clipping::ClipVertex;
 use glam::{DMat4, DVec3, Vec3};
-use pipeline::{Framebuffer, Seen};
+use pipeline::{FragmentInput, Framebuffer, Seen};
 use scenes::{Filter, Interpolation, Skybox, Viewport, perspective};
 
 /// The side of the procedural cube map's faces.
@@ -79,11 +79,11 @@ pub fn draw_with<P: Copy>(
     mode: Interpolation,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
 ) {
-    draw_observed(fb, sky, map, mode, sample, |_| {});
+    draw_observed(fb, sky, map, mode, sample, None);
 }
 
 /// [`draw_with`], handing `observe` what the pipeline holds at each
-/// fragment it writes ([`pipeline::draw_observed`]; the pixel inspector's
+/// fragment it writes (`pipeline::draw`'s observer; the pixel inspector's
 /// source).
 pub fn draw_observed<P: Copy>(
     fb: &mut Framebuffer<P>,
@@ -91,16 +91,18 @@ pub fn draw_observed<P: Copy>(
     map: &CubeMap,
     mode: Interpolation,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
-    observe: impl FnMut(&Seen<3>),
+    observe: Option<&mut dyn FnMut(&Seen<3>)>,
 ) {
     let (corners, triangles) = cube();
-    pipeline::draw_observed(
+    pipeline::draw(
         fb,
         mode,
         &corners,
         &triangles,
         vertex_shader(sky),
-        |p| sample(map, DVec3::from_array(p.map(f64::from))),
+        |direction: &FragmentInput<3>| {
+            sample(map, DVec3::from_array(direction.value.map(f64::from)))
+        },
         observe,
     );
 }

@@ -34,7 +34,7 @@ pub fn seen(sky: &Skybox, map: &CubeMap, mode: Interpolation, at: (u32, u32)) ->
         height: sky.height,
     };
     last_seen(viewport, BACKGROUND, at, |fb, observe| {
-        draw_observed(fb, sky, map, mode, CubeMap::sample_nearest, observe)
+        draw_observed(fb, sky, map, mode, CubeMap::sample_nearest, Some(observe))
     })
 }
 

@@ -158,13 +158,15 @@ impl Live for LiveBumps<'_> {
     }
 
     /// `--shade normal` as `SCENES.md` defines it, `lit`, `checker` or the
-    /// 16-bit `uv` image.
+    /// 16-bit `uv` image: the fragment shader decodes the normal map
+    /// ([`render`]), then the pixel is shaded ([`colour`]).
     fn panel(&self, interpolation: Interpolation) -> Result<Picture, DrawError> {
-        let whole = [Pass::whole(self.viewport(), interpolation)];
-        Ok(match self.shade {
-            Shade::Uv => Picture::from(&shade_uv(&self.uvs(interpolation)?)),
-            _ => Picture::from(&self.frame(&whole, Filter::Nearest)?),
-        })
+        if self.shade == Shade::Uv {
+            return Ok(Picture::from(&shade_uv(&self.uvs(interpolation)?)));
+        }
+        let (quad, map, convention) = (self.quad, self.map, self.convention);
+        let normals = render(quad, map, convention, Decoding::Right, interpolation)?;
+        Ok(Picture::from(&colour(&normals, self.shade, quad.checks)))
     }
 
     /// The normal map is read nearest whatever `filter` says (it is a map
@@ -176,7 +178,7 @@ impl Live for LiveBumps<'_> {
     /// as shading in the pipeline, since the shader is a pure function of
     /// `(u, v)` and never discards.
     fn frame(&self, passes: &[Pass], _: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
-        let draw = |fb: &mut Framebuffer<_>, i| draw_bumps(fb, self.quad, i, Some, |_| {});
+        let draw = |fb: &mut Framebuffer<_>, i| draw_bumps(fb, self.quad, i, Some, None);
         let frame = quad_frame(self.quad);
         let (map, convention, shade, checks) =
             (self.map, self.convention, self.shade, self.quad.checks);
@@ -219,7 +221,7 @@ impl LiveBumps<'_> {
     /// The texture coordinates alone: the pipeline without the normal map.
     fn uvs(&self, interpolation: Interpolation) -> Result<UvBuffer, DrawError> {
         let mut fb = Framebuffer::new(self.viewport(), None);
-        draw_bumps(&mut fb, self.quad, interpolation, Some, |_| {})?;
+        draw_bumps(&mut fb, self.quad, interpolation, Some, None)?;
         Ok(fb.color)
     }
 }

@@ -5,7 +5,7 @@ use crate::{TangentFrame, bevelled_tiles, decode, flip_green, read_normal_map, s
 use canvas::{Raster, checker};
 use clipping::ClipVertex;
 use glam::{DVec3, Mat4, Vec2, Vec3};
-use pipeline::{Framebuffer, Seen};
+use pipeline::{FragmentInput, Framebuffer, Seen};
 use scenes::{Convention, Interpolation, NeedsClipping, Quad, Shade};
 
 /// Texels a checker square in the procedural map.
@@ -85,11 +85,11 @@ pub fn draw_normals(
     decoding: Decoding,
     mode: Interpolation,
 ) -> Result<(), NeedsClipping> {
-    draw_observed(fb, quad, map, convention, decoding, mode, |_| {})
+    draw_observed(fb, quad, map, convention, decoding, mode, None)
 }
 
 /// [`draw_normals`], handing `observe` what the pipeline holds at each
-/// fragment it writes ([`pipeline::draw_observed`]; the pixel inspector's
+/// fragment it writes (`pipeline::draw`'s observer; the pixel inspector's
 /// source).
 pub fn draw_observed(
     fb: &mut Framebuffer<Option<(DVec3, Vec2)>>,
@@ -98,7 +98,7 @@ pub fn draw_observed(
     convention: Convention,
     decoding: Decoding,
     mode: Interpolation,
-    observe: impl FnMut(&Seen<2>),
+    observe: Option<&mut dyn FnMut(&Seen<2>)>,
 ) -> Result<(), NeedsClipping> {
     let frame = quad_frame(quad);
     let shader = |uv: Vec2| Some((normal_at(map, &frame, uv, convention, decoding), uv));
@@ -113,7 +113,7 @@ pub(crate) fn draw_bumps<P: Copy>(
     quad: &Quad,
     mode: Interpolation,
     shader: impl Fn(Vec2) -> Option<P>,
-    observe: impl FnMut(&Seen<2>),
+    observe: Option<&mut dyn FnMut(&Seen<2>)>,
 ) -> Result<(), NeedsClipping> {
     let scene = quad.scene();
     scene.ensure_unclipped()?; // defined only in front of the near plane
@@ -124,7 +124,7 @@ pub(crate) fn draw_bumps<P: Copy>(
         .copied()
         .zip(scene.tex_coords.iter().copied())
         .collect();
-    pipeline::draw_observed(
+    pipeline::draw(
         fb,
         mode,
         &vertices,
@@ -133,7 +133,7 @@ pub(crate) fn draw_bumps<P: Copy>(
             clip: pm * p.as_dvec3().extend(1.0),
             varyings: uv.as_dvec2().to_array(),
         },
-        |varying_uv| Some(shader(Vec2::from_array(varying_uv))),
+        |varying_uv: &FragmentInput<2>| Some(shader(Vec2::from_array(varying_uv.value))),
         observe,
     );
     Ok(())

@@ -28,7 +28,15 @@ pub fn seen(
 ) -> Result<Option<Seen<2>>, NeedsClipping> {
     let mut refused = Ok(());
     let seen = last_seen(quad.scene().viewport, None, at, |fb, observe| {
-        refused = draw_observed(fb, quad, map, convention, Decoding::Right, mode, observe);
+        refused = draw_observed(
+            fb,
+            quad,
+            map,
+            convention,
+            Decoding::Right,
+            mode,
+            Some(observe),
+        );
     });
     refused.map(|()| seen)
 }

@@ -36,8 +36,8 @@ pub fn draw_both<V, P: Copy, const N: usize>(
     let [a, c] = framebuffers;
     if !alike(a, c) {
         for (fb, mode) in [a, c].into_iter().zip(MODES) {
-            let shader = |v| fragment_shader(mode, v);
-            crate::draw(fb, mode, vertices, triangles, &vertex_shader, shader);
+            let shader = |f: &crate::FragmentInput<N>| fragment_shader(mode, f.value);
+            crate::draw(fb, mode, vertices, triangles, &vertex_shader, shader, None);
         }
         return;
     }
@@ -60,8 +60,8 @@ pub fn draw_both<V, P: Copy, const N: usize>(
             // Never seen: clipping places its vertices by clip coordinates
             // alone. Should it not, each mode is drawn as `draw` draws it.
             for (fb, mode) in fbs.iter_mut().zip(MODES) {
-                let shader = |v| fragment_shader(mode, v);
-                crate::draw(fb, mode, &[p, q, r], &[[0, 1, 2]], |v| *v, shader);
+                let shader = |f: &crate::FragmentInput<N>| fragment_shader(mode, f.value);
+                crate::draw(fb, mode, &[p, q, r], &[[0, 1, 2]], |v| *v, shader, None);
             }
         }
     }

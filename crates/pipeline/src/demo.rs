@@ -3,8 +3,8 @@
 //! inspected as the comparison binaries show them.
 
 pub use crate::drawing::{
-    LABELS, draw_uv, draw_uv_both, draw_uv_lod, draw_uv_observed, draw_uv_steps, render,
-    render_steps,
+    LABELS, draw_textured, draw_uv, draw_uv_both, draw_uv_lod, draw_uv_observed, draw_uv_steps,
+    render, render_steps,
 };
 use crate::live::{Live, LiveUv, Nearest, Texture};
 use canvas::{Picture, Raster};
@@ -75,7 +75,7 @@ pub const UV_COMPARISON: UvComparison = UvComparison {
     what: "the pipeline",
     labels: LABELS,
     before: Some(stages),
-    inspect: Some(crate::inspect::panel),
+    inspect: Some(&crate::inspect::INSPECTOR),
 };
 
 /// The figure's first panels: the stages, from eye space to the window.

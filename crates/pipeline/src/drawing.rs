@@ -18,21 +18,56 @@ pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipp
 
 /// [`render`] into `framebuffer` (its scissor rectangle, its depth test).
 pub fn draw_uv(framebuffer: &mut Framebuffer<Option<Vec2>>, scene: &Scene, mode: Interpolation) {
-    draw_uv_observed(framebuffer, scene, mode, |_| {});
+    draw_uv_with(framebuffer, scene, mode, None);
 }
 
 /// [`draw_uv`], calling `observe` at each fragment it writes
-/// ([`crate::draw_observed`]; the pixel inspector's source).
+/// ([`crate::draw`]'s observer; the pixel inspector's source).
 pub fn draw_uv_observed(
     framebuffer: &mut Framebuffer<Option<Vec2>>,
     scene: &Scene,
     mode: Interpolation,
-    observe: impl FnMut(&crate::Seen<2>),
+    observe: &mut dyn FnMut(&crate::Seen<2>),
+) {
+    draw_uv_with(framebuffer, scene, mode, Some(observe));
+}
+
+/// The scene through the pipeline into `framebuffer`, the fragment
+/// shader reading the texture at its varying: `gl_FragColor =
+/// texture(uv)`, with `texture` the nearest texel (`SCENES.md`).
+pub fn draw_textured(
+    framebuffer: &mut Framebuffer<[u8; 3]>,
+    scene: &Scene,
+    mode: Interpolation,
+    texture: impl Fn(Vec2) -> [u8; 3],
 ) {
     let (vertices, vertex_shader) = uv_vertices(scene);
-    let fragment_shader = |varying_uv: [f32; 2]| Some(Some(Vec2::from_array(varying_uv)));
+    let fragment_shader =
+        |varying_uv: &crate::FragmentInput<2>| Some(texture(Vec2::from_array(varying_uv.value)));
+    crate::draw(
+        framebuffer,
+        mode,
+        &vertices,
+        &scene.triangles,
+        vertex_shader,
+        fragment_shader,
+        None,
+    );
+}
+
+/// The scene's texture coordinates through the pipeline, the fragment
+/// shader writing its varying `uv` as it gets it.
+fn draw_uv_with(
+    framebuffer: &mut Framebuffer<Option<Vec2>>,
+    scene: &Scene,
+    mode: Interpolation,
+    observe: Option<&mut dyn FnMut(&crate::Seen<2>)>,
+) {
+    let (vertices, vertex_shader) = uv_vertices(scene);
+    let fragment_shader =
+        |varying: &crate::FragmentInput<2>| Some(Some(Vec2::from_array(varying.value)));
     let interpolation = mode;
-    crate::draw_observed(
+    crate::draw(
         framebuffer,
         interpolation,
         &vertices,
@@ -83,8 +118,8 @@ pub fn draw_uv_lod(
     });
 }
 
-/// The scene's texture coordinates through [`crate::draw_with_derivatives`],
-/// the fragment shader writing `colour(uv, dFdx(uv), dFdy(uv))`.
+/// The scene's texture coordinates through [`crate::draw`], the fragment
+/// shader writing `colour(uv, dFdx(uv), dFdy(uv))`.
 fn draw_uv_derivatives<P: Copy>(
     framebuffer: &mut Framebuffer<Option<P>>,
     scene: &Scene,
@@ -96,13 +131,14 @@ fn draw_uv_derivatives<P: Copy>(
         let [uv, dx, dy] = [input.value, input.dfdx(), input.dfdy()].map(Vec2::from_array);
         Some(Some(colour(uv, dx, dy)))
     };
-    crate::draw_with_derivatives(
+    crate::draw(
         framebuffer,
         mode,
         &vertices,
         &scene.triangles,
         vertex_shader,
         fragment_shader,
+        None,
     );
 }
 

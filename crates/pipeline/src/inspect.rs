@@ -1,11 +1,12 @@
 //! The pixel inspector: slides 18-30 at one pixel of `quad` or `floor`,
 //! number by number, in both modes. Every value is the one the pipeline
-//! computed while drawing the pixel ([`crate::draw_observed`]), never
+//! computed while drawing the pixel ([`crate::draw`]'s observer), never
 //! computed a second time.
 
 use crate::drawing::{LABELS, draw_uv_observed};
 use crate::{Framebuffer, Seen};
-use scenes::inspection::{Inspection, Line, UvPanelAt, Value, two_panels};
+use scenes::comparison::Inspector;
+use scenes::inspection::{Inspection, Line, Observed, Value, two_panels};
 use scenes::{Interpolation, Scene, Viewport};
 use std::convert::Infallible;
 
@@ -31,7 +32,7 @@ pub fn seen(scene: &Scene, mode: Interpolation, at: (u32, u32)) -> Option<Seen<2
 /// The fragment `draw` writes last at pixel `(i, j)`: `draw` draws into a
 /// frame buffer of `viewport`, cleared to `clear` and scissored to that
 /// one pixel, handing what it holds at each fragment to the observer it
-/// is given ([`crate::draw_observed`]).
+/// is given ([`crate::draw`]'s observer).
 pub fn last_seen<P: Copy, const N: usize>(
     viewport: Viewport,
     clear: P,
@@ -89,15 +90,34 @@ pub fn lines(mode: Interpolation, s: &Seen<2>, texels: (u32, u32)) -> Vec<Line> 
     out
 }
 
-/// What the panel drawn in `mode` holds at `at`, its lines and `(u, v)`
-/// ([`scenes::comparison::Inspect`]).
-pub fn panel(
+/// `quad` or `floor` drawn whole, each fragment it writes handed to
+/// `observe` ([`draw_uv_observed`]).
+pub fn render_seen(
     scene: &Scene,
     mode: Interpolation,
-    at: (u32, u32),
-    texels: (u32, u32),
-) -> Result<UvPanelAt, scenes::NeedsClipping> {
-    Ok(seen(scene, mode, at).map(|s| (lines(mode, &s, texels), s.value)))
+    observe: &mut dyn FnMut(&Seen<2>),
+) -> Result<(), scenes::NeedsClipping> {
+    let mut fb = Framebuffer::new(scene.viewport, None);
+    draw_uv_observed(&mut fb, scene, mode, observe);
+    Ok(())
+}
+
+/// The binary's pixel inspector: [`render_seen`]'s fragment at the pixel,
+/// laid out by [`lines`] (the viewer's, [`inspection`], draws the one
+/// pixel alone: the same fragment).
+pub const INSPECTOR: Inspector<Seen<2>> = Inspector {
+    draw: render_seen,
+    lines,
+};
+
+/// The inspector finds a fragment by its pixel and reads its `(u, v)`.
+impl Observed for Seen<2> {
+    fn pixel(&self) -> (u32, u32) {
+        (self.fragment.i, self.fragment.j)
+    }
+    fn uv(&self) -> [f32; 2] {
+        self.value
+    }
 }
 
 /// Both panels at pixel `at` as `cargo run -p pipeline -- --inspect X,Y`

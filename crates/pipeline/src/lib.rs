@@ -69,8 +69,8 @@
 //! pixels of the quad's row, `dFdy(v)` between the two of its column.
 //! Where the quad's other pixel lies outside the triangle, the GPU shades
 //! it anyway as a *helper pixel*, with the triangle's own interpolants,
-//! and throws its colour away. [`draw_with_derivatives`] gives the
-//! fragment shader a [`FragmentInput`] that does the same: `noperspective`
+//! and throws its colour away. [`draw`] gives every fragment shader a
+//! [`FragmentInput`] that does the same when asked (`dfdx`, `dfdy`): `noperspective`
 //! steps by a constant, `smooth` by `(dP - v dQ) / (Q ± dQ)` with `P =
 //! v/w`, `Q = 1/w` and their constant steps `dP`, `dQ` (slide 29: the
 //! step of a perspective-correct varying changes from pixel to pixel).
@@ -99,6 +99,4 @@ mod stages;
 mod stages_figure;
 
 pub use barycentric::Scissor;
-pub use stages::{
-    FragmentInput, Framebuffer, Seen, divide, draw, draw_observed, draw_with_derivatives,
-};
+pub use stages::{FragmentInput, Framebuffer, Seen, divide, draw};

@@ -121,13 +121,14 @@ pub trait Live {
     /// The frame buffer's size.
     fn viewport(&self) -> Viewport;
 
-    /// One raw panel as `SCENES.md` defines it: the whole window in one
-    /// pass, `interpolation`'s, the texture read nearest. (The uv shading
-    /// overrides it with its 16-bit image.)
-    fn panel(&self, interpolation: Interpolation) -> Result<Picture, DrawError> {
-        let whole = [Pass::whole(self.viewport(), interpolation)];
-        Ok(Picture::from(&self.frame(&whole, Filter::Nearest)?))
-    }
+    /// One raw panel as `SCENES.md` defines it (what the comparison
+    /// binary writes): the whole window in one pass, `interpolation`'s,
+    /// the lecture's way: the fragment shader reads the texture, nearest
+    /// (the uv shading: the 16-bit image). [`Live::frame`] with one whole
+    /// pass and the nearest filter gives the same colours, the texture
+    /// read after the pipeline (`viewer/tests/frame.rs` holds the two
+    /// equal in every scene).
+    fn panel(&self, interpolation: Interpolation) -> Result<Picture, DrawError>;
 
     /// `passes` drawn in order into one frame buffer, each within its
     /// scissor rectangle (the depth test across them), and coloured, the
@@ -157,6 +158,17 @@ pub enum Nearest<'a> {
     Checks(u32),
     /// A texture read from a file (row 0 at the bottom).
     Texels(&'a Raster<[u8; 3]>),
+}
+
+impl Nearest<'_> {
+    /// The texel at `(u, v)`: `SCENES.md`'s checker rule, or the file's
+    /// texel `(floor(u W), floor(v H))`.
+    pub fn sample(&self, uv: Vec2) -> [u8; 3] {
+        match self {
+            Nearest::Checks(checks) => canvas::checker(uv, *checks),
+            Nearest::Texels(texture) => canvas::sample_nearest(texture, uv),
+        }
+    }
 }
 
 /// A 2D texture as the filters read it: its nearest rule and its mipmap.
@@ -245,10 +257,7 @@ impl Texture<'_> {
                 let size = mipmap.size();
                 each(&|t| texel(mipmap.trilinear(t.lod(size), t.uv())))
             }
-            (Shade::Checker, _, _) => match self.nearest {
-                Nearest::Checks(checks) => each(&|t| canvas::checker(t.uv(), checks)),
-                Nearest::Texels(texture) => each(&|t| canvas::sample_nearest(texture, t.uv())),
-            },
+            (Shade::Checker, _, _) => each(&|t| self.nearest.sample(t.uv())),
             // The uv image, each 16-bit channel's high byte (`SCENES.md`).
             (Shade::Uv, _, _) => {
                 for j in rows.clone() {
@@ -321,16 +330,22 @@ impl Live for LiveUv<'_> {
         self.scene.viewport
     }
 
-    /// The checker shading's colours, or the 16-bit uv image of `SCENES.md`.
+    /// The checker shading: the fragment shader reads the checkerboard
+    /// (or the texture) at its `(u, v)`, nearest, rows on every core
+    /// ([`demo::draw_textured`]); or the 16-bit uv image of `SCENES.md`.
     fn panel(&self, interpolation: Interpolation) -> Result<Picture, DrawError> {
+        if self.shade == Shade::Uv {
+            let uv = demo::render(&self.scene, interpolation)?;
+            return Ok(Picture::from(&canvas::shade_uv(&uv)));
+        }
         let whole = [Pass::whole(self.viewport(), interpolation)];
-        Ok(match self.shade {
-            Shade::Uv => Picture::from(&canvas::shade_uv(&demo::render(
-                &self.scene,
-                interpolation,
-            )?)),
-            _ => Picture::from(&self.frame(&whole, Filter::Nearest)?),
-        })
+        let nearest = self.texture.nearest;
+        let draw = |fb: &mut Framebuffer<_>, i| {
+            demo::draw_textured(fb, &self.scene, i, |uv| nearest.sample(uv));
+            Ok::<_, std::convert::Infallible>(())
+        };
+        let Ok(panel) = banded(self.viewport(), BACKGROUND, &whole, draw, pixelwise(|p| p));
+        Ok(Picture::from(&panel))
     }
 
     /// Drawn and read in bands on every core ([`banded`]); mipmapped,

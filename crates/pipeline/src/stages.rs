@@ -113,8 +113,11 @@ pub fn divide(clip: DVec4) -> Option<DVec3> {
 /// 6. the depth test: the pixel is drawn only if `z_w` (clamped to the
 ///    depth range `[0, 1]`) is less than the z-buffer's value;
 /// 7. the varyings are interpolated (`smooth` or `noperspective`) and the
-///    fragment shader makes the colour, or discards the fragment
-///    (`None`); a colour is written with its depth.
+///    fragment shader makes the colour from them ([`FragmentInput`]: the
+///    varyings, and on request their derivatives across the pixel's 2 x 2
+///    quad), or discards the fragment (`None`); a colour is written with
+///    its depth, and `observe`, if given, is handed what the pipeline
+///    holds there ([`Seen`]: the pixel inspector's source).
 ///
 /// Nothing is allocated per pixel. A frame buffer whose colour and depth
 /// buffers differ in size (its fields are public) draws nothing.
@@ -124,17 +127,85 @@ pub fn draw<V, P: Copy, const N: usize>(
     vertices: &[V],
     triangles: &[[usize; 3]],
     vertex_shader: impl Fn(&V) -> ClipVertex<N>,
-    fragment_shader: impl FnMut([f32; N]) -> Option<P>,
+    mut fragment_shader: impl FnMut(&FragmentInput<N>) -> Option<P>,
+    mut observe: Option<&mut dyn FnMut(&Seen<N>)>,
 ) {
-    draw_observed(
-        framebuffer,
-        interpolation,
-        vertices,
-        triangles,
-        vertex_shader,
-        fragment_shader,
-        |_| {},
+    let (viewport, scissor, row0) = (
+        framebuffer.viewport,
+        framebuffer.writable(),
+        framebuffer.first_row,
     );
+    let width = framebuffer.color.width() as usize;
+    if (framebuffer.depth.width(), framebuffer.depth.height())
+        != (framebuffer.color.width(), framebuffer.color.height())
+    {
+        return; // a colour and a depth buffer of two sizes: no pixel is both
+    }
+    let shaded: Vec<ClipVertex<N>> = vertices.iter().map(vertex_shader).collect();
+    for (t, tri) in triangles.iter().enumerate() {
+        let (Some(&a), Some(&b), Some(&c)) =
+            (shaded.get(tri[0]), shaded.get(tri[1]), shaded.get(tri[2]))
+        else {
+            continue; // an index past the end names no vertex
+        };
+        let polygon = clip_triangle_for([a, b, c], interpolation);
+        let pieces = polygon.fan().count();
+        for (k, piece) in polygon.fan().enumerate() {
+            let (Some(n0), Some(n1), Some(n2)) = (
+                divide(piece[0].clip),
+                divide(piece[1].clip),
+                divide(piece[2].clip),
+            ) else {
+                continue;
+            };
+            let Some(varyings) =
+                TriangleVaryings::new(piece.map(|v| v.varyings), piece.map(|v| v.clip.w))
+            else {
+                continue;
+            };
+            let window = [n0, n1, n2].map(|n| viewport.window(n));
+            let Some(lambda) = barycentric_functions(window.map(|p| p.truncate())) else {
+                continue; // degenerate in the window: the rasterizer draws nothing
+            };
+            let steps = Steps::new(
+                &varyings,
+                interpolation,
+                [lambda.map(|l| l.a), lambda.map(|l| l.b)],
+            );
+            rasterize_scissored(window, viewport, scissor, |f: Fragment| {
+                // Window depth is clamped to the depth range [0, 1], as in OpenGL.
+                let z_w = f.z_w.clamp(0.0, 1.0);
+                // The pixel's place in both buffers (the scissor keeps it inside them).
+                let at = (f.j - row0) as usize * width + f.i as usize;
+                if z_w >= framebuffer.depth.pixels()[at] {
+                    return; // the depth test "less" fails
+                }
+                let input = FragmentInput {
+                    value: varyings.at(interpolation, f.weights),
+                    fragment: f,
+                    steps: &steps,
+                };
+                if let Some(colour) = fragment_shader(&input) {
+                    framebuffer.color.pixels_mut()[at] = colour;
+                    framebuffer.depth.pixels_mut()[at] = z_w;
+                    let Some(observe) = observe.as_mut() else {
+                        return;
+                    };
+                    observe(&Seen {
+                        triangle: t,
+                        piece: k,
+                        pieces,
+                        clip: piece,
+                        ndc: [n0, n1, n2],
+                        window,
+                        fragment: f,
+                        varyings,
+                        value: input.value,
+                    });
+                }
+            });
+        }
+    }
 }
 
 /// What the pipeline holds at a fragment it writes: every stage's values,
@@ -159,51 +230,6 @@ pub struct Seen<const N: usize> {
     pub varyings: TriangleVaryings<N>,
     /// The varyings interpolated at the pixel, as the fragment shader got them.
     pub value: [f32; N],
-}
-
-/// [`draw`], calling `observe` with what the pipeline holds at each
-/// fragment it writes (after the depth test and the fragment shader).
-pub fn draw_observed<V, P: Copy, const N: usize>(
-    framebuffer: &mut Framebuffer<P>,
-    interpolation: Interpolation,
-    vertices: &[V],
-    triangles: &[[usize; 3]],
-    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
-    mut fragment_shader: impl FnMut([f32; N]) -> Option<P>,
-    observe: impl FnMut(&Seen<N>),
-) {
-    let shader = |input: &FragmentInput<N>| fragment_shader(input.value);
-    draw_inputs(
-        framebuffer,
-        interpolation,
-        vertices,
-        triangles,
-        vertex_shader,
-        shader,
-        observe,
-    );
-}
-
-/// [`draw`] with a fragment shader that may ask for its varyings'
-/// derivatives across the pixel's 2 x 2 quad ([`FragmentInput::dfdx`],
-/// [`FragmentInput::dfdy`], GLSL's `dFdxFine` and `dFdyFine`).
-pub fn draw_with_derivatives<V, P: Copy, const N: usize>(
-    framebuffer: &mut Framebuffer<P>,
-    interpolation: Interpolation,
-    vertices: &[V],
-    triangles: &[[usize; 3]],
-    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
-    fragment_shader: impl FnMut(&FragmentInput<N>) -> Option<P>,
-) {
-    draw_inputs(
-        framebuffer,
-        interpolation,
-        vertices,
-        triangles,
-        vertex_shader,
-        fragment_shader,
-        |_| {},
-    );
 }
 
 /// What a fragment shader is given: the interpolated varyings, and, on
@@ -318,90 +344,5 @@ impl<const N: usize> FragmentInput<'_, N> {
                 v - (v as f64 - step[n]) as f32
             }
         })
-    }
-}
-
-/// The one loop behind [`draw_observed`] and [`draw_with_derivatives`].
-fn draw_inputs<V, P: Copy, const N: usize>(
-    framebuffer: &mut Framebuffer<P>,
-    interpolation: Interpolation,
-    vertices: &[V],
-    triangles: &[[usize; 3]],
-    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
-    mut fragment_shader: impl FnMut(&FragmentInput<N>) -> Option<P>,
-    mut observe: impl FnMut(&Seen<N>),
-) {
-    let (viewport, scissor, row0) = (
-        framebuffer.viewport,
-        framebuffer.writable(),
-        framebuffer.first_row,
-    );
-    let width = framebuffer.color.width() as usize;
-    if (framebuffer.depth.width(), framebuffer.depth.height())
-        != (framebuffer.color.width(), framebuffer.color.height())
-    {
-        return; // a colour and a depth buffer of two sizes: no pixel is both
-    }
-    let shaded: Vec<ClipVertex<N>> = vertices.iter().map(vertex_shader).collect();
-    for (t, tri) in triangles.iter().enumerate() {
-        let (Some(&a), Some(&b), Some(&c)) =
-            (shaded.get(tri[0]), shaded.get(tri[1]), shaded.get(tri[2]))
-        else {
-            continue; // an index past the end names no vertex
-        };
-        let polygon = clip_triangle_for([a, b, c], interpolation);
-        let pieces = polygon.fan().count();
-        for (k, piece) in polygon.fan().enumerate() {
-            let (Some(n0), Some(n1), Some(n2)) = (
-                divide(piece[0].clip),
-                divide(piece[1].clip),
-                divide(piece[2].clip),
-            ) else {
-                continue;
-            };
-            let Some(varyings) =
-                TriangleVaryings::new(piece.map(|v| v.varyings), piece.map(|v| v.clip.w))
-            else {
-                continue;
-            };
-            let window = [n0, n1, n2].map(|n| viewport.window(n));
-            let Some(lambda) = barycentric_functions(window.map(|p| p.truncate())) else {
-                continue; // degenerate in the window: the rasterizer draws nothing
-            };
-            let steps = Steps::new(
-                &varyings,
-                interpolation,
-                [lambda.map(|l| l.a), lambda.map(|l| l.b)],
-            );
-            rasterize_scissored(window, viewport, scissor, |f: Fragment| {
-                // Window depth is clamped to the depth range [0, 1], as in OpenGL.
-                let z_w = f.z_w.clamp(0.0, 1.0);
-                // The pixel's place in both buffers (the scissor keeps it inside them).
-                let at = (f.j - row0) as usize * width + f.i as usize;
-                if z_w >= framebuffer.depth.pixels()[at] {
-                    return; // the depth test "less" fails
-                }
-                let input = FragmentInput {
-                    value: varyings.at(interpolation, f.weights),
-                    fragment: f,
-                    steps: &steps,
-                };
-                if let Some(colour) = fragment_shader(&input) {
-                    framebuffer.color.pixels_mut()[at] = colour;
-                    framebuffer.depth.pixels_mut()[at] = z_w;
-                    observe(&Seen {
-                        triangle: t,
-                        piece: k,
-                        pieces,
-                        clip: piece,
-                        ndc: [n0, n1, n2],
-                        window,
-                        fragment: f,
-                        varyings,
-                        value: input.value,
-                    });
-                }
-            });
-        }
     }
 }

@@ -9,7 +9,7 @@
 use clipping::ClipVertex;
 use glam::DVec4;
 use pipeline::both::{MODES, draw_both};
-use pipeline::{Framebuffer, Scissor, draw};
+use pipeline::{FragmentInput, Framebuffer, Scissor, draw};
 use proptest::prelude::*;
 use rational::Interpolation;
 use scenes::{Floor, Quad, Scene, Viewport};
@@ -40,7 +40,8 @@ fn both_ways(
             vertices,
             triangles,
             |v| *v,
-            |v| shader(mode, v).map(Some),
+            |f: &FragmentInput<2>| shader(mode, f.value).map(Some),
+            None,
         );
     }
     let mut once = fbs.clone();

@@ -4,18 +4,18 @@
 
 use barycentric::barycentric_functions;
 use glam::{DVec2, Vec2};
-use pipeline::{Framebuffer, Seen, demo, draw_observed};
+use pipeline::{FragmentInput, Framebuffer, Seen, demo, draw};
 use rational::Interpolation;
 use scenes::{Floor, Quad, Scene};
 
-/// Every pixel's last written fragment, as [`draw_observed`] saw it.
+/// Every pixel's last written fragment, as [`draw`]'s observer saw it.
 fn seen(scene: &Scene, mode: Interpolation) -> Vec<Option<Seen<2>>> {
     let vp = scene.viewport;
     let mut all = vec![None; (vp.width * vp.height) as usize];
     let mut fb = Framebuffer::new(vp, ());
     let pm = scene.clip_from_object().as_dmat4();
     let vertices: Vec<_> = (0..scene.positions.len()).collect();
-    draw_observed(
+    draw(
         &mut fb,
         mode,
         &vertices,
@@ -24,8 +24,8 @@ fn seen(scene: &Scene, mode: Interpolation) -> Vec<Option<Seen<2>>> {
             clip: pm * scene.positions[k].as_dvec3().extend(1.0),
             varyings: scene.tex_coords[k].as_dvec2().to_array(),
         },
-        |_| Some(()),
-        |s| all[(s.fragment.j * vp.width + s.fragment.i) as usize] = Some(*s),
+        |_: &FragmentInput<2>| Some(()),
+        Some(&mut |s: &Seen<2>| all[(s.fragment.j * vp.width + s.fragment.i) as usize] = Some(*s)),
     );
     all
 }

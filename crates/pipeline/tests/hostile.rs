@@ -5,7 +5,7 @@
 
 use clipping::ClipVertex;
 use glam::DVec4;
-use pipeline::{Framebuffer, draw};
+use pipeline::{FragmentInput, Framebuffer, draw};
 use proptest::prelude::*;
 use rational::Interpolation;
 use scenes::Viewport;
@@ -39,7 +39,7 @@ proptest! {
         let triangles: Vec<[usize; 3]> = (0..vertices.len() / 3).map(|k| [3 * k, 3 * k + 1, 3 * k + 2]).collect();
         let mode = if noperspective { Interpolation::NoPerspective } else { Interpolation::Smooth };
         let mut fb = Framebuffer::new(Viewport { width: size.0, height: size.1 }, 0u8);
-        draw(&mut fb, mode, &vertices, &triangles, |v| *v, |[v]| Some(v.clamp(1.0, 255.0) as u8));
+        draw(&mut fb, mode, &vertices, &triangles, |v| *v, |f: &FragmentInput<1>| Some(f.value[0].clamp(1.0, 255.0) as u8), None);
         prop_assert!(fb.depth.pixels().iter().all(|d| (0.0..=1.0).contains(d)));
     }
 }

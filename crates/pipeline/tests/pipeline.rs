@@ -4,7 +4,7 @@
 use canvas::Raster;
 use clipping::ClipVertex;
 use glam::{DVec4, Vec2};
-use pipeline::{Framebuffer, draw};
+use pipeline::{FragmentInput, Framebuffer, draw};
 use rational::Interpolation;
 use scenes::{Floor, Quad, Viewport};
 
@@ -166,7 +166,8 @@ fn depth_decides_not_draw_order() {
                 q,
                 &quads,
                 |v| *v,
-                |[c]| Some(c as u8),
+                |f: &FragmentInput<1>| Some(f.value[0] as u8),
+                None,
             );
         }
         fb
@@ -208,7 +209,8 @@ fn discarded_fragments_write_nothing() {
             clip: pm * p.as_dvec3().extend(1.0),
             varyings: t.as_dvec2().to_array(),
         },
-        |uv| (Vec2::from_array(uv).x < 0.5).then_some([255, 0, 0]),
+        |uv: &FragmentInput<2>| (Vec2::from_array(uv.value).x < 0.5).then_some([255, 0, 0]),
+        None,
     );
     let drawn = fb
         .color
@@ -245,7 +247,8 @@ fn bad_indices_draw_nothing() {
         &v,
         &[[0, 1, 7]],
         |v| *v,
-        |_| Some(1u8),
+        |_: &FragmentInput<1>| Some(1u8),
+        None,
     );
     assert!(fb.color.pixels().iter().all(|&p| p == 0));
 }

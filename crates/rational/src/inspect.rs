@@ -5,18 +5,9 @@
 
 use crate::TriangleVaryings;
 use crate::drawing::{Seen, render_seen};
-use scenes::inspection::{Inspection, Line, UvPanelAt, Value, last_at, texel_line, two_panels};
+use scenes::comparison::{Inspect, Inspector};
+use scenes::inspection::{Inspection, Line, Value, texel_line, two_panels};
 use scenes::{Interpolation, NeedsClipping, Scene};
-
-/// What [`crate::demo::render`] wrote last at pixel `at` in `mode` (the
-/// fragment the picture shows), or `None`.
-pub fn seen(
-    scene: &Scene,
-    mode: Interpolation,
-    at: (u32, u32),
-) -> Result<Option<Seen>, NeedsClipping> {
-    last_at(at, |observe| render_seen(scene, mode, observe))
-}
 
 /// How the inspector writes a varying: its JSON key, and its symbol at
 /// the pixel, at vertex `k`, over `w` at the pixel and at vertex `k`.
@@ -132,42 +123,42 @@ pub fn lines(
     out
 }
 
-/// What the panel drawn in `mode` holds at `at`, its lines and `(u, v)`
-/// ([`scenes::comparison::Inspect`]).
-pub fn panel(
-    scene: &Scene,
-    mode: Interpolation,
-    at: (u32, u32),
-    texels: (u32, u32),
-) -> Result<UvPanelAt, NeedsClipping> {
-    Ok(seen(scene, mode, at)?.map(|s| {
-        let mut out = vec![
-            Line::new(
-                "triangle",
-                "triangle (its index in the scene)",
-                Value::Count(s.triangle as u64),
-            ),
-            Line::new(
-                "window",
-                "window (x, y, z) at the vertices",
-                Value::Table(s.window.iter().map(|w| w.to_array().to_vec()).collect()),
-            ),
-            Line::new(
-                "w",
-                "w at the vertices (clip coordinates)",
-                Value::Numbers(s.w.to_vec()),
-            ),
-        ];
-        out.extend(lines(
-            mode,
-            &s.varyings,
-            s.fragment.weights,
-            s.value,
-            texels,
-        ));
-        (out, s.value)
-    }))
+/// One panel's lines at the fragment `s`: its triangle, the window
+/// coordinates and `w` at its vertices, then [`lines`].
+pub fn seen_lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
+    let mut out = vec![
+        Line::new(
+            "triangle",
+            "triangle (its index in the scene)",
+            Value::Count(s.triangle as u64),
+        ),
+        Line::new(
+            "window",
+            "window (x, y, z) at the vertices",
+            Value::Table(s.window.iter().map(|w| w.to_array().to_vec()).collect()),
+        ),
+        Line::new(
+            "w",
+            "w at the vertices (clip coordinates)",
+            Value::Numbers(s.w.to_vec()),
+        ),
+    ];
+    out.extend(lines(
+        mode,
+        &s.varyings,
+        s.fragment.weights,
+        s.value,
+        texels,
+    ));
+    out
 }
+
+/// The pixel inspector: [`render_seen`]'s fragment at the pixel, laid out
+/// by [`seen_lines`].
+pub const INSPECTOR: Inspector<Seen> = Inspector {
+    draw: render_seen,
+    lines: seen_lines,
+};
 
 /// Both panels at `at` as `cargo run -p rational -- --inspect X,Y` prints
 /// them (the checkerboard's texels: `texels`), without the colour lines.
@@ -177,12 +168,17 @@ pub fn inspection(
     at: (u32, u32),
 ) -> Result<Inspection, NeedsClipping> {
     let titles = crate::drawing::LABELS;
-    two_panels(at, titles, texels, |mode| panel(scene, mode, at, texels))
+    two_panels(at, titles, texels, |mode| {
+        INSPECTOR.panel(scene, mode, at, texels)
+    })
 }
 
-/// The inspector finds a fragment by its pixel ([`last_at`]).
+/// The inspector finds a fragment by its pixel and reads its `(u, v)`.
 impl scenes::inspection::Observed for Seen {
     fn pixel(&self) -> (u32, u32) {
         (self.fragment.i, self.fragment.j)
+    }
+    fn uv(&self) -> [f32; 2] {
+        self.value
     }
 }

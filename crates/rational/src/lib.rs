@@ -117,8 +117,8 @@
 //! ```
 //! use scenes::Interpolation::{NoPerspective, Smooth};
 //! let quad = scenes::Quad::default().scene();
-//! let wrong = rational::inspect::seen(&quad, NoPerspective, (256, 256)).unwrap().unwrap();
-//! let right = rational::inspect::seen(&quad, Smooth, (256, 256)).unwrap().unwrap();
+//! let wrong = rational::inspect::INSPECTOR.seen(&quad, NoPerspective, (256, 256)).unwrap().unwrap();
+//! let right = rational::inspect::INSPECTOR.seen(&quad, Smooth, (256, 256)).unwrap().unwrap();
 //! let near = |a: f64, b: f64| (a - b).abs() < 5e-7;
 //! let [l0, l1, l2] = right.fragment.weights;
 //! assert!(near(l0, 0.352561) && near(l1, 0.645259) && near(l2, 0.002180));

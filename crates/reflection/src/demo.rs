@@ -126,6 +126,19 @@ impl LiveMirror<'_> {
 }
 
 impl Live for LiveMirror<'_> {
+    /// The fragment shader bounces (or refracts) and reads the cube map,
+    /// nearest ([`render`]).
+    fn panel(&self, interpolation: Interpolation) -> Result<Picture, DrawError> {
+        let (quad, env, material, eta) = (self.quad, self.env, self.material, self.eta);
+        Ok(Picture::from(&render(
+            quad,
+            env,
+            material,
+            eta,
+            interpolation,
+        )?))
+    }
+
     fn viewport(&self) -> Viewport {
         self.quad.scene().viewport
     }

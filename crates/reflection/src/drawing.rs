@@ -7,7 +7,7 @@ use canvas::{BACKGROUND, Raster};
 use clipping::ClipVertex;
 use cubemap::CubeMap;
 use glam::{DMat3, DMat4, DVec3, Mat4, Vec3};
-use pipeline::{Framebuffer, Seen, draw};
+use pipeline::{FragmentInput, Framebuffer, Seen, draw};
 use scenes::{Interpolation, Material, NeedsClipping, Quad, Viewport, perspective};
 
 /// The direction the fragment shader looks the environment up in, in eye
@@ -103,11 +103,11 @@ pub fn draw_with<P: Copy>(
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
 ) -> Result<(), NeedsClipping> {
     let identity = DMat3::IDENTITY;
-    draw_viewed(fb, quad, env, material, eta, mode, identity, sample, |_| {})
+    draw_viewed(fb, quad, env, material, eta, mode, identity, sample, None)
 }
 
 /// [`draw_with`] with nearest sampling, handing `observe` what the
-/// pipeline holds at each fragment it writes ([`pipeline::draw_observed`];
+/// pipeline holds at each fragment it writes (`pipeline::draw`'s observer;
 /// the pixel inspector's source).
 pub fn draw_observed(
     fb: &mut Framebuffer<[u8; 3]>,
@@ -116,7 +116,7 @@ pub fn draw_observed(
     material: Material,
     eta: f64,
     mode: Interpolation,
-    observe: impl FnMut(&Seen<3>),
+    observe: Option<&mut dyn FnMut(&Seen<3>)>,
 ) -> Result<(), NeedsClipping> {
     let (identity, nearest) = (DMat3::IDENTITY, CubeMap::sample_nearest);
     draw_viewed(
@@ -154,7 +154,7 @@ pub fn render_viewed(
         Interpolation::Smooth,
         view,
         CubeMap::sample_nearest,
-        |_| {},
+        None,
     )?;
     Ok(fb.color)
 }
@@ -169,23 +169,23 @@ fn draw_viewed<P: Copy>(
     mode: Interpolation,
     view: DMat3,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
-    observe: impl FnMut(&Seen<3>),
+    observe: Option<&mut dyn FnMut(&Seen<3>)>,
 ) -> Result<(), NeedsClipping> {
     let scene = quad.scene();
     scene.ensure_unclipped()?; // defined only in front of the near plane
     let n = quad_normal(quad);
-    pipeline::draw_observed(
+    pipeline::draw(
         fb,
         mode,
         &scene.positions,
         &scene.triangles,
         vertex_shader(&scene),
-        |q| {
+        |position: &FragmentInput<3>| {
             shade_with(
                 env,
                 sample,
                 view,
-                DVec3::from_array(q.map(f64::from)),
+                DVec3::from_array(position.value.map(f64::from)),
                 n,
                 material,
                 eta,
@@ -287,14 +287,15 @@ pub fn sphere(
                 varyings: [q.x, q.y, q.z, p.x, p.y, p.z],
             }
         },
-        |v| {
-            let v = v.map(f64::from);
+        |varyings: &FragmentInput<6>| {
+            let v = varyings.value.map(f64::from);
             let (q, n) = (DVec3::new(v[0], v[1], v[2]), DVec3::new(v[3], v[4], v[5]));
             match material {
                 Material::Mirror => shade(env, DMat3::IDENTITY, q, n, material, eta),
                 Material::Glass => env.sample_nearest(through_ball(q, n, centre, eta)?),
             }
         },
+        None,
     );
     fb.color
 }

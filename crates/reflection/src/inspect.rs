@@ -40,7 +40,7 @@ pub fn seen(
 ) -> Result<Option<Seen<3>>, NeedsClipping> {
     let mut refused = Ok(());
     let seen = last_seen(quad.scene().viewport, BACKGROUND, at, |fb, observe| {
-        refused = draw_observed(fb, quad, env, material, eta, mode, observe);
+        refused = draw_observed(fb, quad, env, material, eta, mode, Some(observe));
     });
     refused.map(|()| seen)
 }

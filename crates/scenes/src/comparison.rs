@@ -8,7 +8,9 @@
 //! The crates that render texture coordinates (`quad`, `floor`) share
 //! [`UvComparison`]: their render function in, `SCENES.md`'s panels out.
 
-use crate::inspection::{Inspection, UvPanelAt, Value, colour_line, two_panels};
+use crate::inspection::{
+    Inspection, Line, Observed, Observer, UvPanelAt, Value, colour_line, last_at, two_panels,
+};
 use crate::{
     NeedsClipping, Scene, SceneName, SceneRequest, Shade, View, vocabulary::Interpolation,
 };
@@ -95,12 +97,59 @@ pub trait Comparison: Sync {
 /// A function that renders a scene's texture coordinates in one mode.
 pub type Render = fn(&Scene, Interpolation) -> Result<UvBuffer, NeedsClipping>;
 
-/// What a uv panel's drawing holds at a pixel: for the scene drawn in the
-/// mode, at the pixel, in a texture of the given size (in texels), the
+/// A uv panel's pixel inspector: what the panel of a scene drawn in a
+/// mode holds at a pixel, in a texture of the given size (in texels): the
 /// lecture's variables there and the `(u, v)` written; `None` where
 /// nothing covers the pixel.
-pub type Inspect =
-    fn(&Scene, Interpolation, (u32, u32), (u32, u32)) -> Result<UvPanelAt, NeedsClipping>;
+pub trait Inspect: Sync {
+    /// The panel of `scene` drawn in `mode`, at pixel `at`, in a texture
+    /// `texels` in size.
+    fn panel(
+        &self,
+        scene: &Scene,
+        mode: Interpolation,
+        at: (u32, u32),
+        texels: (u32, u32),
+    ) -> Result<UvPanelAt, NeedsClipping>;
+}
+
+/// A crate's pixel inspector, from its observed drawing and the lines it
+/// lays one fragment out in: the fragment the drawing writes last at the
+/// pixel ([`Inspector::seen`]), its lines and its `(u, v)`. Every crate
+/// below the pipeline, and the pipeline's `quad` and `floor`, has one.
+pub struct Inspector<S> {
+    /// The observed drawing: the scene drawn in a mode, each fragment it
+    /// writes handed to the observer.
+    pub draw: fn(&Scene, Interpolation, Observer<'_, S>) -> Result<(), NeedsClipping>,
+    /// One panel's lines at a fragment, in a texture of the given size.
+    pub lines: fn(Interpolation, &S, (u32, u32)) -> Vec<Line>,
+}
+
+impl<S: Observed> Inspector<S> {
+    /// The fragment [`Inspector::draw`] writes last at `at` in `mode`
+    /// (the one the panel shows), or `None`.
+    pub fn seen(
+        &self,
+        scene: &Scene,
+        mode: Interpolation,
+        at: (u32, u32),
+    ) -> Result<Option<S>, NeedsClipping> {
+        last_at(at, |observe| (self.draw)(scene, mode, observe))
+    }
+}
+
+impl<S: Observed> Inspect for Inspector<S> {
+    fn panel(
+        &self,
+        scene: &Scene,
+        mode: Interpolation,
+        at: (u32, u32),
+        texels: (u32, u32),
+    ) -> Result<UvPanelAt, NeedsClipping> {
+        let seen = self.seen(scene, mode, at)?;
+        Ok(seen.map(|s| ((self.lines)(mode, &s, texels), s.uv())))
+    }
+}
 
 /// Panels a figure shows before its two: each with its label, drawn from
 /// the scene, coloured by the view's [`Shading`] where they show uv.
@@ -121,7 +170,7 @@ pub struct UvComparison {
     /// Panels the figure shows first (the lesson's earlier steps).
     pub before: Option<Before>,
     /// Its pixel inspector, where it has one.
-    pub inspect: Option<Inspect>,
+    pub inspect: Option<&'static dyn Inspect>,
 }
 
 impl Comparison for UvComparison {
@@ -158,7 +207,7 @@ impl Comparison for UvComparison {
             let shading = Shading::for_view(view, &scene)?;
             let texels = shading.surface.texels();
             let mut inspection = two_panels(pixel, self.labels, texels, |mode| {
-                inspect(&scene, mode, pixel, texels)
+                inspect.panel(&scene, mode, pixel, texels)
             })?;
             for lines in inspection.sections.iter_mut().flat_map(|s| &mut s.lines) {
                 let uv = lines.iter().find_map(|l| match (&*l.key, &l.value) {

@@ -345,11 +345,16 @@ pub fn two_panels<E>(
     })
 }
 
+/// What an observed drawing hands each fragment it writes to.
+pub type Observer<'a, S> = &'a mut dyn FnMut(&S);
+
 /// What an observed drawing hands its observer at each fragment it
 /// writes, as an inspector finds it: the pixel it was written at.
 pub trait Observed: Copy {
     /// The pixel `(i, j)`, column from the left and row from the bottom.
     fn pixel(&self) -> (u32, u32);
+    /// The `(u, v)` it wrote there.
+    fn uv(&self) -> [f32; 2];
 }
 
 /// The fragment that `draw` hands its observer last at pixel `at` (the

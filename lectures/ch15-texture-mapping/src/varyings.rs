@@ -6,7 +6,7 @@ use canvas::tiny_skia::Pixmap;
 use canvas::{BACKGROUND, Picture, Raster, draw_label, figure, from_pixmap, to_pixmap};
 use clipping::ClipVertex;
 use glam::{DVec2, DVec3};
-use pipeline::Framebuffer;
+use pipeline::{FragmentInput, Framebuffer};
 use scenes::{Interpolation, Quad, Scene};
 
 /// The colours glued to the quad's corners `p0..p3`: red, green, blue, yellow.
@@ -38,9 +38,11 @@ pub fn colour_panel(scene: &Scene, mode: Interpolation) -> Raster<[u8; 3]> {
             clip: pm * p.extend(1.0), // gl_Position = P M p
             varyings: colour,         // varying_colour = colour
         },
-        |varying_colour: [f32; 3]| {
+        |fragment: &FragmentInput<3>| {
+            let varying_colour = fragment.value;
             Some(varying_colour.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8))
         },
+        None,
     );
     framebuffer.color
 }
@@ -251,11 +253,13 @@ fn draw_checker(framebuffer: &mut Framebuffer<[u8; 3]>, scene: &Scene, colours: 
             clip: pm * p.extend(1.0),
             varyings: uv.to_array(),
         },
-        |varying_uv: [f32; 2]| {
+        |fragment: &FragmentInput<2>| {
+            let varying_uv = fragment.value;
             let n = checks as f32;
             let k = (varying_uv[0] * n).floor() + (varying_uv[1] * n).floor();
             Some(colours[k.rem_euclid(2.0) as usize])
         },
+        None,
     );
 }
 
