@@ -194,15 +194,15 @@ fn scene_bench(bencher: Bencher, scene: &str, mode: Interpolation, width: u32, h
                 .count(),
             "skybox" => drawn(&cubemap::demo::render(&sky, &env, mode)),
             "mirror" => drawn(
-                &reflection::demo::render(&quad, &env, scenes::Material::Mirror, 1.0, mode)
-                    .unwrap(),
+                &reflection::demo::render(
+                    &mirror(&quad, &env, scenes::Material::Mirror, 1.0),
+                    mode,
+                )
+                .unwrap(),
             ),
             "glass" => drawn(
                 &reflection::demo::render(
-                    &quad,
-                    &env,
-                    scenes::Material::Glass,
-                    scenes::GLASS_ETA as f64,
+                    &mirror(&quad, &env, scenes::Material::Glass, GLASS),
                     mode,
                 )
                 .unwrap(),
@@ -245,4 +245,22 @@ fn frame_1024x768(bencher: Bencher, scene: &str) {
 
 fn main() {
     divan::main();
+}
+
+/// Glass's ratio of refractive indices, as the `mirror` scene takes it.
+const GLASS: f64 = scenes::GLASS_ETA as f64;
+
+/// The `mirror` scene of `quad` in `env`, made of `material`.
+fn mirror<'a>(
+    quad: &'a Quad,
+    env: &'a cubemap::CubeMap,
+    material: scenes::Material,
+    eta: f64,
+) -> reflection::demo::LiveMirror<'a> {
+    reflection::demo::LiveMirror {
+        quad,
+        env,
+        material,
+        eta,
+    }
 }

@@ -21,7 +21,8 @@ use crate::{
     seen_through,
 };
 use canvas::UvBuffer;
-use glam::{DVec2, DVec3, Vec2};
+use glam::{DVec2, DVec3};
+use scenes::comparison::uv_panel;
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// What [`render`] holds at a pixel it writes (the pixel inspector shows
@@ -51,12 +52,14 @@ pub struct Seen {
 /// The texture coordinates seen at every pixel of `scene`, interpolated as
 /// `mode` says; `None` where no triangle covers the pixel centre.
 pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
-    let vp = scene.viewport;
-    let mut buffer = UvBuffer::new(vp.width, vp.height, None);
-    render_seen(scene, mode, &mut |s| {
-        buffer.set(s.at.0, s.at.1, Some(Vec2::from_array(s.value)))
-    })?;
-    Ok(buffer)
+    uv_panel(scene.viewport, written, |observe| {
+        render_seen(scene, mode, observe)
+    })
+}
+
+/// Where a fragment was written, `(i, j)`, and the `(u, v)` it wrote.
+pub fn written(s: &Seen) -> ((u32, u32), [f32; 2]) {
+    (s.at, s.value)
 }
 
 /// [`render`], handing `observe` what it holds at each pixel it writes.
@@ -65,8 +68,8 @@ pub fn render_seen(
     mode: Interpolation,
     observe: &mut dyn FnMut(&Seen),
 ) -> Result<(), NeedsClipping> {
+    let object_from_ndc = crate::object_from_ndc(scene);
     let vp = scene.viewport;
-    let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
     let mut row_u = vec![0.0; vp.width as usize];
     let mut row_v = vec![0.0; vp.width as usize];
 

@@ -3,29 +3,24 @@
 //! 19-21) and what they give. Every value comes from
 //! [`crate::demo::render_seen`], the code that draws the panels.
 
-use crate::drawing::{Seen, render_seen};
+use crate::drawing::{Seen, render_seen, written};
 use scenes::Interpolation;
 use scenes::comparison::Inspector;
-use scenes::inspection::{Line, Value, texel_line};
+use scenes::inspection::{Line, Value, texel_line, triangle_line};
 
 /// One panel's lines at the fragment `s`.
 pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
-    let rows = |r: Vec<Vec<f64>>| Value::Table(r);
     let mut out = vec![
-        Line::new(
-            "triangle",
-            "triangle (its index in the scene)",
-            Value::Count(s.triangle as u64),
-        ),
-        Line::new(
+        triangle_line(s.triangle),
+        Line::table(
             "window",
             "window (x, y) at the vertices",
-            rows(s.window.iter().map(|w| w.to_array().to_vec()).collect()),
+            s.window.map(|w| w.to_array()),
         ),
-        Line::new(
+        Line::table(
             "uv_at_vertices",
             "(u, v) at the vertices",
-            rows(s.uv.iter().map(|t| t.to_array().to_vec()).collect()),
+            s.uv.map(|t| t.to_array()),
         ),
     ];
     let uv = Value::Numbers(s.value.map(f64::from).to_vec());
@@ -45,10 +40,10 @@ pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
             ));
         }
         Interpolation::Smooth => {
-            out.push(Line::new(
+            out.push(Line::table(
                 "object",
                 "object (x, y, z) at the vertices",
-                rows(s.object.iter().map(|p| p.to_array().to_vec()).collect()),
+                s.object.map(|p| p.to_array()),
             ));
             for (name, f) in ["u", "v"].into_iter().zip(s.in_object) {
                 out.push(Line::new(
@@ -73,17 +68,4 @@ pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
 
 /// The pixel inspector: [`render_seen`]'s fragment at the pixel, laid out
 /// by [`lines`].
-pub const INSPECTOR: Inspector<Seen> = Inspector {
-    draw: render_seen,
-    lines,
-};
-
-/// The inspector finds a fragment by its pixel and reads its `(u, v)`.
-impl scenes::inspection::Observed for Seen {
-    fn pixel(&self) -> (u32, u32) {
-        self.at
-    }
-    fn uv(&self) -> [f32; 2] {
-        self.value
-    }
-}
+pub const INSPECTOR: Inspector<Seen> = Inspector::new(render_seen, lines, written);

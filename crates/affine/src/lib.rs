@@ -110,7 +110,7 @@ pub use judged::{eval_row, interpolant_2d, interpolant_3d};
 mod seen;
 
 pub use function::{AffineFunction2, AffineFunction3, FLAT, interpolant_on_triangle};
-pub use seen::seen_through;
+pub use seen::{object_from_ndc, seen_through};
 
 /// The exercises of `src/exercise.rs`, in the order of its file: the one
 /// place each is named (its tests, `cargo run -p ch15 -- exercises` and

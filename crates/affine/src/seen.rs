@@ -2,6 +2,12 @@
 
 use glam::{DMat4, DVec2, DVec3, DVec4};
 
+/// `(P M)⁻¹`: NDC (with the `w` the divide took away) back to object
+/// coordinates, what [`seen_through`] unprojects with.
+pub fn object_from_ndc(scene: &scenes::Scene) -> DMat4 {
+    scene.clip_from_object().as_dmat4().inverse()
+}
+
 /// The object-space point of the plane of `triangle` seen through the NDC
 /// point `ndc = (x_n, y_n)`. From `[x_n w_n, y_n w_n, z_n w_n, w_n]ᵗ = P M
 /// [x_o, y_o, z_o, 1]ᵗ`, the object points that project to `(x_n, y_n)`

@@ -6,22 +6,19 @@ pub use crate::drawing::{LABELS, Seen, render, render_seen};
 use scenes::comparison::UvComparison;
 use scenes::{Memory, Offer, SceneName};
 
+/// Its one line of `--help`.
+const ABOUT: &str = "The tilted checkerboard through the rasterizer: window weights (wrong) or 3D barycentric coordinates (correct)";
+
+/// What `cargo run -p barycentric` offers.
+const OFFER: Offer = Offer::new(
+    "barycentric",
+    ABOUT,
+    &[SceneName::Quad],
+    Memory::new(21, 26),
+);
+
 /// What `cargo run -p barycentric` draws: [`render`]'s panels, coloured as
 /// `SCENES.md` says.
-pub const COMPARISON: UvComparison = UvComparison {
-    offer: Offer {
-        binary: "barycentric",
-        about: "The tilted checkerboard through the rasterizer: window weights (wrong) or 3D barycentric coordinates (correct)",
-        scenes: &[SceneName::Quad],
-        memory: Memory {
-            panel: 21,
-            figure: 26,
-        },
-        inspects: true,
-    },
-    render,
-    what: "quad through the rasterizer",
-    labels: LABELS,
-    before: None,
-    inspect: Some(&crate::inspect::INSPECTOR),
-};
+pub const COMPARISON: UvComparison =
+    UvComparison::new(OFFER, render, "quad through the rasterizer", LABELS)
+        .inspected(&crate::inspect::INSPECTOR);

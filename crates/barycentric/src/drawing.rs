@@ -12,7 +12,8 @@
 use crate::{Fragment, barycentric_3d, rasterize};
 use affine::seen_through;
 use canvas::UvBuffer;
-use glam::{DVec2, DVec3, Vec2};
+use glam::{DVec2, DVec3};
+use scenes::comparison::uv_panel;
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// What [`render`] holds at a pixel it writes (the pixel inspector shows
@@ -39,13 +40,14 @@ pub struct Seen {
 
 /// The texture coordinates seen at every pixel of `scene`.
 pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
-    let vp = scene.viewport;
-    let mut buffer = UvBuffer::new(vp.width, vp.height, None);
-    render_seen(scene, mode, &mut |s| {
-        let f = s.fragment;
-        buffer.set(f.i, f.j, Some(Vec2::from_array(s.value)));
-    })?;
-    Ok(buffer)
+    uv_panel(scene.viewport, written, |observe| {
+        render_seen(scene, mode, observe)
+    })
+}
+
+/// Where a fragment was written, `(i, j)`, and the `(u, v)` it wrote.
+pub fn written(s: &Seen) -> ((u32, u32), [f32; 2]) {
+    ((s.fragment.i, s.fragment.j), s.value)
 }
 
 /// [`render`], handing `observe` what it holds at each pixel it writes.
@@ -54,8 +56,8 @@ pub fn render_seen(
     mode: Interpolation,
     observe: &mut dyn FnMut(&Seen),
 ) -> Result<(), NeedsClipping> {
+    let object_from_ndc = affine::object_from_ndc(scene);
     let vp = scene.viewport;
-    let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
     for (triangle, &tri) in scene.triangles.iter().enumerate() {
         let projected = scene.project_unclipped(tri)?;
         let object = tri.map(|k| scene.positions[k].as_dvec3());

@@ -4,30 +4,21 @@
 //! Every value comes from [`crate::demo::render_seen`], the code that
 //! draws the panels.
 
-use crate::drawing::{Seen, render_seen};
+use crate::drawing::{Seen, render_seen, written};
 use scenes::Interpolation;
 use scenes::comparison::Inspector;
-use scenes::inspection::{Line, Value, texel_line};
+use scenes::inspection::{Line, Value, texel_line, triangle_line, window_line};
 
 /// One panel's lines at the fragment `s`.
 pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
-    let rows = |r: Vec<Vec<f64>>| Value::Table(r);
     let l = s.fragment.weights;
     let mut out = vec![
-        Line::new(
-            "triangle",
-            "triangle (its index in the scene)",
-            Value::Count(s.triangle as u64),
-        ),
-        Line::new(
-            "window",
-            "window (x, y, z) at the vertices",
-            rows(s.window.iter().map(|w| w.to_array().to_vec()).collect()),
-        ),
-        Line::new(
+        triangle_line(s.triangle),
+        window_line(s.window),
+        Line::table(
             "uv_at_vertices",
             "(u, v) at the vertices",
-            rows(s.uv.iter().map(|t| t.to_array().to_vec()).collect()),
+            s.uv.map(|t| t.to_array()),
         ),
         Line::new(
             "weights",
@@ -41,10 +32,10 @@ pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
             out.push(Line::new("uv", "(u, v) = Σ λ_k (u_k, v_k)", uv));
         }
         Interpolation::Smooth => {
-            out.push(Line::new(
+            out.push(Line::table(
                 "object",
                 "object (x, y, z) at the vertices",
-                rows(s.object.iter().map(|p| p.to_array().to_vec()).collect()),
+                s.object.map(|p| p.to_array()),
             ));
             if let Some(p) = s.seen_point {
                 out.push(Line::new(
@@ -71,17 +62,4 @@ pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
 
 /// The pixel inspector: [`render_seen`]'s fragment at the pixel, laid out
 /// by [`lines`].
-pub const INSPECTOR: Inspector<Seen> = Inspector {
-    draw: render_seen,
-    lines,
-};
-
-/// The inspector finds a fragment by its pixel and reads its `(u, v)`.
-impl scenes::inspection::Observed for Seen {
-    fn pixel(&self) -> (u32, u32) {
-        (self.fragment.i, self.fragment.j)
-    }
-    fn uv(&self) -> [f32; 2] {
-        self.value
-    }
-}
+pub const INSPECTOR: Inspector<Seen> = Inspector::new(render_seen, lines, written);

@@ -74,6 +74,20 @@ impl Picture {
         })
     }
 
+    /// The picture in 8-bit colours, in window coordinates (a 16-bit one
+    /// by its channels' high bytes, as a figure shows the uv image).
+    pub fn eight_bit(&self) -> crate::Raster<[u8; 3]> {
+        let (w, h) = self.dimensions();
+        let shift = match self {
+            Picture::Rgb8(_) => 0,
+            Picture::Rgb16(_) => 8,
+        };
+        crate::Raster::new(w, h, [0u8; 3]).par_map(|i, j, _| {
+            let c = self.channels(i, j).unwrap_or([0; 3]);
+            c.map(|c| (c >> shift) as u8)
+        })
+    }
+
     /// Writes the picture as a PNG at `path`: first to a temporary file in
     /// the same folder, created exclusively under an unpredictable name
     /// (`.NAME.XXXXXX.tmp`, never through a link planted there), then

@@ -87,21 +87,28 @@ pub const STALE_AFTER: Duration = Duration::from_secs(600);
 /// `signatures` (an empty file too: a writer killed before its first
 /// byte): a file that only looks like a temporary is left alone.
 pub fn remove_stale(dir: &Path, prefix: &str, suffix: &str, signatures: &[&[u8]]) {
+    for (path, meta) in stale_in(dir, prefix, suffix) {
+        if meta.is_file() && starts_with_one_of(&path, signatures) {
+            let _ = std::fs::remove_file(path);
+        }
+    }
+}
+
+/// The entries of `dir` (their paths and their own metadata, a link's
+/// not followed) that are [`stale`] for `prefix` and `suffix`.
+fn stale_in(dir: &Path, prefix: &str, suffix: &str) -> Vec<(PathBuf, std::fs::Metadata)> {
     let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
+        return vec![];
     };
-    for entry in entries.flatten() {
-        let Ok(meta) = std::fs::symlink_metadata(entry.path()) else {
-            continue;
-        };
+    let entries = entries.flatten().filter_map(|entry| {
+        let meta = std::fs::symlink_metadata(entry.path()).ok()?;
         let name = entry.file_name();
         let ours = name
             .to_str()
             .is_some_and(|n| stale(n, prefix, suffix, &meta));
-        if ours && meta.is_file() && starts_with_one_of(&entry.path(), signatures) {
-            let _ = std::fs::remove_file(entry.path());
-        }
-    }
+        ours.then(|| (entry.path(), meta))
+    });
+    entries.collect()
 }
 
 /// Removes from `dir` the staging folders (never links) that are
@@ -109,25 +116,17 @@ pub fn remove_stale(dir: &Path, prefix: &str, suffix: &str, signatures: &[&[u8]]
 /// `ours` takes: what a killed writer of several files left. A folder of
 /// that name that holds anything else stays.
 pub fn remove_stale_folders(dir: &Path, prefix: &str, ours: impl Fn(&str) -> bool) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for entry in entries.flatten() {
-        let Ok(meta) = std::fs::symlink_metadata(entry.path()) else {
-            continue;
-        };
-        let name = entry.file_name();
-        let stale = name.to_str().is_some_and(|n| stale(n, prefix, "", &meta));
+    for (path, meta) in stale_in(dir, prefix, "") {
         let only_ours = || {
-            std::fs::read_dir(entry.path()).is_ok_and(|e| {
+            std::fs::read_dir(&path).is_ok_and(|e| {
                 e.flatten().all(|f| {
                     f.file_type().is_ok_and(|t| t.is_file())
                         && f.file_name().to_str().is_some_and(&ours)
                 })
             })
         };
-        if stale && meta.is_dir() && only_ours() {
-            let _ = std::fs::remove_dir_all(entry.path());
+        if meta.is_dir() && only_ours() {
+            let _ = std::fs::remove_dir_all(&path);
         }
     }
 }

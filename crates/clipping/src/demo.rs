@@ -10,25 +10,18 @@ use scenes::Scene;
 use scenes::comparison::{Shading, UvComparison};
 use scenes::{Memory, Offer, SceneName};
 
+/// Its one line of `--help`.
+const ABOUT: &str = "The floor that runs behind the eye: clipped in clip space before the divide";
+
+/// What `cargo run -p clipping` offers.
+const OFFER: Offer = Offer::new("clipping", ABOUT, &[SceneName::Floor], Memory::new(21, 35));
+
 /// What `cargo run -p clipping` draws: [`render`]'s panels, coloured as
 /// `SCENES.md` says.
-pub const COMPARISON: UvComparison = UvComparison {
-    offer: Offer {
-        binary: "clipping",
-        about: "The floor that runs behind the eye: clipped in clip space before the divide",
-        scenes: &[SceneName::Floor],
-        memory: Memory {
-            panel: 21,
-            figure: 35,
-        },
-        inspects: true,
-    },
-    render,
-    what: "clip space, then the divide",
-    labels: LABELS,
-    before: Some(divided_first),
-    inspect: Some(&crate::inspect::INSPECTOR),
-};
+pub const COMPARISON: UvComparison =
+    UvComparison::new(OFFER, render, "clip space, then the divide", LABELS)
+        .before(divided_first)
+        .inspected(&crate::inspect::INSPECTOR);
 
 /// The figure's first panel: the floor divided before clipping (wrong).
 fn divided_first(scene: &Scene, shading: &Shading) -> Vec<(&'static str, Raster<[u8; 3]>)> {

@@ -12,6 +12,7 @@ use barycentric::{Fragment, rasterize};
 use canvas::UvBuffer;
 use glam::{DVec3, DVec4, Vec2};
 use rational::TriangleVaryings;
+use scenes::comparison::uv_panel;
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// The scene's triangles after the vertex shader: clip coordinates
@@ -55,12 +56,15 @@ pub struct Seen {
 
 /// The texture coordinates seen at every pixel: clipped, then drawn.
 pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
-    let vp = scene.viewport;
-    let mut buffer = UvBuffer::new(vp.width, vp.height, None);
-    render_seen(scene, mode, &mut |s| {
-        buffer.set(s.fragment.i, s.fragment.j, Some(Vec2::from_array(s.value)));
-    });
-    Ok(buffer)
+    uv_panel(scene.viewport, written, |observe| {
+        render_seen(scene, mode, observe);
+        Ok(())
+    })
+}
+
+/// Where a fragment was written, `(i, j)`, and the `(u, v)` it wrote.
+pub fn written(s: &Seen) -> ((u32, u32), [f32; 2]) {
+    ((s.fragment.i, s.fragment.j), s.value)
 }
 
 /// [`render`], handing `observe` what it holds at each pixel it writes.

@@ -5,9 +5,10 @@
 //! panels.
 
 use crate::ClipVertex;
-use crate::drawing::{Seen, render_seen};
+use crate::drawing::{Seen, render_seen, written};
+use rational::inspect::lines as uv_lines;
 use scenes::comparison::Inspector;
-use scenes::inspection::{Line, Value};
+use scenes::inspection::{Line, Value, triangle_line};
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// A clipped piece's lines: its triangle, which piece of how many, and
@@ -19,11 +20,7 @@ pub fn piece_lines<const N: usize>(
     clip: &[ClipVertex<N>; 3],
 ) -> Vec<Line> {
     vec![
-        Line::new(
-            "triangle",
-            "triangle (its index in the scene)",
-            Value::Count(triangle as u64),
-        ),
+        triangle_line(triangle),
         Line::new(
             "piece",
             format!("piece after clipping (from 0, of {pieces})"),
@@ -45,18 +42,13 @@ pub fn piece_lines<const N: usize>(
 /// One panel's lines at the fragment `s`.
 pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
     let mut out = piece_lines(s.triangle, s.piece, s.pieces, &s.clip);
-    out.push(Line::new(
+    out.push(Line::table(
         "window",
         "window (x, y, z) = viewport(clip (x, y, z) / w)",
-        Value::Table(s.window.iter().map(|w| w.to_array().to_vec()).collect()),
+        s.window.map(|w| w.to_array()),
     ));
-    out.extend(rational::inspect::lines(
-        mode,
-        &s.varyings,
-        s.fragment.weights,
-        s.value,
-        texels,
-    ));
+    let (weights, value) = (s.fragment.weights, s.value);
+    out.extend(uv_lines(mode, &s.varyings, weights, value, texels));
     out
 }
 
@@ -72,17 +64,4 @@ fn observed(
 
 /// The pixel inspector: [`render_seen`]'s fragment at the pixel, laid out
 /// by [`lines`].
-pub const INSPECTOR: Inspector<Seen> = Inspector {
-    draw: observed,
-    lines,
-};
-
-/// The inspector finds a fragment by its pixel and reads its `(u, v)`.
-impl scenes::inspection::Observed for Seen {
-    fn pixel(&self) -> (u32, u32) {
-        (self.fragment.i, self.fragment.j)
-    }
-    fn uv(&self) -> [f32; 2] {
-        self.value
-    }
-}
+pub const INSPECTOR: Inspector<Seen> = Inspector::new(observed, lines, written);

@@ -3,9 +3,8 @@
 //! inspected as the comparison binaries show them.
 
 pub use crate::drawing::{
-    PROCEDURAL_SIZE, clip_from_world, cube, degrees_apart, direction, draw_both_with,
-    draw_observed, draw_with, kept, kept_varying, map_for, map_for_exposed, render, render_with,
-    sampler,
+    PROCEDURAL_SIZE, clip_from_world, cube, degrees_apart, direction, draw_both_with, draw_with,
+    kept, kept_varying, map_for, map_for_exposed, render, render_with, sampler,
 };
 
 use crate::CubeMap;
@@ -66,18 +65,15 @@ impl Comparison for SkyboxComparison {
 
     fn figure(&self, view: &View) -> Result<Picture, DrawError> {
         let (sky, map) = Self::skybox(view)?;
-        let [a, c] = Interpolation::BOTH.map(|i| render(sky, &map, i));
         let title = format!(
             "skybox: yaw {} deg, pitch {} deg, fov {} deg",
             sky.yaw_deg, sky.pitch_deg, sky.fov_deg
         );
-        Ok(Picture::Rgb8(canvas::figure(
-            &title,
-            &[
-                ("direction noperspective (wrong)", &a),
-                ("direction smooth (correct)", &c),
-            ],
-        )))
+        let labels = [
+            "direction noperspective (wrong)",
+            "direction smooth (correct)",
+        ];
+        pipeline::live::figure(&LiveSkybox { sky, map: &map }, &title, labels)
     }
 }
 
@@ -109,7 +105,7 @@ impl Live for LiveSkybox<'_> {
     /// direction.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
         let draw = |fb: &mut Framebuffer<_>, i| {
-            draw_with(fb, self.sky, self.map, i, kept_varying);
+            draw_with(fb, self.sky, self.map, i, kept_varying, None);
             Ok::<_, DrawError>(())
         };
         let sample = sampler(filter);
@@ -124,10 +120,6 @@ impl Live for LiveSkybox<'_> {
             Ok::<_, DrawError>(())
         };
         banded_heat_map(self.viewport(), lookups, degrees_apart)
-    }
-
-    fn uv(&self, _: Interpolation) -> Option<Result<canvas::UvBuffer, DrawError>> {
-        None
     }
 
     fn inspect(

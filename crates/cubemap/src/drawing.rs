@@ -7,6 +7,7 @@ use canvas::{BACKGROUND, Raster};
 use clipping::ClipVertex;
 use glam::{DMat4, DVec3, Vec3};
 use pipeline::{FragmentInput, Framebuffer, Seen};
+use scenes::inspection::Observer;
 use scenes::{Filter, Interpolation, Skybox, Viewport, perspective};
 
 /// The side of the procedural cube map's faces.
@@ -64,34 +65,23 @@ pub fn render_with(
         height: sky.height,
     };
     let mut fb = Framebuffer::new(viewport, BACKGROUND);
-    draw_with(&mut fb, sky, map, mode, sample);
+    draw_with(&mut fb, sky, map, mode, sample, None);
     fb.color
 }
 
 /// [`render_with`] into `fb` (its scissor rectangle, its depth test).
 /// `sample` is the fragment shader's texture read, and makes the pixel:
 /// a colour, or anything else of the direction (the viewer keeps the
-/// direction itself, to compare two panels' lookups).
+/// direction itself, to compare two panels' lookups); `observe`, if
+/// given, is handed what the pipeline holds at each fragment it writes
+/// (the pixel inspector's source).
 pub fn draw_with<P: Copy>(
     fb: &mut Framebuffer<P>,
     sky: &Skybox,
     map: &CubeMap,
     mode: Interpolation,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
-) {
-    draw_observed(fb, sky, map, mode, sample, None);
-}
-
-/// [`draw_with`], handing `observe` what the pipeline holds at each
-/// fragment it writes (`pipeline::draw`'s observer; the pixel inspector's
-/// source).
-pub fn draw_observed<P: Copy>(
-    fb: &mut Framebuffer<P>,
-    sky: &Skybox,
-    map: &CubeMap,
-    mode: Interpolation,
-    sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
-    observe: Option<&mut dyn FnMut(&Seen<3>)>,
+    observe: Option<Observer<'_, Seen<3>>>,
 ) {
     let (corners, triangles) = cube();
     pipeline::draw(

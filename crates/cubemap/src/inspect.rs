@@ -2,13 +2,13 @@
 //! pixel of the skybox, the pipeline's stages, the direction varying `p`
 //! interpolated both ways (slides 24-29), and `textureCube(map, p)` taken
 //! apart (slides 37-38): the face, `(s, t)`, the texel. The pipeline's
-//! values come from [`crate::demo::draw_observed`], the code that
+//! values come from [`crate::demo::draw_with`]'s observer, the code that
 //! draws the panels; the lookup's from the fragment shader's own
 //! functions ([`crate::face`], [`crate::face_coordinates`],
 //! [`CubeMap::sample_nearest`]) applied to the varying the pipeline
 //! handed it.
 
-use crate::drawing::draw_observed;
+use crate::drawing::draw_with;
 use crate::{CubeMap, face, face_coordinates};
 use canvas::BACKGROUND;
 use glam::DVec3;
@@ -34,7 +34,7 @@ pub fn seen(sky: &Skybox, map: &CubeMap, mode: Interpolation, at: (u32, u32)) ->
         height: sky.height,
     };
     last_seen(viewport, BACKGROUND, at, |fb, observe| {
-        draw_observed(fb, sky, map, mode, CubeMap::sample_nearest, Some(observe))
+        draw_with(fb, sky, map, mode, CubeMap::sample_nearest, Some(observe))
     })
 }
 
@@ -87,13 +87,8 @@ pub fn inspection(sky: &Skybox, map: &CubeMap, at: (u32, u32)) -> Inspection {
             lines: seen(sky, map, mode, at).map(|s| {
                 directions.push(DVec3::from_array(s.value.map(f64::from)));
                 let mut out = stage_lines(&s);
-                out.extend(varying_lines(
-                    mode,
-                    P,
-                    &s.varyings,
-                    s.fragment.weights,
-                    s.value,
-                ));
+                let (weights, value) = (s.fragment.weights, s.value);
+                out.extend(varying_lines(mode, P, &s.varyings, weights, value));
                 out.extend(lookup_lines(map, DVec3::from_array(s.value.map(f64::from))));
                 out
             }),

@@ -3,8 +3,8 @@
 //! inspected as the comparison binaries show them.
 
 pub use crate::drawing::{
-    Decoding, LIGHT, TILE_TEXELS, colour, draw_normals, draw_observed, lit_colour, map_for,
-    normal_at, normal_colour, pixel_colour, quad_frame, render,
+    Decoding, LIGHT, TILE_TEXELS, colour, draw_normals, lit_colour, map_for, normal_at,
+    normal_colour, pixel_colour, quad_frame, render,
 };
 
 use crate::drawing::draw_bumps;

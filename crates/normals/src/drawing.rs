@@ -6,6 +6,7 @@ use canvas::{Raster, checker};
 use clipping::ClipVertex;
 use glam::{DVec3, Mat4, Vec2, Vec3};
 use pipeline::{FragmentInput, Framebuffer, Seen};
+use scenes::inspection::Observer;
 use scenes::{Convention, Interpolation, NeedsClipping, Quad, Shade};
 
 /// Texels a checker square in the procedural map.
@@ -72,11 +73,13 @@ pub fn render(
     mode: Interpolation,
 ) -> Result<Raster<Option<(DVec3, Vec2)>>, NeedsClipping> {
     let mut fb = Framebuffer::new(quad.scene().viewport, None);
-    draw_normals(&mut fb, quad, map, convention, decoding, mode)?;
+    draw_normals(&mut fb, quad, map, convention, decoding, mode, None)?;
     Ok(fb.color)
 }
 
-/// [`render`] into `fb` (its scissor rectangle, its depth test).
+/// [`render`] into `fb` (its scissor rectangle, its depth test); `observe`,
+/// if given, is handed what the pipeline holds at each fragment it
+/// writes (the pixel inspector's source).
 pub fn draw_normals(
     fb: &mut Framebuffer<Option<(DVec3, Vec2)>>,
     quad: &Quad,
@@ -84,21 +87,7 @@ pub fn draw_normals(
     convention: Convention,
     decoding: Decoding,
     mode: Interpolation,
-) -> Result<(), NeedsClipping> {
-    draw_observed(fb, quad, map, convention, decoding, mode, None)
-}
-
-/// [`draw_normals`], handing `observe` what the pipeline holds at each
-/// fragment it writes (`pipeline::draw`'s observer; the pixel inspector's
-/// source).
-pub fn draw_observed(
-    fb: &mut Framebuffer<Option<(DVec3, Vec2)>>,
-    quad: &Quad,
-    map: &Raster<[u8; 3]>,
-    convention: Convention,
-    decoding: Decoding,
-    mode: Interpolation,
-    observe: Option<&mut dyn FnMut(&Seen<2>)>,
+    observe: Option<Observer<'_, Seen<2>>>,
 ) -> Result<(), NeedsClipping> {
     let frame = quad_frame(quad);
     let shader = |uv: Vec2| Some((normal_at(map, &frame, uv, convention, decoding), uv));
@@ -113,7 +102,7 @@ pub(crate) fn draw_bumps<P: Copy>(
     quad: &Quad,
     mode: Interpolation,
     shader: impl Fn(Vec2) -> Option<P>,
-    observe: Option<&mut dyn FnMut(&Seen<2>)>,
+    observe: Option<Observer<'_, Seen<2>>>,
 ) -> Result<(), NeedsClipping> {
     let scene = quad.scene();
     scene.ensure_unclipped()?; // defined only in front of the near plane

@@ -3,12 +3,12 @@
 //! ways (slides 24-29), and the fragment shader of slides 31-33 step by
 //! step: the normal map's texel `c`, `n_t = 2 c - 1` in tangent space,
 //! the tangent frame `T, B, N`, the eye-space normal, and the light. The
-//! pipeline's values come from [`crate::demo::draw_observed`], the
+//! pipeline's values come from [`crate::demo::draw_normals`]'s observer, the
 //! code that draws the panels; the shader's from its own functions
 //! ([`crate::sample_nearest`], [`crate::decode`], [`crate::demo::normal_at`],
 //! [`crate::demo::colour`]) applied to the varying the pipeline handed it.
 
-use crate::drawing::{Decoding, LIGHT, colour, draw_observed, normal_at, quad_frame};
+use crate::drawing::{Decoding, LIGHT, colour, draw_normals, normal_at, quad_frame};
 use crate::{decode, flip_green, sample_nearest};
 use canvas::Raster;
 use glam::{DVec3, Vec2};
@@ -28,7 +28,7 @@ pub fn seen(
 ) -> Result<Option<Seen<2>>, NeedsClipping> {
     let mut refused = Ok(());
     let seen = last_seen(quad.scene().viewport, None, at, |fb, observe| {
-        refused = draw_observed(
+        refused = draw_normals(
             fb,
             quad,
             map,

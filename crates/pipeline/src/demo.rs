@@ -59,24 +59,21 @@ pub fn prepared(scene: Scene, shading: &Shading) -> LiveUv<'_> {
     }
 }
 
+/// Its one line of `--help`.
+const ABOUT: &str = "The quad or the floor through OpenGL's pipeline: vertex shader, clipping, divide, viewport, rasterizer, interpolation, fragment shader, depth test";
+
+/// What `cargo run -p pipeline` offers.
+const OFFER: Offer = Offer::new(
+    "pipeline",
+    ABOUT,
+    &[SceneName::Quad, SceneName::Floor],
+    Memory::new(23, 64),
+);
+
 /// The figure's and the inspector's layout of [`render`]'s panels.
-pub const UV_COMPARISON: UvComparison = UvComparison {
-    offer: Offer {
-        binary: "pipeline",
-        about: "The quad or the floor through OpenGL's pipeline: vertex shader, clipping, divide, viewport, rasterizer, interpolation, fragment shader, depth test",
-        scenes: &[SceneName::Quad, SceneName::Floor],
-        memory: Memory {
-            panel: 23,
-            figure: 64,
-        },
-        inspects: true,
-    },
-    render,
-    what: "the pipeline",
-    labels: LABELS,
-    before: Some(stages),
-    inspect: Some(&crate::inspect::INSPECTOR),
-};
+pub const UV_COMPARISON: UvComparison = UvComparison::new(OFFER, render, "the pipeline", LABELS)
+    .before(stages)
+    .inspected(&crate::inspect::INSPECTOR);
 
 /// The figure's first panels: the stages, from eye space to the window.
 fn stages(scene: &Scene, _: &Shading) -> Vec<(&'static str, Raster<[u8; 3]>)> {

@@ -2,11 +2,12 @@
 //! shaders as short as the slides': the vertex shader `gl_Position =
 //! P M p` passing the texture coordinates on as a varying, and a fragment
 //! shader that outputs them.
-use crate::Framebuffer;
+use crate::{FragmentInput, Framebuffer};
 use canvas::Raster;
 use canvas::{UvBuffer, UvLod, UvSteps};
 use clipping::ClipVertex;
 use glam::Vec2;
+use scenes::inspection::Observer;
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// The texture coordinates seen at every pixel, through the pipeline.
@@ -41,18 +42,9 @@ pub fn draw_textured(
     mode: Interpolation,
     texture: impl Fn(Vec2) -> [u8; 3],
 ) {
-    let (vertices, vertex_shader) = uv_vertices(scene);
     let fragment_shader =
-        |varying_uv: &crate::FragmentInput<2>| Some(texture(Vec2::from_array(varying_uv.value)));
-    crate::draw(
-        framebuffer,
-        mode,
-        &vertices,
-        &scene.triangles,
-        vertex_shader,
-        fragment_shader,
-        None,
-    );
+        |varying_uv: &FragmentInput<2>| Some(texture(Vec2::from_array(varying_uv.value)));
+    draw_scene(framebuffer, scene, mode, fragment_shader, None);
 }
 
 /// The scene's texture coordinates through the pipeline, the fragment
@@ -61,21 +53,11 @@ fn draw_uv_with(
     framebuffer: &mut Framebuffer<Option<Vec2>>,
     scene: &Scene,
     mode: Interpolation,
-    observe: Option<&mut dyn FnMut(&crate::Seen<2>)>,
+    observe: Option<Observer<'_, crate::Seen<2>>>,
 ) {
-    let (vertices, vertex_shader) = uv_vertices(scene);
     let fragment_shader =
-        |varying: &crate::FragmentInput<2>| Some(Some(Vec2::from_array(varying.value)));
-    let interpolation = mode;
-    crate::draw(
-        framebuffer,
-        interpolation,
-        &vertices,
-        &scene.triangles,
-        vertex_shader,
-        fragment_shader,
-        observe,
-    );
+        |varying_uv: &FragmentInput<2>| Some(Some(Vec2::from_array(varying_uv.value)));
+    draw_scene(framebuffer, scene, mode, fragment_shader, observe);
 }
 
 /// The texture coordinates at every pixel with their steps across and up
@@ -126,19 +108,33 @@ fn draw_uv_derivatives<P: Copy>(
     mode: Interpolation,
     colour: impl Fn(Vec2, Vec2, Vec2) -> P,
 ) {
-    let (vertices, vertex_shader) = uv_vertices(scene);
-    let fragment_shader = |input: &crate::FragmentInput<2>| {
-        let [uv, dx, dy] = [input.value, input.dfdx(), input.dfdy()].map(Vec2::from_array);
+    let fragment_shader = |varying_uv: &FragmentInput<2>| {
+        let [uv, dx, dy] =
+            [varying_uv.value, varying_uv.dfdx(), varying_uv.dfdy()].map(Vec2::from_array);
         Some(Some(colour(uv, dx, dy)))
     };
+    draw_scene(framebuffer, scene, mode, fragment_shader, None);
+}
+
+/// The scene through [`crate::draw`]: its vertex shader ([`uv_vertices`]),
+/// then `fragment_shader` at each fragment, `observe` handed each one written.
+fn draw_scene<P: Copy>(
+    framebuffer: &mut Framebuffer<P>,
+    scene: &Scene,
+    mode: Interpolation,
+    fragment_shader: impl FnMut(&FragmentInput<2>) -> Option<P>,
+    observe: Option<Observer<'_, crate::Seen<2>>>,
+) {
+    let (vertices, vertex_shader) = uv_vertices(scene);
+    let triangles = &scene.triangles;
     crate::draw(
         framebuffer,
         mode,
         &vertices,
-        &scene.triangles,
+        triangles,
         vertex_shader,
         fragment_shader,
-        None,
+        observe,
     );
 }
 

@@ -5,8 +5,9 @@
 
 use crate::drawing::{LABELS, draw_uv_observed};
 use crate::{Framebuffer, Seen};
+use rational::inspect::lines as uv_lines;
 use scenes::comparison::Inspector;
-use scenes::inspection::{Inspection, Line, Observed, Value, two_panels};
+use scenes::inspection::{Inspection, Line, Value, two_panels};
 use scenes::{Interpolation, Scene, Viewport};
 use std::convert::Infallible;
 
@@ -80,13 +81,8 @@ pub fn stage_lines<const N: usize>(s: &Seen<N>) -> Vec<Line> {
 /// the interpolation's ([`rational::inspect::lines`]).
 pub fn lines(mode: Interpolation, s: &Seen<2>, texels: (u32, u32)) -> Vec<Line> {
     let mut out = stage_lines(s);
-    out.extend(rational::inspect::lines(
-        mode,
-        &s.varyings,
-        s.fragment.weights,
-        s.value,
-        texels,
-    ));
+    let (weights, value) = (s.fragment.weights, s.value);
+    out.extend(uv_lines(mode, &s.varyings, weights, value, texels));
     out
 }
 
@@ -105,20 +101,9 @@ pub fn render_seen(
 /// The binary's pixel inspector: [`render_seen`]'s fragment at the pixel,
 /// laid out by [`lines`] (the viewer's, [`inspection`], draws the one
 /// pixel alone: the same fragment).
-pub const INSPECTOR: Inspector<Seen<2>> = Inspector {
-    draw: render_seen,
-    lines,
-};
-
-/// The inspector finds a fragment by its pixel and reads its `(u, v)`.
-impl Observed for Seen<2> {
-    fn pixel(&self) -> (u32, u32) {
-        (self.fragment.i, self.fragment.j)
-    }
-    fn uv(&self) -> [f32; 2] {
-        self.value
-    }
-}
+pub const INSPECTOR: Inspector<Seen<2>> = Inspector::new(render_seen, lines, |s| {
+    ((s.fragment.i, s.fragment.j), s.value)
+});
 
 /// Both panels at pixel `at` as `cargo run -p pipeline -- --inspect X,Y`
 /// prints them (`texels`: the texture's size), without the colour lines.

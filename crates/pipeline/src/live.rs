@@ -143,12 +143,23 @@ pub trait Live {
 
     /// The texture coordinates at every pixel; `None` for a scene that has
     /// none (the cube-map scenes).
-    fn uv(&self, interpolation: Interpolation) -> Option<Result<UvBuffer, DrawError>>;
+    fn uv(&self, _interpolation: Interpolation) -> Option<Result<UvBuffer, DrawError>> {
+        None
+    }
 
     /// The lecture's variables at pixel `at` of both panels, as the
     /// scene's pixel inspector reports them (its comparison binary's
     /// `--inspect`), with what `filter` adds (the mipmap's level).
     fn inspect(&self, at: (u32, u32), filter: Filter) -> Result<Inspection, DrawError>;
+}
+
+/// The figure of a view's two panels ([`Live::panel`]) under `title`:
+/// the wrong one (`noperspective`) first, each under its label.
+pub fn figure(live: &dyn Live, title: &str, labels: [&str; 2]) -> Result<Picture, DrawError> {
+    let [a, c] = Interpolation::BOTH.map(|mode| live.panel(mode));
+    let (a, c) = (a?.eight_bit(), c?.eight_bit());
+    let panels = [(labels[0], &a), (labels[1], &c)];
+    Ok(Picture::Rgb8(canvas::figure(title, &panels)))
 }
 
 /// What nearest sampling reads: the checkerboard's rule, or a file's texels.

@@ -6,6 +6,7 @@ use clipping::{ClipVertex, clip_triangle_for};
 use glam::{DVec3, DVec4};
 use rational::{Interpolation, TriangleVaryings};
 use scenes::Viewport;
+use scenes::inspection::Observer;
 
 /// The frame buffer: a colour per pixel and a depth per pixel, of the
 /// whole window or of a band of its rows ([`Framebuffer::band`]).
@@ -128,7 +129,7 @@ pub fn draw<V, P: Copy, const N: usize>(
     triangles: &[[usize; 3]],
     vertex_shader: impl Fn(&V) -> ClipVertex<N>,
     mut fragment_shader: impl FnMut(&FragmentInput<N>) -> Option<P>,
-    mut observe: Option<&mut dyn FnMut(&Seen<N>)>,
+    mut observe: Option<Observer<'_, Seen<N>>>,
 ) {
     let (viewport, scissor, row0) = (
         framebuffer.viewport,

@@ -6,22 +6,14 @@ pub use crate::drawing::{LABELS, Seen, fill, render, render_seen};
 use scenes::comparison::UvComparison;
 use scenes::{Memory, Offer, SceneName};
 
+const ABOUT: &str =
+    "The tilted checkerboard: noperspective (wrong) or smooth, v = (v/w)/(1/w) (correct)";
+
+/// What `cargo run -p rational` offers.
+const OFFER: Offer = Offer::new("rational", ABOUT, &[SceneName::Quad], Memory::new(21, 26));
+
 /// What `cargo run -p rational` draws: [`render`]'s panels, coloured as
 /// `SCENES.md` says.
-pub const COMPARISON: UvComparison = UvComparison {
-    offer: Offer {
-        binary: "rational",
-        about: "The tilted checkerboard: noperspective (wrong) or smooth, v = (v/w)/(1/w) (correct)",
-        scenes: &[SceneName::Quad],
-        memory: Memory {
-            panel: 21,
-            figure: 26,
-        },
-        inspects: true,
-    },
-    render,
-    what: "quad, as OpenGL draws it",
-    labels: LABELS,
-    before: None,
-    inspect: Some(&crate::inspect::INSPECTOR),
-};
+pub const COMPARISON: UvComparison =
+    UvComparison::new(OFFER, render, "quad, as OpenGL draws it", LABELS)
+        .inspected(&crate::inspect::INSPECTOR);

@@ -6,7 +6,9 @@
 use crate::TriangleVaryings;
 use crate::drawing::{Seen, render_seen};
 use scenes::comparison::{Inspect, Inspector};
-use scenes::inspection::{Inspection, Line, Value, texel_line, two_panels};
+use scenes::inspection::{
+    Inspection, Line, Value, texel_line, triangle_line, two_panels, window_line,
+};
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// How the inspector writes a varying: its JSON key, and its symbol at
@@ -127,38 +129,24 @@ pub fn lines(
 /// coordinates and `w` at its vertices, then [`lines`].
 pub fn seen_lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
     let mut out = vec![
-        Line::new(
-            "triangle",
-            "triangle (its index in the scene)",
-            Value::Count(s.triangle as u64),
-        ),
-        Line::new(
-            "window",
-            "window (x, y, z) at the vertices",
-            Value::Table(s.window.iter().map(|w| w.to_array().to_vec()).collect()),
-        ),
+        triangle_line(s.triangle),
+        window_line(s.window),
         Line::new(
             "w",
             "w at the vertices (clip coordinates)",
             Value::Numbers(s.w.to_vec()),
         ),
     ];
-    out.extend(lines(
-        mode,
-        &s.varyings,
-        s.fragment.weights,
-        s.value,
-        texels,
-    ));
+    let (weights, value) = (s.fragment.weights, s.value);
+    out.extend(lines(mode, &s.varyings, weights, value, texels));
     out
 }
 
 /// The pixel inspector: [`render_seen`]'s fragment at the pixel, laid out
 /// by [`seen_lines`].
-pub const INSPECTOR: Inspector<Seen> = Inspector {
-    draw: render_seen,
-    lines: seen_lines,
-};
+pub const INSPECTOR: Inspector<Seen> = Inspector::new(render_seen, seen_lines, |s| {
+    ((s.fragment.i, s.fragment.j), s.value)
+});
 
 /// Both panels at `at` as `cargo run -p rational -- --inspect X,Y` prints
 /// them (the checkerboard's texels: `texels`), without the colour lines.
@@ -171,14 +159,4 @@ pub fn inspection(
     two_panels(at, titles, texels, |mode| {
         INSPECTOR.panel(scene, mode, at, texels)
     })
-}
-
-/// The inspector finds a fragment by its pixel and reads its `(u, v)`.
-impl scenes::inspection::Observed for Seen {
-    fn pixel(&self) -> (u32, u32) {
-        (self.fragment.i, self.fragment.j)
-    }
-    fn uv(&self) -> [f32; 2] {
-        self.value
-    }
 }

@@ -3,7 +3,7 @@
 //! inspected as the comparison binaries show them.
 
 pub use crate::drawing::{
-    draw_both_with, draw_observed, draw_with, environment_direction, quad_normal, render,
+    LiveMirror, draw_both_with, draw_with, environment_direction, quad_normal, render,
     render_viewed, render_with, shade, shade_with, sphere, world_from_eye,
 };
 
@@ -13,12 +13,9 @@ use glam::DVec3;
 use pipeline::Framebuffer;
 use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise};
 use scenes::{
-    Comparison, DrawError, Filter, Interpolation, Material, Memory, NeedsClipping, Offer, Quad,
+    Comparison, DrawError, Filter, Interpolation, Material, Memory, NeedsClipping, Offer,
     SceneName, SceneRequest, View, Viewport,
 };
-
-/// The `mirror` view's quad, material and `eta`.
-type Mirror<'a> = (&'a Quad, Material, f32);
 
 /// What `cargo run -p reflection` draws: the `mirror` scene, through
 /// [`render`].
@@ -28,40 +25,37 @@ pub struct MirrorComparison;
 pub const COMPARISON: MirrorComparison = MirrorComparison;
 
 impl MirrorComparison {
-    /// The view's quad, material and `eta`, and its cube map, read now.
-    fn mirror(view: &View) -> Result<(Mirror<'_>, CubeMap), DrawError> {
+    /// `draw` of the view prepared: its quad, material and `eta`, and its
+    /// cube map, read now.
+    fn prepared<R>(
+        view: &View,
+        draw: impl FnOnce(&LiveMirror) -> Result<R, DrawError>,
+    ) -> Result<R, DrawError> {
         let SceneRequest::Mirror(quad, material, eta, path) = &view.scene else {
             return Err(DrawError::Unsupported(view.scene.name()));
         };
         let env = cubemap::demo::map_for_exposed(path.as_deref(), view.exposure)
             .map_err(|e| DrawError::Refused(e.to_string()))?;
-        Ok(((quad, *material, *eta), env))
+        draw(&LiveMirror {
+            quad,
+            env: &env,
+            material: *material,
+            eta: *eta as f64,
+        })
     }
 }
 
+/// Its one line of `--help`.
+const ABOUT: &str = "The quad as a mirror or glass in a cube map: B(w) = 2 (w . n) n - w, or refract(-w, n, eta). `reflection probe PHOTO --out DIR` turns a photograph of a mirror ball into a cube map (`reflection probe --help`)";
+
 impl Comparison for MirrorComparison {
     fn offer(&self) -> Offer {
-        Offer {
-            binary: "reflection",
-            about: "The quad as a mirror or glass in a cube map: B(w) = 2 (w . n) n - w, or refract(-w, n, eta). `reflection probe PHOTO --out DIR` turns a photograph of a mirror ball into a cube map (`reflection probe --help`)",
-            scenes: &[SceneName::Mirror],
-            memory: Memory {
-                panel: 14,
-                figure: 27,
-            },
-            inspects: true,
-        }
+        let memory = Memory::new(14, 27);
+        Offer::new("reflection", ABOUT, &[SceneName::Mirror], memory).inspected()
     }
 
     fn panel(&self, view: &View, interpolation: Interpolation) -> Result<Picture, DrawError> {
-        let ((quad, material, eta), env) = Self::mirror(view)?;
-        let live = LiveMirror {
-            quad,
-            env: &env,
-            material,
-            eta: eta as f64,
-        };
-        live.panel(interpolation)
+        Self::prepared(view, |mirror| mirror.panel(interpolation))
     }
 
     fn inspect(
@@ -69,14 +63,15 @@ impl Comparison for MirrorComparison {
         view: &View,
         at: (u32, u32),
     ) -> Option<Result<scenes::inspection::Inspection, DrawError>> {
-        Some(Self::mirror(view).and_then(|((quad, material, eta), env)| {
-            crate::inspect::inspection(quad, &env, material, eta as f64, at)
-                .map_err(DrawError::from)
+        Some(Self::prepared(view, |mirror| {
+            crate::inspect::inspection(mirror, at).map_err(DrawError::from)
         }))
     }
 
     fn figure(&self, view: &View) -> Result<Picture, DrawError> {
-        let ((quad, material, eta), env) = Self::mirror(view)?;
+        let SceneRequest::Mirror(quad, material, eta, _) = &view.scene else {
+            return Err(DrawError::Unsupported(view.scene.name()));
+        };
         let what = match material {
             Material::Mirror => "a mirror".to_string(),
             Material::Glass => format!("glass, eta {eta}"),
@@ -85,33 +80,17 @@ impl Comparison for MirrorComparison {
             "the quad as {what}: tilt {} deg, fov {} deg",
             quad.tilt_deg, quad.fov_deg
         );
-        let panel = |i| render(quad, &env, material, eta as f64, i);
-        let (a, c) = (
-            panel(Interpolation::NoPerspective)?,
-            panel(Interpolation::Smooth)?,
-        );
-        Ok(Picture::Rgb8(canvas::figure(
-            &title,
-            &[
-                ("position noperspective (wrong)", &a),
-                ("position smooth (correct)", &c),
-            ],
-        )))
+        let labels = [
+            "position noperspective (wrong)",
+            "position smooth (correct)",
+        ];
+        Self::prepared(view, |mirror| {
+            pipeline::live::figure(mirror, &title, labels)
+        })
     }
 }
 
 /// `mirror` live: [`draw_with`] into one frame buffer, pass after pass.
-pub struct LiveMirror<'a> {
-    /// The quad's geometry and camera.
-    pub quad: &'a Quad,
-    /// The environment.
-    pub env: &'a CubeMap,
-    /// Mirror or glass.
-    pub material: Material,
-    /// Glass's ratio of refractive indices.
-    pub eta: f64,
-}
-
 impl LiveMirror<'_> {
     /// [`draw_with`] of this mirror into `fb`.
     fn pass<P: Copy>(
@@ -120,8 +99,7 @@ impl LiveMirror<'_> {
         interpolation: Interpolation,
         sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
     ) -> Result<(), NeedsClipping> {
-        let (quad, env, material, eta) = (self.quad, self.env, self.material, self.eta);
-        draw_with(fb, quad, env, material, eta, interpolation, sample)
+        draw_with(fb, self, interpolation, sample, None)
     }
 }
 
@@ -129,14 +107,7 @@ impl Live for LiveMirror<'_> {
     /// The fragment shader bounces (or refracts) and reads the cube map,
     /// nearest ([`render`]).
     fn panel(&self, interpolation: Interpolation) -> Result<Picture, DrawError> {
-        let (quad, env, material, eta) = (self.quad, self.env, self.material, self.eta);
-        Ok(Picture::from(&render(
-            quad,
-            env,
-            material,
-            eta,
-            interpolation,
-        )?))
+        Ok(Picture::from(&render(self, interpolation)?))
     }
 
     fn viewport(&self) -> Viewport {
@@ -161,11 +132,8 @@ impl Live for LiveMirror<'_> {
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let (quad, env, material, eta) = (self.quad, self.env, self.material, self.eta);
         let direction = cubemap::demo::direction;
-        let lookups = |fbs: [&mut Framebuffer<_>; 2]| {
-            draw_both_with(fbs, quad, env, material, eta, direction)
-        };
+        let lookups = |fbs: [&mut Framebuffer<_>; 2]| draw_both_with(fbs, self, direction);
         Ok(banded_heat_map(
             self.viewport(),
             lookups,
@@ -173,16 +141,11 @@ impl Live for LiveMirror<'_> {
         )?)
     }
 
-    fn uv(&self, _: Interpolation) -> Option<Result<canvas::UvBuffer, DrawError>> {
-        None
-    }
-
     fn inspect(
         &self,
         at: (u32, u32),
         _: Filter,
     ) -> Result<scenes::inspection::Inspection, DrawError> {
-        crate::inspect::inspection(self.quad, self.env, self.material, self.eta, at)
-            .map_err(DrawError::from)
+        crate::inspect::inspection(self, at).map_err(DrawError::from)
     }
 }

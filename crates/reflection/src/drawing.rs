@@ -8,6 +8,7 @@ use clipping::ClipVertex;
 use cubemap::CubeMap;
 use glam::{DMat3, DMat4, DVec3, Mat4, Vec3};
 use pipeline::{FragmentInput, Framebuffer, Seen, draw};
+use scenes::inspection::Observer;
 use scenes::{Interpolation, Material, NeedsClipping, Quad, Viewport, perspective};
 
 /// The direction the fragment shader looks the environment up in, in eye
@@ -63,65 +64,51 @@ pub fn shade_with<P>(
     )
 }
 
+/// A `mirror` view prepared: the quad, the environment it reflects (or
+/// refracts), and what it is made of. Every drawing of the scene takes one.
+#[derive(Clone, Copy)]
+pub struct LiveMirror<'a> {
+    /// The quad's geometry and camera.
+    pub quad: &'a Quad,
+    /// The environment.
+    pub env: &'a CubeMap,
+    /// Mirror or glass.
+    pub material: Material,
+    /// Glass's ratio of refractive indices.
+    pub eta: f64,
+}
+
 /// The `mirror` scene: the quad's eye-space position `q` as the varying,
 /// interpolated as `mode` says; the constant normal `n = R (0, 0, 1)`.
-pub fn render(
-    quad: &Quad,
-    env: &CubeMap,
-    material: Material,
-    eta: f64,
-    mode: Interpolation,
-) -> Result<Raster<[u8; 3]>, NeedsClipping> {
-    render_with(quad, env, material, eta, mode, CubeMap::sample_nearest)
+pub fn render(mirror: &LiveMirror, mode: Interpolation) -> Result<Raster<[u8; 3]>, NeedsClipping> {
+    render_with(mirror, mode, CubeMap::sample_nearest)
 }
 
 /// [`render`] with the cube map read by `sample`.
 pub fn render_with(
-    quad: &Quad,
-    env: &CubeMap,
-    material: Material,
-    eta: f64,
+    mirror: &LiveMirror,
     mode: Interpolation,
     sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]> + Copy,
 ) -> Result<Raster<[u8; 3]>, NeedsClipping> {
-    let mut fb = Framebuffer::new(quad.scene().viewport, BACKGROUND);
-    draw_with(&mut fb, quad, env, material, eta, mode, sample)?;
+    let mut fb = Framebuffer::new(mirror.quad.scene().viewport, BACKGROUND);
+    draw_with(&mut fb, mirror, mode, sample, None)?;
     Ok(fb.color)
 }
 
 /// [`render_with`] into `fb` (its scissor rectangle, its depth test).
 /// `sample` is the texture read in world coordinates, and makes the
 /// pixel: a colour, or anything else of the direction (the viewer keeps
-/// the direction itself, to compare two panels' lookups).
+/// the direction itself, to compare two panels' lookups); `observe`, if
+/// given, is handed what the pipeline holds at each fragment it writes
+/// (the pixel inspector's source).
 pub fn draw_with<P: Copy>(
     fb: &mut Framebuffer<P>,
-    quad: &Quad,
-    env: &CubeMap,
-    material: Material,
-    eta: f64,
+    mirror: &LiveMirror,
     mode: Interpolation,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
+    observe: Option<Observer<'_, Seen<3>>>,
 ) -> Result<(), NeedsClipping> {
-    let identity = DMat3::IDENTITY;
-    draw_viewed(fb, quad, env, material, eta, mode, identity, sample, None)
-}
-
-/// [`draw_with`] with nearest sampling, handing `observe` what the
-/// pipeline holds at each fragment it writes (`pipeline::draw`'s observer;
-/// the pixel inspector's source).
-pub fn draw_observed(
-    fb: &mut Framebuffer<[u8; 3]>,
-    quad: &Quad,
-    env: &CubeMap,
-    material: Material,
-    eta: f64,
-    mode: Interpolation,
-    observe: Option<&mut dyn FnMut(&Seen<3>)>,
-) -> Result<(), NeedsClipping> {
-    let (identity, nearest) = (DMat3::IDENTITY, CubeMap::sample_nearest);
-    draw_viewed(
-        fb, quad, env, material, eta, mode, identity, nearest, observe,
-    )
+    draw_viewed(fb, mirror, mode, DMat3::IDENTITY, sample, observe)
 }
 
 /// The constant normal of the `mirror` scene's quad, `n = R (0, 0, 1)`
@@ -137,40 +124,22 @@ pub fn quad_normal(quad: &Quad) -> DVec3 {
 /// *eye* space, so the picture of the quad is the same, but the world it
 /// reflects turns, and the shader's direction goes through `V⁻¹` before
 /// the lookup (slide 42). `view = I` is the `mirror` scene itself.
-pub fn render_viewed(
-    quad: &Quad,
-    env: &CubeMap,
-    material: Material,
-    eta: f64,
-    view: DMat3,
-) -> Result<Raster<[u8; 3]>, NeedsClipping> {
-    let mut fb = Framebuffer::new(quad.scene().viewport, BACKGROUND);
-    draw_viewed(
-        &mut fb,
-        quad,
-        env,
-        material,
-        eta,
-        Interpolation::Smooth,
-        view,
-        CubeMap::sample_nearest,
-        None,
-    )?;
+pub fn render_viewed(mirror: &LiveMirror, view: DMat3) -> Result<Raster<[u8; 3]>, NeedsClipping> {
+    let mut fb = Framebuffer::new(mirror.quad.scene().viewport, BACKGROUND);
+    let (mode, nearest) = (Interpolation::Smooth, CubeMap::sample_nearest);
+    draw_viewed(&mut fb, mirror, mode, view, nearest, None)?;
     Ok(fb.color)
 }
 
-#[allow(clippy::too_many_arguments)] // the scene's numbers, the camera, the texture read and the observer
 fn draw_viewed<P: Copy>(
     fb: &mut Framebuffer<P>,
-    quad: &Quad,
-    env: &CubeMap,
-    material: Material,
-    eta: f64,
+    mirror: &LiveMirror,
     mode: Interpolation,
     view: DMat3,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
-    observe: Option<&mut dyn FnMut(&Seen<3>)>,
+    observe: Option<Observer<'_, Seen<3>>>,
 ) -> Result<(), NeedsClipping> {
+    let (quad, env, material, eta) = (mirror.quad, mirror.env, mirror.material, mirror.eta);
     let scene = quad.scene();
     scene.ensure_unclipped()?; // defined only in front of the near plane
     let n = quad_normal(quad);
@@ -181,15 +150,8 @@ fn draw_viewed<P: Copy>(
         &scene.triangles,
         vertex_shader(&scene),
         |position: &FragmentInput<3>| {
-            shade_with(
-                env,
-                sample,
-                view,
-                DVec3::from_array(position.value.map(f64::from)),
-                n,
-                material,
-                eta,
-            )
+            let q = DVec3::from_array(position.value.map(f64::from));
+            shade_with(env, sample, view, q, n, material, eta)
         },
         observe,
     );
@@ -201,12 +163,10 @@ fn draw_viewed<P: Copy>(
 /// ([`pipeline::both::draw_both`]: the heat map's pass).
 pub fn draw_both_with<P: Copy>(
     framebuffers: [&mut Framebuffer<P>; 2],
-    quad: &Quad,
-    env: &CubeMap,
-    material: Material,
-    eta: f64,
+    mirror: &LiveMirror,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
 ) -> Result<(), NeedsClipping> {
+    let (quad, env, material, eta) = (mirror.quad, mirror.env, mirror.material, mirror.eta);
     let scene = quad.scene();
     scene.ensure_unclipped()?; // defined only in front of the near plane
     let n = quad_normal(quad);

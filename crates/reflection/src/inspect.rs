@@ -4,12 +4,12 @@
 //! fragment shader of slide 41 step by step: `w` towards the eye, the
 //! normal `n`, `B(w) = 2 (w·n) n - w` or the refracted direction, `V⁻¹`
 //! of it, and the cube-map lookup. The pipeline's values come from
-//! [`crate::demo::draw_observed`], the code that draws the panels; the
+//! [`crate::demo::draw_with`]'s observer, the code that draws the panels; the
 //! shader's from its own functions ([`crate::demo::environment_direction`],
 //! [`crate::demo::world_from_eye`], [`cubemap::inspect::lookup_lines`])
 //! applied to the varying the pipeline handed it.
 
-use crate::drawing::{draw_observed, environment_direction, quad_normal, world_from_eye};
+use crate::drawing::{LiveMirror, draw_with, environment_direction, quad_normal, world_from_eye};
 use canvas::BACKGROUND;
 use cubemap::CubeMap;
 use cubemap::inspect::lookup_lines;
@@ -18,7 +18,7 @@ use pipeline::Seen;
 use pipeline::inspect::{last_seen, stage_lines};
 use rational::inspect::{Symbol, varying_lines};
 use scenes::inspection::{Inspection, Line, Section, Value, section_key};
-use scenes::{Interpolation, Material, NeedsClipping, Quad};
+use scenes::{Interpolation, Material, NeedsClipping};
 
 /// The varying `q`, the quad's eye-space position.
 pub const Q: Symbol = Symbol {
@@ -31,16 +31,15 @@ pub const Q: Symbol = Symbol {
 
 /// The fragment the mirror scene writes last at `at` in `mode`, or `None`.
 pub fn seen(
-    quad: &Quad,
-    env: &CubeMap,
-    material: Material,
-    eta: f64,
+    mirror: &LiveMirror,
     mode: Interpolation,
     at: (u32, u32),
 ) -> Result<Option<Seen<3>>, NeedsClipping> {
     let mut refused = Ok(());
-    let seen = last_seen(quad.scene().viewport, BACKGROUND, at, |fb, observe| {
-        refused = draw_observed(fb, quad, env, material, eta, mode, Some(observe));
+    let viewport = mirror.quad.scene().viewport;
+    let seen = last_seen(viewport, BACKGROUND, at, |fb, observe| {
+        let nearest = CubeMap::sample_nearest;
+        refused = draw_with(fb, mirror, mode, nearest, Some(observe));
     });
     refused.map(|()| seen)
 }
@@ -79,27 +78,17 @@ pub fn shader_lines(env: &CubeMap, q: DVec3, n: DVec3, material: Material, eta: 
 }
 
 /// Both panels at `at`.
-pub fn inspection(
-    quad: &Quad,
-    env: &CubeMap,
-    material: Material,
-    eta: f64,
-    at: (u32, u32),
-) -> Result<Inspection, NeedsClipping> {
+pub fn inspection(mirror: &LiveMirror, at: (u32, u32)) -> Result<Inspection, NeedsClipping> {
+    let (quad, env, material, eta) = (mirror.quad, mirror.env, mirror.material, mirror.eta);
     let mut sections = vec![];
     let mut directions = vec![];
     let titles = pipeline::demo::LABELS;
     for (mode, title) in Interpolation::BOTH.into_iter().zip(titles) {
-        let lines = seen(quad, env, material, eta, mode, at)?.map(|s| {
+        let lines = seen(mirror, mode, at)?.map(|s| {
             let q = DVec3::from_array(s.value.map(f64::from));
             let mut out = stage_lines(&s);
-            out.extend(varying_lines(
-                mode,
-                Q,
-                &s.varyings,
-                s.fragment.weights,
-                s.value,
-            ));
+            let (weights, value) = (s.fragment.weights, s.value);
+            out.extend(varying_lines(mode, Q, &s.varyings, weights, value));
             let shader = shader_lines(env, q, quad_normal(quad), material, eta);
             directions.extend(shader.iter().find_map(|l| match (&*l.key, &l.value) {
                 ("world_direction", Value::Numbers(d)) => Some(DVec3::new(d[0], d[1], d[2])),

@@ -8,10 +8,20 @@
 use canvas::BACKGROUND;
 use cubemap::CubeMap;
 use glam::DVec3;
-use reflection::demo::render;
+use reflection::demo::LiveMirror;
 use scenes::Interpolation;
 use scenes::Material;
 use scenes::Quad;
+
+/// The `mirror` scene of `quad` in `env`, made of `material`.
+fn mirror<'a>(quad: &'a Quad, env: &'a CubeMap, material: Material, eta: f64) -> LiveMirror<'a> {
+    LiveMirror {
+        quad,
+        env,
+        material,
+        eta,
+    }
+}
 
 fn traced(
     quad: &Quad,
@@ -96,7 +106,9 @@ fn the_correct_panel_is_the_traced_ray_in_a_map_not_made_here() {
             0.8,
         ),
     ] {
-        let panel = render(&quad, &env, material, eta, Interpolation::Smooth).unwrap();
+        let panel =
+            reflection::demo::render(&mirror(&quad, &env, material, eta), Interpolation::Smooth)
+                .unwrap();
         let (mut differ, mut covered) = (0, 0);
         for j in 0..quad.height {
             for i in 0..quad.width {
@@ -152,7 +164,9 @@ fn the_correct_panel_is_the_traced_ray() {
             1.0,
         ),
     ] {
-        let panel = render(&quad, &env, material, eta, Interpolation::Smooth).unwrap();
+        let panel =
+            reflection::demo::render(&mirror(&quad, &env, material, eta), Interpolation::Smooth)
+                .unwrap();
         let (mut differ, mut covered) = (0, 0);
         for j in 0..quad.height {
             for i in 0..quad.width {
@@ -194,11 +208,8 @@ fn the_affine_panel_blends_q_in_window_coordinates() {
     let m = scene.model_view.as_dmat4();
     let (s, c) = (quad.tilt_deg as f64).to_radians().sin_cos();
     let n = DVec3::new(0.0, s, c);
-    let panel = render(
-        &quad,
-        &env,
-        Material::Mirror,
-        1.0,
+    let panel = reflection::demo::render(
+        &mirror(&quad, &env, Material::Mirror, 1.0),
         Interpolation::NoPerspective,
     )
     .unwrap();
@@ -262,8 +273,13 @@ fn a_turned_camera_sees_the_world_in_the_mirror() {
     ] {
         let eye_to_world = view.transpose();
         let panel =
-            reflection::demo::render_viewed(&quad, &env, Material::Mirror, 1.0, view).unwrap();
-        let unturned = render(&quad, &env, Material::Mirror, 1.0, Interpolation::Smooth).unwrap();
+            reflection::demo::render_viewed(&mirror(&quad, &env, Material::Mirror, 1.0), view)
+                .unwrap();
+        let unturned = reflection::demo::render(
+            &mirror(&quad, &env, Material::Mirror, 1.0),
+            Interpolation::Smooth,
+        )
+        .unwrap();
         let (w, h) = (quad.width as f64, quad.height as f64);
         let t = ((quad.fov_deg as f64).to_radians() / 2.0).tan();
         let (s, c) = (quad.tilt_deg as f64).to_radians().sin_cos();

@@ -8,11 +8,9 @@
 //! The crates that render texture coordinates (`quad`, `floor`) share
 //! [`UvComparison`]: their render function in, `SCENES.md`'s panels out.
 
-use crate::inspection::{
-    Inspection, Line, Observed, Observer, UvPanelAt, Value, colour_line, last_at, two_panels,
-};
+use crate::inspection::{Inspection, Line, Observer, UvPanelAt, Value, colour_line, two_panels};
 use crate::{
-    NeedsClipping, Scene, SceneName, SceneRequest, Shade, View, vocabulary::Interpolation,
+    NeedsClipping, Scene, SceneName, SceneRequest, Shade, View, Viewport, vocabulary::Interpolation,
 };
 use canvas::{Picture, Raster, UvBuffer, shade_checker, shade_uv};
 use std::fmt;
@@ -43,6 +41,41 @@ pub struct Memory {
     pub panel: u32,
     /// The labelled figure.
     pub figure: u32,
+}
+
+impl Offer {
+    /// The offer of the binary `binary`, its `about` line, its `scenes`
+    /// and the `memory` a drawing takes; without an inspector until one is
+    /// given ([`UvComparison::inspected`]).
+    pub const fn new(
+        binary: &'static str,
+        about: &'static str,
+        scenes: &'static [SceneName],
+        memory: Memory,
+    ) -> Offer {
+        Offer {
+            binary,
+            about,
+            scenes,
+            memory,
+            inspects: false,
+        }
+    }
+
+    /// The same offer, with a pixel inspector (`--inspect X,Y`).
+    pub const fn inspected(self) -> Offer {
+        Offer {
+            inspects: true,
+            ..self
+        }
+    }
+}
+
+impl Memory {
+    /// `panel` bytes a pixel for one raw panel, `figure` for the figure.
+    pub const fn new(panel: u32, figure: u32) -> Memory {
+        Memory { panel, figure }
+    }
 }
 
 /// Why a view cannot be drawn: the one error of every comparison.
@@ -113,6 +146,10 @@ pub trait Inspect: Sync {
     ) -> Result<UvPanelAt, NeedsClipping>;
 }
 
+/// Where a fragment of a uv drawing was written, `(i, j)`, and the
+/// `(u, v)` it wrote there.
+pub type Written<S> = fn(&S) -> ((u32, u32), [f32; 2]);
+
 /// A crate's pixel inspector, from its observed drawing and the lines it
 /// lays one fragment out in: the fragment the drawing writes last at the
 /// pixel ([`Inspector::seen`]), its lines and its `(u, v)`. Every crate
@@ -123,9 +160,25 @@ pub struct Inspector<S> {
     pub draw: fn(&Scene, Interpolation, Observer<'_, S>) -> Result<(), NeedsClipping>,
     /// One panel's lines at a fragment, in a texture of the given size.
     pub lines: fn(Interpolation, &S, (u32, u32)) -> Vec<Line>,
+    /// Where a fragment was written, `(i, j)`, and the `(u, v)` it wrote.
+    pub written: Written<S>,
 }
 
-impl<S: Observed> Inspector<S> {
+impl<S: Copy> Inspector<S> {
+    /// The inspector of `draw`'s fragments, laid out by `lines`, found
+    /// and read by `written`.
+    pub const fn new(
+        draw: fn(&Scene, Interpolation, Observer<'_, S>) -> Result<(), NeedsClipping>,
+        lines: fn(Interpolation, &S, (u32, u32)) -> Vec<Line>,
+        written: Written<S>,
+    ) -> Self {
+        Inspector {
+            draw,
+            lines,
+            written,
+        }
+    }
+
     /// The fragment [`Inspector::draw`] writes last at `at` in `mode`
     /// (the one the panel shows), or `None`.
     pub fn seen(
@@ -134,11 +187,33 @@ impl<S: Observed> Inspector<S> {
         mode: Interpolation,
         at: (u32, u32),
     ) -> Result<Option<S>, NeedsClipping> {
-        last_at(at, |observe| (self.draw)(scene, mode, observe))
+        let mut last = None;
+        (self.draw)(scene, mode, &mut |s: &S| {
+            if (self.written)(s).0 == at {
+                last = Some(*s);
+            }
+        })?;
+        Ok(last)
     }
 }
 
-impl<S: Observed> Inspect for Inspector<S> {
+/// The uv panel an observed drawing writes: each fragment's `(u, v)` at
+/// its pixel, as `written` reads them, the last one written winning;
+/// `None` where none is.
+pub fn uv_panel<S, E>(
+    viewport: Viewport,
+    written: Written<S>,
+    draw: impl FnOnce(Observer<'_, S>) -> Result<(), E>,
+) -> Result<UvBuffer, E> {
+    let mut buffer = UvBuffer::new(viewport.width, viewport.height, None);
+    draw(&mut |s: &S| {
+        let ((i, j), uv) = written(s);
+        buffer.set(i, j, Some(glam::Vec2::from_array(uv)));
+    })?;
+    Ok(buffer)
+}
+
+impl<S: Copy> Inspect for Inspector<S> {
     fn panel(
         &self,
         scene: &Scene,
@@ -147,7 +222,7 @@ impl<S: Observed> Inspect for Inspector<S> {
         texels: (u32, u32),
     ) -> Result<UvPanelAt, NeedsClipping> {
         let seen = self.seen(scene, mode, at)?;
-        Ok(seen.map(|s| ((self.lines)(mode, &s, texels), s.uv())))
+        Ok(seen.map(|s| ((self.lines)(mode, &s, texels), (self.written)(&s).1)))
     }
 }
 
@@ -171,6 +246,44 @@ pub struct UvComparison {
     pub before: Option<Before>,
     /// Its pixel inspector, where it has one.
     pub inspect: Option<&'static dyn Inspect>,
+}
+
+impl UvComparison {
+    /// The comparison that `offer`s `render`'s panels, under figures
+    /// titled `what` and panels labelled `labels` (the wrong one first);
+    /// no panels before them, no inspector.
+    pub const fn new(
+        offer: Offer,
+        render: Render,
+        what: &'static str,
+        labels: [&'static str; 2],
+    ) -> UvComparison {
+        UvComparison {
+            offer,
+            render,
+            what,
+            labels,
+            before: None,
+            inspect: None,
+        }
+    }
+
+    /// The same, its figure showing `before`'s panels first.
+    pub const fn before(self, before: Before) -> UvComparison {
+        UvComparison {
+            before: Some(before),
+            ..self
+        }
+    }
+
+    /// The same, with the pixel inspector `inspect` (`--inspect X,Y`).
+    pub const fn inspected(self, inspect: &'static dyn Inspect) -> UvComparison {
+        UvComparison {
+            offer: self.offer.inspected(),
+            inspect: Some(inspect),
+            ..self
+        }
+    }
 }
 
 impl Comparison for UvComparison {

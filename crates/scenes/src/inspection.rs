@@ -48,6 +48,34 @@ impl Line {
             value,
         }
     }
+
+    /// A line of a table: a row of numbers each (a vertex's coordinates).
+    pub fn table<const N: usize>(
+        key: impl Into<String>,
+        label: impl Into<String>,
+        rows: impl IntoIterator<Item = [f64; N]>,
+    ) -> Line {
+        let rows = rows.into_iter().map(|r| r.to_vec()).collect();
+        Line::new(key, label, Value::Table(rows))
+    }
+}
+
+/// The window coordinates `(x, y, z)` of a triangle's three vertices.
+pub fn window_line(window: [glam::DVec3; 3]) -> Line {
+    Line::table(
+        "window",
+        "window (x, y, z) at the vertices",
+        window.map(|w| w.to_array()),
+    )
+}
+
+/// Which triangle of the scene a fragment belongs to.
+pub fn triangle_line(triangle: usize) -> Line {
+    Line::new(
+        "triangle",
+        "triangle (its index in the scene)",
+        Value::Count(triangle as u64),
+    )
 }
 
 /// One panel at the pixel: its lines, or `None` where nothing covers the
@@ -347,30 +375,6 @@ pub fn two_panels<E>(
 
 /// What an observed drawing hands each fragment it writes to.
 pub type Observer<'a, S> = &'a mut dyn FnMut(&S);
-
-/// What an observed drawing hands its observer at each fragment it
-/// writes, as an inspector finds it: the pixel it was written at.
-pub trait Observed: Copy {
-    /// The pixel `(i, j)`, column from the left and row from the bottom.
-    fn pixel(&self) -> (u32, u32);
-    /// The `(u, v)` it wrote there.
-    fn uv(&self) -> [f32; 2];
-}
-
-/// The fragment that `draw` hands its observer last at pixel `at` (the
-/// one its picture keeps there), or `None`: every inspector's `seen`.
-pub fn last_at<S: Observed, E>(
-    at: (u32, u32),
-    draw: impl FnOnce(&mut dyn FnMut(&S)) -> Result<(), E>,
-) -> Result<Option<S>, E> {
-    let mut last = None;
-    draw(&mut |s: &S| {
-        if s.pixel() == at {
-            last = Some(*s);
-        }
-    })?;
-    Ok(last)
-}
 
 #[cfg(test)]
 mod tests {

@@ -177,29 +177,10 @@ impl Quad {
     /// The scene: corners `p0..p3` counter-clockwise from `(-1, -1, 0)` with
     /// `t0..t3` from `(0, 0)`, triangles `(p0, p1, p2)` and `(p0, p2, p3)`.
     pub fn scene(&self) -> Scene {
-        let viewport = Viewport {
-            width: self.width,
-            height: self.height,
-        };
-        Scene {
-            positions: vec![
-                Vec3::new(-1.0, -1.0, 0.0),
-                Vec3::new(1.0, -1.0, 0.0),
-                Vec3::new(1.0, 1.0, 0.0),
-                Vec3::new(-1.0, 1.0, 0.0),
-            ],
-            tex_coords: vec![
-                Vec2::new(0.0, 0.0),
-                Vec2::new(1.0, 0.0),
-                Vec2::new(1.0, 1.0),
-                Vec2::new(0.0, 1.0),
-            ],
-            triangles: vec![[0, 1, 2], [0, 2, 3]],
-            model_view: self.model(),
-            projection: perspective(self.fov_deg, viewport.aspect()),
-            viewport,
-            checks: self.checks,
-        }
+        let corners = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];
+        let positions = corners.map(|(x, y)| Vec3::new(x, y, 0.0));
+        let camera = (self.model(), self.fov_deg, self.width, self.height);
+        square(positions, camera, self.checks)
     }
 }
 
@@ -246,29 +227,30 @@ impl Floor {
     /// `(c0, c2, c3)`.
     pub fn scene(&self) -> Scene {
         let f = self.extent;
-        let viewport = Viewport {
-            width: self.width,
-            height: self.height,
-        };
-        Scene {
-            positions: vec![
-                Vec3::new(-f, -1.0, f),
-                Vec3::new(f, -1.0, f),
-                Vec3::new(f, -1.0, -f),
-                Vec3::new(-f, -1.0, -f),
-            ],
-            tex_coords: vec![
-                Vec2::new(0.0, 0.0),
-                Vec2::new(1.0, 0.0),
-                Vec2::new(1.0, 1.0),
-                Vec2::new(0.0, 1.0),
-            ],
-            triangles: vec![[0, 1, 2], [0, 2, 3]],
-            model_view: self.view(),
-            projection: perspective(self.fov_deg, viewport.aspect()),
-            viewport,
-            checks: self.checks,
-        }
+        let corners = [(-f, f), (f, f), (f, -f), (-f, -f)];
+        let positions = corners.map(|(x, z)| Vec3::new(x, -1.0, z));
+        let camera = (self.view(), self.fov_deg, self.width, self.height);
+        square(positions, camera, self.checks)
+    }
+}
+
+/// A square of four corners counter-clockwise, with the texture
+/// coordinates `(0, 0)`, `(1, 0)`, `(1, 1)`, `(0, 1)` glued to them and the
+/// triangles `(0, 1, 2)`, `(0, 2, 3)`, seen by the camera `(model-view,
+/// vertical field of view in degrees, width, height)`.
+fn square(positions: [Vec3; 4], camera: (Mat4, f32, u32, u32), checks: u32) -> Scene {
+    let (model_view, fov_deg, width, height) = camera;
+    let viewport = Viewport { width, height };
+    Scene {
+        positions: positions.to_vec(),
+        tex_coords: [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]
+            .map(|(u, v)| Vec2::new(u, v))
+            .to_vec(),
+        triangles: vec![[0, 1, 2], [0, 2, 3]],
+        model_view,
+        projection: perspective(fov_deg, viewport.aspect()),
+        viewport,
+        checks,
     }
 }
 

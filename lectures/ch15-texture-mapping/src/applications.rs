@@ -10,15 +10,7 @@ use canvas::{Picture, Raster, figure};
 pub fn normal_map() -> Result<Picture, String> {
     let quad = scenes::Quad::default();
     let map = normals::bevelled_tiles(quad.checks, normals::demo::TILE_TEXELS);
-    let eye = normals::demo::render(
-        &quad,
-        &map,
-        scenes::Convention::Gl,
-        normals::demo::Decoding::Right,
-        scenes::Interpolation::Smooth,
-    )
-    .map_err(|e| e.to_string())?
-    .map(|p| p.map_or(canvas::BACKGROUND, |(n, _)| normals::demo::normal_colour(n)));
+    let eye = eye_normals(&quad, &map).map_err(|e| e.to_string())?;
     // Each texel as 2 x 2 pixels: the map as tall as the quad's panel, and
     // the labels drawn at the larger scale.
     let shown = Raster::new(2 * map.width(), 2 * map.height(), [0u8; 3])
@@ -34,6 +26,17 @@ pub fn normal_map() -> Result<Picture, String> {
             ("the quad's eye-space normals, --shade normal", &eye),
         ],
     )))
+}
+
+/// The quad's eye-space normals from `map`, each encoded as a colour
+/// (`--shade normal`).
+fn eye_normals(
+    quad: &scenes::Quad,
+    map: &Raster<[u8; 3]>,
+) -> Result<Raster<[u8; 3]>, scenes::NeedsClipping> {
+    let (gl, right) = (scenes::Convention::Gl, normals::demo::Decoding::Right);
+    let normals = normals::demo::render(quad, map, gl, right, scenes::Interpolation::Smooth)?;
+    Ok(normals.map(|p| p.map_or(canvas::BACKGROUND, |(n, _)| normals::demo::normal_colour(n))))
 }
 
 /// Figure 21's data: the probe photographed from the front, the cross of
@@ -111,10 +114,13 @@ pub fn camera_turned() -> Result<Picture, String> {
         ..scenes::Quad::default()
     };
     let view = DMat3::from_rotation_y(50f64.to_radians());
-    let draw = |v| {
-        reflection::demo::render_viewed(&quad, &env, Material::Mirror, 1.0, v)
-            .map_err(|e| e.to_string())
+    let mirror = reflection::demo::LiveMirror {
+        quad: &quad,
+        env: &env,
+        material: Material::Mirror,
+        eta: 1.0,
     };
+    let draw = |v| reflection::demo::render_viewed(&mirror, v).map_err(|e| e.to_string());
     let (right, forgot) = (draw(view)?, draw(DMat3::IDENTITY)?);
     Ok(Picture::Rgb8(figure(
         "slide 42: the camera turned 50 deg right (V = rotation_y(50 deg), as the skybox's yaw), the mirror in front of it",
@@ -162,15 +168,7 @@ mod tests {
         let Picture::Rgb8(_) = normal_map().unwrap() else {
             panic!("an 8-bit figure")
         };
-        let eye = normals::demo::render(
-            &quad,
-            &map,
-            scenes::Convention::Gl,
-            normals::demo::Decoding::Right,
-            scenes::Interpolation::Smooth,
-        )
-        .unwrap()
-        .map(|p| p.map_or(canvas::BACKGROUND, |(n, _)| normals::demo::normal_colour(n)));
+        let eye = eye_normals(&quad, &map).unwrap();
         let (s, c) = 60f64.to_radians().sin_cos();
         let own = normals::demo::normal_colour(glam::DVec3::new(0.0, s, c));
         assert_eq!(commonest(eye.pixels()), Some(own));

@@ -117,7 +117,7 @@ fn column_samples() -> Result<Vec<Sample>, String> {
     let correct =
         rational::demo::render(&scene, Interpolation::Smooth).map_err(|e| e.to_string())?;
     let i = quad.width / 2;
-    let object_from_ndc = scene.clip_from_object().as_dmat4().inverse();
+    let object_from_ndc = affine::object_from_ndc(&scene);
     let pm = scene.clip_from_object().as_dmat4();
     let object = [0, 1, 2].map(|k| scene.positions[k].as_dvec3());
 

@@ -192,22 +192,8 @@ impl Comparison for GlComparison {
     }
 }
 
-/// A panel as 8-bit colours (a 16-bit one by its high bytes).
+/// A panel as 8-bit colours (a 16-bit one by its high bytes):
+/// [`Picture::eight_bit`].
 pub fn eight_bit(picture: &Picture) -> Raster<[u8; 3]> {
-    let (w, h) = picture.dimensions();
-    let mut out = Raster::new(w, h, [0; 3]);
-    for j in 0..h {
-        for i in 0..w {
-            let c = picture.channels(i, j).unwrap_or([0; 3]);
-            out.set(
-                i,
-                j,
-                match picture {
-                    Picture::Rgb16(_) => c.map(|c| (c >> 8) as u8),
-                    Picture::Rgb8(_) => c.map(|c| c as u8),
-                },
-            );
-        }
-    }
-    out
+    picture.eight_bit()
 }
