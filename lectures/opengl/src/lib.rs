@@ -116,6 +116,7 @@
 pub mod against;
 pub mod context;
 pub mod draw;
+pub mod live;
 mod prepare;
 mod registry;
 mod resident;

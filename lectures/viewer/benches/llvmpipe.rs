@@ -85,7 +85,11 @@ fn child() {
         let (_, state) = &views[k];
         let answer = (|| -> Result<String, String> {
             let assets = Assets::load(state)?;
-            let prepared = viewer::gl::prepared(state, assets.mipmap())?;
+            let gl = opengl::live::LiveGl {
+                view: state.view(),
+                mipmap: assets.mipmap(),
+            };
+            let prepared = gl.prepared(state.filter()).map_err(|e| e.to_string())?;
             let passes = match state.panel {
                 Panel::Affine => opengl::draw::Passes::Whole(scenes::Interpolation::NoPerspective),
                 Panel::Split => opengl::draw::Passes::Split,

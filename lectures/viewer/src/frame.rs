@@ -8,12 +8,13 @@ use canvas::{Mipmap, Picture, Raster};
 use cubemap::CubeMap;
 use cubemap::demo::LiveSkybox;
 use normals::demo::LiveBumps;
+use opengl::live::LiveGl;
 pub use pipeline::live::{HEAT_DECADES, ONE_PANEL_ONLY, decades, heat};
 use pipeline::live::{Live, LiveUv, Nearest, Pass, Texture};
 use reflection::demo::LiveMirror;
-use scenes::comparison::raw;
+
 use scenes::inspection::{Inspection, Line, Value};
-use scenes::{Interpolation, SceneName, SceneRequest, Shade, View};
+use scenes::{Filter, Interpolation, SceneName, SceneRequest, View};
 use std::path::PathBuf;
 
 /// The textures the view shown reads, loaded once for as long as it
@@ -170,9 +171,20 @@ pub fn texture<'a>(view: &View, assets: &'a Assets) -> Texture<'a> {
     }
 }
 
+/// The view `state` shows, prepared for who draws it: the CPU
+/// pipeline's crate ([`live`]), or OpenGL (`o`: [`opengl::live::LiveGl`]).
+pub fn prepared<'a>(state: &'a State, assets: &'a Assets) -> Result<Box<dyn Live + 'a>, String> {
+    match state.drawn_by {
+        DrawnBy::OpenGl => Ok(Box::new(LiveGl {
+            view: state.view(),
+            mipmap: assets.mipmap(),
+        })),
+        DrawnBy::Cpu | DrawnBy::Apart => live(state, assets),
+    }
+}
+
 /// The picture for `state`, in window coordinates (row 0 at the bottom):
-/// drawn by the CPU pipeline, by OpenGL ([`crate::gl`]), or both, shown
-/// where they differ.
+/// drawn by the CPU pipeline, by OpenGL, or both, shown where they differ.
 pub fn render(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
     render_noted(state, assets).0
 }
@@ -187,12 +199,15 @@ pub fn render_noted(
         DrawnBy::Cpu => (drawn(state, assets), None),
         DrawnBy::OpenGl => {
             let who = opengl::draw::renderer().map(|r| format!("o: drawn by OpenGL, {r}"));
-            (crate::gl::render(state, assets.mipmap()), who.ok())
+            (drawn(state, assets), who.ok())
         }
         DrawnBy::Apart => {
-            match drawn(state, assets)
-                .and_then(|cpu| crate::gl::apart(state, assets.mipmap(), &cpu))
-            {
+            let by_gl = State {
+                drawn_by: DrawnBy::OpenGl,
+                ..state.clone()
+            };
+            let both = drawn(state, assets).and_then(|cpu| Ok((cpu, drawn(&by_gl, assets)?)));
+            match both.and_then(|(cpu, gl)| crate::gl::apart(&gl, &cpu)) {
                 Ok((map, line)) => (Ok(map), Some(line)),
                 Err(e) => (Err(e), None),
             }
@@ -200,72 +215,45 @@ pub fn render_noted(
     }
 }
 
-/// The picture for `state` drawn by the CPU pipeline.
+/// The picture for `state` drawn by the view prepared ([`prepared`]).
 pub fn drawn(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
+    let live = prepared(state, assets)?;
+    let vp = live.viewport();
+    let frame = |passes: &[Pass]| live.frame(passes, state.filter()).map_err(message);
     match state.panel {
-        Panel::Affine => colour(state, assets, Interpolation::NoPerspective),
-        Panel::Correct => colour(state, assets, Interpolation::Smooth),
-        Panel::Split => split(state, assets),
-        Panel::Difference => difference(state, assets),
+        Panel::Affine => frame(&[Pass::whole(vp, Interpolation::NoPerspective)]),
+        Panel::Correct => frame(&[Pass::whole(vp, Interpolation::Smooth)]),
+        // Drawn as OpenGL draws two passes into one frame buffer: the
+        // scissor on the left half for the affine pass, on the right half
+        // for the correct one. Each pixel is the one its own panel has (the
+        // scissored rasterizer steps across the cut, bit for bit); only
+        // the mipmapped filter's level of detail, taken across each
+        // pixel's 2 x 2 quad, mixes the two along the seam.
+        Panel::Split => frame(&Pass::split(vp)),
+        Panel::Difference => live.difference().map_err(message),
     }
 }
 
-/// The picture as the PNG the S key saves: the 16-bit uv image of
-/// `SCENES.md` for a raw uv panel (as the binaries write it), else the
-/// picture on screen.
+/// The picture as the PNG the S key saves: a raw panel as its comparison
+/// binary (or the `opengl` binary) writes it, the 16-bit uv image for the
+/// uv shading; else the picture on screen.
 pub fn picture(state: &State, assets: &Assets) -> Result<Picture, String> {
     let mode = match state.panel {
         Panel::Affine => Some(Interpolation::NoPerspective),
         Panel::Correct => Some(Interpolation::Smooth),
         _ => None,
     };
-    match (mode, state.shade()) {
-        (Some(mode), _) if state.drawn_by == DrawnBy::OpenGl => {
-            crate::gl::picture(state, assets.mipmap(), mode)
-        }
-        (Some(mode), Some(Shade::Uv)) => {
-            let uv = live(state, assets)?
-                .uv(mode)
-                .ok_or("this scene has no texture coordinates")?
-                .map_err(message)?;
-            Ok(raw(&uv, Shade::Uv, 0))
+    match mode {
+        Some(mode) if state.filter() == Filter::Nearest => {
+            prepared(state, assets)?.panel(mode).map_err(message)
         }
         _ => Ok(Picture::from(&render(state, assets)?)),
     }
 }
 
-/// One panel in colour: the scene in `mode`, shaded and filtered as `state` says.
-pub fn colour(
-    state: &State,
-    assets: &Assets,
-    mode: Interpolation,
-) -> Result<Raster<[u8; 3]>, String> {
-    let live = live(state, assets)?;
-    let whole = [Pass::whole(live.viewport(), mode)];
-    live.frame(&whole, state.filter()).map_err(message)
-}
-
-/// The split view, drawn as OpenGL draws two passes into one frame
-/// buffer: the scissor on the left half for the affine pass, on the right
-/// half for the correct one. Each pixel is the one its own panel has (the
-/// scissored rasterizer steps across the cut, bit for bit); only the
-/// mipmapped filter's level of detail, taken across each pixel's 2 x 2
-/// quad, mixes the two along the seam.
-pub fn split(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
-    let live = live(state, assets)?;
-    let halves = Pass::split(live.viewport());
-    live.frame(&halves, state.filter()).map_err(message)
-}
-
 /// An error's one-line message.
 fn message(e: impl std::fmt::Display) -> String {
     e.to_string()
-}
-
-/// The heat map: how far apart the affine and the correct panel look
-/// their texture up at each pixel ([`Live::difference`]).
-pub fn difference(state: &State, assets: &Assets) -> Result<Raster<[u8; 3]>, String> {
-    live(state, assets)?.difference().map_err(message)
 }
 
 /// The inspector at the pinned pixel: the scene's own inspection (what

@@ -198,9 +198,14 @@ fn split_is_affine_on_the_left_and_correct_on_the_right_in_every_scene() {
         state.filter = filter;
         let assets = Assets::load(&state).expect("procedural textures");
         let split = frame::render(&state, &assets).expect("drawn");
-        let affine =
-            frame::colour(&state, &assets, scenes::Interpolation::NoPerspective).expect("drawn");
-        let correct = frame::colour(&state, &assets, scenes::Interpolation::Smooth).expect("drawn");
+        let panel = |panel| {
+            let state = State {
+                panel,
+                ..state.clone()
+            };
+            frame::render(&state, &assets).expect("drawn")
+        };
+        let (affine, correct) = (panel(Panel::Affine), panel(Panel::Correct));
         let half = split.width() / 2;
         assert_ne!(affine, correct, "{scene:?}: the two panels differ");
         for j in 0..split.height() {
@@ -509,7 +514,7 @@ fn opengl_draws_the_cpu_pipelines_picture() {
                 &assets,
             )
             .unwrap();
-            let (map, line) = viewer::gl::apart(&state, assets.mipmap(), &cpu).unwrap();
+            let (map, line) = viewer::gl::apart(&gl, &cpu).unwrap();
             let all = cpu
                 .pixels()
                 .iter()
