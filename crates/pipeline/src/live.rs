@@ -9,7 +9,7 @@
 //! as OpenGL draws two viewports' worth with `glScissor`), and where each
 //! pixel reads its texture, to compare the two modes' reads.
 
-use crate::{Framebuffer, Scissor, demo, inspect};
+use crate::{Framebuffer, Scissor, drawing, inspect};
 use canvas::{
     BACKGROUND, Mipmap, Picture, Raster, UV_BACKGROUND, UvBuffer, UvLod, UvSteps, uv_rgb16,
 };
@@ -310,7 +310,7 @@ impl TexCoord for UvLod {
         self.uv
     }
     /// The level the fragment shader took, for the texture it was drawn
-    /// for ([`demo::draw_uv_lod`]).
+    /// for ([`crate::demo::draw_uv_lod`]).
     fn lod(&self, _: u32) -> f32 {
         self.lod
     }
@@ -326,7 +326,7 @@ impl TexCoord for UvSteps {
 }
 
 /// `quad` or `floor` live: its texture coordinates through the pipeline
-/// ([`demo::draw_uv`]), then the texture read.
+/// ([`crate::demo::draw_uv`]), then the texture read.
 pub struct LiveUv<'a> {
     /// The scene.
     pub scene: Scene,
@@ -343,16 +343,16 @@ impl Live for LiveUv<'_> {
 
     /// The checker shading: the fragment shader reads the checkerboard
     /// (or the texture) at its `(u, v)`, nearest, rows on every core
-    /// ([`demo::draw_textured`]); or the 16-bit uv image of `SCENES.md`.
+    /// ([`crate::demo::draw_textured`]); or the 16-bit uv image of `SCENES.md`.
     fn panel(&self, interpolation: Interpolation) -> Result<Picture, DrawError> {
         if self.shade == Shade::Uv {
-            let uv = demo::render(&self.scene, interpolation)?;
+            let uv = drawing::render(&self.scene, interpolation)?;
             return Ok(Picture::from(&canvas::shade_uv(&uv)));
         }
         let whole = [Pass::whole(self.viewport(), interpolation)];
         let nearest = self.texture.nearest;
         let draw = |fb: &mut Framebuffer<_>, i| {
-            demo::draw_textured(fb, &self.scene, i, |uv| nearest.sample(uv));
+            drawing::draw_textured(fb, &self.scene, i, |uv| nearest.sample(uv));
             Ok::<_, std::convert::Infallible>(())
         };
         let Ok(panel) = banded(self.viewport(), BACKGROUND, &whole, draw, pixelwise(|p| p));
@@ -361,22 +361,22 @@ impl Live for LiveUv<'_> {
 
     /// Drawn and read in bands on every core ([`banded`]); mipmapped,
     /// each pixel's `(u, v)` with the level its steps across its quad
-    /// give ([`demo::draw_uv_lod`]).
+    /// give ([`crate::demo::draw_uv_lod`]).
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
         let filter = self.texture.filter(filter);
         Ok(match filter {
             Filter::Mipmapped => {
                 let size = self.texture.size();
-                let draw = |fb: &mut _, scene: &_, i| demo::draw_uv_lod(fb, scene, i, size);
+                let draw = |fb: &mut _, scene: &_, i| drawing::draw_uv_lod(fb, scene, i, size);
                 self.banded(passes, filter, draw)
             }
-            Filter::Nearest | Filter::Bilinear => self.banded(passes, filter, demo::draw_uv),
+            Filter::Nearest | Filter::Bilinear => self.banded(passes, filter, drawing::draw_uv),
         })
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
         let draw = |fbs: [&mut Framebuffer<_>; 2]| {
-            demo::draw_uv_both(fbs, &self.scene);
+            drawing::draw_uv_both(fbs, &self.scene);
             Ok::<_, std::convert::Infallible>(())
         };
         let unit = self.texture.unit();
@@ -386,7 +386,7 @@ impl Live for LiveUv<'_> {
     }
 
     fn uv(&self, interpolation: Interpolation) -> Option<Result<UvBuffer, DrawError>> {
-        Some(demo::render(&self.scene, interpolation).map_err(DrawError::from))
+        Some(drawing::render(&self.scene, interpolation).map_err(DrawError::from))
     }
 
     fn inspect(&self, at: (u32, u32), filter: Filter) -> Result<Inspection, DrawError> {
@@ -433,7 +433,7 @@ impl LiveUv<'_> {
             return vec![];
         }
         let mut fb = Framebuffer::one_pixel(vp, None, (i, j));
-        demo::draw_uv_steps(&mut fb, &self.scene, mode);
+        drawing::draw_uv_steps(&mut fb, &self.scene, mode);
         let Some(steps) = fb.color.get(i, j) else {
             return vec![];
         };
