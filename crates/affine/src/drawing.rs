@@ -22,7 +22,6 @@ use crate::{
 };
 use canvas::UvBuffer;
 use glam::{DVec2, DVec3};
-use scenes::comparison::uv_panel;
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// What [`render`] holds at a pixel it writes (the pixel inspector shows
@@ -52,21 +51,17 @@ pub struct Seen {
 /// The texture coordinates seen at every pixel of `scene`, interpolated as
 /// `mode` says; `None` where no triangle covers the pixel centre.
 pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
-    uv_panel(scene.viewport, written, |observe| {
-        render_seen(scene, mode, observe)
-    })
-}
-
-/// Where a fragment was written, `(i, j)`, and the `(u, v)` it wrote.
-pub fn written(s: &Seen) -> ((u32, u32), [f32; 2]) {
-    (s.at, s.value)
+    let vp = scene.viewport;
+    let mut panel = UvBuffer::new(vp.width, vp.height, None);
+    render_seen(scene, mode, |s| canvas::set_uv(&mut panel, written(s)))?;
+    Ok(panel)
 }
 
 /// [`render`], handing `observe` what it holds at each pixel it writes.
 pub fn render_seen(
     scene: &Scene,
     mode: Interpolation,
-    observe: &mut dyn FnMut(&Seen),
+    mut observe: impl FnMut(&Seen),
 ) -> Result<(), NeedsClipping> {
     let object_from_ndc = crate::object_from_ndc(scene);
     let vp = scene.viewport;
@@ -193,3 +188,8 @@ pub const LABELS: [&str; 2] = [
     "affine in window coordinates (wrong)",
     "affine in object coordinates (correct)",
 ];
+
+/// Where a fragment was written, `(i, j)`, and the `(u, v)` it wrote.
+pub fn written(s: &Seen) -> ((u32, u32), [f32; 2]) {
+    (s.at, s.value)
+}

@@ -68,4 +68,5 @@ pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
 
 /// The pixel inspector: [`render_seen`]'s fragment at the pixel, laid out
 /// by [`lines`].
-pub const INSPECTOR: Inspector<Seen> = Inspector::new(render_seen, lines, written);
+pub const INSPECTOR: Inspector<Seen> =
+    Inspector::new(|scene, mode, o| render_seen(scene, mode, o), lines, written);

@@ -13,7 +13,6 @@ use crate::{Fragment, barycentric_3d, rasterize};
 use affine::seen_through;
 use canvas::UvBuffer;
 use glam::{DVec2, DVec3};
-use scenes::comparison::uv_panel;
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// What [`render`] holds at a pixel it writes (the pixel inspector shows
@@ -38,26 +37,15 @@ pub struct Seen {
     pub value: [f32; 2],
 }
 
-/// The texture coordinates seen at every pixel of `scene`.
-pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
-    uv_panel(scene.viewport, written, |observe| {
-        render_seen(scene, mode, observe)
-    })
-}
-
-/// Where a fragment was written, `(i, j)`, and the `(u, v)` it wrote.
-pub fn written(s: &Seen) -> ((u32, u32), [f32; 2]) {
-    ((s.fragment.i, s.fragment.j), s.value)
-}
-
-/// [`render`], handing `observe` what it holds at each pixel it writes.
+/// The fragments of `scene` drawn in `mode`, each handed to `observe`
+/// with what it holds there ([`render`] writes their `(u, v)`).
 pub fn render_seen(
     scene: &Scene,
     mode: Interpolation,
-    observe: &mut dyn FnMut(&Seen),
+    mut observe: impl FnMut(&Seen),
 ) -> Result<(), NeedsClipping> {
-    let object_from_ndc = affine::object_from_ndc(scene);
     let vp = scene.viewport;
+    let object_from_ndc = affine::object_from_ndc(scene);
     for (triangle, &tri) in scene.triangles.iter().enumerate() {
         let projected = scene.project_unclipped(tri)?;
         let object = tri.map(|k| scene.positions[k].as_dvec3());
@@ -90,8 +78,21 @@ pub fn render_seen(
     Ok(())
 }
 
+/// The texture coordinates seen at every pixel of `scene`.
+pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
+    let vp = scene.viewport;
+    let mut panel = UvBuffer::new(vp.width, vp.height, None);
+    render_seen(scene, mode, |s| canvas::set_uv(&mut panel, written(s)))?;
+    Ok(panel)
+}
+
 /// The two panels' labels: the wrong one, then the right one.
 pub const LABELS: [&str; 2] = [
     "window barycentric weights (wrong)",
     "3D barycentric coordinates of the point seen (correct)",
 ];
+
+/// Where a fragment was written, `(i, j)`, and the `(u, v)` it wrote.
+pub fn written(s: &Seen) -> ((u32, u32), [f32; 2]) {
+    ((s.fragment.i, s.fragment.j), s.value)
+}

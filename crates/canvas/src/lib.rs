@@ -39,7 +39,7 @@ pub use read::{
 };
 pub use texture::{
     BACKGROUND, DARK, LIGHT, UV_BACKGROUND, UvBuffer, checker, round_byte, round_bytes,
-    sample_nearest, shade_checker, shade_texture, shade_uv, uv_rgb16,
+    sample_nearest, set_uv, shade_checker, shade_texture, shade_uv, uv_rgb16,
 };
 pub use tiny_skia;
 

@@ -16,6 +16,11 @@ pub const UV_BACKGROUND: [u16; 3] = [0, 0, 65535];
 /// triangle covers the pixel centre.
 pub type UvBuffer = Raster<Option<Vec2>>;
 
+/// Writes the `(u, v)` a fragment wrote at its pixel `(i, j)` into `panel`.
+pub fn set_uv(panel: &mut UvBuffer, ((i, j), uv): ((u32, u32), [f32; 2])) {
+    panel.set(i, j, Some(Vec2::from_array(uv)));
+}
+
 /// The procedural checkerboard with `checks` squares a side:
 /// `k = floor(u checks) + floor(v checks)`, light where `k` is even, dark
 /// where it is odd. Outside `[0, 1]²` the pattern simply continues.

@@ -12,7 +12,6 @@ use barycentric::{Fragment, rasterize};
 use canvas::UvBuffer;
 use glam::{DVec3, DVec4, Vec2};
 use rational::TriangleVaryings;
-use scenes::comparison::uv_panel;
 use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// The scene's triangles after the vertex shader: clip coordinates
@@ -56,19 +55,14 @@ pub struct Seen {
 
 /// The texture coordinates seen at every pixel: clipped, then drawn.
 pub fn render(scene: &Scene, mode: Interpolation) -> Result<UvBuffer, NeedsClipping> {
-    uv_panel(scene.viewport, written, |observe| {
-        render_seen(scene, mode, observe);
-        Ok(())
-    })
-}
-
-/// Where a fragment was written, `(i, j)`, and the `(u, v)` it wrote.
-pub fn written(s: &Seen) -> ((u32, u32), [f32; 2]) {
-    ((s.fragment.i, s.fragment.j), s.value)
+    let vp = scene.viewport;
+    let mut panel = UvBuffer::new(vp.width, vp.height, None);
+    render_seen(scene, mode, |s| canvas::set_uv(&mut panel, written(s)));
+    Ok(panel)
 }
 
 /// [`render`], handing `observe` what it holds at each pixel it writes.
-pub fn render_seen(scene: &Scene, mode: Interpolation, observe: &mut dyn FnMut(&Seen)) {
+pub fn render_seen(scene: &Scene, mode: Interpolation, mut observe: impl FnMut(&Seen)) {
     let vp = scene.viewport;
     for (t, triangle) in clip_triangles(scene).enumerate() {
         let polygon = clip_triangle_for(triangle, mode);
@@ -121,3 +115,8 @@ pub const LABELS: [&str; 2] = [
     "clipped, noperspective (wrong)",
     "clipped, smooth (correct)",
 ];
+
+/// Where a fragment was written, `(i, j)`, and the `(u, v)` it wrote.
+pub fn written(s: &Seen) -> ((u32, u32), [f32; 2]) {
+    ((s.fragment.i, s.fragment.j), s.value)
+}

@@ -7,9 +7,9 @@
 use crate::ClipVertex;
 use crate::drawing::{Seen, render_seen, written};
 use rational::inspect::lines as uv_lines;
+use scenes::Interpolation;
 use scenes::comparison::Inspector;
 use scenes::inspection::{Line, Value, triangle_line};
-use scenes::{Interpolation, NeedsClipping, Scene};
 
 /// A clipped piece's lines: its triangle, which piece of how many, and
 /// its vertices in clip coordinates.
@@ -52,16 +52,13 @@ pub fn lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line> {
     out
 }
 
-/// Every fragment [`render_seen`] writes (clipping needs no error).
-fn observed(
-    scene: &Scene,
-    mode: Interpolation,
-    observe: &mut dyn FnMut(&Seen),
-) -> Result<(), NeedsClipping> {
-    render_seen(scene, mode, observe);
-    Ok(())
-}
-
 /// The pixel inspector: [`render_seen`]'s fragment at the pixel, laid out
 /// by [`lines`].
-pub const INSPECTOR: Inspector<Seen> = Inspector::new(observed, lines, written);
+pub const INSPECTOR: Inspector<Seen> = Inspector::new(
+    |scene, mode, observe| {
+        render_seen(scene, mode, observe);
+        Ok(())
+    },
+    lines,
+    written,
+);

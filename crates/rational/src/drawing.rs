@@ -34,7 +34,7 @@ pub fn fill(
     mode: Interpolation,
     mut fragment: impl FnMut(u32, u32, Vec2),
 ) -> Result<(), NeedsClipping> {
-    render_seen(scene, mode, &mut |s| {
+    render_seen(scene, mode, |s| {
         fragment(s.fragment.i, s.fragment.j, Vec2::from_array(s.value))
     })
 }
@@ -43,7 +43,7 @@ pub fn fill(
 pub fn render_seen(
     scene: &Scene,
     mode: Interpolation,
-    observe: &mut dyn FnMut(&Seen),
+    mut observe: impl FnMut(&Seen),
 ) -> Result<(), NeedsClipping> {
     for (triangle, &tri) in scene.triangles.iter().enumerate() {
         let projected = scene.project_unclipped(tri)?;

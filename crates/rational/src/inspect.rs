@@ -144,9 +144,11 @@ pub fn seen_lines(mode: Interpolation, s: &Seen, texels: (u32, u32)) -> Vec<Line
 
 /// The pixel inspector: [`render_seen`]'s fragment at the pixel, laid out
 /// by [`seen_lines`].
-pub const INSPECTOR: Inspector<Seen> = Inspector::new(render_seen, seen_lines, |s| {
-    ((s.fragment.i, s.fragment.j), s.value)
-});
+pub const INSPECTOR: Inspector<Seen> = Inspector::new(
+    |scene, mode, o| render_seen(scene, mode, o),
+    seen_lines,
+    |s| ((s.fragment.i, s.fragment.j), s.value),
+);
 
 /// Both panels at `at` as `cargo run -p rational -- --inspect X,Y` prints
 /// them (the checkerboard's texels: `texels`), without the colour lines.

@@ -10,7 +10,7 @@
 
 use crate::inspection::{Inspection, Line, Observer, UvPanelAt, Value, colour_line, two_panels};
 use crate::{
-    NeedsClipping, Scene, SceneName, SceneRequest, Shade, View, Viewport, vocabulary::Interpolation,
+    NeedsClipping, Scene, SceneName, SceneRequest, Shade, View, vocabulary::Interpolation,
 };
 use canvas::{Picture, Raster, UvBuffer, shade_checker, shade_uv};
 use std::fmt;
@@ -195,22 +195,6 @@ impl<S: Copy> Inspector<S> {
         })?;
         Ok(last)
     }
-}
-
-/// The uv panel an observed drawing writes: each fragment's `(u, v)` at
-/// its pixel, as `written` reads them, the last one written winning;
-/// `None` where none is.
-pub fn uv_panel<S, E>(
-    viewport: Viewport,
-    written: Written<S>,
-    draw: impl FnOnce(Observer<'_, S>) -> Result<(), E>,
-) -> Result<UvBuffer, E> {
-    let mut buffer = UvBuffer::new(viewport.width, viewport.height, None);
-    draw(&mut |s: &S| {
-        let ((i, j), uv) = written(s);
-        buffer.set(i, j, Some(glam::Vec2::from_array(uv)));
-    })?;
-    Ok(buffer)
 }
 
 impl<S: Copy> Inspect for Inspector<S> {

@@ -223,6 +223,17 @@ fn zoom(view: &mut scenes::View, deg: f32) {
     view.set_fov_deg(view.fov_deg() + deg);
 }
 
+/// What pressing `key` asks, the pointer over the picture's pixel
+/// `under` (if it is): `i` pins the inspector there (or lets it go), and
+/// means nothing away from the picture; every other key is itself.
+pub fn pressed(key: Key, under: Option<(u32, u32)>) -> Option<Input> {
+    match (key, under) {
+        (Key::Char('i'), Some((i, j))) => Some(Input::Pin { i, j, toggle: true }),
+        (Key::Char('i'), None) => None,
+        (key, _) => Some(Input::Key(key)),
+    }
+}
+
 /// The key a window's key event names, if the viewer knows it.
 pub fn key_from_winit(key: &WinitKey) -> Option<Key> {
     match key {

@@ -26,9 +26,10 @@
 //!
 //! ## What is drawn
 //!
-//! Each frame is drawn on the CPU by the same function the scene's
-//! comparison binary uses (`pipeline`, `cubemap`, `reflection`,
-//! `normals`), through the workspace's pipeline: vertex shader, clipping
+//! Each frame is drawn on the CPU by the same prepared scene the scene's
+//! comparison binary draws its panel with ([`pipeline::live::Live`], from
+//! `pipeline`, `cubemap`, `reflection`, `normals`; [`frame::prepared`]),
+//! through the workspace's pipeline: vertex shader, clipping
 //! in clip space, the divide, the rasterizer, `smooth` or
 //! `noperspective` varyings, the fragment shader, the depth test. winit
 //! opens the window and softbuffer hands it the finished frame buffer; no
@@ -37,7 +38,7 @@
 //! The split view is drawn as OpenGL would draw it: one frame buffer,
 //! two passes, the scissor rectangle (`glScissor`,
 //! [`pipeline::Framebuffer::scissor`]) on the left half for the affine
-//! pass and on the right half for the correct one ([`frame::split`]).
+//! pass and on the right half for the correct one ([`frame::drawn`]).
 //!
 //! The frame is a pure function of a [`State`] (and the textures,
 //! [`Assets`]): [`frame::render`]. Input only changes the state
@@ -52,7 +53,7 @@
 //! | drag | tilt the quad (`quad`, `mirror`, `bumps`); look around (`floor`: pitch, `skybox`: yaw and pitch) |
 //! | wheel, `+` `-` | field of view |
 //! | arrows | tilt or look, one degree a press |
-//! | `1`-`5` | scene: `quad`, `floor`, `skybox`, `mirror`, `bumps` |
+//! | `1`-`5` | scene: `quad`, `floor`, `skybox`, `mirror`, `bumps` (each keeps its own view: its camera, shading and files as you left them) |
 //! | space | flip between affine and correct |
 //! | `a` `c` `b` `d` | affine, correct, both halves split, difference heat map |
 //! | `t` | shading: checker, uv (`bumps`: lit, normal, checker, uv) |

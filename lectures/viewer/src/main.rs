@@ -10,7 +10,7 @@ use std::time::Instant;
 use viewer::input::{key_from_winit, key_with_ctrl, repeats, scroll_lines};
 use viewer::overlay::FrameTime;
 use viewer::state::DrawnBy;
-use viewer::{Action, Assets, Input, Key, Pointer, State, apply, frame, overlay};
+use viewer::{Action, Assets, Input, Pointer, State, apply, frame, overlay};
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
 use winit::event::{ElementState, MouseButton, WindowEvent};
@@ -232,13 +232,9 @@ impl ApplicationHandler for App {
                 let Some(key) = key.filter(|&k| !event.repeat || repeats(k)) else {
                     return;
                 };
-                if key == Key::Char('i') {
-                    let under = self.pointer.position().and_then(|p| self.pixel_at(p));
-                    if let Some((i, j)) = under {
-                        self.input(event_loop, Input::Pin { i, j, toggle: true });
-                    }
-                } else {
-                    self.input(event_loop, Input::Key(key));
+                let under = self.pointer.position().and_then(|p| self.pixel_at(p));
+                if let Some(input) = viewer::input::pressed(key, under) {
+                    self.input(event_loop, input);
                 }
             }
             WindowEvent::MouseInput {

@@ -537,3 +537,28 @@ fn o_draws_by_opengl_and_x_shows_where_it_differs() {
     assert_eq!(apply(&mut state, key('x')), Action::Redraw);
     assert_eq!(state.drawn_by, DrawnBy::Cpu);
 }
+
+#[test]
+fn i_pins_the_pixel_under_the_pointer_and_other_keys_are_themselves() {
+    use viewer::input::pressed;
+    assert_eq!(
+        pressed(Key::Char('i'), Some((3, 4))),
+        Some(Input::Pin {
+            i: 3,
+            j: 4,
+            toggle: true
+        })
+    );
+    assert_eq!(pressed(Key::Char('i'), None), None, "away from the picture");
+    assert_eq!(
+        pressed(Key::Char('t'), None),
+        Some(Input::Key(Key::Char('t')))
+    );
+    let mut state = State::default();
+    for _ in 0..2 {
+        if let Some(input) = pressed(Key::Char('i'), Some((10, 20))) {
+            apply(&mut state, input);
+        }
+    }
+    assert_eq!(state.pinned, None, "i twice over one pixel lets it go");
+}
