@@ -7,7 +7,7 @@
 use clipping::ClipVertex;
 use glam::DVec4;
 use libfuzzer_sys::fuzz_target;
-use pipeline::{Framebuffer, draw};
+use pipeline::{FragmentInput, Framebuffer, draw};
 use rational::Interpolation;
 use scenes::Viewport;
 
@@ -45,7 +45,8 @@ fuzz_target!(|data: &[u8]| {
     let viewport = Viewport { width: 1 + (flags as u32 % 40), height: 1 + (flags as u32 / 40 % 30) };
     let interpolation = if flags & 0x80 == 0 { Interpolation::Smooth } else { Interpolation::NoPerspective };
     let mut fb = Framebuffer::new(viewport, 0u8);
-    draw(&mut fb, interpolation, &vertices, &triangles, |v| *v, |[v]| Some(v.clamp(0.0, 255.0) as u8 | 1));
+    let shader = |f: &FragmentInput<1>| Some(f.value[0].clamp(0.0, 255.0) as u8 | 1);
+    draw(&mut fb, interpolation, &vertices, &triangles, |v| *v, shader, None);
     for d in fb.depth.pixels() {
         assert!((0.0..=1.0).contains(d), "depth {d} outside [0, 1]");
     }
