@@ -1,9 +1,12 @@
 //! `cargo bench -p viewer`: one frame of every scene, panel and filter at
-//! 1024 x 768, on one core, as the viewer draws it (overlay and packing
-//! into the window's buffer included). 60 fps needs a frame under 16.7 ms.
+//! 1024 x 768, on one core and on two, as the viewer draws it (overlay and
+//! packing into the window's buffer included); and the correct panel of
+//! every scene with every filter at 1920 x 1080 on two (`hd_*`). 60 fps
+//! needs a frame under 16.7 ms.
 
 use scenes::{SceneName, Shade};
 use viewer::frame::{self, Assets};
+use viewer::state::DEFAULT_SIZE;
 use viewer::{Filter, Panel, State, overlay};
 
 fn main() {
@@ -28,12 +31,25 @@ fn bench<const T: usize>(
     filter: Filter,
     shade: Shade,
 ) {
+    sized::<T>(bencher, scene, panel, filter, shade, DEFAULT_SIZE);
+}
+
+/// [`bench`] at `size`, `(width, height)`.
+fn sized<const T: usize>(
+    bencher: divan::Bencher,
+    scene: SceneName,
+    panel: Panel,
+    filter: Filter,
+    shade: Shade,
+    (width, height): (u32, u32),
+) {
     let mut state = State {
         scene,
         panel,
         filter,
         ..State::default()
     };
+    state.resize(width, height);
     if state.view().has_texture() {
         state.view_mut().shade = shade; // bumps keeps its lit shading
     }
@@ -110,6 +126,57 @@ fn mipmapped<const T: usize>(bencher: divan::Bencher, scene: SceneName) {
         Panel::Correct,
         Filter::Mipmapped,
         Shade::Checker,
+    );
+}
+
+/// 1920 x 1080, the window of issue 30's goal.
+const HD: (u32, u32) = (1920, 1080);
+
+#[divan::bench(args = SCENES)]
+fn hd_correct(bencher: divan::Bencher, scene: SceneName) {
+    sized::<2>(
+        bencher,
+        scene,
+        Panel::Correct,
+        Filter::Nearest,
+        Shade::Checker,
+        HD,
+    );
+}
+
+#[divan::bench(args = [SceneName::Quad, SceneName::Floor, SceneName::Skybox, SceneName::Mirror])]
+fn hd_bilinear(bencher: divan::Bencher, scene: SceneName) {
+    sized::<2>(
+        bencher,
+        scene,
+        Panel::Correct,
+        Filter::Bilinear,
+        Shade::Checker,
+        HD,
+    );
+}
+
+#[divan::bench(args = [SceneName::Quad, SceneName::Floor])]
+fn hd_mipmapped(bencher: divan::Bencher, scene: SceneName) {
+    sized::<2>(
+        bencher,
+        scene,
+        Panel::Correct,
+        Filter::Mipmapped,
+        Shade::Checker,
+        HD,
+    );
+}
+
+#[divan::bench(args = SCENES)]
+fn hd_difference(bencher: divan::Bencher, scene: SceneName) {
+    sized::<2>(
+        bencher,
+        scene,
+        Panel::Difference,
+        Filter::Nearest,
+        Shade::Checker,
+        HD,
     );
 }
 
