@@ -37,9 +37,10 @@
 //! ([`Interpolation`], [`SceneName`], [`Shade`], [`Material`],
 //! [`Convention`]) and a [`View`], which is all of them with the files a
 //! scene reads; its methods are the moves a student makes live (turn,
-//! zoom, reset, the next shading: `camera.rs`). [`comparison`] is the one seam between a concept crate and
-//! the programs: the [`Comparison`] interface each crate's demonstration
-//! offers, and the one error, [`DrawError`].
+//! zoom, reset, the next shading: `camera.rs`). [`comparison`] is the one
+//! seam between a concept crate and the programs: the [`Comparison`]
+//! interface each crate's demonstration offers, and the one error,
+//! [`DrawError`].
 //!
 //! Floor: ground (support). It depends on `canvas` only; every concept
 //! crate depends on it. The command line, the binaries' `main` and their

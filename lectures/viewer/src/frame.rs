@@ -1,7 +1,8 @@
-//! The picture: a pure function of the [`State`] and the textures. Each
-//! scene is drawn by its crate's live interface ([`pipeline::live::Live`]),
-//! through the workspace's pipeline, so a state shows exactly what the
-//! matching comparison binary writes; [`live`] is the one choice by scene.
+//! The picture: a pure function of the [`State`] and the textures. The
+//! view shown is prepared once a frame ([`prepared`]: its crate's
+//! [`pipeline::live::Live`], or OpenGL's under `o`), the same object whose
+//! panel the matching comparison binary writes, so a state shows exactly
+//! what that binary writes; [`live`] is the one choice by scene.
 
 use crate::state::{DrawnBy, Panel, State};
 use canvas::{Mipmap, Picture, Raster};
@@ -12,7 +13,6 @@ use opengl::live::LiveGl;
 pub use pipeline::live::{HEAT_DECADES, ONE_PANEL_ONLY, decades, heat};
 use pipeline::live::{Live, LiveUv, Nearest, Pass, Texture};
 use reflection::demo::LiveMirror;
-
 use scenes::inspection::{Inspection, Line, Value};
 use scenes::{Filter, Interpolation, SceneName, SceneRequest, View};
 use std::path::PathBuf;
