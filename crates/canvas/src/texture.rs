@@ -65,6 +65,14 @@ pub fn round_byte(x: f32) -> u8 {
     whole.saturating_add(u8::from(x - f32::from(whole) >= 0.5))
 }
 
+/// [`round_byte`] of an `f64`: `x.round().clamp(0.0, 255.0) as u8`, bit
+/// for bit, without the call into libm.
+#[inline]
+pub fn round_byte_f64(x: f64) -> u8 {
+    let whole = x as u8; // saturating: below 0 and NaN give 0, above 255 gives 255
+    whole.saturating_add(u8::from(x - f64::from(whole) >= 0.5))
+}
+
 /// [`round_byte`] of each of the four lanes of `x`, the steps done four
 /// at a time: the whole part clamped to `[0, 255]` (`max` gives 0 for
 /// NaN), one more where the fraction is a half or more, clamped again.
@@ -80,7 +88,7 @@ pub fn round_bytes(x: Vec4) -> [u8; 4] {
 /// Nearest sampling of a 2D texture at `(u, v)` (`SCENES.md`): texel
 /// `i = floor(u W)`, `j = floor(v H)`, each clamped to the image, row 0 at
 /// the bottom.
-pub fn sample_nearest(map: &Raster<[u8; 3]>, uv: Vec2) -> [u8; 3] {
+pub fn sample_nearest<P: Copy>(map: &Raster<P>, uv: Vec2) -> P {
     // `as u32` truncates, which floors every t >= 0 and sends t < 0 (and NaN)
     // to 0, the clamp: floor and clamp without a call into libm per pixel.
     let texel = |t: f32, n: u32| ((t * n as f32) as u32).min(n - 1);
@@ -118,6 +126,27 @@ mod tests {
             let lanes = Vec4::new(x, -x, x + 0.25, f32::NAN);
             let want = lanes.to_array().map(round_byte);
             assert_eq!(round_bytes(lanes), want, "{x}");
+        }
+    }
+
+    /// [`round_byte_f64`] is `f64::round`, clamped, on the same values.
+    #[test]
+    fn round_byte_f64_is_f64_round_clamped() {
+        let halves = (-2..258).flat_map(|k| {
+            let h = k as f64 + 0.5;
+            [h, h.next_down(), h.next_up()]
+        });
+        let odd = [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -0.0,
+            1e300,
+            -1e300,
+        ];
+        let steps = (-2 * 1024..258 * 1024).map(|k| k as f64 / 1024.0);
+        for x in steps.chain(halves).chain(odd) {
+            assert_eq!(round_byte_f64(x), x.round().clamp(0.0, 255.0) as u8, "{x}");
         }
     }
 

@@ -3,8 +3,8 @@
 //! inspected as the comparison binaries show them.
 
 pub use crate::drawing::{
-    Decoding, LIGHT, TILE_TEXELS, colour, draw_normals, lit_colour, map_for, normal_at,
-    normal_colour, pixel_colour, quad_frame, render,
+    Decoding, LIGHT, TILE_TEXELS, colour, draw_normals, eye_normals, lit_colour, map_for,
+    normal_at, normal_colour, pixel_colour, quad_frame, render,
 };
 
 use crate::drawing::draw_bumps;
@@ -176,14 +176,16 @@ impl Live for LiveBumps<'_> {
     /// shader (the normal map's texel, `n = 2c - 1` out of tangent space,
     /// the shading) runs once a pixel, rows on both cores: the same bytes
     /// as shading in the pipeline, since the shader is a pure function of
-    /// `(u, v)` and never discards.
+    /// `(u, v)` and never discards. Each texel's eye-space normal is
+    /// worked out once a frame ([`eye_normals`]: a texel a few pixels
+    /// wide, decoded once instead of at each of them).
     fn frame(&self, passes: &[Pass], _: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
         let draw = |fb: &mut Framebuffer<_>, i| draw_bumps(fb, self.quad, i, Some, None);
         let frame = quad_frame(self.quad);
-        let (map, convention, shade, checks) =
-            (self.map, self.convention, self.shade, self.quad.checks);
+        let eye = eye_normals(self.map, &frame, self.convention, Decoding::Right);
+        let (shade, checks) = (self.shade, self.quad.checks);
         let colour = pixelwise(|uv: Option<Vec2>| {
-            let normal = |uv| (normal_at(map, &frame, uv, convention, Decoding::Right), uv);
+            let normal = |uv| (canvas::sample_nearest(&eye, uv), uv);
             pixel_colour(uv.map(normal), shade, checks)
         });
         Ok(banded(self.viewport(), None, passes, draw, colour)?)

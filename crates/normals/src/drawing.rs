@@ -51,7 +51,29 @@ pub fn normal_at(
     convention: Convention,
     decoding: Decoding,
 ) -> DVec3 {
-    let texel = sample_nearest(map, uv);
+    normal_of(sample_nearest(map, uv), frame, convention, decoding)
+}
+
+/// Every texel of `map` as [`normal_at`] reads it, rows on every core: the eye-space normal
+/// each texel gives, for a shader that then needs only the nearest texel
+/// (the same normals, bit for bit, since [`normal_at`] is this of the
+/// texel it samples).
+pub fn eye_normals(
+    map: &Raster<[u8; 3]>,
+    frame: &TangentFrame,
+    convention: Convention,
+    decoding: Decoding,
+) -> Raster<DVec3> {
+    map.par_map(|_, _, texel| normal_of(texel, frame, convention, decoding))
+}
+
+/// One texel decoded and out of tangent space ([`normal_at`]).
+fn normal_of(
+    texel: [u8; 3],
+    frame: &TangentFrame,
+    convention: Convention,
+    decoding: Decoding,
+) -> DVec3 {
     let mut n_t = match decoding {
         Decoding::Without2cMinus1 => DVec3::from_array(texel.map(|c| c as f64 / 255.0)),
         _ => decode(texel.map(u32::from), 255).unwrap_or(DVec3::Z),
@@ -144,7 +166,7 @@ pub fn lit_colour(n: DVec3, uv: Vec2, checks: u32) -> [u8; 3] {
         [150.0, 70.0, 60.0]
     };
     let diffuse = 0.25 + 0.75 * n.dot(LIGHT.normalize()).max(0.0);
-    albedo.map(|a| (a * diffuse).round().clamp(0.0, 255.0) as u8)
+    albedo.map(|a| canvas::round_byte_f64(a * diffuse))
 }
 
 /// The normal map a request names, or the procedural one: `checks` tiles
