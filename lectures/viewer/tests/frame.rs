@@ -8,32 +8,8 @@ use scenes::{Comparison, Convention, Material, SceneName, SceneRequest, Shade};
 use viewer::frame::{self, Assets};
 use viewer::{Filter, Input, Key, Panel, State, apply};
 
-/// The quad of the view shown (`quad`, `mirror`, `bumps`), else the `quad` scene's.
-fn quad(state: &State) -> scenes::Quad {
-    let quad = state.view().quad().or(state.views[0].quad());
-    *quad.expect("the quad scene has a quad")
-}
-
-/// The quad of the view shown, to change.
-fn quad_mut(state: &mut State) -> &mut scenes::Quad {
-    state.view_mut().quad_mut().expect("a scene with the quad")
-}
-
-/// The `floor` scene's camera.
-#[allow(dead_code)]
-fn floor(state: &State) -> scenes::Floor {
-    *state.views[SceneName::Floor.index()]
-        .floor()
-        .expect("the floor")
-}
-
-/// The `skybox` scene's camera.
-#[allow(dead_code)]
-fn sky(state: &State) -> scenes::Skybox {
-    *state.views[SceneName::Skybox.index()]
-        .skybox()
-        .expect("the sky")
-}
+mod views;
+use views::{floor, quad, quad_mut};
 
 /// The binary's picture for the arguments the state prints: parsed by the
 /// binary's own parser, drawn by the function its `main` calls.
