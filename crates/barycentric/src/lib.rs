@@ -44,8 +44,10 @@
 //!   and a mesh is drawn **watertight**: no pixel twice, none missed.
 //!   Hardware rasterizers work in fixed point too, with fewer bits.
 //! - The weights are `f64` affine functions of the unsnapped vertices,
-//!   plugged in at the start of each span and then stepped one pixel at a
-//!   time by adding their `a` (slide 12's incremental evaluation).
+//!   plugged in at the start of each span and then stepped by their `a`
+//!   (slide 12's incremental evaluation): the `k`-th pixel of the span
+//!   gets `λ + k a`, so no pixel waits for the one before it and a row
+//!   can be made several pixels at once (`pipeline`'s lanes).
 //!
 //! ## The figure
 //!

@@ -43,7 +43,11 @@ pub struct Fragment {
 ///
 /// The weights and `z_w` are affine functions of window coordinates
 /// (`f64`, on the unsnapped vertices), plugged in at the start of the span
-/// and then stepped one pixel at a time: `λ(x + 1) = λ(x) + a` (slide 12).
+/// and then stepped: the `k`-th pixel along it gets `λ(x + k) = λ(x) + k a`
+/// (slide 12's step `λ(x + 1) = λ(x) + a`, taken `k` at once). No pixel
+/// waits for the one before it, so a row's pixels can be made four or
+/// eight at a time, as a GPU does (`pipeline`'s lanes), with the very same
+/// numbers.
 /// A triangle that is degenerate, not finite or outside the guard band
 /// visits nothing; no visit ever lies outside the viewport.
 pub fn rasterize(window: [DVec3; 3], viewport: Viewport, visit: impl FnMut(Fragment)) {
@@ -80,7 +84,7 @@ impl Scissor {
 /// [`rasterize`] with OpenGL's scissor test: only the pixels inside
 /// `scissor` are visited, each with the very weights and depth
 /// [`rasterize`] gives it (a span cut by the scissor is still plugged in
-/// at its own start and stepped across the cut), so pictures drawn in
+/// at its own start, each pixel stepped from there), so pictures drawn in
 /// pieces are bit for bit the picture drawn whole.
 pub fn rasterize_scissored(
     window: [DVec3; 3],
@@ -99,19 +103,19 @@ pub fn rasterize_scissored(
     spans(window, viewport, scissor, |span| {
         let Span { j, first, cut, end } = span;
         let start = DVec2::new(first as f64 + 0.5, j as f64 + 0.5);
-        let mut l = [lambda[1].eval(start), lambda[2].eval(start)];
-        let mut z_w = z[0] + l[0] * (z[1] - z[0]) + l[1] * (z[2] - z[0]);
-        for _ in first..cut {
-            l[0] += step[0];
-            l[1] += step[1];
-            z_w += z_step;
-        }
+        let l = [lambda[1].eval(start), lambda[2].eval(start)];
+        let z_first = z[0] + l[0] * (z[1] - z[0]) + l[1] * (z[2] - z[0]);
         for i in cut..end {
+            // k pixels along the span: λ(x + k) = λ(x) + k a (slide 12's step, taken k at once).
+            let k = (i - first) as f64;
+            let l = [l[0] + k * step[0], l[1] + k * step[1]];
             let weights = [1.0 - l[0] - l[1], l[0], l[1]];
-            visit(Fragment { i, j, weights, z_w });
-            l[0] += step[0];
-            l[1] += step[1];
-            z_w += z_step;
+            visit(Fragment {
+                i,
+                j,
+                weights,
+                z_w: z_first + k * z_step,
+            });
         }
     });
 }
