@@ -92,8 +92,10 @@ pub use judged::{barycentric_3d, barycentric_functions, is_top_left};
 pub mod demo;
 mod drawing;
 pub mod inspect;
+mod lanes;
 mod raster;
 
+pub use lanes::{LANES, Lanes, f64x4, rasterize_lanes};
 pub use raster::{
     Fragment, GUARD_BAND, SUBPIXEL_BITS, Scissor, Span, rasterize, rasterize_scissored, spans,
 };

@@ -2,6 +2,7 @@
 //! their window barycentric weights and depth.
 
 use crate::{barycentric_functions, is_top_left};
+use affine::AffineFunction2;
 use glam::{DVec2, DVec3};
 use scenes::Viewport;
 
@@ -92,32 +93,81 @@ pub fn rasterize_scissored(
     scissor: Scissor,
     mut visit: impl FnMut(Fragment),
 ) {
-    let xy = window.map(|p| p.truncate());
-    let Some(lambda) = barycentric_functions(xy) else {
+    let Some(affine) = Stepping::new(window) else {
         return;
     };
-    let z = [0, 1, 2].map(|k| window[k].z);
-    // The two weights λ1, λ2 and the depth, stepped; λ0 = 1 - λ1 - λ2.
-    let step = [lambda[1].a, lambda[2].a];
-    let z_step = lambda[1].a * (z[1] - z[0]) + lambda[2].a * (z[2] - z[0]);
     spans(window, viewport, scissor, |span| {
-        let Span { j, first, cut, end } = span;
-        let start = DVec2::new(first as f64 + 0.5, j as f64 + 0.5);
-        let l = [lambda[1].eval(start), lambda[2].eval(start)];
-        let z_first = z[0] + l[0] * (z[1] - z[0]) + l[1] * (z[2] - z[0]);
-        for i in cut..end {
-            // k pixels along the span: λ(x + k) = λ(x) + k a (slide 12's step, taken k at once).
-            let k = (i - first) as f64;
-            let l = [l[0] + k * step[0], l[1] + k * step[1]];
-            let weights = [1.0 - l[0] - l[1], l[0], l[1]];
+        let row = affine.row(span);
+        for i in span.cut..span.end {
+            let (weights, z_w) = row.at(i);
             visit(Fragment {
                 i,
-                j,
+                j: span.j,
                 weights,
-                z_w: z_first + k * z_step,
+                z_w,
             });
         }
     });
+}
+
+/// A triangle's window weights and depth as the rasterizer steps them:
+/// `λ1`, `λ2` and `z_w` affine in window coordinates (`λ0 = 1 - λ1 - λ2`),
+/// with their steps `a` one pixel across.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Stepping {
+    lambda: [AffineFunction2; 3],
+    z: [f64; 3],
+    step: [f64; 2],
+    z_step: f64,
+}
+
+/// [`Stepping`] plugged in at the first pixel of one span.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Row {
+    pub(crate) first: u32,
+    pub(crate) l: [f64; 2],
+    pub(crate) z_w: f64,
+    pub(crate) step: [f64; 2],
+    pub(crate) z_step: f64,
+}
+
+impl Stepping {
+    /// `None` for a triangle degenerate in the window.
+    pub(crate) fn new(window: [DVec3; 3]) -> Option<Self> {
+        let lambda = barycentric_functions(window.map(|p| p.truncate()))?;
+        let z = [0, 1, 2].map(|k| window[k].z);
+        Some(Stepping {
+            lambda,
+            z,
+            step: [lambda[1].a, lambda[2].a],
+            z_step: lambda[1].a * (z[1] - z[0]) + lambda[2].a * (z[2] - z[0]),
+        })
+    }
+
+    /// The weights and depth plugged in at the centre of `span`'s first pixel.
+    pub(crate) fn row(&self, span: Span) -> Row {
+        let (lambda, z) = (self.lambda, self.z);
+        let start = DVec2::new(span.first as f64 + 0.5, span.j as f64 + 0.5);
+        let l = [lambda[1].eval(start), lambda[2].eval(start)];
+        Row {
+            first: span.first,
+            l,
+            z_w: z[0] + l[0] * (z[1] - z[0]) + l[1] * (z[2] - z[0]),
+            step: self.step,
+            z_step: self.z_step,
+        }
+    }
+}
+
+impl Row {
+    /// The weights and `z_w` at column `i`, `k = i - first` pixels along
+    /// the span: `λ + k a` (slide 12's step, taken `k` at once).
+    #[inline(always)]
+    pub(crate) fn at(&self, i: u32) -> ([f64; 3], f64) {
+        let k = (i - self.first) as f64;
+        let l = [self.l[0] + k * self.step[0], self.l[1] + k * self.step[1]];
+        ([1.0 - l[0] - l[1], l[0], l[1]], self.z_w + k * self.z_step)
+    }
 }
 
 /// One row of pixel centres a triangle covers: row `j`, the covered

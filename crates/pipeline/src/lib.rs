@@ -94,9 +94,10 @@ pub mod demo;
 mod drawing;
 mod heat;
 pub mod inspect;
+mod lanes;
 pub mod live;
 mod stages;
 mod stages_figure;
 
 pub use barycentric::Scissor;
-pub use stages::{FragmentInput, Framebuffer, Seen, divide, draw};
+pub use stages::{FragmentInput, Framebuffer, Seen, divide, draw, draw_scalar};

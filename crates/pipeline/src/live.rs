@@ -79,8 +79,8 @@ impl Pass {
 ///
 /// The same bytes on any number of threads: the rasterizer plugs each
 /// row's values in at the row's first covered pixel whatever the scissor
-/// keeps, and the depth test and the shaders see one pixel at a time, so
-/// a band's pixels are those rows of the whole frame. What each band
+/// keeps, and no pixel's depth test or shading reads another pixel, so a
+/// band's pixels are those rows of the whole frame. What each band
 /// repeats is the per-vertex and per-triangle work (the vertex shader,
 /// clipping, the set-up), a few hundred triangles at most here. Nothing
 /// the size of the window is written but the frame itself.

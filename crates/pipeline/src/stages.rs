@@ -84,6 +84,12 @@ impl<P: Copy> Framebuffer<P> {
         }
     }
 
+    /// Whether the colour and depth buffers are of one size (else [`draw`]
+    /// draws nothing: no pixel is in both).
+    pub(crate) fn same_size(&self) -> bool {
+        (self.depth.width(), self.depth.height()) == (self.color.width(), self.color.height())
+    }
+
     /// `glClear`: every colour to `clear`, every depth to 1.
     pub fn clear(&mut self, clear: P) {
         self.color.fill(clear);
@@ -120,6 +126,11 @@ pub fn divide(clip: DVec4) -> Option<DVec3> {
 ///    its depth, and `observe`, if given, is handed what the pipeline
 ///    holds there ([`Seen`]: the pixel inspector's source).
 ///
+/// Without an observer, steps 5 to 7 run [`barycentric::LANES`] pixels of
+/// a row at a time (`pipeline`'s lanes), as hardware does; with one, a pixel at a time
+/// ([`draw_scalar`]). Both write the same pixels with the same bits, and
+/// the fragment shader is called for the same pixels in the same order.
+///
 /// Nothing is allocated per pixel. A frame buffer whose colour and depth
 /// buffers differ in size (its fields are public) draws nothing.
 pub fn draw<V, P: Copy, const N: usize>(
@@ -132,37 +143,62 @@ pub fn draw<V, P: Copy, const N: usize>(
     observe: Option<Observer<'_, Seen<N>>>,
 ) {
     let (fb, mode, shaders) = (framebuffer, interpolation, (vertex_shader, fragment_shader));
-    // Two copies of the one loop: without an observer it compiles to no
-    // check at all (3% of the instructions of a frame of the floor).
     match observe {
-        None => stages(fb, mode, vertices, triangles, shaders, |_| {}),
+        None => crate::lanes::stages(fb, mode, vertices, triangles, shaders),
         Some(observe) => stages(fb, mode, vertices, triangles, shaders, observe),
     }
 }
 
-/// [`draw`]'s stages, `observe` handed each fragment written.
-fn stages<V, P: Copy, const N: usize>(
+/// [`draw`] a pixel at a time, observing nothing: the lecture's
+/// reference, which the lanes are held to.
+pub fn draw_scalar<V, P: Copy, const N: usize>(
     framebuffer: &mut Framebuffer<P>,
     interpolation: Interpolation,
     vertices: &[V],
     triangles: &[[usize; 3]],
-    (vertex_shader, mut fragment_shader): (
-        impl Fn(&V) -> ClipVertex<N>,
-        impl FnMut(&FragmentInput<N>) -> Option<P>,
-    ),
-    mut observe: impl FnMut(&Seen<N>),
+    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    fragment_shader: impl FnMut(&FragmentInput<N>) -> Option<P>,
 ) {
-    let (viewport, scissor, row0) = (
-        framebuffer.viewport,
-        framebuffer.writable(),
-        framebuffer.first_row,
+    let shaders = (vertex_shader, fragment_shader);
+    stages(
+        framebuffer,
+        interpolation,
+        vertices,
+        triangles,
+        shaders,
+        |_| {},
     );
-    let width = framebuffer.color.width() as usize;
-    if (framebuffer.depth.width(), framebuffer.depth.height())
-        != (framebuffer.color.width(), framebuffer.color.height())
-    {
-        return; // a colour and a depth buffer of two sizes: no pixel is both
-    }
+}
+
+/// One piece of a clipped triangle, set up for the rasterizer: steps 1
+/// to 4 of [`draw`] done.
+pub(crate) struct Piece<const N: usize> {
+    /// Which triangle of the list.
+    pub(crate) triangle: usize,
+    /// Which piece of its fan, and how many there are.
+    pub(crate) piece: (usize, usize),
+    /// Its clip-space vertices.
+    pub(crate) clip: [ClipVertex<N>; 3],
+    /// Their normalized device coordinates.
+    pub(crate) ndc: [DVec3; 3],
+    /// Their window coordinates.
+    pub(crate) window: [DVec3; 3],
+    /// The varyings with their `v/w` and `1/w`.
+    pub(crate) varyings: TriangleVaryings<N>,
+    /// The interpolants' steps, for the derivatives.
+    pub(crate) steps: Steps<N>,
+}
+
+/// Steps 1 to 4 of [`draw`] in `viewport`: each piece of each triangle
+/// that can be rasterized, in order.
+pub(crate) fn pieces<V, const N: usize>(
+    viewport: Viewport,
+    interpolation: Interpolation,
+    vertices: &[V],
+    triangles: &[[usize; 3]],
+    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    mut visit: impl FnMut(&Piece<N>),
+) {
     let shaded: Vec<ClipVertex<N>> = vertices.iter().map(vertex_shader).collect();
     for (t, tri) in triangles.iter().enumerate() {
         let (Some(&a), Some(&b), Some(&c)) =
@@ -194,37 +230,81 @@ fn stages<V, P: Copy, const N: usize>(
                 interpolation,
                 [lambda.map(|l| l.a), lambda.map(|l| l.b)],
             );
-            rasterize_scissored(window, viewport, scissor, |f: Fragment| {
+            visit(&Piece {
+                triangle: t,
+                piece: (k, pieces),
+                clip: piece,
+                ndc: [n0, n1, n2],
+                window,
+                varyings,
+                steps,
+            });
+        }
+    }
+}
+
+/// [`draw`]'s stages a pixel at a time, `observe` handed each fragment
+/// written.
+fn stages<V, P: Copy, const N: usize>(
+    framebuffer: &mut Framebuffer<P>,
+    interpolation: Interpolation,
+    vertices: &[V],
+    triangles: &[[usize; 3]],
+    (vertex_shader, mut fragment_shader): (
+        impl Fn(&V) -> ClipVertex<N>,
+        impl FnMut(&FragmentInput<N>) -> Option<P>,
+    ),
+    mut observe: impl FnMut(&Seen<N>),
+) {
+    let (viewport, scissor, row0) = (
+        framebuffer.viewport,
+        framebuffer.writable(),
+        framebuffer.first_row,
+    );
+    if !framebuffer.same_size() {
+        return; // a colour and a depth buffer of two sizes: no pixel is both
+    }
+    let width = framebuffer.color.width() as usize;
+    let (color, depth) = (&mut framebuffer.color, &mut framebuffer.depth);
+    pieces(
+        viewport,
+        interpolation,
+        vertices,
+        triangles,
+        vertex_shader,
+        |p| {
+            let varyings = p.varyings;
+            rasterize_scissored(p.window, viewport, scissor, |f: Fragment| {
                 // Window depth is clamped to the depth range [0, 1], as in OpenGL.
                 let z_w = f.z_w.clamp(0.0, 1.0);
                 // The pixel's place in both buffers (the scissor keeps it inside them).
                 let at = (f.j - row0) as usize * width + f.i as usize;
-                if z_w >= framebuffer.depth.pixels()[at] {
+                if z_w >= depth.pixels()[at] {
                     return; // the depth test "less" fails
                 }
                 let input = FragmentInput {
                     value: varyings.at(interpolation, f.weights),
                     fragment: f,
-                    steps: &steps,
+                    steps: &p.steps,
                 };
                 if let Some(colour) = fragment_shader(&input) {
-                    framebuffer.color.pixels_mut()[at] = colour;
-                    framebuffer.depth.pixels_mut()[at] = z_w;
+                    color.pixels_mut()[at] = colour;
+                    depth.pixels_mut()[at] = z_w;
                     observe(&Seen {
-                        triangle: t,
-                        piece: k,
-                        pieces,
-                        clip: piece,
-                        ndc: [n0, n1, n2],
-                        window,
+                        triangle: p.triangle,
+                        piece: p.piece.0,
+                        pieces: p.piece.1,
+                        clip: p.clip,
+                        ndc: p.ndc,
+                        window: p.window,
                         fragment: f,
                         varyings,
                         value: input.value,
                     });
                 }
             });
-        }
-    }
+        },
+    );
 }
 
 /// What the pipeline holds at a fragment it writes: every stage's values,
@@ -288,7 +368,7 @@ pub struct FragmentInput<'a, const N: usize> {
 /// (`[1]`): `noperspective`, `dv`; `smooth`, `dQ = d(1/w)` and `dP =
 /// d(v/w)`, with the three vertices' `1/w` to make `Q` at a pixel.
 #[derive(Clone, Copy, Debug)]
-struct Steps<const N: usize> {
+pub(crate) struct Steps<const N: usize> {
     interpolation: Interpolation,
     inv_w: [f64; 3],
     d_inv_w: [f64; 2],
@@ -323,7 +403,17 @@ impl<const N: usize> Steps<N> {
     }
 }
 
-impl<const N: usize> FragmentInput<'_, N> {
+impl<'a, const N: usize> FragmentInput<'a, N> {
+    /// The input of a fragment whose varyings are `value`.
+    #[inline(always)]
+    pub(crate) fn new(value: [f32; N], fragment: Fragment, steps: &'a Steps<N>) -> Self {
+        FragmentInput {
+            value,
+            fragment,
+            steps,
+        }
+    }
+
     /// `∂v/∂x` across the quad (`dFdxFine`): `v(i + 1) - v(i)` at an even
     /// column `i`, `v(i) - v(i - 1)` at an odd one, each varying `v`.
     pub fn dfdx(&self) -> [f32; N] {

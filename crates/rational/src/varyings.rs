@@ -2,6 +2,7 @@
 
 use crate::{internal, noperspective, smooth};
 pub use scenes::Interpolation;
+use wide::f64x4;
 
 /// The internal variables of one vertex (slide 25): `v/w` for each of its
 /// `N` varyings, and `1/w`.
@@ -53,5 +54,40 @@ impl<const N: usize> TriangleVaryings<N> {
             Interpolation::Smooth => smooth(weights, &self.internal),
             Interpolation::NoPerspective => noperspective(weights, &self.varyings),
         }
+    }
+
+    /// [`TriangleVaryings::at`] at four pixels at once, `weights[k]` the
+    /// weights `λ_k` of the four: the same formulas with the same
+    /// roundings (`smooth`: `(Σ λ_k v_k/w_k) · 1/(Σ λ_k/w_k)`), each
+    /// operation one vector instruction for the four. With the `exercise`
+    /// feature, the student's [`smooth`] and [`noperspective`], a pixel at
+    /// a time.
+    #[inline(always)]
+    pub fn at_lanes(&self, mode: Interpolation, weights: &[f64x4; 3]) -> [[f32; N]; 4] {
+        if cfg!(feature = "exercise") {
+            let w = weights.map(f64x4::to_array);
+            return std::array::from_fn(|n| self.at(mode, [w[0][n], w[1][n], w[2][n]]));
+        }
+        let [la, lb, lc] = *weights;
+        // Σ λ_k x_k in every lane, added in the reference's order.
+        let blend = |[a, b, c]: [f64; 3]| {
+            la * f64x4::splat(a) + lb * f64x4::splat(b) + lc * f64x4::splat(c)
+        };
+        // by_varying[j][n]: varying j at lane n, rounded to f32 as `at` does.
+        let by_varying: [[f32; 4]; N] = match mode {
+            Interpolation::Smooth => {
+                let [a, b, c] = &self.internal;
+                let w = f64x4::splat(1.0) / blend([a.inv_w, b.inv_w, c.inv_w]);
+                std::array::from_fn(|j| {
+                    let v = blend([a.v_over_w[j], b.v_over_w[j], c.v_over_w[j]]) * w;
+                    v.to_array().map(|v| v as f32)
+                })
+            }
+            Interpolation::NoPerspective => {
+                let [a, b, c] = &self.varyings;
+                std::array::from_fn(|j| blend([a[j], b[j], c[j]]).to_array().map(|v| v as f32))
+            }
+        };
+        std::array::from_fn(|n| std::array::from_fn(|j| by_varying[j][n]))
     }
 }

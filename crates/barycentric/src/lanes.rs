@@ -1,0 +1,117 @@
+//! The rasterizer a few pixels at a time, as hardware runs it: the same
+//! coverage and the same numbers as [`crate::rasterize_scissored`], handed over
+//! [`LANES`] neighbouring pixels of a row at once.
+//!
+//! Every pixel of a span is plugged in on its own (`λ + k a`, no running
+//! sum), so the pixels of one step do not wait for each other and the
+//! compiler can make all of them with one instruction per operation.
+
+use crate::raster::{Row, Stepping};
+use crate::{Scissor, spans};
+use glam::DVec3;
+use scenes::Viewport;
+pub use wide::f64x4;
+
+/// Pixels a step: four `f64` lanes ([`f64x4`]: one 256-bit register with
+/// AVX, two 128-bit ones with SSE2 or NEON).
+pub const LANES: usize = 4;
+
+/// Up to [`LANES`] neighbouring pixels of one row that a triangle covers:
+/// columns `i .. i + count` of row `j`. Lane `n` holds column `i + n`;
+/// lanes from `count` on lie past the span and hold no pixel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lanes {
+    /// The first column.
+    pub i: u32,
+    /// The row, from the bottom.
+    pub j: u32,
+    /// How many lanes hold a covered pixel, `1..=LANES`.
+    pub count: usize,
+    /// `weights[k]`: the window weight `λ_k` of each lane's centre.
+    pub weights: [f64x4; 3],
+    /// `z_w` of each lane.
+    pub z_w: f64x4,
+}
+
+/// [`crate::rasterize_scissored`]'s pixels, row by row from the bottom and left
+/// to right, [`LANES`] at a time: each pixel gets the very weights and
+/// `z_w` it gets there (the tests hold the two to the bit).
+pub fn rasterize_lanes(
+    window: [DVec3; 3],
+    viewport: Viewport,
+    scissor: Scissor,
+    mut visit: impl FnMut(&Lanes),
+) {
+    let Some(affine) = Stepping::new(window) else {
+        return;
+    };
+    spans(window, viewport, scissor, |span| {
+        let row = affine.row(span);
+        let mut i = span.cut;
+        // Whole steps, then the span's last few pixels.
+        while span.end - i >= LANES as u32 {
+            visit(&lanes(&row, i, span.j, LANES));
+            i += LANES as u32;
+        }
+        if i < span.end {
+            visit(&lanes(&row, i, span.j, (span.end - i) as usize));
+        }
+    });
+}
+
+/// The lanes of `row` from column `i`: [`Row::at`] in each lane, one
+/// vector operation for all four.
+#[inline(always)]
+fn lanes(row: &Row, i: u32, j: u32, count: usize) -> Lanes {
+    // k = i - first + n, exactly (an integer far below 2^53).
+    let k = f64x4::splat((i - row.first) as f64) + f64x4::from_array([0.0, 1.0, 2.0, 3.0]);
+    let l1 = f64x4::splat(row.l[0]) + k * f64x4::splat(row.step[0]);
+    let l2 = f64x4::splat(row.l[1]) + k * f64x4::splat(row.step[1]);
+    Lanes {
+        i,
+        j,
+        count,
+        weights: [f64x4::splat(1.0) - l1 - l2, l1, l2],
+        z_w: f64x4::splat(row.z_w) + k * f64x4::splat(row.z_step),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Fragment, rasterize_scissored};
+
+    #[test]
+    fn lanes_are_the_scalar_pixels_in_order() {
+        let vp = Viewport {
+            width: 37,
+            height: 23,
+        };
+        let window = [
+            DVec3::new(-3.2, 1.7, 0.1),
+            DVec3::new(41.9, 5.3, 0.9),
+            DVec3::new(13.6, 30.1, 0.4),
+        ];
+        let scissor = Scissor {
+            x: 5,
+            y: 2,
+            width: 21,
+            height: 15,
+        };
+        let mut scalar = Vec::new();
+        rasterize_scissored(window, vp, scissor, |f: Fragment| scalar.push(f));
+        let mut laned = Vec::new();
+        rasterize_lanes(window, vp, scissor, |q: &Lanes| {
+            let [l0, l1, l2] = q.weights.map(f64x4::to_array);
+            let pixels = (0..q.count).map(|n| Fragment {
+                i: q.i + n as u32,
+                j: q.j,
+                weights: [l0[n], l1[n], l2[n]],
+                z_w: q.z_w.to_array()[n],
+            });
+            laned.extend(pixels);
+        });
+        assert!(!scalar.is_empty());
+        assert_eq!(scalar, laned);
+    }
+}

@@ -1,0 +1,97 @@
+//! Steps 5 to 7 of [`crate::draw`] several pixels at a time, as real
+//! hardware runs them: the rasterizer hands over [`LANES`] neighbouring
+//! pixels of a row ([`rasterize_lanes`]), and their depth test and their
+//! varyings are worked out across the lanes, each operation once for all
+//! of them. Only the fragment shader still runs a pixel at a time.
+//!
+//! Every lane does exactly the arithmetic of the scalar reference
+//! ([`crate::draw_scalar`]) for its pixel, in the same order, so the two
+//! write the same bits (`tests/lanes.rs` holds them to it on every scene
+//! and on random triangles).
+
+use crate::stages::{FragmentInput, Framebuffer, pieces};
+use barycentric::{Fragment, LANES, Lanes, f64x4, rasterize_lanes};
+use clipping::ClipVertex;
+use rational::Interpolation;
+
+/// [`crate::draw`]'s stages without an observer, [`LANES`] pixels a step.
+pub(crate) fn stages<V, P: Copy, const N: usize>(
+    framebuffer: &mut Framebuffer<P>,
+    interpolation: Interpolation,
+    vertices: &[V],
+    triangles: &[[usize; 3]],
+    (vertex_shader, mut fragment_shader): (
+        impl Fn(&V) -> ClipVertex<N>,
+        impl FnMut(&FragmentInput<N>) -> Option<P>,
+    ),
+) {
+    if !framebuffer.same_size() {
+        return;
+    }
+    let (viewport, scissor, row0) = (
+        framebuffer.viewport,
+        framebuffer.writable(),
+        framebuffer.first_row,
+    );
+    let width = framebuffer.color.width() as usize;
+    let (color, depth) = (&mut framebuffer.color, &mut framebuffer.depth);
+    pieces(
+        viewport,
+        interpolation,
+        vertices,
+        triangles,
+        vertex_shader,
+        |p| {
+            rasterize_lanes(
+                p.window,
+                viewport,
+                scissor,
+                #[inline(always)]
+                |q: &Lanes| {
+                    // The lanes' place in both buffers (the scissor keeps them inside).
+                    let at = (q.j - row0) as usize * width + q.i as usize;
+                    let passed = depth_test(q.z_w, depth.pixels(), at, q.count);
+                    if passed == 0 {
+                        return;
+                    }
+                    let values = p.varyings.at_lanes(interpolation, &q.weights);
+                    let (weights, z_w) = (q.weights.map(f64x4::to_array), q.z_w.to_array());
+                    for n in 0..LANES {
+                        if passed & (1 << n) == 0 {
+                            continue;
+                        }
+                        let fragment = Fragment {
+                            i: q.i + n as u32,
+                            j: q.j,
+                            weights: [weights[0][n], weights[1][n], weights[2][n]],
+                            z_w: z_w[n],
+                        };
+                        let input = FragmentInput::new(values[n], fragment, &p.steps);
+                        if let Some(colour) = fragment_shader(&input) {
+                            color.pixels_mut()[at + n] = colour;
+                            depth.pixels_mut()[at + n] = fragment.z_w.clamp(0.0, 1.0);
+                        }
+                    }
+                },
+            );
+        },
+    );
+}
+
+/// The depth test "less" in each of the first `count` lanes, as a bit
+/// per lane: `z_w`, clamped to `[0, 1]`, against the z-buffer's `depth[at
+/// + n]`. A `NaN` depth passes, as it does a pixel at a time.
+#[inline(always)]
+fn depth_test(z_w: f64x4, depth: &[f64], at: usize, count: usize) -> u32 {
+    let stored: [f64; LANES] = match depth.get(at..at + LANES) {
+        Some(whole) => whole.try_into().expect("LANES values"),
+        // The row's (and the buffer's) last pixels: the lanes past them hold none.
+        None => std::array::from_fn(|n| depth.get(at + n).copied().unwrap_or(0.0)),
+    };
+    // f64::clamp lane by lane: NaN stays NaN (and fails `>=`), -0 stays -0.
+    let (zero, one) = (f64x4::splat(0.0), f64x4::splat(1.0));
+    let z = z_w.simd_lt(zero).select(zero, z_w);
+    let z = z.simd_gt(one).select(one, z);
+    let fails = z.simd_ge(f64x4::from_array(stored)).to_bitmask();
+    !fails & ((1 << count) - 1)
+}
