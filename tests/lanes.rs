@@ -74,11 +74,16 @@ proptest! {
         (x, y, w, h) in (0u32..70, 0u32..50, 0u32..80, 0u32..60),
         clip in prop::collection::vec(vertex(), 3..=18),
         smooth in any::<bool>(),
+        baseline in any::<bool>(),
     ) {
         let viewport = Viewport { width, height };
         let scissor = Scissor { x, y, width: w, height: h };
         let mode = MODES[smooth as usize];
-        let [(lanes, lane_calls), (scalar, scalar_calls)] = both_ways(viewport, scissor, &clip, mode);
+        let both = |baseline: bool| match baseline {
+            true => pipeline::lanes::baseline(|| both_ways(viewport, scissor, &clip, mode)),
+            false => both_ways(viewport, scissor, &clip, mode),
+        };
+        let [(lanes, lane_calls), (scalar, scalar_calls)] = both(baseline);
         prop_assert_eq!(lane_calls, scalar_calls);
         prop_assert_eq!(lanes.depth.pixels().iter().map(|d| d.to_bits()).collect::<Vec<_>>(),
             scalar.depth.pixels().iter().map(|d| d.to_bits()).collect::<Vec<_>>());
@@ -136,6 +141,17 @@ const SIZES: [(u32, u32); 2] = [(203, 157), (512, 512)];
 
 #[test]
 fn every_scene_is_the_same_in_lanes_as_a_pixel_at_a_time() {
+    every_scene();
+}
+
+/// The same in the lanes' build for the baseline processor (where the
+/// test above ran the AVX2 build).
+#[test]
+fn every_scene_is_the_same_in_the_baseline_lanes() {
+    pipeline::lanes::baseline(every_scene);
+}
+
+fn every_scene() {
     let map = CubeMap::procedural(64);
     for (width, height) in SIZES {
         let viewport = Viewport { width, height };

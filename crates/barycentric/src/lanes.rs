@@ -36,6 +36,7 @@ pub struct Lanes {
 /// [`crate::rasterize_scissored`]'s pixels, row by row from the bottom and left
 /// to right, [`LANES`] at a time: each pixel gets the very weights and
 /// `z_w` it gets there (the tests hold the two to the bit).
+#[inline(always)] // into the pipeline's loop, which may be compiled for wider registers
 pub fn rasterize_lanes(
     window: [DVec3; 3],
     viewport: Viewport,
@@ -45,18 +46,24 @@ pub fn rasterize_lanes(
     let Some(affine) = Stepping::new(window) else {
         return;
     };
-    spans(window, viewport, scissor, |span| {
-        let row = affine.row(span);
-        let mut i = span.cut;
-        // Whole steps, then the span's last few pixels.
-        while span.end - i >= LANES as u32 {
-            visit(&lanes(&row, i, span.j, LANES));
-            i += LANES as u32;
-        }
-        if i < span.end {
-            visit(&lanes(&row, i, span.j, (span.end - i) as usize));
-        }
-    });
+    spans(
+        window,
+        viewport,
+        scissor,
+        #[inline(always)]
+        |span| {
+            let row = affine.row(span);
+            let mut i = span.cut;
+            // Whole steps, then the span's last few pixels.
+            while span.end - i >= LANES as u32 {
+                visit(&lanes(&row, i, span.j, LANES));
+                i += LANES as u32;
+            }
+            if i < span.end {
+                visit(&lanes(&row, i, span.j, (span.end - i) as usize));
+            }
+        },
+    );
 }
 
 /// The lanes of `row` from column `i`: [`Row::at`] in each lane, one

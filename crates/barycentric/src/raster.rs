@@ -187,6 +187,7 @@ pub struct Span {
 /// The coverage of [`rasterize_scissored`], a row at a time, bottom to
 /// top: `visit` gets each row's [`Span`] with at least one pixel the
 /// scissor keeps. The same triangles visit nothing here as there.
+#[inline(always)] // into the pipeline's loop, which may be compiled for wider registers
 pub fn spans(
     window: [DVec3; 3],
     viewport: Viewport,

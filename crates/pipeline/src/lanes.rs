@@ -9,10 +9,13 @@
 //! write the same bits (`tests/lanes.rs` holds them to it on every scene
 //! and on random triangles).
 
-use crate::stages::{FragmentInput, Framebuffer, pieces};
+use crate::stages::{FragmentInput, Framebuffer, Piece, pieces};
+use barycentric::Scissor;
 use barycentric::{Fragment, LANES, Lanes, f64x4, rasterize_lanes};
+use canvas::Raster;
 use clipping::ClipVertex;
 use rational::Interpolation;
+use scenes::Viewport;
 
 /// [`crate::draw`]'s stages without an observer, [`LANES`] pixels a step.
 pub(crate) fn stages<V, P: Copy, const N: usize>(
@@ -35,6 +38,7 @@ pub(crate) fn stages<V, P: Copy, const N: usize>(
     );
     let width = framebuffer.color.width() as usize;
     let (color, depth) = (&mut framebuffer.color, &mut framebuffer.depth);
+    let shade = &mut fragment_shader;
     pieces(
         viewport,
         interpolation,
@@ -42,38 +46,126 @@ pub(crate) fn stages<V, P: Copy, const N: usize>(
         triangles,
         vertex_shader,
         |p| {
-            rasterize_lanes(
-                p.window,
+            let target = Target {
+                color: &mut *color,
+                depth: &mut *depth,
                 viewport,
                 scissor,
-                #[inline(always)]
-                |q: &Lanes| {
-                    // The lanes' place in both buffers (the scissor keeps them inside).
-                    let at = (q.j - row0) as usize * width + q.i as usize;
-                    let passed = depth_test(q.z_w, depth.pixels(), at, q.count);
-                    if passed == 0 {
-                        return;
-                    }
-                    let values = p.varyings.at_lanes(interpolation, &q.weights);
-                    let (weights, z_w) = (q.weights.map(f64x4::to_array), q.z_w.to_array());
-                    for n in 0..LANES {
-                        if passed & (1 << n) == 0 {
-                            continue;
-                        }
-                        let fragment = Fragment {
-                            i: q.i + n as u32,
-                            j: q.j,
-                            weights: [weights[0][n], weights[1][n], weights[2][n]],
-                            z_w: z_w[n],
-                        };
-                        let input = FragmentInput::new(values[n], fragment, &p.steps);
-                        if let Some(colour) = fragment_shader(&input) {
-                            color.pixels_mut()[at + n] = colour;
-                            depth.pixels_mut()[at + n] = fragment.z_w.clamp(0.0, 1.0);
-                        }
-                    }
-                },
-            );
+                row0,
+                width,
+            };
+            fill(p, interpolation, target, &mut *shade);
+        },
+    );
+}
+
+/// Where a piece's fragments go: the frame buffer's two buffers, what
+/// may be written of them, and where its rows start.
+struct Target<'a, P> {
+    color: &'a mut Raster<P>,
+    depth: &'a mut Raster<f64>,
+    viewport: Viewport,
+    scissor: Scissor,
+    row0: u32,
+    width: usize,
+}
+
+thread_local! {
+    /// Set by [`baseline`]: this thread's lanes are the baseline build.
+    static BASELINE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// `f` with this thread's lanes in the build for the baseline processor
+/// (on x86-64, SSE2) even where AVX2 is there: the two builds are one
+/// source, and the tests hold each to the scalar reference.
+pub fn baseline<R>(f: impl FnOnce() -> R) -> R {
+    /// Puts the setting back, even when `f` panics.
+    struct Restore(bool);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            BASELINE.set(self.0);
+        }
+    }
+    let _restore = Restore(BASELINE.replace(true));
+    f()
+}
+
+/// One piece's fragments: [`fill_lanes`], compiled for AVX2 too where the
+/// processor has it (the same operations, so the same bits: the
+/// compiler only gets wider registers and more of them).
+fn fill<P: Copy, const N: usize>(
+    piece: &Piece<N>,
+    interpolation: Interpolation,
+    target: Target<P>,
+    shade: &mut impl FnMut(&FragmentInput<N>) -> Option<P>,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && !BASELINE.get() {
+        // SAFETY: `fill_avx2` needs AVX2, and the processor has it (checked just above).
+        unsafe { fill_avx2(piece, interpolation, target, shade) };
+        return;
+    }
+    fill_lanes(piece, interpolation, target, shade);
+}
+
+/// [`fill_lanes`] compiled with AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn fill_avx2<P: Copy, const N: usize>(
+    piece: &Piece<N>,
+    interpolation: Interpolation,
+    target: Target<P>,
+    shade: &mut impl FnMut(&FragmentInput<N>) -> Option<P>,
+) {
+    fill_lanes(piece, interpolation, target, shade);
+}
+
+/// Steps 5 to 7 for one piece, [`LANES`] pixels a step.
+#[inline(always)]
+fn fill_lanes<P: Copy, const N: usize>(
+    p: &Piece<N>,
+    interpolation: Interpolation,
+    target: Target<P>,
+    shade: &mut impl FnMut(&FragmentInput<N>) -> Option<P>,
+) {
+    let Target {
+        color,
+        depth,
+        viewport,
+        scissor,
+        row0,
+        width,
+    } = target;
+    rasterize_lanes(
+        p.window,
+        viewport,
+        scissor,
+        #[inline(always)]
+        |q: &Lanes| {
+            // The lanes' place in both buffers (the scissor keeps them inside).
+            let at = (q.j - row0) as usize * width + q.i as usize;
+            let passed = depth_test(q.z_w, depth.pixels(), at, q.count);
+            if passed == 0 {
+                return;
+            }
+            let values = p.varyings.at_lanes(interpolation, &q.weights);
+            let (weights, z_w) = (q.weights.map(f64x4::to_array), q.z_w.to_array());
+            for n in 0..LANES {
+                if passed & (1 << n) == 0 {
+                    continue;
+                }
+                let fragment = Fragment {
+                    i: q.i + n as u32,
+                    j: q.j,
+                    weights: [weights[0][n], weights[1][n], weights[2][n]],
+                    z_w: z_w[n],
+                };
+                let input = FragmentInput::new(values[n], fragment, &p.steps);
+                if let Some(colour) = shade(&input) {
+                    color.pixels_mut()[at + n] = colour;
+                    depth.pixels_mut()[at + n] = fragment.z_w.clamp(0.0, 1.0);
+                }
+            }
         },
     );
 }

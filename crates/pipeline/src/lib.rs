@@ -94,7 +94,7 @@ pub mod demo;
 mod drawing;
 mod heat;
 pub mod inspect;
-mod lanes;
+pub mod lanes;
 pub mod live;
 mod stages;
 mod stages_figure;
