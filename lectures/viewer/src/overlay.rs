@@ -19,6 +19,9 @@ pub fn pack([r, g, b]: [u8; 3]) -> u32 {
 /// not fit is cut, what the picture does not cover is black.
 pub fn present(picture: &Raster<[u8; 3]>, buffer: &mut [u32], width: u32, height: u32) {
     let (w, h) = (width as usize, height as usize);
+    if w == 0 {
+        return; // a window with no columns (minimized) has no rows to fill
+    }
     for (y, row) in buffer.chunks_exact_mut(w).take(h).enumerate() {
         let j = h - 1 - y;
         if j < picture.height() as usize {
