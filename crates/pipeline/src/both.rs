@@ -13,8 +13,9 @@
 //! the rest per mode: the same pixels, bit for bit, as two calls of
 //! [`draw`](crate::draw) (`tests/both.rs`).
 
+use crate::lanes::{depth_test, widest};
 use crate::{Framebuffer, divide};
-use barycentric::{Fragment, rasterize_scissored};
+use barycentric::{Lanes, rasterize_lanes};
 use clipping::{ClipVertex, Polygon, clip_triangle_for};
 use rational::{Interpolation, TriangleVaryings};
 
@@ -112,20 +113,39 @@ fn draw_piece<P: Copy, const N: usize>(
     let (viewport, scissor, row0) = (fbs[0].viewport, fbs[0].writable(), fbs[0].first_row);
     let width = fbs[0].color.width() as usize;
     let window = [n0, n1, n2].map(|n| viewport.window(n));
-    rasterize_scissored(window, viewport, scissor, |f: Fragment| {
-        let z_w = f.z_w.clamp(0.0, 1.0);
-        let at = (f.j - row0) as usize * width + f.i as usize;
-        for ((fb, varyings), mode) in fbs.iter_mut().zip(&varyings).zip(MODES) {
-            let Some(varyings) = varyings else {
-                continue;
-            };
-            if z_w >= fb.depth.pixels()[at] {
-                continue; // the depth test "less" fails
-            }
-            if let Some(colour) = fragment_shader(mode, varyings.at(mode, f.weights)) {
-                fb.color.pixels_mut()[at] = colour;
-                fb.depth.pixels_mut()[at] = z_w;
-            }
-        }
-    });
+    // Four pixels a step, as `draw` draws without an observer (`crate::lanes`).
+    widest(
+        #[inline(always)]
+        || {
+            rasterize_lanes(
+                window,
+                viewport,
+                scissor,
+                #[inline(always)]
+                |q: &Lanes| {
+                    let at = (q.j - row0) as usize * width + q.i as usize;
+                    for ((fb, varyings), mode) in fbs.iter_mut().zip(&varyings).zip(MODES) {
+                        let Some(varyings) = varyings else {
+                            continue;
+                        };
+                        let passed = depth_test(q.z_w, fb.depth.pixels(), at, q.count);
+                        if passed == 0 {
+                            continue; // the depth test "less" fails at all four
+                        }
+                        let values = varyings.at_lanes(mode, &q.weights);
+                        let z_w = q.z_w.to_array();
+                        for (n, value) in values.into_iter().enumerate() {
+                            if passed & (1 << n) == 0 {
+                                continue;
+                            }
+                            if let Some(colour) = fragment_shader(mode, value) {
+                                fb.color.pixels_mut()[at + n] = colour;
+                                fb.depth.pixels_mut()[at + n] = z_w[n].clamp(0.0, 1.0);
+                            }
+                        }
+                    }
+                },
+            );
+        },
+    );
 }

@@ -90,34 +90,40 @@ pub fn baseline<R>(f: impl FnOnce() -> R) -> R {
     f()
 }
 
-/// One piece's fragments: [`fill_lanes`], compiled for AVX2 too where the
-/// processor has it (the same operations, so the same bits: the
-/// compiler only gets wider registers and more of them).
+/// One piece's fragments: [`fill_lanes`], in the widest build the
+/// processor runs ([`widest`]).
 fn fill<P: Copy, const N: usize>(
     piece: &Piece<N>,
     interpolation: Interpolation,
     target: Target<P>,
     shade: &mut impl FnMut(&FragmentInput<N>) -> Option<P>,
 ) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") && !BASELINE.get() {
-        // SAFETY: `fill_avx2` needs AVX2, and the processor has it (checked just above).
-        unsafe { fill_avx2(piece, interpolation, target, shade) };
-        return;
-    }
-    fill_lanes(piece, interpolation, target, shade);
+    widest(
+        #[inline(always)]
+        || fill_lanes(piece, interpolation, target, shade),
+    );
 }
 
-/// [`fill_lanes`] compiled with AVX2.
+/// `f()` compiled for AVX2 too, and run in that build where the processor
+/// has AVX2 (and [`baseline`] does not say otherwise): the same
+/// operations, so the same bits; the compiler only gets wider registers
+/// and more of them. `f` and what it calls must be inlined into it
+/// (`#[inline(always)]`) to be compiled so.
+#[inline(always)]
+pub(crate) fn widest<R>(f: impl FnOnce() -> R) -> R {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && !BASELINE.get() {
+        // SAFETY: `avx2` needs AVX2, and the processor has it (checked just above).
+        return unsafe { avx2(f) };
+    }
+    f()
+}
+
+/// `f()` compiled with AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn fill_avx2<P: Copy, const N: usize>(
-    piece: &Piece<N>,
-    interpolation: Interpolation,
-    target: Target<P>,
-    shade: &mut impl FnMut(&FragmentInput<N>) -> Option<P>,
-) {
-    fill_lanes(piece, interpolation, target, shade);
+fn avx2<R>(f: impl FnOnce() -> R) -> R {
+    f()
 }
 
 /// Steps 5 to 7 for one piece, [`LANES`] pixels a step.
@@ -174,7 +180,7 @@ fn fill_lanes<P: Copy, const N: usize>(
 /// per lane: `z_w`, clamped to `[0, 1]`, against the z-buffer's `depth[at
 /// + n]`. A `NaN` depth passes, as it does a pixel at a time.
 #[inline(always)]
-fn depth_test(z_w: f64x4, depth: &[f64], at: usize, count: usize) -> u32 {
+pub(crate) fn depth_test(z_w: f64x4, depth: &[f64], at: usize, count: usize) -> u32 {
     let stored: [f64; LANES] = match depth.get(at..at + LANES) {
         Some(whole) => whole.try_into().expect("LANES values"),
         // The row's (and the buffer's) last pixels: the lanes past them hold none.

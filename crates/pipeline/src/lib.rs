@@ -77,6 +77,36 @@
 //! `tests/derivatives.rs` holds every pixel of three scenes to the quad's
 //! difference of the triangle's own values, at helper pixels too.
 //!
+//! ## Four pixels a step: how real hardware does it
+//!
+//! The stages above read as a loop over pixels, and [`draw_scalar`] is
+//! that loop: one pixel, its weights, its depth test, its varyings, its
+//! shader, then the next. No GPU and no fast software rasterizer works
+//! like that. They take neighbouring pixels together and do each
+//! operation once for all of them: a GPU in 2 x 2 quads and warps of 32
+//! or 64, Mesa's llvmpipe eight lanes a step in AVX2. [`draw`] does the
+//! same wherever nothing observes the pixels ([`lanes`]):
+//!
+//! | a pixel at a time ([`draw_scalar`]) | four at a time ([`draw`]) |
+//! | --- | --- |
+//! | `λ = λ(first) + k a` for the `k`-th pixel of the span | the same for `k, k+1, k+2, k+3` in one [`barycentric::f64x4`] ([`barycentric::rasterize_lanes`]) |
+//! | `z_w`, clamped, against the z-buffer | four depths, one compare, a bit per lane |
+//! | `1/w = Σ λ_k / w_k`, its reciprocal, `v = (Σ λ_k v_k/w_k) · w` | the same sums across the lanes ([`rational::TriangleVaryings::at_lanes`]) |
+//! | the fragment shader | still one pixel at a time, for the lanes that passed |
+//!
+//! The rasterizer plugs each pixel in on its own (slide 12's step taken
+//! `k` at once) rather than adding `a` pixel after pixel: a running sum
+//! makes every pixel wait for the one before it, and it is what stops a
+//! row from being made in lanes. Every lane then does its pixel's
+//! arithmetic in the reference's order, so the two paths write the same
+//! bits; `tests/lanes.rs` (at the workspace's root) holds them to it on
+//! random triangles, in every scene and on any number of threads. On
+//! x86-64 the lanes are compiled twice, for the baseline processor and for
+//! AVX2, and the processor picks (the same operations, so the same bits).
+//! What a GPU adds beyond this: `f32` throughout (twice the lanes a
+//! register), the shaders themselves in lanes, and fixed-function units
+//! for the texture reads and the depth test.
+//!
 //! [`live`] is the same drawing for a window, frame after frame: the
 //! texture read through a filter, several scissored passes into one frame
 //! buffer, in bands of rows on every core ([`live::banded`]: each band a
