@@ -9,7 +9,7 @@ pub use crate::drawing::{
 
 use crate::CubeMap;
 use canvas::{BACKGROUND, Picture, Raster};
-use glam::Vec3;
+use glam::{DVec3, Vec3};
 use pipeline::Framebuffer;
 use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise};
 use scenes::{
@@ -77,6 +77,23 @@ impl Comparison for SkyboxComparison {
     }
 }
 
+impl LiveSkybox<'_> {
+    /// [`Live::frame`] with the lookup `sample`.
+    fn deferred(
+        &self,
+        passes: &[Pass],
+        sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]> + Sync,
+    ) -> Result<Raster<[u8; 3]>, DrawError> {
+        let draw = |fb: &mut Framebuffer<_>, i| {
+            draw_with(fb, self.sky, self.map, i, kept_varying, None);
+            Ok::<_, DrawError>(())
+        };
+        let shade = |p: Option<Vec3>| p.and_then(|p| sample(self.map, p.as_dvec3()));
+        let shade = pixelwise(|p| shade(p).unwrap_or(BACKGROUND));
+        banded(self.viewport(), None, passes, draw, shade)
+    }
+}
+
 /// `skybox` live: [`draw_with`] into one frame buffer, pass after pass.
 pub struct LiveSkybox<'a> {
     /// The camera.
@@ -104,14 +121,12 @@ impl Live for LiveSkybox<'_> {
     /// looking up in the fragment shader, which is a pure function of the
     /// direction.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
-        let draw = |fb: &mut Framebuffer<_>, i| {
-            draw_with(fb, self.sky, self.map, i, kept_varying, None);
-            Ok::<_, DrawError>(())
-        };
-        let sample = sampler(filter);
-        let shade = |p: Option<Vec3>| p.and_then(|p| sample(self.map, p.as_dvec3()));
-        let shade = pixelwise(|p| shade(p).unwrap_or(BACKGROUND));
-        banded(self.viewport(), None, passes, draw, shade)
+        // Each filter's lookup called directly: through `sampler`'s function
+        // pointer it was a call a pixel that the compiler cannot inline.
+        match filter {
+            Filter::Bilinear => self.deferred(passes, CubeMap::sample_bilinear),
+            Filter::Nearest | Filter::Mipmapped => self.deferred(passes, CubeMap::sample_nearest),
+        }
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {

@@ -101,6 +101,23 @@ impl LiveMirror<'_> {
     ) -> Result<(), NeedsClipping> {
         draw_with(fb, self, interpolation, sample, None)
     }
+
+    /// [`Live::frame`] with the lookup `sample`.
+    fn deferred(
+        &self,
+        passes: &[Pass],
+        sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]> + Sync,
+    ) -> Result<Raster<[u8; 3]>, DrawError> {
+        let draw = |fb: &mut Framebuffer<_>, i| self.pass(fb, i, cubemap::demo::kept);
+        let shade = |d: Option<DVec3>| d.and_then(|d| sample(self.env, d)).unwrap_or(BACKGROUND);
+        Ok(banded(
+            self.viewport(),
+            None,
+            passes,
+            draw,
+            pixelwise(shade),
+        )?)
+    }
 }
 
 impl Live for LiveMirror<'_> {
@@ -119,16 +136,11 @@ impl Live for LiveMirror<'_> {
     /// not discard it), then the lookups run once a pixel, rows on both
     /// cores: the same bytes as looking up in the fragment shader.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
-        let draw = |fb: &mut Framebuffer<_>, i| self.pass(fb, i, cubemap::demo::kept);
-        let sample = cubemap::demo::sampler(filter);
-        let shade = |d: Option<DVec3>| d.and_then(|d| sample(self.env, d)).unwrap_or(BACKGROUND);
-        Ok(banded(
-            self.viewport(),
-            None,
-            passes,
-            draw,
-            pixelwise(shade),
-        )?)
+        // Each filter's lookup called directly (not through a function pointer).
+        match filter {
+            Filter::Bilinear => self.deferred(passes, CubeMap::sample_bilinear),
+            Filter::Nearest | Filter::Mipmapped => self.deferred(passes, CubeMap::sample_nearest),
+        }
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
