@@ -15,7 +15,7 @@
 
 use crate::lanes::{depth_test, widest};
 use crate::{Framebuffer, divide};
-use barycentric::{Lanes, rasterize_lanes};
+use barycentric::{LANES, Lanes, rasterize_lanes};
 use clipping::{ClipVertex, Polygon, clip_triangle_for};
 use rational::{Interpolation, TriangleVaryings};
 
@@ -128,19 +128,21 @@ fn draw_piece<P: Copy, const N: usize>(
                         let Some(varyings) = varyings else {
                             continue;
                         };
-                        let passed = depth_test(q.z_w, fb.depth.pixels(), at, q.count);
+                        let (passed, z_w) = depth_test(q.z_w, fb.depth.pixels(), at, q.count);
                         if passed == 0 {
                             continue; // the depth test "less" fails at all four
                         }
                         let values = varyings.at_lanes(mode, &q.weights);
-                        let z_w = q.z_w.to_array();
-                        for (n, value) in values.into_iter().enumerate() {
+                        let count = q.count.min(LANES);
+                        let colors = &mut fb.color.pixels_mut()[at..at + count];
+                        let depths = &mut fb.depth.pixels_mut()[at..at + count];
+                        for n in 0..count {
                             if passed & (1 << n) == 0 {
                                 continue;
                             }
-                            if let Some(colour) = fragment_shader(mode, value) {
-                                fb.color.pixels_mut()[at + n] = colour;
-                                fb.depth.pixels_mut()[at + n] = z_w[n].clamp(0.0, 1.0);
+                            if let Some(colour) = fragment_shader(mode, values[n]) {
+                                colors[n] = colour;
+                                depths[n] = z_w[n];
                             }
                         }
                     }

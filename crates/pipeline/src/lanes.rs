@@ -150,13 +150,16 @@ fn fill_lanes<P: Copy, const N: usize>(
         |q: &Lanes| {
             // The lanes' place in both buffers (the scissor keeps them inside).
             let at = (q.j - row0) as usize * width + q.i as usize;
-            let passed = depth_test(q.z_w, depth.pixels(), at, q.count);
+            let (passed, z_w) = depth_test(q.z_w, depth.pixels(), at, q.count);
             if passed == 0 {
                 return;
             }
             let values = p.varyings.at_lanes(interpolation, &q.weights);
-            let (weights, z_w) = (q.weights.map(f64x4::to_array), q.z_w.to_array());
-            for n in 0..LANES {
+            let weights = q.weights.map(f64x4::to_array);
+            let count = q.count.min(LANES);
+            let colors = &mut color.pixels_mut()[at..at + count];
+            let depths = &mut depth.pixels_mut()[at..at + count];
+            for n in 0..count {
                 if passed & (1 << n) == 0 {
                     continue;
                 }
@@ -164,12 +167,12 @@ fn fill_lanes<P: Copy, const N: usize>(
                     i: q.i + n as u32,
                     j: q.j,
                     weights: [weights[0][n], weights[1][n], weights[2][n]],
-                    z_w: z_w[n],
+                    z_w: q.z_w.to_array()[n],
                 };
                 let input = FragmentInput::new(values[n], fragment, &p.steps);
                 if let Some(colour) = shade(&input) {
-                    color.pixels_mut()[at + n] = colour;
-                    depth.pixels_mut()[at + n] = fragment.z_w.clamp(0.0, 1.0);
+                    colors[n] = colour;
+                    depths[n] = z_w[n];
                 }
             }
         },
@@ -177,19 +180,24 @@ fn fill_lanes<P: Copy, const N: usize>(
 }
 
 /// The depth test "less" in each of the first `count` lanes, as a bit
-/// per lane: `z_w`, clamped to `[0, 1]`, against the z-buffer's `depth[at
-/// + n]`. A `NaN` depth passes, as it does a pixel at a time.
+/// per lane, and the lanes' depths clamped to `[0, 1]` (as `f64::clamp`:
+/// NaN stays NaN and passes, -0 stays -0), against the z-buffer's
+/// `depth[at + n]`.
 #[inline(always)]
-pub(crate) fn depth_test(z_w: f64x4, depth: &[f64], at: usize, count: usize) -> u32 {
+pub(crate) fn depth_test(
+    z_w: f64x4,
+    depth: &[f64],
+    at: usize,
+    count: usize,
+) -> (u32, [f64; LANES]) {
     let stored: [f64; LANES] = match depth.get(at..at + LANES) {
         Some(whole) => whole.try_into().expect("LANES values"),
         // The row's (and the buffer's) last pixels: the lanes past them hold none.
         None => std::array::from_fn(|n| depth.get(at + n).copied().unwrap_or(0.0)),
     };
-    // f64::clamp lane by lane: NaN stays NaN (and fails `>=`), -0 stays -0.
     let (zero, one) = (f64x4::splat(0.0), f64x4::splat(1.0));
     let z = z_w.simd_lt(zero).select(zero, z_w);
     let z = z.simd_gt(one).select(one, z);
     let fails = z.simd_ge(f64x4::from_array(stored)).to_bitmask();
-    !fails & ((1 << count) - 1)
+    (!fails & ((1 << count) - 1), z.to_array())
 }
