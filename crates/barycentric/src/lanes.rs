@@ -10,11 +10,14 @@ use crate::raster::{Row, Stepping};
 use crate::{Scissor, spans};
 use glam::DVec3;
 use scenes::Viewport;
-pub use wide::f64x4;
-
-/// Pixels a step: four `f64` lanes ([`f64x4`]: one 256-bit register with
-/// AVX, two 128-bit ones with SSE2 or NEON).
+/// Pixels a step.
 pub const LANES: usize = 4;
+
+/// A number for each of a step's pixels: [`LANES`] `f64` lanes (one
+/// 256-bit register's worth; with SSE2 or NEON, two 128-bit ones). Eight
+/// lanes (`f64x8`) measured 1.6% fewer instructions on the floor and no
+/// faster.
+pub type Lane = wide::f64x4;
 
 /// Up to [`LANES`] neighbouring pixels of one row that a triangle covers:
 /// columns `i .. i + count` of row `j`. Lane `n` holds column `i + n`;
@@ -28,9 +31,9 @@ pub struct Lanes {
     /// How many lanes hold a covered pixel, `1..=LANES`.
     pub count: usize,
     /// `weights[k]`: the window weight `λ_k` of each lane's centre.
-    pub weights: [f64x4; 3],
+    pub weights: [Lane; 3],
     /// `z_w` of each lane.
-    pub z_w: f64x4,
+    pub z_w: Lane,
 }
 
 /// [`crate::rasterize_scissored`]'s pixels, row by row from the bottom and left
@@ -67,19 +70,20 @@ pub fn rasterize_lanes(
 }
 
 /// The lanes of `row` from column `i`: [`Row::at`] in each lane, one
-/// vector operation for all four.
+/// vector operation for all of them.
 #[inline(always)]
 fn lanes(row: &Row, i: u32, j: u32, count: usize) -> Lanes {
     // k = i - first + n, exactly (an integer far below 2^53).
-    let k = f64x4::splat((i - row.first) as f64) + f64x4::from_array([0.0, 1.0, 2.0, 3.0]);
-    let l1 = f64x4::splat(row.l[0]) + k * f64x4::splat(row.step[0]);
-    let l2 = f64x4::splat(row.l[1]) + k * f64x4::splat(row.step[1]);
+    let offsets = Lane::from_array(std::array::from_fn(|n| n as f64));
+    let k = Lane::splat((i - row.first) as f64) + offsets;
+    let l1 = Lane::splat(row.l[0]) + k * Lane::splat(row.step[0]);
+    let l2 = Lane::splat(row.l[1]) + k * Lane::splat(row.step[1]);
     Lanes {
         i,
         j,
         count,
-        weights: [f64x4::splat(1.0) - l1 - l2, l1, l2],
-        z_w: f64x4::splat(row.z_w) + k * f64x4::splat(row.z_step),
+        weights: [Lane::splat(1.0) - l1 - l2, l1, l2],
+        z_w: Lane::splat(row.z_w) + k * Lane::splat(row.z_step),
     }
 }
 
@@ -109,7 +113,7 @@ mod tests {
         rasterize_scissored(window, vp, scissor, |f: Fragment| scalar.push(f));
         let mut laned = Vec::new();
         rasterize_lanes(window, vp, scissor, |q: &Lanes| {
-            let [l0, l1, l2] = q.weights.map(f64x4::to_array);
+            let [l0, l1, l2] = q.weights.map(Lane::to_array);
             let pixels = (0..q.count).map(|n| Fragment {
                 i: q.i + n as u32,
                 j: q.j,

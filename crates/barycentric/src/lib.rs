@@ -95,7 +95,7 @@ pub mod inspect;
 mod lanes;
 mod raster;
 
-pub use lanes::{LANES, Lanes, f64x4, rasterize_lanes};
+pub use lanes::{LANES, Lane, Lanes, rasterize_lanes};
 pub use raster::{
     Fragment, GUARD_BAND, SUBPIXEL_BITS, Scissor, Span, rasterize, rasterize_scissored, spans,
 };

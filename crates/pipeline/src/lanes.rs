@@ -11,7 +11,7 @@
 
 use crate::stages::{FragmentInput, Framebuffer, Piece, pieces};
 use barycentric::Scissor;
-use barycentric::{Fragment, LANES, Lanes, f64x4, rasterize_lanes};
+use barycentric::{Fragment, LANES, Lane, Lanes, rasterize_lanes};
 use canvas::Raster;
 use clipping::ClipVertex;
 use rational::Interpolation;
@@ -155,7 +155,7 @@ fn fill_lanes<P: Copy, const N: usize>(
                 return;
             }
             let values = p.varyings.at_lanes(interpolation, &q.weights);
-            let weights = q.weights.map(f64x4::to_array);
+            let weights = q.weights.map(Lane::to_array);
             let count = q.count.min(LANES);
             let colors = &mut color.pixels_mut()[at..at + count];
             let depths = &mut depth.pixels_mut()[at..at + count];
@@ -184,20 +184,15 @@ fn fill_lanes<P: Copy, const N: usize>(
 /// NaN stays NaN and passes, -0 stays -0), against the z-buffer's
 /// `depth[at + n]`.
 #[inline(always)]
-pub(crate) fn depth_test(
-    z_w: f64x4,
-    depth: &[f64],
-    at: usize,
-    count: usize,
-) -> (u32, [f64; LANES]) {
+pub(crate) fn depth_test(z_w: Lane, depth: &[f64], at: usize, count: usize) -> (u32, [f64; LANES]) {
     let stored: [f64; LANES] = match depth.get(at..at + LANES) {
         Some(whole) => whole.try_into().expect("LANES values"),
         // The row's (and the buffer's) last pixels: the lanes past them hold none.
         None => std::array::from_fn(|n| depth.get(at + n).copied().unwrap_or(0.0)),
     };
-    let (zero, one) = (f64x4::splat(0.0), f64x4::splat(1.0));
+    let (zero, one) = (Lane::splat(0.0), Lane::splat(1.0));
     let z = z_w.simd_lt(zero).select(zero, z_w);
     let z = z.simd_gt(one).select(one, z);
-    let fails = z.simd_ge(f64x4::from_array(stored)).to_bitmask();
+    let fails = z.simd_ge(Lane::from_array(stored)).to_bitmask();
     (!fails & ((1 << count) - 1), z.to_array())
 }

@@ -89,7 +89,7 @@
 //!
 //! | a pixel at a time ([`draw_scalar`]) | four at a time ([`draw`]) |
 //! | --- | --- |
-//! | `λ = λ(first) + k a` for the `k`-th pixel of the span | the same for `k, k+1, k+2, k+3` in one [`barycentric::f64x4`] ([`barycentric::rasterize_lanes`]) |
+//! | `λ = λ(first) + k a` for the `k`-th pixel of the span | the same for `k, k+1, k+2, k+3` in one [`barycentric::Lane`] (`wide::f64x4`) ([`barycentric::rasterize_lanes`]) |
 //! | `z_w`, clamped, against the z-buffer | four depths, one compare, a bit per lane |
 //! | `1/w = Σ λ_k / w_k`, its reciprocal, `v = (Σ λ_k v_k/w_k) · w` | the same sums across the lanes ([`rational::TriangleVaryings::at_lanes`]) |
 //! | the fragment shader | still one pixel at a time, for the lanes that passed |

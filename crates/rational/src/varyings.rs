@@ -1,8 +1,8 @@
 //! A triangle's varyings, ready to be interpolated either way.
 
 use crate::{internal, noperspective, smooth};
+use barycentric::{LANES, Lane};
 pub use scenes::Interpolation;
-use wide::f64x4;
 
 /// The internal variables of one vertex (slide 25): `v/w` for each of its
 /// `N` varyings, and `1/w`.
@@ -56,28 +56,27 @@ impl<const N: usize> TriangleVaryings<N> {
         }
     }
 
-    /// [`TriangleVaryings::at`] at four pixels at once, `weights[k]` the
-    /// weights `λ_k` of the four: the same formulas with the same
+    /// [`TriangleVaryings::at`] at [`LANES`] pixels at once, `weights[k]`
+    /// the weights `λ_k` of each: the same formulas with the same
     /// roundings (`smooth`: `(Σ λ_k v_k/w_k) · 1/(Σ λ_k/w_k)`), each
-    /// operation one vector instruction for the four. With the `exercise`
+    /// operation one vector instruction for all of them. With the `exercise`
     /// feature, the student's [`smooth`] and [`noperspective`], a pixel at
     /// a time.
     #[inline(always)]
-    pub fn at_lanes(&self, mode: Interpolation, weights: &[f64x4; 3]) -> [[f32; N]; 4] {
+    pub fn at_lanes(&self, mode: Interpolation, weights: &[Lane; 3]) -> [[f32; N]; LANES] {
         if cfg!(feature = "exercise") {
-            let w = weights.map(f64x4::to_array);
+            let w = weights.map(Lane::to_array);
             return std::array::from_fn(|n| self.at(mode, [w[0][n], w[1][n], w[2][n]]));
         }
         let [la, lb, lc] = *weights;
         // Σ λ_k x_k in every lane, added in the reference's order.
-        let blend = |[a, b, c]: [f64; 3]| {
-            la * f64x4::splat(a) + lb * f64x4::splat(b) + lc * f64x4::splat(c)
-        };
+        let blend =
+            |[a, b, c]: [f64; 3]| la * Lane::splat(a) + lb * Lane::splat(b) + lc * Lane::splat(c);
         // by_varying[j][n]: varying j at lane n, rounded to f32 as `at` does.
-        let by_varying: [[f32; 4]; N] = match mode {
+        let by_varying: [[f32; LANES]; N] = match mode {
             Interpolation::Smooth => {
                 let [a, b, c] = &self.internal;
-                let w = f64x4::splat(1.0) / blend([a.inv_w, b.inv_w, c.inv_w]);
+                let w = Lane::splat(1.0) / blend([a.inv_w, b.inv_w, c.inv_w]);
                 std::array::from_fn(|j| {
                     let v = blend([a.v_over_w[j], b.v_over_w[j], c.v_over_w[j]]) * w;
                     v.to_array().map(|v| v as f32)
