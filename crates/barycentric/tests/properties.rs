@@ -7,8 +7,8 @@
 
 use affine::interpolant_2d;
 use barycentric::{
-    Fragment, Scissor, barycentric_2d, barycentric_3d, barycentric_functions, is_top_left,
-    rasterize, rasterize_scissored,
+    Fragment, Lane, Lanes, Scissor, barycentric_2d, barycentric_3d, barycentric_functions, is_top_left,
+    rasterize, rasterize_lanes, rasterize_scissored,
 };
 use canvas::Raster;
 use glam::{DVec2, DVec3};
@@ -345,4 +345,40 @@ fn top_and_left_edges_by_hand() {
     assert!(is_top_left(v(0.0, 4.0), v(0.0, 0.0)), "left edge");
     // Counter-clockwise (0,0) (4,4) (0,4): its top edge runs right to left.
     assert!(is_top_left(v(4.0, 4.0), v(0.0, 4.0)), "top edge");
+}
+
+/// The rasterizer's lanes are its pixels a pixel at a time, in the same
+/// order, with the same weights and depths to the bit, scissor included.
+#[test]
+fn lanes_are_the_scalar_pixels_in_order() {
+    let vp = Viewport {
+        width: 37,
+        height: 23,
+    };
+    let window = [
+        DVec3::new(-3.2, 1.7, 0.1),
+        DVec3::new(41.9, 5.3, 0.9),
+        DVec3::new(13.6, 30.1, 0.4),
+    ];
+    let scissor = Scissor {
+        x: 5,
+        y: 2,
+        width: 21,
+        height: 15,
+    };
+    let mut scalar = Vec::new();
+    rasterize_scissored(window, vp, scissor, |f: Fragment| scalar.push(f));
+    let mut laned = Vec::new();
+    rasterize_lanes(window, vp, scissor, |q: &Lanes| {
+        let [l0, l1, l2] = q.weights.map(Lane::to_array);
+        let pixels = (0..q.count).map(|n| Fragment {
+            i: q.i + n as u32,
+            j: q.j,
+            weights: [l0[n], l1[n], l2[n]],
+            z_w: q.z_w.to_array()[n],
+        });
+        laned.extend(pixels);
+    });
+    assert!(!scalar.is_empty());
+    assert_eq!(scalar, laned);
 }

@@ -129,3 +129,87 @@ fn bilinear_filtering_is_seamless() {
     // A texel of this map is 2/16 of a face: 16 levels of colour; a seam would jump by that much.
     assert!(worst <= 3, "largest jump across a face edge: {worst}");
 }
+
+/// A cube map whose texels all differ (so a wrong texel shows).
+fn distinct(size: u32) -> CubeMap {
+    let faces = [0u32, 1, 2, 3, 4, 5].map(|f| {
+        image::RgbImage::from_fn(size, size, |i, j| {
+            image::Rgb([
+                (i * 37 + j) as u8,
+                (j * 11 + 3 * i) as u8,
+                (40 * f + (i ^ j)) as u8,
+            ])
+        })
+    });
+    CubeMap::new(faces).expect("square faces")
+}
+
+#[test]
+fn texel_reads_the_faces_pixel_clamped() {
+    let map = distinct(5);
+    for f in Face::ALL {
+        for j in -2..8 {
+            for i in -2..8 {
+                let (a, b) = (i.clamp(0, 4) as u32, j.clamp(0, 4) as u32);
+                assert_eq!(map.texel(f, i, j), map.face_image(f).get_pixel(a, b).0);
+            }
+        }
+    }
+}
+
+/// `sample_bilinear` written the slow way: the four texel centres around `(s, t)` fetched one at a time (one off the
+/// face read from the face its direction points at), and blended a
+/// channel at a time in `f64`.
+fn bilinear_one_by_one(map: &CubeMap, r: DVec3) -> Option<[u8; 3]> {
+    let f = face(r)?;
+    let (s, t) = face_coordinates(f, r);
+    let n = map.size() as f64;
+    let (x, y) = (s * n - 0.5, t * n - 0.5);
+    // floor for x, y >= -0.5, as the library takes it (x + 1 rounded, then truncated).
+    let (i0, j0) = (((x + 1.0) as i64 - 1) as f64, ((y + 1.0) as i64 - 1) as f64);
+    let (fx, fy) = (x - i0, y - j0);
+    let fetch = |i: f64, j: f64| {
+        if (0.0..n).contains(&i) && (0.0..n).contains(&j) {
+            map.texel(f, i as i64, j as i64)
+        } else {
+            let d = direction(f, (i + 0.5) / n, (j + 0.5) / n);
+            map.sample_nearest(d).unwrap_or([0; 3])
+        }
+    };
+    let [a, b, c, d] = [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)]
+        .map(|(di, dj)| fetch(i0 + di, j0 + dj));
+    Some(std::array::from_fn(|k| {
+        let (a, b, c, d) = (a[k] as f64, b[k] as f64, c[k] as f64, d[k] as f64);
+        let top = a + fx * (b - a);
+        let bottom = c + fx * (d - c);
+        (top + fy * (bottom - top) + 0.5) as u8
+    }))
+}
+
+/// The fast path (two texels of each of two rows, the channels in lanes)
+/// gives the bytes of the slow way, at 200,000 directions, half of them
+/// a texel or less from a face's edge or corner.
+#[test]
+fn bilinear_is_the_texels_fetched_one_by_one_and_blended_a_channel_at_a_time() {
+    for size in [1, 2, 7, 64] {
+        let map = distinct(size);
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for k in 0..50_000 {
+            let mut r = DVec3::new(next(), next(), next());
+            if k % 2 == 0 {
+                r.x = r.x.signum() * r.y.abs().max(r.z.abs()) * (1.0 + next() / 64.0);
+            }
+            assert_eq!(
+                map.sample_bilinear(r),
+                bilinear_one_by_one(&map, r),
+                "{r} on {size}"
+            );
+        }
+    }
+}
