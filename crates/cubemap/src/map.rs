@@ -6,6 +6,7 @@ use glam::DVec3;
 use image::RgbImage;
 use std::fmt;
 use std::path::Path;
+use wide::f64x4;
 
 /// The largest face side read from files, in pixels.
 pub const MAX_FACE: u32 = 4096;
@@ -45,6 +46,24 @@ pub fn direction(face: Face, s: f64, t: f64) -> DVec3 {
         Face::PosZ => DVec3::new(sc, -tc, 1.0),
         Face::NegZ => DVec3::new(-sc, -tc, -1.0),
     }
+}
+
+/// The bilinear blend of texels `[a, b, c, d]` (`a`, `b` along a row,
+/// `c`, `d` the next row) at `(fx, fy)` in `[0, 1)²`: `top + fy (bottom -
+/// top)`, rounded to a byte, with `top = a + fx (b - a)` and `bottom = c +
+/// fx (d - c)`. The three channels are three lanes of one vector, each
+/// lane doing a channel's arithmetic in `f64` in that order, so the bytes
+/// are those of blending a channel at a time.
+#[inline(always)]
+fn blend([a, b, c, d]: [[u8; 3]; 4], fx: f64, fy: f64) -> [u8; 3] {
+    let lanes = |[r, g, b]: [u8; 3]| f64x4::from_array([r as f64, g as f64, b as f64, 0.0]);
+    let (a, b, c, d) = (lanes(a), lanes(b), lanes(c), lanes(d));
+    let (fx, fy) = (f64x4::splat(fx), f64x4::splat(fy));
+    let top = a + fx * (b - a);
+    let bottom = c + fx * (d - c);
+    // >= 0: truncating is rounding the half added (no libm call).
+    let [r, g, b, _] = (top + fy * (bottom - top) + f64x4::splat(0.5)).to_array();
+    [r as u8, g as u8, b as u8]
 }
 
 impl CubeMap {
@@ -123,31 +142,15 @@ impl CubeMap {
         let (i, j) = ((x + 1.0) as i64 - 1, (y + 1.0) as i64 - 1);
         let (i0, j0) = (i as f64, j as f64);
         let (fx, fy) = (x - i0, y - j0);
-        // Written out channel by channel: `[0, 1, 2].map` is not inlined here.
-        let blend = |[a, b, c, d]: [[u8; 3]; 4]| {
-            let channel = |k: usize| {
-                let (a, b, c, d) = (a[k] as f64, b[k] as f64, c[k] as f64, d[k] as f64);
-                let top = a + fx * (b - a);
-                let bottom = c + fx * (d - c);
-                (top + fy * (bottom - top) + 0.5) as u8 // >= 0: truncating rounds (no libm call)
-            };
-            [channel(0), channel(1), channel(2)]
-        };
         if rows && i0 >= 0.0 && j0 >= 0.0 && i0 + 1.0 < n && j0 + 1.0 < n {
-            // All four centres on the face: two texels of each of two rows,
-            // blended straight from the bytes (the same sums as `blend`).
+            // All four centres on the face: two texels of each of two rows.
             let (i, j, side) = (i as usize, j as usize, self.size as usize);
             let bytes = self.faces[f.index()].as_raw();
             let (low, high) = (3 * (j * side + i), 3 * ((j + 1) * side + i));
             let (p, q) = (&bytes[low..low + 6], &bytes[high..high + 6]);
-            let channel = |k: usize| {
-                let (a, b) = (p[k] as f64, p[k + 3] as f64);
-                let (c, d) = (q[k] as f64, q[k + 3] as f64);
-                let top = a + fx * (b - a);
-                let bottom = c + fx * (d - c);
-                (top + fy * (bottom - top) + 0.5) as u8
-            };
-            return Some([channel(0), channel(1), channel(2)]);
+            let texel = |t: &[u8]| [t[0], t[1], t[2]];
+            let texels = [texel(p), texel(&p[3..]), texel(q), texel(&q[3..])];
+            return Some(blend(texels, fx, fy));
         }
         let fetch = |i: f64, j: f64| -> [u8; 3] {
             if (0.0..n).contains(&i) && (0.0..n).contains(&j) {
@@ -158,12 +161,13 @@ impl CubeMap {
                 self.sample_nearest(d).unwrap_or([0; 3])
             }
         };
-        Some(blend([
+        let texels = [
             fetch(i0, j0),
             fetch(i0 + 1.0, j0),
             fetch(i0, j0 + 1.0),
             fetch(i0 + 1.0, j0 + 1.0),
-        ]))
+        ];
+        Some(blend(texels, fx, fy))
     }
 
     /// The procedural cube map: each face tinted its own colour, checkered
