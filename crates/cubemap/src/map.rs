@@ -125,15 +125,6 @@ impl CubeMap {
     /// `(s, t)` are blended by their distances, and a centre that falls
     /// off the face is fetched from the face its direction points at.
     pub fn sample_bilinear(&self, r: DVec3) -> Option<[u8; 3]> {
-        self.bilinear(r, true)
-    }
-
-    /// [`CubeMap::sample_bilinear`], with `rows` the four texels read
-    /// from two rows of the face's bytes where all four are on it, else
-    /// (and always without `rows`: the tests' reference) fetched one at a
-    /// time: the same texels.
-    #[inline]
-    fn bilinear(&self, r: DVec3, rows: bool) -> Option<[u8; 3]> {
         let f = face(r)?;
         let (s, t) = face_coordinates(f, r);
         let n = self.size as f64;
@@ -142,7 +133,7 @@ impl CubeMap {
         let (i, j) = ((x + 1.0) as i64 - 1, (y + 1.0) as i64 - 1);
         let (i0, j0) = (i as f64, j as f64);
         let (fx, fy) = (x - i0, y - j0);
-        if rows && i0 >= 0.0 && j0 >= 0.0 && i0 + 1.0 < n && j0 + 1.0 < n {
+        if i0 >= 0.0 && j0 >= 0.0 && i0 + 1.0 < n && j0 + 1.0 < n {
             // All four centres on the face: two texels of each of two rows.
             let (i, j, side) = (i as usize, j as usize, self.size as usize);
             let bytes = self.faces[f.index()].as_raw();
