@@ -7,8 +7,8 @@
 
 use affine::interpolant_2d;
 use barycentric::{
-    Fragment, Lane, Lanes, Scissor, barycentric_2d, barycentric_3d, barycentric_functions, is_top_left,
-    rasterize, rasterize_lanes, rasterize_scissored,
+    Fragment, Lane, Lanes, Scissor, barycentric_2d, barycentric_3d, barycentric_functions,
+    is_top_left, rasterize, rasterize_lanes, rasterize_scissored,
 };
 use canvas::Raster;
 use glam::{DVec2, DVec3};

@@ -30,7 +30,7 @@ mod texture;
 pub mod unfinished;
 
 pub use figure::{draw_label, draw_text, figure, from_pixmap, text_width, to_pixmap};
-pub use mipmap::{Mipmap, UvLod, UvSteps, level_of_detail};
+pub use mipmap::{Mipmap, UvLod, UvSteps, level_of_detail, rgb_bytes};
 pub use png::{Picture, SaveError};
 pub use raster::Raster;
 pub use read::{

@@ -95,7 +95,7 @@ impl Mipmap {
     /// [`Mipmap::bilinear`], with `rows` the four texels read from two
     /// rows where all four are inside the level, else (and always without
     /// `rows`: the tests' reference) each index clamped: the same texels.
-    #[inline]
+    #[inline(always)]
     fn bilinear_read(&self, level: usize, uv: Vec2, rows: bool) -> Vec4 {
         let t = &self.levels[level.min(self.levels.len() - 1)];
         let (x, y) = (
@@ -124,7 +124,7 @@ impl Mipmap {
     #[inline]
     pub fn trilinear(&self, lod: f32, uv: Vec2) -> [f32; 3] {
         let lod = lod.clamp(0.0, (self.levels.len() - 1) as f32);
-        let l0 = lod as usize; // lod >= 0: truncating is flooring
+        let l0 = lod as u32 as usize; // lod >= 0: truncating is flooring
         let f = lod - l0 as f32;
         let a = self.bilinear_read(l0, uv, true);
         if f == 0.0 {
@@ -152,6 +152,20 @@ impl Mipmap {
     pub fn size(&self) -> u32 {
         self.levels[0].width().max(self.levels[0].height())
     }
+}
+
+/// A filtered colour's channels as bytes: each `(x.clamp(0, 255) + 1/2)`
+/// truncated (NaN to 0), the three in the lanes of one vector.
+#[inline(always)]
+pub fn rgb_bytes([r, g, b]: [f32; 3]) -> [u8; 3] {
+    // max puts NaN to 0 (its second operand), as clamp then `as u8` do.
+    let x = Vec4::new(r, g, b, 0.0)
+        .max(Vec4::ZERO)
+        .min(Vec4::splat(255.0))
+        + Vec4::splat(0.5);
+    // In [0.5, 255.5]: one truncating conversion of the four lanes is `as u8`'s.
+    let [r, g, b, _] = wide::f32x4::from(x.to_array()).fast_trunc_int().to_array();
+    [r as u8, g as u8, b as u8]
 }
 
 /// `floor(x)` as an integer, without a call into libm per texel (`x`
@@ -221,6 +235,26 @@ mod tests {
             seed ^= seed >> 7;
             seed ^= seed << 17;
             lo + (hi - lo) * ((seed >> 40) as f32 / (1u64 << 24) as f32)
+        }
+    }
+
+    /// `rgb_bytes` is each channel clamped, a half added and truncated, at
+    /// every step of 1/64 from -2 to 258, and at the infinities and NaN.
+    #[test]
+    fn rgb_bytes_rounds_each_channel_as_a_scalar_does() {
+        let byte = |x: f32| (x.clamp(0.0, 255.0) + 0.5) as u8;
+        let mut xs: Vec<f32> = (-128..=258 * 64).map(|k| k as f32 / 64.0).collect();
+        xs.extend([
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            -0.0,
+            254.999_99,
+            0.499_999_97,
+        ]);
+        for w in xs.windows(3) {
+            let c = [w[0], w[1], w[2]];
+            assert_eq!(rgb_bytes(c), c.map(byte), "{c:?}");
         }
     }
 

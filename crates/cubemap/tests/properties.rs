@@ -176,8 +176,8 @@ fn bilinear_one_by_one(map: &CubeMap, r: DVec3) -> Option<[u8; 3]> {
             map.sample_nearest(d).unwrap_or([0; 3])
         }
     };
-    let [a, b, c, d] = [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)]
-        .map(|(di, dj)| fetch(i0 + di, j0 + dj));
+    let [a, b, c, d] =
+        [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)].map(|(di, dj)| fetch(i0 + di, j0 + dj));
     Some(std::array::from_fn(|k| {
         let (a, b, c, d) = (a[k] as f64, b[k] as f64, c[k] as f64, d[k] as f64);
         let top = a + fx * (b - a);

@@ -248,12 +248,12 @@ impl Texture<'_> {
         shade: Shade,
         filter: Filter,
     ) -> Vec<[u8; 3]> {
-        // Rounded by adding a half and truncating: the channels are >= 0 (no libm call per pixel).
-        let byte = |x: f32| (x.clamp(0.0, 255.0) + 0.5) as u8;
-        let texel = |[r, g, b]: [f32; 3]| [byte(r), byte(g), byte(b)];
         let filter = self.filter(filter);
         let mut pixels = Vec::with_capacity(rows.len() * uv.width() as usize);
-        let mut each = |f: &dyn Fn(T) -> [u8; 3]| {
+        // Nearest and bilinear through `&dyn Fn`, trilinear in a loop of its
+        // own with the bytes four lanes at once: each the faster, measured
+        // (issue 30's notes in BENCHMARKS.md).
+        let each = |pixels: &mut Vec<_>, f: &dyn Fn(T) -> [u8; 3]| {
             for j in rows.clone() {
                 let row = uv.row(j).iter();
                 pixels.extend(row.map(|t| t.map_or(BACKGROUND, f)));
@@ -261,14 +261,23 @@ impl Texture<'_> {
         };
         match (shade, filter, self.mipmap) {
             (Shade::Checker, Filter::Bilinear, Some(mipmap)) => {
-                each(&|t| texel(mipmap.bilinear(0, t.uv())))
+                // Rounded by adding a half and truncating: the channels are >= 0.
+                let byte = |x: f32| (x.clamp(0.0, 255.0) + 0.5) as u8;
+                let texel = |[r, g, b]: [f32; 3]| [byte(r), byte(g), byte(b)];
+                each(&mut pixels, &|t| texel(mipmap.bilinear(0, t.uv())))
             }
             // The level of detail from the steps across the pixel's quad.
             (Shade::Checker, Filter::Mipmapped, Some(mipmap)) => {
                 let size = mipmap.size();
-                each(&|t| texel(mipmap.trilinear(t.lod(size), t.uv())))
+                each_covered(
+                    uv,
+                    rows,
+                    &mut pixels,
+                    #[inline(always)]
+                    |t: T| canvas::rgb_bytes(mipmap.trilinear(t.lod(size), t.uv())),
+                );
             }
-            (Shade::Checker, _, _) => each(&|t| self.nearest.sample(t.uv())),
+            (Shade::Checker, _, _) => each(&mut pixels, &|t| self.nearest.sample(t.uv())),
             // The uv image, each 16-bit channel's high byte (`SCENES.md`).
             (Shade::Uv, _, _) => {
                 for j in rows.clone() {
@@ -279,9 +288,30 @@ impl Texture<'_> {
             }
             // `bumps`' shadings, which these scenes do not have: what
             // [`scenes::comparison::display`] gives them, the light square.
-            (Shade::Normal | Shade::Lit, _, _) => each(&|t| canvas::checker(t.uv(), 0)),
+            (Shade::Normal | Shade::Lit, _, _) => {
+                each(&mut pixels, &|t| canvas::checker(t.uv(), 0))
+            }
         }
         pixels
+    }
+}
+
+/// `pixels` extended by the rows `rows` of `uv`, left to right: `read(t)`
+/// where the pipeline left texture coordinates `t`, [`BACKGROUND`] where
+/// it left none. A loop of its own for each `read`, the read inlined in it.
+#[inline(always)]
+fn each_covered<T: Copy>(
+    uv: &Raster<Option<T>>,
+    rows: Range<u32>,
+    pixels: &mut Vec<[u8; 3]>,
+    read: impl Fn(T) -> [u8; 3],
+) {
+    for j in rows {
+        let row = uv.row(j).iter();
+        pixels.extend(row.map(|t| match *t {
+            Some(t) => read(t),
+            None => BACKGROUND,
+        }));
     }
 }
 

@@ -84,3 +84,34 @@ fn banded_frames_are_the_whole_buffer_shaded() {
         }
     }
 }
+
+/// The filters' shading is, at each pixel, the mipmap's read there with
+/// each channel `(x.clamp(0, 255) + 1/2)` truncated, written out a pixel
+/// and a channel at a time: the loops' vector steps change no byte.
+#[test]
+fn filtered_shading_is_each_pixels_read_a_channel_at_a_time() {
+    let byte = |x: f32| (x.clamp(0.0, 255.0) + 0.5) as u8;
+    let bytes = |c: [f32; 3]| c.map(byte);
+    for (size, checks) in [(128, 8), (64, 3), (8, 1)] {
+        let mipmap = Mipmap::checkerboard(size, checks);
+        let texture = Texture {
+            nearest: Nearest::Checks(checks),
+            mipmap: Some(&mipmap),
+        };
+        for scene in scenes() {
+            let steps = demo::render_steps(&scene, Interpolation::Smooth).expect("drawn");
+            let read = |filter: Filter| {
+                steps.map(|p| {
+                    p.map_or(canvas::BACKGROUND, |s| match filter {
+                        Filter::Bilinear => bytes(mipmap.bilinear(0, s.uv)),
+                        _ => bytes(mipmap.trilinear(s.lod(mipmap.size()), s.uv)),
+                    })
+                })
+            };
+            for filter in [Filter::Bilinear, Filter::Mipmapped] {
+                let shaded = texture.shade(&steps, Shade::Checker, filter);
+                assert!(shaded == read(filter), "{filter:?} on {size} texels");
+            }
+        }
+    }
+}
