@@ -3,8 +3,11 @@
 //!
 //! - `rational_smooth`: the rasterizer with `smooth` interpolation (correct);
 //! - `rational_noperspective`: the same with `noperspective` (affine);
-//! - `lanes_smooth`, `lanes_noperspective`: the same fills four pixels a
-//!   step (`rational::lanes`, how GPUs do it);
+//! - `pipeline_quad_smooth`, `pipeline_quad_noperspective`: the quad
+//!   through the whole pipeline as every program draws it (`pipeline::draw`:
+//!   four pixels a step, the AVX2 build where the processor has it), and
+//!   `pipeline_quad_scalar_smooth`, its reference a pixel at a time
+//!   (`pipeline::draw_scalar`), the same bytes;
 //! - `tiny_skia_pattern`: tiny-skia's affine pattern fill of the same
 //!   triangles, the outside reference;
 //!
@@ -29,7 +32,7 @@ use clipping::ClipVertex;
 use divan::counter::ItemsCount;
 use divan::{Bencher, black_box};
 use glam::Vec2;
-use pipeline::{FragmentInput, Framebuffer, draw};
+use pipeline::{FragmentInput, Framebuffer, draw, draw_scalar};
 use scenes::Interpolation;
 use scenes::{Floor, Quad};
 use tiny_skia::{FillRule, Pixmap, Transform};
@@ -73,27 +76,51 @@ fn rational_noperspective(bencher: Bencher) {
     fill(bencher, Interpolation::NoPerspective);
 }
 
-fn lanes(bencher: Bencher, mode: Interpolation) {
+/// The quad through [`draw`] (`scalar`: [`draw_scalar`]), the fragment
+/// shader reading the checkerboard.
+fn pipeline_quad(bencher: Bencher, mode: Interpolation, scalar: bool) {
     let q = quad();
     let scene = q.scene();
-    let mut target = Raster::new(SIZE, SIZE, BACKGROUND);
+    let pm = scene.clip_from_object().as_dmat4();
+    let vertices: Vec<_> = scene.positions.iter().zip(&scene.tex_coords).collect();
+    let vertex_shader = |(p, t): &(&glam::Vec3, &Vec2)| ClipVertex {
+        clip: pm * p.as_dvec3().extend(1.0),
+        varyings: t.as_dvec2().to_array(),
+    };
+    let fragment_shader =
+        |uv: &FragmentInput<2>| Some(checker(Vec2::from_array(uv.value), q.checks));
+    // A cleared frame buffer for each sample, made outside the timing: the
+    // other fills draw into one they do not clear either.
     bencher
         .counter(ItemsCount::new(covered(&q)))
-        .bench_local(|| {
-            rational::lanes::fill_checker(black_box(&scene), mode, q.checks, &mut target).unwrap();
+        .with_inputs(|| Framebuffer::new(scene.viewport, BACKGROUND))
+        .bench_local_refs(|fb| {
+            let (vertices, triangles) = (black_box(&vertices), &scene.triangles);
+            let shaders = (vertex_shader, fragment_shader);
+            if scalar {
+                draw_scalar(fb, mode, vertices, triangles, shaders.0, shaders.1);
+            } else {
+                draw(fb, mode, vertices, triangles, shaders.0, shaders.1, None);
+            }
         });
 }
 
-/// The same fill four pixels a step ([`rational::lanes`]).
+/// The quad as every program draws it: [`draw`], four pixels a step.
 #[divan::bench]
-fn lanes_smooth(bencher: Bencher) {
-    lanes(bencher, Interpolation::Smooth);
+fn pipeline_quad_smooth(bencher: Bencher) {
+    pipeline_quad(bencher, Interpolation::Smooth, false);
 }
 
-/// [`lanes_smooth`] with `noperspective`.
+/// [`pipeline_quad_smooth`] with `noperspective`.
 #[divan::bench]
-fn lanes_noperspective(bencher: Bencher) {
-    lanes(bencher, Interpolation::NoPerspective);
+fn pipeline_quad_noperspective(bencher: Bencher) {
+    pipeline_quad(bencher, Interpolation::NoPerspective, false);
+}
+
+/// [`pipeline_quad_smooth`] a pixel at a time ([`draw_scalar`]): the reference.
+#[divan::bench]
+fn pipeline_quad_scalar_smooth(bencher: Bencher) {
+    pipeline_quad(bencher, Interpolation::Smooth, true);
 }
 
 #[divan::bench]

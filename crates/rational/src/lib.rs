@@ -140,11 +140,11 @@
 //! them; others blend weights after all: AMD's GCN interpolates each
 //! attribute from the perspective-corrected barycentrics `I` and `J`
 //! (`V_INTERP_P1_F32` and `V_INTERP_P2_F32`), and Intel's hardware hands
-//! such barycentrics to the shader. [`lanes`] draws the
-//! checkerboard that way, four pixels a step in `f32` lanes, side by side
-//! with this path in its notes; it covers the same pixels and reads the
-//! same texels but at texel boundaries, and is about six times as fast
-//! (`BENCHMARKS.md`: 0.26 against 1.57 ms for the quad).
+//! such barycentrics to the shader. The pipeline every program draws
+//! through runs this crate's formulas that way, four pixels a step
+//! ([`TriangleVaryings::at_lanes`], in the `pipeline` crate's lanes):
+//! each lane does [`smooth`]'s arithmetic for its pixel in the same order,
+//! so the pictures are the same to the bit (`BENCHMARKS.md`).
 //!
 //! ## Exercises
 //!
@@ -165,7 +165,6 @@
 pub mod demo;
 mod drawing;
 pub mod inspect;
-pub mod lanes;
 // The reference solution. Exercise mode keeps it compiled: while one
 // exercise is judged, the others are the reference's (`judge::yours`).
 // Only `cargo test --doc` leaves it out there, so that its examples do
