@@ -10,7 +10,7 @@ use clipping::ClipVertex;
 use cubemap::CubeMap;
 use glam::{DVec4, Vec2};
 use pipeline::live::{Pass, banded, pixelwise};
-use pipeline::{FragmentInput, Framebuffer, Seen, draw, draw_scalar};
+use pipeline::{FragmentInput, Framebuffer, Seen, draw, draw_scalar, draw_with_derivatives};
 use proptest::prelude::*;
 use scenes::{Convention, Floor, Interpolation, Material, Quad, Skybox, Viewport};
 
@@ -20,15 +20,17 @@ const MODES: [Interpolation; 2] = [Interpolation::NoPerspective, Interpolation::
 /// and depth, of its varyings and of their derivatives.
 type Call = ((u32, u32), [u64; 4], [u32; 3], [u32; 3], [u32; 3]);
 
-/// Random triangles in clip space (some behind the eye), drawn both ways
-/// into a frame buffer with a random scissor; the shader discards some
-/// fragments and reads the derivatives.
+/// Random triangles in clip space (some behind the eye), drawn three
+/// ways into a frame buffer with a random scissor: [`draw`] (the lanes),
+/// [`draw_with_derivatives`] (the derivatives in the lanes too) and
+/// [`draw_scalar`]; the shader discards some fragments and reads the
+/// derivatives.
 fn both_ways(
     viewport: Viewport,
     scissor: Scissor,
     clip: &[([f64; 4], [f64; 3])],
     mode: Interpolation,
-) -> [(Framebuffer<[f32; 3]>, Vec<Call>); 2] {
+) -> [(Framebuffer<[f32; 3]>, Vec<Call>); 3] {
     let triangles: Vec<[usize; 3]> = (0..clip.len() / 3)
         .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
         .collect();
@@ -36,7 +38,7 @@ fn both_ways(
         clip: DVec4::from_array(v.0),
         varyings: v.1,
     };
-    let run = |lanes: bool| {
+    let run = |way: usize| {
         let mut fb = Framebuffer::new(viewport, [0.0; 3]);
         fb.scissor = scissor;
         let mut calls = Vec::new();
@@ -48,14 +50,14 @@ fn both_ways(
             calls.push((at, window, bits(f.value), bits(f.dfdx()), bits(f.dfdy())));
             (f.value[2] < 0.8).then_some(f.value)
         };
-        if lanes {
-            draw(&mut fb, mode, clip, &triangles, vertex, shader, None);
-        } else {
-            draw_scalar(&mut fb, mode, clip, &triangles, vertex, shader);
+        match way {
+            0 => draw(&mut fb, mode, clip, &triangles, vertex, shader, None),
+            1 => draw_with_derivatives(&mut fb, mode, clip, &triangles, vertex, shader),
+            _ => draw_scalar(&mut fb, mode, clip, &triangles, vertex, shader),
         }
         (fb, calls)
     };
-    [run(true), run(false)]
+    [run(0), run(1), run(2)]
 }
 
 fn vertex() -> impl Strategy<Value = ([f64; 4], [f64; 3])> {
@@ -83,12 +85,14 @@ proptest! {
             true => pipeline::lanes::baseline(|| both_ways(viewport, scissor, &clip, mode)),
             false => both_ways(viewport, scissor, &clip, mode),
         };
-        let [(lanes, lane_calls), (scalar, scalar_calls)] = both(baseline);
-        prop_assert_eq!(lane_calls, scalar_calls);
-        prop_assert_eq!(lanes.depth.pixels().iter().map(|d| d.to_bits()).collect::<Vec<_>>(),
-            scalar.depth.pixels().iter().map(|d| d.to_bits()).collect::<Vec<_>>());
-        let colour_bits = |fb: &Framebuffer<[f32; 3]>| fb.color.pixels().iter().map(|c| c.map(f32::to_bits)).collect::<Vec<_>>();
-        prop_assert_eq!(colour_bits(&lanes), colour_bits(&scalar));
+        let [lanes, derived, (scalar, scalar_calls)] = both(baseline);
+        for (fb, calls) in [lanes, derived] {
+            prop_assert_eq!(&calls, &scalar_calls);
+            prop_assert_eq!(fb.depth.pixels().iter().map(|d| d.to_bits()).collect::<Vec<_>>(),
+                scalar.depth.pixels().iter().map(|d| d.to_bits()).collect::<Vec<_>>());
+            let colour_bits = |fb: &Framebuffer<[f32; 3]>| fb.color.pixels().iter().map(|c| c.map(f32::to_bits)).collect::<Vec<_>>();
+            prop_assert_eq!(colour_bits(&fb), colour_bits(&scalar));
+        }
     }
 }
 
@@ -105,9 +109,13 @@ fn a_covering_triangle_calls_the_shader_at_every_pixel_both_ways() {
         ([3.0, -1.0, 0.0, 1.0], [1.0, 0.0, 0.0]),
         ([-2.0, 6.0, 1.0, 2.0], [0.0, 1.0, 0.5]),
     ];
-    let [(_, lanes), (_, scalar)] = both_ways(viewport, Scissor::all(viewport), &clip, MODES[1]);
-    assert_eq!(lanes.len(), 13 * 9);
-    assert_eq!(lanes, scalar);
+    for mode in MODES {
+        let [(_, lanes), (_, derived), (_, scalar)] =
+            both_ways(viewport, Scissor::all(viewport), &clip, mode);
+        assert_eq!(lanes.len(), 13 * 9);
+        assert_eq!(lanes, scalar);
+        assert_eq!(derived, scalar);
+    }
 }
 
 /// `draw` of a scene with no observer (the lanes) and with one that

@@ -100,8 +100,8 @@ pub fn draw_uv_lod(
     });
 }
 
-/// The scene's texture coordinates through [`crate::draw`], the fragment
-/// shader writing `colour(uv, dFdx(uv), dFdy(uv))`.
+/// The scene's texture coordinates through [`crate::draw_with_derivatives`],
+/// the fragment shader writing `colour(uv, dFdx(uv), dFdy(uv))`.
 fn draw_uv_derivatives<P: Copy>(
     framebuffer: &mut Framebuffer<Option<P>>,
     scene: &Scene,
@@ -113,7 +113,16 @@ fn draw_uv_derivatives<P: Copy>(
             [varying_uv.value, varying_uv.dfdx(), varying_uv.dfdy()].map(Vec2::from_array);
         Some(Some(colour(uv, dx, dy)))
     };
-    draw_scene(framebuffer, scene, mode, fragment_shader, None);
+    let (vertices, vertex_shader) = uv_vertices(scene);
+    let triangles = &scene.triangles;
+    crate::draw_with_derivatives(
+        framebuffer,
+        mode,
+        &vertices,
+        triangles,
+        vertex_shader,
+        fragment_shader,
+    );
 }
 
 /// The scene through [`crate::draw`]: its vertex shader ([`uv_vertices`]),

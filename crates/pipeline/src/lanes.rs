@@ -2,14 +2,16 @@
 //! hardware runs them: the rasterizer hands over [`LANES`] neighbouring
 //! pixels of a row ([`rasterize_lanes`]), and their depth test and their
 //! varyings are worked out across the lanes, each operation once for all
-//! of them. Only the fragment shader still runs a pixel at a time.
+//! of them, and so are `dFdx`, `dFdy` for a shader that takes them
+//! ([`crate::draw_with_derivatives`]). Only the fragment shader still
+//! runs a pixel at a time.
 //!
 //! Every lane does exactly the arithmetic of the scalar reference
 //! ([`crate::draw_scalar`]) for its pixel, in the same order, so the two
 //! write the same bits (`tests/lanes.rs` holds them to it on every scene
 //! and on random triangles).
 
-use crate::stages::{FragmentInput, Framebuffer, Piece, pieces};
+use crate::stages::{FragmentInput, Framebuffer, Piece, Steps, pieces};
 use barycentric::Scissor;
 use barycentric::{Fragment, LANES, Lane, Lanes, rasterize_lanes};
 use canvas::Raster;
@@ -17,8 +19,9 @@ use clipping::ClipVertex;
 use rational::Interpolation;
 use scenes::Viewport;
 
-/// [`crate::draw`]'s stages without an observer, [`LANES`] pixels a step.
-pub(crate) fn stages<V, P: Copy, const N: usize>(
+/// [`crate::draw`]'s stages without an observer, [`LANES`] pixels a step;
+/// with `D`, the derivatives worked out in the lanes too.
+pub(crate) fn stages<V, P: Copy, const N: usize, const D: bool>(
     framebuffer: &mut Framebuffer<P>,
     interpolation: Interpolation,
     vertices: &[V],
@@ -54,7 +57,7 @@ pub(crate) fn stages<V, P: Copy, const N: usize>(
                 row0,
                 width,
             };
-            fill(p, interpolation, target, &mut *shade);
+            fill::<P, N, D>(p, interpolation, target, &mut *shade);
         },
     );
 }
@@ -92,7 +95,7 @@ pub fn baseline<R>(f: impl FnOnce() -> R) -> R {
 
 /// One piece's fragments: [`fill_lanes`], in the widest build the
 /// processor runs ([`widest`]).
-fn fill<P: Copy, const N: usize>(
+fn fill<P: Copy, const N: usize, const D: bool>(
     piece: &Piece<N>,
     interpolation: Interpolation,
     target: Target<P>,
@@ -100,7 +103,7 @@ fn fill<P: Copy, const N: usize>(
 ) {
     widest(
         #[inline(always)]
-        || fill_lanes(piece, interpolation, target, shade),
+        || fill_lanes::<P, N, D>(piece, interpolation, target, shade),
     );
 }
 
@@ -128,7 +131,7 @@ fn avx2<R>(f: impl FnOnce() -> R) -> R {
 
 /// Steps 5 to 7 for one piece, [`LANES`] pixels a step.
 #[inline(always)]
-fn fill_lanes<P: Copy, const N: usize>(
+fn fill_lanes<P: Copy, const N: usize, const D: bool>(
     p: &Piece<N>,
     interpolation: Interpolation,
     target: Target<P>,
@@ -155,6 +158,7 @@ fn fill_lanes<P: Copy, const N: usize>(
                 return;
             }
             let values = p.varyings.at_lanes(interpolation, &q.weights);
+            let derivatives = D.then(|| derivatives(&p.steps, &q.weights, &values, (q.i, q.j)));
             let weights = q.weights.map(Lane::to_array);
             let count = q.count.min(LANES);
             let colors = &mut color.pixels_mut()[at..at + count];
@@ -169,7 +173,8 @@ fn fill_lanes<P: Copy, const N: usize>(
                     weights: [weights[0][n], weights[1][n], weights[2][n]],
                     z_w: q.z_w.to_array()[n],
                 };
-                let input = FragmentInput::new(values[n], fragment, &p.steps);
+                let d = derivatives.map(|d| d[n]);
+                let input = FragmentInput::with_derivatives(values[n], fragment, &p.steps, d);
                 if let Some(colour) = shade(&input) {
                     colors[n] = colour;
                     depths[n] = z_w[n];
@@ -177,6 +182,56 @@ fn fill_lanes<P: Copy, const N: usize>(
             }
         },
     );
+}
+
+/// `[dFdx, dFdy]` at each of the lanes whose window weights are
+/// `weights` and varyings `values`, the first lane at pixel `(i, j)`:
+/// [`FragmentInput::dfdx`]'s closed form with each operation done across
+/// the lanes, so the same bits. For each axis, the step to the quad's
+/// other pixel (after this one at an even column or row, before it at an
+/// odd one), then the difference of the two values rounded to `f32`.
+#[inline(always)]
+fn derivatives<const N: usize>(
+    s: &Steps<N>,
+    weights: &[Lane; 3],
+    values: &[[f32; N]; LANES],
+    (i, j): (u32, u32),
+) -> [[[f32; N]; 2]; LANES] {
+    let [la, lb, lc] = *weights;
+    let inv_w = s.inv_w.map(Lane::splat);
+    let q = la * inv_w[0] + lb * inv_w[1] + lc * inv_w[2];
+    let v: [Lane; N] =
+        std::array::from_fn(|m| Lane::from_array(std::array::from_fn(|n| values[n][m] as f64)));
+    let mut out = [[[0.0; N]; 2]; LANES];
+    for axis in 0..2 {
+        let after: [bool; LANES] = match axis {
+            0 => std::array::from_fn(|n| (i + n as u32).is_multiple_of(2)),
+            _ => [j.is_multiple_of(2); LANES],
+        };
+        let even = Lane::from_array(after.map(f64::from)).simd_gt(Lane::splat(0.5));
+        let dq = Lane::splat(s.d_inv_w[axis]);
+        let r = match s.interpolation {
+            Interpolation::NoPerspective => Lane::splat(0.0), // not used
+            Interpolation::Smooth => Lane::splat(1.0) / even.select(q + dq, q - dq),
+        };
+        for m in 0..N {
+            let d = Lane::splat(s.d[axis][m]);
+            let step = match s.interpolation {
+                Interpolation::NoPerspective => d,
+                Interpolation::Smooth => (d - v[m] * dq) * r,
+            };
+            let other = even.select(v[m] + step, v[m] - step).to_array();
+            for n in 0..LANES {
+                let (value, other) = (values[n][m], other[n] as f32);
+                out[n][axis][m] = if after[n] {
+                    other - value
+                } else {
+                    value - other
+                };
+            }
+        }
+    }
+    out
 }
 
 /// The depth test "less" in each of the first `count` lanes, as a bit

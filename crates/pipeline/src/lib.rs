@@ -130,4 +130,6 @@ mod stages;
 mod stages_figure;
 
 pub use barycentric::Scissor;
-pub use stages::{FragmentInput, Framebuffer, Seen, divide, draw, draw_scalar};
+pub use stages::{
+    FragmentInput, Framebuffer, Seen, divide, draw, draw_scalar, draw_with_derivatives,
+};

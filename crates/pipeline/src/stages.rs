@@ -144,9 +144,26 @@ pub fn draw<V, P: Copy, const N: usize>(
 ) {
     let (fb, mode, shaders) = (framebuffer, interpolation, (vertex_shader, fragment_shader));
     match observe {
-        None => crate::lanes::stages(fb, mode, vertices, triangles, shaders),
+        None => crate::lanes::stages::<_, _, N, false>(fb, mode, vertices, triangles, shaders),
         Some(observe) => stages(fb, mode, vertices, triangles, shaders, observe),
     }
+}
+
+/// [`draw`] without an observer, for a fragment shader that takes
+/// `dFdx` and `dFdy` ([`FragmentInput::dfdx`], [`FragmentInput::dfdy`])
+/// at every fragment, as the mipmap's level of detail does: they are
+/// worked out [`barycentric::LANES`] pixels at a time before the shader
+/// runs, with the same bits as the closed form a pixel at a time.
+pub fn draw_with_derivatives<V, P: Copy, const N: usize>(
+    framebuffer: &mut Framebuffer<P>,
+    interpolation: Interpolation,
+    vertices: &[V],
+    triangles: &[[usize; 3]],
+    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    fragment_shader: impl FnMut(&FragmentInput<N>) -> Option<P>,
+) {
+    let shaders = (vertex_shader, fragment_shader);
+    crate::lanes::stages::<_, _, N, true>(framebuffer, interpolation, vertices, triangles, shaders);
 }
 
 /// [`draw`] a pixel at a time, observing nothing: the lecture's
@@ -282,11 +299,7 @@ fn stages<V, P: Copy, const N: usize>(
                 if z_w >= depth.pixels()[at] {
                     return; // the depth test "less" fails
                 }
-                let input = FragmentInput {
-                    value: varyings.at(interpolation, f.weights),
-                    fragment: f,
-                    steps: &p.steps,
-                };
+                let input = FragmentInput::new(varyings.at(interpolation, f.weights), f, &p.steps);
                 if let Some(colour) = fragment_shader(&input) {
                     color.pixels_mut()[at] = colour;
                     depth.pixels_mut()[at] = z_w;
@@ -362,6 +375,8 @@ pub struct FragmentInput<'a, const N: usize> {
     /// The pixel `(i, j)`, its window weights and `z_w`.
     pub fragment: Fragment,
     steps: &'a Steps<N>,
+    /// `[dFdx, dFdy]`, where the lanes worked them out already.
+    derivatives: Option<[[f32; N]; 2]>,
 }
 
 /// A piece's interpolants, stepped one pixel across (`[0]`) and up
@@ -369,10 +384,10 @@ pub struct FragmentInput<'a, const N: usize> {
 /// d(v/w)`, with the three vertices' `1/w` to make `Q` at a pixel.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Steps<const N: usize> {
-    interpolation: Interpolation,
-    inv_w: [f64; 3],
-    d_inv_w: [f64; 2],
-    d: [[f64; N]; 2],
+    pub(crate) interpolation: Interpolation,
+    pub(crate) inv_w: [f64; 3],
+    pub(crate) d_inv_w: [f64; 2],
+    pub(crate) d: [[f64; N]; 2],
 }
 
 impl<const N: usize> Steps<N> {
@@ -411,19 +426,43 @@ impl<'a, const N: usize> FragmentInput<'a, N> {
             value,
             fragment,
             steps,
+            derivatives: None,
+        }
+    }
+
+    /// [`FragmentInput::new`], with the derivatives `[dFdx, dFdy]`
+    /// already worked out (by the lanes).
+    #[inline(always)]
+    pub(crate) fn with_derivatives(
+        value: [f32; N],
+        fragment: Fragment,
+        steps: &'a Steps<N>,
+        derivatives: Option<[[f32; N]; 2]>,
+    ) -> Self {
+        FragmentInput {
+            value,
+            fragment,
+            steps,
+            derivatives,
         }
     }
 
     /// `∂v/∂x` across the quad (`dFdxFine`): `v(i + 1) - v(i)` at an even
     /// column `i`, `v(i) - v(i - 1)` at an odd one, each varying `v`.
     pub fn dfdx(&self) -> [f32; N] {
-        self.across(0, self.fragment.i)
+        match self.derivatives {
+            Some([dx, _]) => dx,
+            None => self.across(0, self.fragment.i),
+        }
     }
 
     /// `∂v/∂y` up the quad (`dFdyFine`): `v(j + 1) - v(j)` at an even
     /// row `j`, `v(j) - v(j - 1)` at an odd one.
     pub fn dfdy(&self) -> [f32; N] {
-        self.across(1, self.fragment.j)
+        match self.derivatives {
+            Some([_, dy]) => dy,
+            None => self.across(1, self.fragment.j),
+        }
     }
 
     /// The difference to the quad's other pixel along axis `axis` (0: x,
