@@ -203,19 +203,19 @@ fn derivatives<const N: usize>(
     let v: [Lane; N] =
         std::array::from_fn(|m| Lane::from_array(std::array::from_fn(|n| values[n][m] as f64)));
     let mut out = [[[0.0; N]; 2]; LANES];
-    for axis in 0..2 {
+    for (axis, (&d_inv_w, d)) in s.d_inv_w.iter().zip(&s.d).enumerate() {
         let after: [bool; LANES] = match axis {
             0 => std::array::from_fn(|n| (i + n as u32).is_multiple_of(2)),
             _ => [j.is_multiple_of(2); LANES],
         };
         let even = Lane::from_array(after.map(f64::from)).simd_gt(Lane::splat(0.5));
-        let dq = Lane::splat(s.d_inv_w[axis]);
+        let dq = Lane::splat(d_inv_w);
         let r = match s.interpolation {
             Interpolation::NoPerspective => Lane::splat(0.0), // not used
             Interpolation::Smooth => Lane::splat(1.0) / even.select(q + dq, q - dq),
         };
-        for m in 0..N {
-            let d = Lane::splat(s.d[axis][m]);
+        for (m, &d) in d.iter().enumerate() {
+            let d = Lane::splat(d);
             let step = match s.interpolation {
                 Interpolation::NoPerspective => d,
                 Interpolation::Smooth => (d - v[m] * dq) * r,
