@@ -7,7 +7,7 @@ pub use crate::drawing::{
     kept, kept_varying, map_for, map_for_exposed, render, render_with, sampler,
 };
 
-use crate::CubeMap;
+use crate::{CubeMap, Face};
 use canvas::{BACKGROUND, Picture, Raster};
 use glam::{DVec3, Vec3};
 use pipeline::Framebuffer;
@@ -82,14 +82,16 @@ impl LiveSkybox<'_> {
     fn deferred(
         &self,
         passes: &[Pass],
-        sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]> + Sync,
+        sample: impl Fn(&CubeMap, Face, DVec3) -> [u8; 3] + Sync,
     ) -> Result<Raster<[u8; 3]>, DrawError> {
         let draw = |fb: &mut Framebuffer<_>, i| {
             draw_with(fb, self.sky, self.map, i, kept_varying, None);
             Ok::<_, DrawError>(())
         };
-        let shade = |p: Option<Vec3>| p.and_then(|p| sample(self.map, p.as_dvec3()));
-        let shade = pixelwise(|p| shade(p).unwrap_or(BACKGROUND));
+        let shade = |p: Option<(Vec3, Face)>| {
+            p.map_or(BACKGROUND, |(p, f)| sample(self.map, f, p.as_dvec3()))
+        };
+        let shade = pixelwise(shade);
         banded(self.viewport(), None, passes, draw, shade)
     }
 }
@@ -116,7 +118,8 @@ impl Live for LiveSkybox<'_> {
     }
 
     /// Deferred, as GPUs' deferred renderers do: the passes leave each
-    /// pixel's direction (where the lookup would not discard it), then
+    /// pixel's direction and its face (where the lookup would not discard
+    /// it), then
     /// the lookups run once a pixel, rows on both cores: the same bytes as
     /// looking up in the fragment shader, which is a pure function of the
     /// direction.
@@ -124,8 +127,8 @@ impl Live for LiveSkybox<'_> {
         // Each filter's lookup called directly: through `sampler`'s function
         // pointer it was a call a pixel that the compiler cannot inline.
         match filter {
-            Filter::Bilinear => self.deferred(passes, CubeMap::sample_bilinear),
-            Filter::Nearest | Filter::Mipmapped => self.deferred(passes, CubeMap::sample_nearest),
+            Filter::Bilinear => self.deferred(passes, CubeMap::bilinear_on),
+            Filter::Nearest | Filter::Mipmapped => self.deferred(passes, CubeMap::nearest_on),
         }
     }
 

@@ -2,7 +2,7 @@
 //! each fragment coloured by the cube map in the direction of its
 //! object-space position `p`, the varying.
 
-use crate::CubeMap;
+use crate::{CubeMap, Face};
 use canvas::{BACKGROUND, Raster};
 use clipping::ClipVertex;
 use glam::{DMat4, DVec3, Vec3};
@@ -157,18 +157,19 @@ pub fn sampler(filter: Filter) -> fn(&CubeMap, DVec3) -> Option<[u8; 3]> {
     }
 }
 
-/// The direction a fragment would look up, kept as it is for a lookup
-/// later (deferred), where the lookup reads a texel: every lookup reads
-/// one unless [`crate::face`] has no face for the direction.
-pub fn kept(_: &CubeMap, d: DVec3) -> Option<Option<DVec3>> {
-    crate::face(d).map(|_| Some(d))
+/// The direction a fragment would look up and its face, kept as they
+/// are for a lookup later (deferred, [`CubeMap::nearest_on`]), where the
+/// lookup reads a texel: every lookup reads one unless [`crate::face`]
+/// has no face for the direction.
+pub fn kept(_: &CubeMap, d: DVec3) -> Option<Option<(DVec3, Face)>> {
+    crate::face(d).map(|f| Some((d, f)))
 }
 
 /// [`kept`] for the skybox, whose direction is the varying `p` itself:
 /// kept as the `f32` the fragment shader was handed (which it widens to
 /// `f64` exactly), half the bytes a pixel.
-pub fn kept_varying(_: &CubeMap, d: DVec3) -> Option<Option<Vec3>> {
-    crate::face(d).map(|_| Some(d.as_vec3()))
+pub fn kept_varying(_: &CubeMap, d: DVec3) -> Option<Option<(Vec3, Face)>> {
+    crate::face(d).map(|f| Some((d.as_vec3(), f)))
 }
 
 /// The unit direction a fragment looks up, kept instead of the texel (a

@@ -113,11 +113,18 @@ impl CubeMap {
     /// clamped. `None` for a zero or non-finite direction.
     #[inline]
     pub fn sample_nearest(&self, r: DVec3) -> Option<[u8; 3]> {
-        let f = face(r)?;
+        Some(self.nearest_on(face(r)?, r))
+    }
+
+    /// [`CubeMap::sample_nearest`] of `r` on `f`, the face of `r`
+    /// ([`face`]) already found: a deferred lookup finds it in the pass,
+    /// where it decides whether the fragment is kept.
+    #[inline]
+    pub fn nearest_on(&self, f: Face, r: DVec3) -> [u8; 3] {
         let (s, t) = face_coordinates(f, r);
         let n = self.size as f64;
         // s, t >= 0, so truncating is flooring (and avoids a call into libm per pixel).
-        Some(self.texel(f, (s * n) as i64, (t * n) as i64))
+        self.texel(f, (s * n) as i64, (t * n) as i64)
     }
 
     /// `textureCube` with bilinear filtering, seamless across face edges
@@ -125,7 +132,13 @@ impl CubeMap {
     /// `(s, t)` are blended by their distances, and a centre that falls
     /// off the face is fetched from the face its direction points at.
     pub fn sample_bilinear(&self, r: DVec3) -> Option<[u8; 3]> {
-        let f = face(r)?;
+        Some(self.bilinear_on(face(r)?, r))
+    }
+
+    /// [`CubeMap::sample_bilinear`] of `r` on `f`, the face of `r`
+    /// ([`face`]) already found (as [`CubeMap::nearest_on`]).
+    #[inline]
+    pub fn bilinear_on(&self, f: Face, r: DVec3) -> [u8; 3] {
         let (s, t) = face_coordinates(f, r);
         let n = self.size as f64;
         let (x, y) = (s * n - 0.5, t * n - 0.5);
@@ -141,7 +154,7 @@ impl CubeMap {
             let (p, q) = (&bytes[low..low + 6], &bytes[high..high + 6]);
             let texel = |t: &[u8]| [t[0], t[1], t[2]];
             let texels = [texel(p), texel(&p[3..]), texel(q), texel(&q[3..])];
-            return Some(blend(texels, fx, fy));
+            return blend(texels, fx, fy);
         }
         let fetch = |i: f64, j: f64| -> [u8; 3] {
             if (0.0..n).contains(&i) && (0.0..n).contains(&j) {
@@ -158,7 +171,7 @@ impl CubeMap {
             fetch(i0, j0 + 1.0),
             fetch(i0 + 1.0, j0 + 1.0),
         ];
-        Some(blend(texels, fx, fy))
+        blend(texels, fx, fy)
     }
 
     /// The procedural cube map: each face tinted its own colour, checkered

@@ -8,7 +8,7 @@ pub use crate::drawing::{
 };
 
 use canvas::{BACKGROUND, Picture, Raster};
-use cubemap::CubeMap;
+use cubemap::{CubeMap, Face};
 use glam::DVec3;
 use pipeline::Framebuffer;
 use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise};
@@ -106,10 +106,11 @@ impl LiveMirror<'_> {
     fn deferred(
         &self,
         passes: &[Pass],
-        sample: impl Fn(&CubeMap, DVec3) -> Option<[u8; 3]> + Sync,
+        sample: impl Fn(&CubeMap, Face, DVec3) -> [u8; 3] + Sync,
     ) -> Result<Raster<[u8; 3]>, DrawError> {
         let draw = |fb: &mut Framebuffer<_>, i| self.pass(fb, i, cubemap::demo::kept);
-        let shade = |d: Option<DVec3>| d.and_then(|d| sample(self.env, d)).unwrap_or(BACKGROUND);
+        let shade =
+            |d: Option<(DVec3, Face)>| d.map_or(BACKGROUND, |(d, f)| sample(self.env, f, d));
         Ok(banded(
             self.viewport(),
             None,
@@ -133,13 +134,13 @@ impl Live for LiveMirror<'_> {
 
     /// Deferred: the passes leave each pixel's world direction (the
     /// shader's `V⁻¹ B(w)` or refracted direction, where its lookup would
-    /// not discard it), then the lookups run once a pixel, rows on both
+    /// not discard it) and its face, then the lookups run once a pixel, rows on both
     /// cores: the same bytes as looking up in the fragment shader.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
         // Each filter's lookup called directly (not through a function pointer).
         match filter {
-            Filter::Bilinear => self.deferred(passes, CubeMap::sample_bilinear),
-            Filter::Nearest | Filter::Mipmapped => self.deferred(passes, CubeMap::sample_nearest),
+            Filter::Bilinear => self.deferred(passes, CubeMap::bilinear_on),
+            Filter::Nearest | Filter::Mipmapped => self.deferred(passes, CubeMap::nearest_on),
         }
     }
 
