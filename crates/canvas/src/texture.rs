@@ -82,7 +82,9 @@ pub fn round_bytes(x: Vec4) -> [u8; 4] {
     let whole = x.max(Vec4::ZERO).min(top).trunc();
     let up = (x - whole).cmpge(Vec4::splat(0.5));
     let rounded = (whole + Vec4::select(up, Vec4::ONE, Vec4::ZERO)).min(top);
-    rounded.to_array().map(|c| c as u8)
+    // Whole numbers in [0, 255]: one truncating conversion of the lanes is exact.
+    let bytes = wide::f32x4::from(rounded.to_array()).fast_trunc_int();
+    bytes.to_array().map(|c| c as u8)
 }
 
 /// Nearest sampling of a 2D texture at `(u, v)` (`SCENES.md`): texel

@@ -45,6 +45,7 @@ pub fn heat_pixel<T>(p: Option<T>, q: Option<T>, apart: impl Fn(T, T) -> f32) ->
 /// Where `x` falls on the heat map's scale: 0 up to the first of
 /// [`HEAT_DECADES`], 1 from the last on, a third a decade, linear within
 /// each (no logarithm per pixel).
+#[inline]
 pub fn decades(x: f32) -> f32 {
     for k in 0..3 {
         let (lo, hi) = (HEAT_DECADES[k], HEAT_DECADES[k + 1]);
@@ -65,6 +66,7 @@ const HEAT_STOPS: [Vec4; 4] = [
 ];
 
 /// The heat map's colour for `t` (0: black, then red, yellow, and white from 1 up).
+#[inline]
 pub fn heat(t: f32) -> [u8; 3] {
     let x = t.clamp(0.0, 1.0) * 3.0;
     // `(x as usize).min(2)` for x in [0, 3] and NaN, by two comparisons
