@@ -110,7 +110,7 @@ pub fn bands(height: u32) -> Vec<Range<u32>> {
 /// on [`threads`] threads: `band(rows)` gives those rows' pixels, bottom
 /// row first (one that gives the wrong number of pixels is a bug: it
 /// panics).
-pub fn par_bands<Q: Copy + Send>(
+pub fn par_bands<Q: Copy + Send + 'static>(
     width: u32,
     height: u32,
     band: impl Fn(Range<u32>) -> Vec<Q> + Sync,
@@ -123,7 +123,7 @@ pub fn par_bands<Q: Copy + Send>(
 
 /// [`par_bands`] for bands that may fail: the first band's error, in
 /// row order, if any fails.
-pub fn try_par_bands<Q: Copy + Send, E: Send>(
+pub fn try_par_bands<Q: Copy + Send + 'static, E: Send>(
     width: u32,
     height: u32,
     band: impl Fn(Range<u32>) -> Result<Vec<Q>, E> + Sync,
@@ -139,16 +139,62 @@ pub fn try_par_bands<Q: Copy + Send, E: Send>(
         Ok(pixels)
     });
     let pixels: Vec<Vec<Q>> = made.into_iter().collect::<Result<_, E>>()?;
-    Ok(Raster::from_rows(width, height, pixels.concat()))
+    let frame = pixels.concat();
+    pixels.into_iter().for_each(keep_pixels);
+    Ok(Raster::from_rows(width, height, frame))
+}
+
+/// Bands' pixel vectors whose frame is made, kept for the next frame's
+/// bands ([`band_pixels`]), the newest last: memory freed at the end of a
+/// frame went back to the system, so the next frame's came back a page at
+/// a time, a fault each 4 KiB (BENCHMARKS.md, issue 30).
+static SPARE: std::sync::Mutex<Vec<Box<dyn std::any::Any + Send>>> =
+    std::sync::Mutex::new(Vec::new());
+
+/// At most this many kept, the oldest let go first: sixteen bands a
+/// thread on up to 16 threads.
+const MOST_KEPT: usize = 256;
+
+/// An empty vector for a band's `len` pixels, in the memory of a kept one
+/// where there is one ([`try_par_bands`] keeps them): what a band closure
+/// fills.
+pub fn band_pixels<Q: Send + 'static>(len: usize) -> Vec<Q> {
+    let kept = {
+        let mut spare = SPARE
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        let k = spare.iter().rposition(|b| b.is::<Vec<Q>>());
+        k.map(|k| spare.remove(k))
+    };
+    let mut pixels = kept
+        .and_then(|b| b.downcast::<Vec<Q>>().ok())
+        .map_or_else(Vec::new, |b| *b);
+    pixels.clear();
+    pixels.reserve(len);
+    pixels
+}
+
+/// `pixels` kept for a band of a later frame.
+fn keep_pixels<Q: Send + 'static>(pixels: Vec<Q>) {
+    let mut spare = SPARE
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    if spare.len() >= MOST_KEPT {
+        spare.remove(0);
+    }
+    spare.push(Box::new(pixels));
 }
 
 impl<P: Copy + Sync> Raster<P> {
     /// The raster with pixel `(i, j)` made `f(i, j, p)`, its rows in
     /// bands shaded on [`threads`] threads ([`par_bands`]): the same
     /// raster whatever their number.
-    pub fn par_map<Q: Copy + Send>(&self, f: impl Fn(u32, u32, P) -> Q + Sync) -> Raster<Q> {
+    pub fn par_map<Q: Copy + Send + 'static>(
+        &self,
+        f: impl Fn(u32, u32, P) -> Q + Sync,
+    ) -> Raster<Q> {
         par_bands(self.width(), self.height(), |rows| {
-            let mut pixels = Vec::with_capacity(rows.len() * self.width() as usize);
+            let mut pixels = band_pixels(rows.len() * self.width() as usize);
             for j in rows {
                 let row = self.row(j).iter().enumerate();
                 pixels.extend(row.map(|(i, &p)| f(i as u32, j, p)));

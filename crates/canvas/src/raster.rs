@@ -22,6 +22,16 @@ impl<P: Copy> Raster<P> {
 
     /// A raster of the given rows, bottom row first (`pixels.len()` must
     /// be `width height`).
+    /// This raster made `width x height`, every pixel `fill`: the same
+    /// raster as [`Raster::new`], in the memory this one holds where it is
+    /// large enough (a frame's buffers, made again every frame, touch no
+    /// new page of memory).
+    pub fn refill(&mut self, width: u32, height: u32, fill: P) {
+        self.pixels.clear();
+        self.pixels.resize(width as usize * height as usize, fill);
+        (self.width, self.height) = (width, height);
+    }
+
     pub(crate) fn from_rows(width: u32, height: u32, pixels: Vec<P>) -> Self {
         assert_eq!(pixels.len(), width as usize * height as usize);
         Raster {

@@ -84,7 +84,7 @@ impl Pass {
 /// repeats is the per-vertex and per-triangle work (the vertex shader,
 /// clipping, the set-up), a few hundred triangles at most here. Nothing
 /// the size of the window is written but the frame itself.
-pub fn banded<P: Copy + Send + Sync, Q: Copy + Send, E: Send>(
+pub fn banded<P: Copy + Send + Sync + 'static, Q: Copy + Send + 'static, E: Send>(
     viewport: Viewport,
     clear: P,
     passes: &[Pass],
@@ -92,20 +92,72 @@ pub fn banded<P: Copy + Send + Sync, Q: Copy + Send, E: Send>(
     shade: impl Fn(&Raster<P>, Range<u32>) -> Vec<Q> + Sync,
 ) -> Result<Raster<Q>, E> {
     canvas::parallel::try_par_bands(viewport.width, viewport.height, |rows| {
-        let mut fb = Framebuffer::band(viewport, rows.clone(), clear);
+        let mut fb = band(viewport, rows.clone(), clear);
         for pass in passes {
             fb.scissor = pass.scissor;
             draw(&mut fb, pass.interpolation)?;
         }
-        Ok(shade(&fb.color, 0..rows.len() as u32))
+        let shaded = shade(&fb.color, 0..rows.len() as u32);
+        keep(fb);
+        Ok(shaded)
     })
+}
+
+/// The frame buffers of the last frame's bands, kept for the next
+/// frame's ([`band`], [`keep`]): a frame's bands are the same sizes frame
+/// after frame, and memory freed at the end of one frame went back to the
+/// system, so the next frame's buffers came back a page at a time, a
+/// fault for each 4 KiB (the quad on one thread, a fresh process: 8.5
+/// against 2.3 ms a frame; BENCHMARKS.md, issue 30). Of one pixel type
+/// at a time: a band of another type empties it.
+static SPARE: std::sync::Mutex<Vec<Box<dyn std::any::Any + Send>>> =
+    std::sync::Mutex::new(Vec::new());
+
+/// At most this many kept: sixteen bands a thread on up to 16 threads,
+/// two frame buffers a band for the heat map.
+const MOST_KEPT: usize = 512;
+
+/// [`Framebuffer::band`], in a kept frame buffer's memory where there is one.
+fn band<P: Copy + Send + 'static>(
+    viewport: Viewport,
+    rows: Range<u32>,
+    clear: P,
+) -> Framebuffer<P> {
+    let kept = {
+        let mut spare = SPARE
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        match spare.iter().position(|b| b.is::<Framebuffer<P>>()) {
+            Some(k) => Some(spare.swap_remove(k)),
+            None => {
+                spare.clear(); // another type's: not wanted now
+                None
+            }
+        }
+    };
+    match kept.and_then(|b| b.downcast::<Framebuffer<P>>().ok()) {
+        Some(fb) => fb.into_band(viewport, rows, clear),
+        None => Framebuffer::band(viewport, rows, clear),
+    }
+}
+
+/// `fb` kept for a band of a later frame.
+fn keep<P: Send + 'static>(fb: Framebuffer<P>) {
+    let mut spare = SPARE
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    if spare.len() < MOST_KEPT {
+        spare.push(Box::new(fb));
+    }
 }
 
 /// The [`banded`] shading of a shader that needs nothing but the pixel:
 /// `f` at each pixel of the rows.
-pub fn pixelwise<P: Copy, Q>(f: impl Fn(P) -> Q) -> impl Fn(&Raster<P>, Range<u32>) -> Vec<Q> {
+pub fn pixelwise<P: Copy, Q: Send + 'static>(
+    f: impl Fn(P) -> Q,
+) -> impl Fn(&Raster<P>, Range<u32>) -> Vec<Q> {
     move |color, rows| {
-        let mut pixels = Vec::with_capacity(rows.len() * color.width() as usize);
+        let mut pixels = canvas::parallel::band_pixels(rows.len() * color.width() as usize);
         for j in rows {
             pixels.extend(color.row(j).iter().map(|&p| f(p)));
         }
@@ -249,7 +301,7 @@ impl Texture<'_> {
         filter: Filter,
     ) -> Vec<[u8; 3]> {
         let filter = self.filter(filter);
-        let mut pixels = Vec::with_capacity(rows.len() * uv.width() as usize);
+        let mut pixels = canvas::parallel::band_pixels(rows.len() * uv.width() as usize);
         // Nearest and bilinear through `&dyn Fn`, trilinear in a loop of its
         // own with the bytes four lanes at once: each the faster, measured
         // (issue 30's notes in BENCHMARKS.md).
@@ -438,7 +490,7 @@ impl Live for LiveUv<'_> {
 
 impl LiveUv<'_> {
     /// [`Live::frame`] with `draw` drawing the texture coordinates.
-    fn banded<T: TexCoord + Send + Sync>(
+    fn banded<T: TexCoord + Send + Sync + 'static>(
         &self,
         passes: &[Pass],
         filter: Filter,
@@ -487,15 +539,19 @@ impl LiveUv<'_> {
 /// buffer, `smooth` into the second, one rasterization for the two), and
 /// compared pixel by pixel (the same bytes as drawing the two panels
 /// whole).
-pub fn banded_heat_map<T: Copy + Send + Sync, E: Send>(
+pub fn banded_heat_map<T: Copy + Send + Sync + 'static, E: Send>(
     viewport: Viewport,
     draw: impl Fn([&mut Framebuffer<Option<T>>; 2]) -> Result<(), E> + Sync,
     apart: impl Fn(T, T) -> f32 + Sync,
 ) -> Result<Raster<[u8; 3]>, E> {
     canvas::parallel::try_par_bands(viewport.width, viewport.height, |rows| {
-        let [mut a, mut c] = [0, 1].map(|_| Framebuffer::band(viewport, rows.clone(), None));
+        let [mut a, mut c] = [0, 1].map(|_| band(viewport, rows.clone(), None));
         draw([&mut a, &mut c])?;
         let pixels = a.color.pixels().iter().zip(c.color.pixels());
-        Ok(pixels.map(|(&p, &q)| heat_pixel(p, q, &apart)).collect())
+        let mut heat = canvas::parallel::band_pixels(a.color.pixels().len());
+        heat.extend(pixels.map(|(&p, &q)| heat_pixel(p, q, &apart)));
+        keep(a);
+        keep(c);
+        Ok(heat)
     })
 }

@@ -53,6 +53,24 @@ impl<P: Copy> Framebuffer<P> {
         }
     }
 
+    /// [`Framebuffer::band`], made in the memory of `self` (a band of an
+    /// earlier frame: [`crate::live::banded`] keeps them).
+    pub fn into_band(mut self, viewport: Viewport, rows: std::ops::Range<u32>, clear: P) -> Self {
+        let end = rows.end.min(viewport.height);
+        let first_row = rows.start.min(end);
+        self.color.refill(viewport.width, end - first_row, clear);
+        self.depth.refill(viewport.width, end - first_row, 1.0);
+        self.scissor = Scissor {
+            x: 0,
+            y: first_row,
+            width: viewport.width,
+            height: end - first_row,
+        };
+        self.viewport = viewport;
+        self.first_row = first_row;
+        self
+    }
+
     /// A whole frame buffer, cleared, whose scissor rectangle is the one
     /// pixel `(i, j)`: that pixel drawn as a whole frame draws it (the
     /// pixel inspector's).

@@ -115,3 +115,66 @@ fn filtered_shading_is_each_pixels_read_a_channel_at_a_time() {
         }
     }
 }
+
+/// A band made in an earlier band's memory ([`Framebuffer::into_band`],
+/// what the frames' kept buffers are) is the band made fresh, whatever
+/// the earlier one held and whatever its size.
+#[test]
+fn a_band_in_kept_memory_is_a_fresh_band() {
+    use pipeline::Framebuffer;
+    let big = Quad::default().scene().viewport;
+    let small = scenes::Viewport {
+        width: 37,
+        height: 23,
+    };
+    let mut used = Framebuffer::band(big, 40..90, Some(Vec2::ONE));
+    used.color.set(3, 4, None);
+    used.depth.set(5, 6, 0.25);
+    used.scissor.width = 7;
+    for (viewport, rows) in [(small, 5..19), (big, 0..big.height), (small, 20..40)] {
+        let fresh = Framebuffer::band(viewport, rows.clone(), Some(Vec2::X));
+        used = used.into_band(viewport, rows, Some(Vec2::X));
+        assert!(used == fresh, "{viewport:?}");
+    }
+}
+
+/// Frames drawn one after another, of other sizes and pixel types between
+/// (the kept band buffers and pixel vectors passed from frame to frame),
+/// are each the frame drawn first.
+#[test]
+fn frames_drawn_after_other_frames_are_the_same_frames() {
+    let mipmap = Mipmap::checkerboard(64, 8);
+    let lives: Vec<LiveUv> = scenes()
+        .into_iter()
+        .map(|scene| LiveUv {
+            scene,
+            shade: Shade::Checker,
+            texture: Texture {
+                nearest: Nearest::Checks(8),
+                mipmap: Some(&mipmap),
+            },
+        })
+        .collect();
+    let draw = |live: &LiveUv, filter| {
+        let passes = Pass::split(live.scene.viewport);
+        live.frame(&passes, filter).expect("drawn")
+    };
+    let filters = [Filter::Nearest, Filter::Mipmapped, Filter::Bilinear];
+    let first: Vec<_> = lives
+        .iter()
+        .flat_map(|l| filters.map(|f| draw(l, f)))
+        .collect();
+    for threads in [1, 2] {
+        let again: Vec<_> = with_threads(threads, || {
+            let heat = lives[0].difference().expect("drawn"); // another pixel type between
+            assert!(heat.width() > 0);
+            lives
+                .iter()
+                .rev()
+                .flat_map(|l| filters.map(|f| draw(l, f)))
+                .collect()
+        });
+        let again: Vec<_> = again.chunks(3).rev().flatten().cloned().collect();
+        assert!(again == first, "{threads} threads");
+    }
+}
