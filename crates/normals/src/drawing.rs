@@ -208,6 +208,7 @@ pub fn colour(
 }
 
 /// One pixel of [`colour`].
+#[inline]
 pub fn pixel_colour(p: Option<(DVec3, Vec2)>, shade: Shade, checks: u32) -> [u8; 3] {
     match p {
         None => canvas::BACKGROUND,
