@@ -107,9 +107,10 @@ pub fn banded<P: Copy + Send + Sync + 'static, Q: Copy + Send + 'static, E: Send
 /// frame's ([`band`], [`keep`]): a frame's bands are the same sizes frame
 /// after frame, and memory freed at the end of one frame went back to the
 /// system, so the next frame's buffers came back a page at a time, a
-/// fault for each 4 KiB (the quad on one thread, a fresh process: 8.5
-/// against 2.3 ms a frame; BENCHMARKS.md, issue 30). Of one pixel type
-/// at a time: a band of another type empties it.
+/// fault for each 4 KiB (with the bands' pixel vectors kept too,
+/// [`canvas::parallel::band_pixels`]: the quad on one thread in a fresh
+/// process 6.6 against 2.3 ms a frame; BENCHMARKS.md, issue 30). Of one
+/// pixel type at a time: a band of another type empties it.
 static SPARE: std::sync::Mutex<Vec<Box<dyn std::any::Any + Send>>> =
     std::sync::Mutex::new(Vec::new());
 
