@@ -161,6 +161,7 @@ pub fn sampler(filter: Filter) -> fn(&CubeMap, DVec3) -> Option<[u8; 3]> {
 /// are for a lookup later (deferred, [`CubeMap::nearest_on`]), where the
 /// lookup reads a texel: every lookup reads one unless [`crate::face`]
 /// has no face for the direction.
+#[inline]
 pub fn kept(_: &CubeMap, d: DVec3) -> Option<Option<(DVec3, Face)>> {
     crate::face(d).map(|f| Some((d, f)))
 }
@@ -168,6 +169,7 @@ pub fn kept(_: &CubeMap, d: DVec3) -> Option<Option<(DVec3, Face)>> {
 /// [`kept`] for the skybox, whose direction is the varying `p` itself:
 /// kept as the `f32` the fragment shader was handed (which it widens to
 /// `f64` exactly), half the bytes a pixel.
+#[inline]
 pub fn kept_varying(_: &CubeMap, d: DVec3) -> Option<Option<(Vec3, Face)>> {
     crate::face(d).map(|f| Some((d.as_vec3(), f)))
 }

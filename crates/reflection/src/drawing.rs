@@ -45,6 +45,7 @@ pub fn shade(
 
 /// [`shade`] with the cube map read by `sample`: [`CubeMap::sample_nearest`]
 /// (`SCENES.md`) or [`CubeMap::sample_bilinear`].
+#[inline]
 pub fn shade_with<P>(
     env: &CubeMap,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
