@@ -34,6 +34,7 @@ pub fn heat_map<T: Copy>(
 
 /// One pixel of [`heat_map`]: the heat of `apart(p, q)` where both panels
 /// read, [`ONE_PANEL_ONLY`] where one does, the background where neither.
+#[inline]
 pub fn heat_pixel<T>(p: Option<T>, q: Option<T>, apart: impl Fn(T, T) -> f32) -> [u8; 3] {
     match (p, q) {
         (Some(p), Some(q)) => heat(decades(apart(p, q))),
