@@ -17,7 +17,7 @@ pub const MAX_FACE: u32 = 4096;
 #[derive(Clone, Debug, PartialEq)]
 pub struct CubeMap {
     size: u32,
-    faces: Vec<RgbImage>,
+    faces: [RgbImage; 6],
 }
 
 /// Why a cube map could not be read.
@@ -48,6 +48,19 @@ pub fn direction(face: Face, s: f64, t: f64) -> DVec3 {
     }
 }
 
+/// `k as f64` for each byte `k`: [`blend`] reads its twelve channels with
+/// a load each, where a conversion each was a fifth of the blend's
+/// instructions.
+static CHANNEL: [f64; 256] = {
+    let mut table = [0.0; 256];
+    let mut k = 0;
+    while k < 256 {
+        table[k] = k as f64;
+        k += 1;
+    }
+    table
+};
+
 /// The bilinear blend of texels `[a, b, c, d]` (`a`, `b` along a row,
 /// `c`, `d` the next row) at `(fx, fy)` in `[0, 1)²`: `top + fy (bottom -
 /// top)`, rounded to a byte, with `top = a + fx (b - a)` and `bottom = c +
@@ -56,7 +69,7 @@ pub fn direction(face: Face, s: f64, t: f64) -> DVec3 {
 /// are those of blending a channel at a time.
 #[inline(always)]
 fn blend([a, b, c, d]: [[u8; 3]; 4], fx: f64, fy: f64) -> [u8; 3] {
-    let lanes = |[r, g, b]: [u8; 3]| f64x4::from_array([r as f64, g as f64, b as f64, 0.0]);
+    let lanes = |[r, g, b]: [u8; 3]| f64x4::from_array([r, g, b, 0].map(|k| CHANNEL[k as usize]));
     let (a, b, c, d) = (lanes(a), lanes(b), lanes(c), lanes(d));
     let (fx, fy) = (f64x4::splat(fx), f64x4::splat(fy));
     let top = a + fx * (b - a);
@@ -80,10 +93,7 @@ impl CubeMap {
                 )));
             }
         }
-        Ok(CubeMap {
-            size,
-            faces: faces.to_vec(),
-        })
+        Ok(CubeMap { size, faces })
     }
 
     /// The side of a face, in texels.
@@ -99,13 +109,28 @@ impl CubeMap {
     /// The texel `(i, j)` of a face (`j` from the top), clamped to the face.
     #[inline]
     pub fn texel(&self, f: Face, i: i64, j: i64) -> [u8; 3] {
-        let n = self.size as usize;
-        let clamp = |k: i64| k.clamp(0, n as i64 - 1) as usize;
-        // The face's bytes directly (`get_pixel` checks and converts far
-        // more than a clamped index needs; the same texel).
-        let at = 3 * (clamp(j) * n + clamp(i));
+        let last = i64::from(self.size) - 1;
+        let clamp = |k: i64| k.clamp(0, last) as u32;
+        self.texel_on(f, clamp(i), clamp(j))
+    }
+
+    /// The texel `(i, j)` of a face, `i` and `j` below its size: the
+    /// face's bytes directly (`get_pixel` checks and converts far more
+    /// than an index on the face needs; the same texel).
+    #[inline(always)]
+    fn texel_on(&self, f: Face, i: u32, j: u32) -> [u8; 3] {
+        let at = 3 * (j as usize * self.size as usize + i as usize);
         let texel = &self.faces[f.index()].as_raw()[at..at + 3];
         [texel[0], texel[1], texel[2]]
+    }
+
+    /// `floor(x)` clamped to the face's texels, for `x >= 0` (so
+    /// truncating is flooring); NaN and below 0 give 0, as clamping
+    /// would. One conversion and one comparison a coordinate, no libm
+    /// call (`as u32` saturates).
+    #[inline(always)]
+    fn texel_index(&self, x: f64) -> u32 {
+        (x as u32).min(self.size - 1)
     }
 
     /// `textureCube` with nearest sampling (`SCENES.md`): the face of `r`,
@@ -123,8 +148,7 @@ impl CubeMap {
     pub fn nearest_on(&self, f: Face, r: DVec3) -> [u8; 3] {
         let (s, t) = face_coordinates(f, r);
         let n = self.size as f64;
-        // s, t >= 0, so truncating is flooring (and avoids a call into libm per pixel).
-        self.texel(f, (s * n) as i64, (t * n) as i64)
+        self.texel_on(f, self.texel_index(s * n), self.texel_index(t * n))
     }
 
     /// `textureCube` with bilinear filtering, seamless across face edges
@@ -142,13 +166,15 @@ impl CubeMap {
         let (s, t) = face_coordinates(f, r);
         let n = self.size as f64;
         let (x, y) = (s * n - 0.5, t * n - 0.5);
-        // x, y >= -0.5: flooring is truncating x + 1, less one (no libm call per pixel).
-        let (i, j) = ((x + 1.0) as i64 - 1, (y + 1.0) as i64 - 1);
-        let (i0, j0) = (i as f64, j as f64);
+        // x, y >= -0.5: floor(x) + 1 is x + 1 truncated (no libm call a pixel).
+        let (i1, j1) = ((x + 1.0) as u32, (y + 1.0) as u32);
+        let (i0, j0) = (f64::from(i1) - 1.0, f64::from(j1) - 1.0);
         let (fx, fy) = (x - i0, y - j0);
-        if i0 >= 0.0 && j0 >= 0.0 && i0 + 1.0 < n && j0 + 1.0 < n {
+        // 0 <= floor(x) < size - 1, in one unsigned comparison each.
+        let inner = self.size - 1;
+        if i1.wrapping_sub(1) < inner && j1.wrapping_sub(1) < inner {
             // All four centres on the face: two texels of each of two rows.
-            let (i, j, side) = (i as usize, j as usize, self.size as usize);
+            let (i, j, side) = ((i1 - 1) as usize, (j1 - 1) as usize, self.size as usize);
             let bytes = self.faces[f.index()].as_raw();
             let (low, high) = (3 * (j * side + i), 3 * ((j + 1) * side + i));
             let (p, q) = (&bytes[low..low + 6], &bytes[high..high + 6]);
@@ -211,10 +237,7 @@ impl CubeMap {
             }
             img
         });
-        CubeMap {
-            size,
-            faces: faces.to_vec(),
-        }
+        CubeMap { size, faces }
     }
 
     /// The six faces `px.png nx.png py.png ny.png pz.png nz.png` of a folder.
@@ -310,10 +333,7 @@ impl CubeMap {
                 image::Rgb(colour(d.normalize()))
             })
         });
-        CubeMap {
-            size,
-            faces: faces.to_vec(),
-        }
+        CubeMap { size, faces }
     }
 }
 

@@ -213,3 +213,43 @@ fn bilinear_is_the_texels_fetched_one_by_one_and_blended_a_channel_at_a_time() {
         }
     }
 }
+
+/// `sample_nearest` is the texel at `(floor(s n), floor(t n))`, clamped
+/// to the face (`SCENES.md`), written the slow way: at 200,000
+/// directions, half of them a texel or less from a face's edge, and at
+/// the faces' corners and the middles of their edges, where `s` or `t` is
+/// exactly 0 or 1.
+#[test]
+fn nearest_is_the_texel_at_the_floor_of_s_n_and_t_n_clamped() {
+    let slow = |map: &CubeMap, r: DVec3| {
+        let f = face(r)?;
+        let (s, t) = face_coordinates(f, r);
+        let n = map.size() as f64;
+        Some(map.texel(f, (s * n).floor() as i64, (t * n).floor() as i64))
+    };
+    for size in [1, 2, 7, 64] {
+        let map = distinct(size);
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for k in 0..50_000 {
+            let mut r = DVec3::new(next(), next(), next());
+            if k % 2 == 0 {
+                r.x = r.x.signum() * r.y.abs().max(r.z.abs()) * (1.0 + next() / 64.0);
+            }
+            assert_eq!(map.sample_nearest(r), slow(&map, r), "{r} on {size}");
+        }
+        for x in [-1.0, 0.0, 1.0] {
+            for y in [-1.0, 0.0, 1.0] {
+                for z in [-1.0, 0.0, 1.0] {
+                    let r = DVec3::new(x, y, z);
+                    assert_eq!(map.sample_nearest(r), slow(&map, r), "{r} on {size}");
+                }
+            }
+        }
+    }
+}
