@@ -28,6 +28,7 @@ mod raster;
 mod read;
 mod texture;
 pub mod unfinished;
+pub mod widest;
 
 pub use figure::{draw_label, draw_text, figure, from_pixmap, text_width, to_pixmap};
 pub use mipmap::{Mipmap, UvLod, UvSteps, level_of_detail, rgb_bytes};

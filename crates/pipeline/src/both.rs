@@ -13,9 +13,10 @@
 //! the rest per mode: the same pixels, bit for bit, as two calls of
 //! [`draw`](crate::draw) (`tests/both.rs`).
 
-use crate::lanes::{depth_test, widest};
+use crate::lanes::depth_test;
 use crate::{Framebuffer, divide};
 use barycentric::{LANES, Lanes, rasterize_lanes};
+use canvas::widest::widest;
 use clipping::{ClipVertex, Polygon, clip_triangle_for};
 use rational::{Interpolation, TriangleVaryings};
 

@@ -73,25 +73,8 @@ struct Target<'a, P> {
     width: usize,
 }
 
-thread_local! {
-    /// Set by [`baseline`]: this thread's lanes are the baseline build.
-    static BASELINE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
-
-/// `f` with this thread's lanes in the build for the baseline processor
-/// (on x86-64, SSE2) even where AVX2 is there: the two builds are one
-/// source, and the tests hold each to the scalar reference.
-pub fn baseline<R>(f: impl FnOnce() -> R) -> R {
-    /// Puts the setting back, even when `f` panics.
-    struct Restore(bool);
-    impl Drop for Restore {
-        fn drop(&mut self) {
-            BASELINE.set(self.0);
-        }
-    }
-    let _restore = Restore(BASELINE.replace(true));
-    f()
-}
+pub use canvas::widest::baseline;
+use canvas::widest::widest;
 
 /// One piece's fragments: [`fill_lanes`], in the widest build the
 /// processor runs ([`widest`]).
@@ -105,28 +88,6 @@ fn fill<P: Copy, const N: usize, const D: bool>(
         #[inline(always)]
         || fill_lanes::<P, N, D>(piece, interpolation, target, shade),
     );
-}
-
-/// `f()` compiled for AVX2 too, and run in that build where the processor
-/// has AVX2 (and [`baseline`] does not say otherwise): the same
-/// operations, so the same bits; the compiler only gets wider registers
-/// and more of them. `f` and what it calls must be inlined into it
-/// (`#[inline(always)]`) to be compiled so.
-#[inline(always)]
-pub(crate) fn widest<R>(f: impl FnOnce() -> R) -> R {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") && !BASELINE.get() {
-        // SAFETY: `avx2` needs AVX2, and the processor has it (checked just above).
-        return unsafe { avx2(f) };
-    }
-    f()
-}
-
-/// `f()` compiled with AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn avx2<R>(f: impl FnOnce() -> R) -> R {
-    f()
 }
 
 /// Steps 5 to 7 for one piece, [`LANES`] pixels a step.
