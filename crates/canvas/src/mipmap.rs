@@ -92,32 +92,42 @@ impl Mipmap {
         rgb(self.bilinear_read(level, uv, true))
     }
 
+    /// [`Mipmap::bilinear`] at four points, `uv[n]` giving lane `n`: each
+    /// step taken for all four before the next, so that the four chains of
+    /// dependent operations (scale, floor, index, read, blend) run side by
+    /// side instead of one after the other. Each lane's operations are
+    /// [`Mipmap::bilinear`]'s, so the same bits.
+    #[inline(always)]
+    pub fn bilinear_lanes(&self, level: usize, uv: [Vec2; 4]) -> [[f32; 3]; 4] {
+        let t = self.level(level);
+        let places = four(
+            #[inline(always)]
+            |n| place(t, uv[n]),
+        );
+        let texels = four(
+            #[inline(always)]
+            |n| four_texels(t, places[n], true),
+        );
+        four(
+            #[inline(always)]
+            |n| rgb(blend(texels[n], places[n])),
+        )
+    }
+
+    /// Level `level`, or the last one past it.
+    #[inline(always)]
+    fn level(&self, level: usize) -> &Raster<Vec4> {
+        &self.levels[level.min(self.levels.len() - 1)]
+    }
+
     /// [`Mipmap::bilinear`], with `rows` the four texels read from two
     /// rows where all four are inside the level, else (and always without
     /// `rows`: the tests' reference) each index clamped: the same texels.
     #[inline(always)]
     fn bilinear_read(&self, level: usize, uv: Vec2, rows: bool) -> Vec4 {
-        let t = &self.levels[level.min(self.levels.len() - 1)];
-        let (x, y) = (
-            uv.x * t.width() as f32 - 0.5,
-            uv.y * t.height() as f32 - 0.5,
-        );
-        let (i, j) = (floor(x), floor(y));
-        let (fx, fy) = (x - i as f32, y - j as f32);
-        let (w, h) = (t.width() as i32, t.height() as i32);
-        let texels = t.pixels();
-        let (p, q, r, s) = if rows && i >= 0 && j >= 0 && i + 1 < w && j + 1 < h {
-            // All four centres inside: two texels of each of two rows.
-            let at = (j * w + i) as usize;
-            let (low, high) = (&texels[at..at + 2], &texels[at + w as usize..][..2]);
-            (low[0], low[1], high[0], high[1])
-        } else {
-            let at = |a: i32, b: i32| texels[(b.clamp(0, h - 1) * w + a.clamp(0, w - 1)) as usize];
-            (at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1))
-        };
-        let low = p + fx * (q - p);
-        let high = r + fx * (s - r);
-        low + fy * (high - low)
+        let t = self.level(level);
+        let p = place(t, uv);
+        blend(four_texels(t, p, rows), p)
     }
 
     /// Trilinear: bilinear on the two levels around `lod`, blended.
@@ -166,6 +176,67 @@ pub fn rgb_bytes([r, g, b]: [f32; 3]) -> [u8; 3] {
     // In [0.5, 255.5]: one truncating conversion of the four lanes is `as u8`'s.
     let [r, g, b, _] = wide::f32x4::from(x.to_array()).fast_trunc_int().to_array();
     [r as u8, g as u8, b as u8]
+}
+
+/// `[f(0), f(1), f(2), f(3)]`, written out (an array's `map` is not
+/// always inlined).
+#[inline(always)]
+fn four<T>(f: impl Fn(usize) -> T) -> [T; 4] {
+    [f(0), f(1), f(2), f(3)]
+}
+
+/// Where a bilinear read at `(u, v)` falls on a level: the texel centre
+/// `(i + 1/2, j + 1/2)` below and left of it, and how far past it, `(fx, fy)`.
+#[derive(Clone, Copy)]
+struct Place {
+    i: i32,
+    j: i32,
+    fx: f32,
+    fy: f32,
+}
+
+/// [`Place`] of `uv` on `t`: `x = u w - 1/2`, `i = floor(x)`, `fx = x - i`
+/// (and the same in `v`).
+#[inline(always)]
+fn place(t: &Raster<Vec4>, uv: Vec2) -> Place {
+    let (x, y) = (
+        uv.x * t.width() as f32 - 0.5,
+        uv.y * t.height() as f32 - 0.5,
+    );
+    let (i, j) = (floor(x), floor(y));
+    Place {
+        i,
+        j,
+        fx: x - i as f32,
+        fy: y - j as f32,
+    }
+}
+
+/// The texels at `(i, j)`, `(i + 1, j)`, `(i, j + 1)`, `(i + 1, j + 1)`
+/// of `t`, each index clamped to it; with `rows`, read as two of each of
+/// two rows where all four are inside (the same texels).
+#[inline(always)]
+fn four_texels(t: &Raster<Vec4>, Place { i, j, .. }: Place, rows: bool) -> [Vec4; 4] {
+    let (w, h) = (t.width() as i32, t.height() as i32);
+    let texels = t.pixels();
+    if rows && i >= 0 && j >= 0 && i + 1 < w && j + 1 < h {
+        // All four centres inside: two texels of each of two rows.
+        let at = (j * w + i) as usize;
+        let (low, high) = (&texels[at..at + 2], &texels[at + w as usize..][..2]);
+        [low[0], low[1], high[0], high[1]]
+    } else {
+        let at = |a: i32, b: i32| texels[(b.clamp(0, h - 1) * w + a.clamp(0, w - 1)) as usize];
+        [at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)]
+    }
+}
+
+/// `low + fy (high - low)`, with `low = p + fx (q - p)` and `high = r +
+/// fx (s - r)`: the four texels blended by distance, a channel a lane.
+#[inline(always)]
+fn blend([p, q, r, s]: [Vec4; 4], Place { fx, fy, .. }: Place) -> Vec4 {
+    let low = p + fx * (q - p);
+    let high = r + fx * (s - r);
+    low + fy * (high - low)
 }
 
 /// `floor(x)` as an integer, without a call into libm per texel (`x`
@@ -346,6 +417,24 @@ mod tests {
                         rgb(mipmap.bilinear_read(level, uv, false)),
                     );
                     assert!(fast.map(f32::to_bits) == clamped.map(f32::to_bits), "{uv}");
+                }
+            }
+        }
+    }
+
+    /// Four reads side by side are four reads, bit for bit: each lane of
+    /// `bilinear_lanes` is `bilinear` of its own point, inside the level,
+    /// on its edges and off it, whatever the other three lanes hold.
+    #[test]
+    fn bilinear_lanes_are_four_bilinear_reads() {
+        let mut x = numbers(-0.2, 1.2);
+        for mipmap in [distinct(), Mipmap::checkerboard(64, 8)] {
+            for level in 0..8 {
+                for _ in 0..10_000 {
+                    let uv = [(); 4].map(|_| Vec2::new(x(), x()));
+                    let one_by_one = uv.map(|uv| mipmap.bilinear(level, uv).map(f32::to_bits));
+                    let lanes = mipmap.bilinear_lanes(level, uv);
+                    assert_eq!(lanes.map(|c| c.map(f32::to_bits)), one_by_one, "{uv:?}");
                 }
             }
         }

@@ -303,9 +303,9 @@ impl Texture<'_> {
     ) -> Vec<[u8; 3]> {
         let filter = self.filter(filter);
         let mut pixels = canvas::parallel::band_pixels(rows.len() * uv.width() as usize);
-        // Nearest and bilinear through `&dyn Fn`, trilinear in a loop of its
-        // own with the bytes four lanes at once: each the faster, measured
-        // (issue 30's notes in BENCHMARKS.md).
+        // Nearest through `&dyn Fn`, trilinear in a loop of its own with the
+        // bytes four lanes at once, bilinear four pixels a step: each the
+        // faster, measured (issue 30's notes in BENCHMARKS.md).
         let each = |pixels: &mut Vec<_>, f: &dyn Fn(T) -> [u8; 3]| {
             for j in rows.clone() {
                 let row = uv.row(j).iter();
@@ -317,7 +317,17 @@ impl Texture<'_> {
                 // Rounded by adding a half and truncating: the channels are >= 0.
                 let byte = |x: f32| (x.clamp(0.0, 255.0) + 0.5) as u8;
                 let texel = |[r, g, b]: [f32; 3]| [byte(r), byte(g), byte(b)];
-                each(&mut pixels, &|t| texel(mipmap.bilinear(0, t.uv())))
+                each_four_covered(
+                    uv,
+                    rows,
+                    &mut pixels,
+                    |[a, b, c, d]: [T; 4]| {
+                        let [a, b, c, d] =
+                            mipmap.bilinear_lanes(0, [a.uv(), b.uv(), c.uv(), d.uv()]);
+                        [texel(a), texel(b), texel(c), texel(d)]
+                    },
+                    &|t| texel(mipmap.bilinear(0, t.uv())),
+                )
             }
             // The level of detail from the steps across the pixel's quad.
             (Shade::Checker, Filter::Mipmapped, Some(mipmap)) => {
@@ -365,6 +375,29 @@ fn each_covered<T: Copy>(
             Some(t) => read(t),
             None => BACKGROUND,
         }));
+    }
+}
+
+/// [`each_covered`] four pixels at a time: `read_four` where all four of them are covered (a read whose four chains of operations run side by
+/// side), else `read` at each covered one.
+#[inline(always)]
+fn each_four_covered<T: Copy>(
+    uv: &Raster<Option<T>>,
+    rows: Range<u32>,
+    pixels: &mut Vec<[u8; 3]>,
+    read_four: impl Fn([T; 4]) -> [[u8; 3]; 4],
+    read: &dyn Fn(T) -> [u8; 3],
+) {
+    let one = |t: &Option<T>| t.map_or(BACKGROUND, read);
+    for j in rows {
+        let mut fours = uv.row(j).chunks_exact(4);
+        for four in &mut fours {
+            match *four {
+                [Some(a), Some(b), Some(c), Some(d)] => pixels.extend(read_four([a, b, c, d])),
+                _ => pixels.extend(four.iter().map(one)),
+            }
+        }
+        pixels.extend(fours.remainder().iter().map(one));
     }
 }
 
