@@ -13,10 +13,13 @@ use scenes::Viewport;
 /// Pixels a step.
 pub const LANES: usize = 4;
 
-/// A number for each of a step's pixels: [`LANES`] `f64` lanes (one
-/// 256-bit register's worth; with SSE2 or NEON, two 128-bit ones). Eight
-/// lanes (`f64x8`) measured 1.6% fewer instructions on the floor and no
-/// faster.
+/// A number for each of a step's pixels: [`LANES`] `f64` lanes, one
+/// 256-bit register's worth, held as two 128-bit halves in every build:
+/// `wide` picks its registers when it is compiled, for the baseline
+/// processor, so `pipeline`'s AVX2 build gets the three-operand forms and
+/// more registers but not 256-bit arithmetic (BENCHMARKS.md, issue 30's
+/// third round). Eight lanes (`f64x8`) measured 1.6% fewer instructions
+/// on the floor and no faster.
 pub type Lane = wide::f64x4;
 
 /// Up to [`LANES`] neighbouring pixels of one row that a triangle covers:

@@ -102,7 +102,8 @@
 //! bits; `tests/lanes.rs` (at the workspace's root) holds them to it on
 //! random triangles, in every scene and on any number of threads. On
 //! x86-64 the lanes are compiled twice, for the baseline processor and for
-//! AVX2, and the processor picks (the same operations, so the same bits).
+//! AVX2, and the processor picks (the same operations, so the same bits;
+//! [`canvas::widest`]).
 //! What a GPU adds beyond this: `f32` throughout (twice the lanes a
 //! register), the shaders themselves in lanes, and fixed-function units
 //! for the texture reads and the depth test.
