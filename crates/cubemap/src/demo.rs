@@ -4,18 +4,19 @@
 
 pub use crate::drawing::{
     PROCEDURAL_SIZE, clip_from_world, cube, degrees_apart, direction, draw_both_with, draw_with,
-    kept, kept_varying, map_for, map_for_exposed, render, render_with, sampler,
+    kept, kept_varying, map_for, map_for_exposed, on_one_face, render, render_with, sampler,
 };
 
 use crate::{CubeMap, Face};
 use canvas::{BACKGROUND, Picture, Raster};
-use glam::{DVec3, Vec3};
+use glam::Vec3;
 use pipeline::Framebuffer;
-use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise};
+use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise, pixelwise_fours};
 use scenes::{
     Comparison, DrawError, Filter, Interpolation, Memory, Offer, SceneName, SceneRequest, Skybox,
     View, Viewport,
 };
+use std::ops::Range;
 
 /// What `cargo run -p cubemap` draws: the `skybox` scene, through
 /// [`render`].
@@ -78,20 +79,17 @@ impl Comparison for SkyboxComparison {
 }
 
 impl LiveSkybox<'_> {
-    /// [`Live::frame`] with the lookup `sample`.
+    /// [`Live::frame`] with the deferred lookups `shade` (of each band's
+    /// kept directions and faces).
     fn deferred(
         &self,
         passes: &[Pass],
-        sample: impl Fn(&CubeMap, Face, DVec3) -> [u8; 3] + Sync,
+        shade: impl Fn(&Raster<Option<(Vec3, Face)>>, Range<u32>) -> Vec<[u8; 3]> + Sync,
     ) -> Result<Raster<[u8; 3]>, DrawError> {
         let draw = |fb: &mut Framebuffer<_>, i| {
             draw_with(fb, self.sky, self.map, i, kept_varying, None);
             Ok::<_, DrawError>(())
         };
-        let shade = |p: Option<(Vec3, Face)>| {
-            p.map_or(BACKGROUND, |(p, f)| sample(self.map, f, p.as_dvec3()))
-        };
-        let shade = pixelwise(shade);
         banded(self.viewport(), None, passes, draw, shade)
     }
 }
@@ -126,9 +124,21 @@ impl Live for LiveSkybox<'_> {
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
         // Each filter's lookup called directly: through `sampler`'s function
         // pointer it was a call a pixel that the compiler cannot inline.
+        let map = self.map;
+        let widened = |p: Option<(Vec3, Face)>| p.map(|(p, f)| (p.as_dvec3(), f));
         match filter {
-            Filter::Bilinear => self.deferred(passes, CubeMap::bilinear_on),
-            Filter::Nearest | Filter::Mipmapped => self.deferred(passes, CubeMap::nearest_on),
+            // Four neighbouring pixels a step where they are on one face.
+            Filter::Bilinear => self.deferred(
+                passes,
+                pixelwise_fours(
+                    |p| widened(p).map_or(BACKGROUND, |(p, f)| map.bilinear_on(f, p)),
+                    |p| on_one_face(p, Vec3::as_dvec3, |f, r| map.bilinear_four_on(f, r)),
+                ),
+            ),
+            Filter::Nearest | Filter::Mipmapped => self.deferred(
+                passes,
+                pixelwise(|p| widened(p).map_or(BACKGROUND, |(p, f)| map.nearest_on(f, p))),
+            ),
         }
     }
 

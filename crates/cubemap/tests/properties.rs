@@ -253,3 +253,36 @@ fn nearest_is_the_texel_at_the_floor_of_s_n_and_t_n_clamped() {
         }
     }
 }
+
+/// Four lookups side by side on one face are four lookups, bit for bit:
+/// each lane of `bilinear_four_on` is `bilinear_on` of its own direction,
+/// inside the face and within a texel of its edges (where a lane is read
+/// alone), whatever the other three lanes hold.
+#[test]
+fn bilinear_four_on_one_face_is_four_lookups() {
+    for size in [1, 2, 7, 64] {
+        let map = distinct(size);
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for f in Face::ALL {
+            for k in 0..5_000 {
+                // Directions on face f: its axis 1, the others within the face.
+                let r: [DVec3; 4] = std::array::from_fn(|_| {
+                    let edge = if k % 2 == 0 { 1.0 } else { 0.2 };
+                    let (a, b) = (next().signum() * (1.0 - next().abs() * edge), next());
+                    direction(f, (a + 1.0) / 2.0, (b + 1.0) / 2.0)
+                });
+                if r.iter().any(|&r| face(r) != Some(f)) {
+                    continue;
+                }
+                let one_by_one = r.map(|r| map.bilinear_on(f, r));
+                assert_eq!(map.bilinear_four_on(f, r), one_by_one, "{r:?} on {size}");
+            }
+        }
+    }
+}

@@ -90,3 +90,46 @@ fn a_horizontal_cross_gives_the_same_faces() {
     }
     assert!(CubeMap::from_cross(&image::RgbImage::new(100, 96)).is_err());
 }
+
+/// The viewer's bilinear frame (the lookups deferred, four neighbouring
+/// pixels a step where they are on one face) is the fragment shader's
+/// `sample_bilinear` at every pixel, at sizes whose rows end in a part of
+/// a four, across the faces' edges, on 1, 2 and 7 threads.
+#[test]
+fn the_deferred_bilinear_frame_is_the_fragment_shaders_lookup() {
+    use cubemap::demo::{LiveSkybox, render_with};
+    use pipeline::live::{Live, Pass};
+    let map = CubeMap::procedural(32);
+    for sky in [
+        Skybox {
+            width: 97,
+            height: 61,
+            ..Skybox::default()
+        },
+        Skybox {
+            width: 130,
+            height: 75,
+            fov_deg: 120.0,
+            yaw_deg: 45.0,
+            pitch_deg: -35.0,
+        },
+    ] {
+        let live = LiveSkybox {
+            sky: &sky,
+            map: &map,
+        };
+        for mode in [Interpolation::Smooth, Interpolation::NoPerspective] {
+            let want = render_with(&sky, &map, mode, CubeMap::sample_bilinear);
+            let passes = [Pass::whole(live.viewport(), mode)];
+            for threads in [1, 2, 7] {
+                let frame = canvas::parallel::with_threads(threads, || {
+                    live.frame(&passes, scenes::Filter::Bilinear)
+                });
+                assert!(
+                    frame.expect("drawn") == want,
+                    "{mode:?} on {threads} threads"
+                );
+            }
+        }
+    }
+}

@@ -166,6 +166,29 @@ pub fn pixelwise<P: Copy, Q: Send + 'static>(
     }
 }
 
+/// [`pixelwise`] four pixels a step: `four` of each four neighbouring
+/// pixels of a row, where it takes them (`Some`: a read whose four chains
+/// of operations run side by side), else `f` at each.
+pub fn pixelwise_fours<P: Copy, Q: Send + 'static>(
+    f: impl Fn(P) -> Q,
+    four: impl Fn([P; 4]) -> Option<[Q; 4]>,
+) -> impl Fn(&Raster<P>, Range<u32>) -> Vec<Q> {
+    move |color, rows| {
+        let mut pixels = canvas::parallel::band_pixels(rows.len() * color.width() as usize);
+        for j in rows {
+            let mut fours = color.row(j).chunks_exact(4);
+            for p in &mut fours {
+                match four([p[0], p[1], p[2], p[3]]) {
+                    Some(q) => pixels.extend(q),
+                    None => pixels.extend(p.iter().map(|&p| f(p))),
+                }
+            }
+            pixels.extend(fours.remainder().iter().map(|&p| f(p)));
+        }
+        pixels
+    }
+}
+
 /// A view prepared to draw: its textures read, its matrices set. Every
 /// program draws a pipeline scene through one: a comparison binary's raw
 /// panel is its one whole-window pass ([`Live::panel`]), the viewer's

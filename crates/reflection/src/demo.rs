@@ -11,11 +11,12 @@ use canvas::{BACKGROUND, Picture, Raster};
 use cubemap::{CubeMap, Face};
 use glam::DVec3;
 use pipeline::Framebuffer;
-use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise};
+use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise, pixelwise_fours};
 use scenes::{
     Comparison, DrawError, Filter, Interpolation, Material, Memory, NeedsClipping, Offer,
     SceneName, SceneRequest, View, Viewport,
 };
+use std::ops::Range;
 
 /// What `cargo run -p reflection` draws: the `mirror` scene, through
 /// [`render`].
@@ -102,22 +103,15 @@ impl LiveMirror<'_> {
         draw_with(fb, self, interpolation, sample, None)
     }
 
-    /// [`Live::frame`] with the lookup `sample`.
+    /// [`Live::frame`] with the deferred lookups `shade` (of each band's
+    /// kept directions and faces).
     fn deferred(
         &self,
         passes: &[Pass],
-        sample: impl Fn(&CubeMap, Face, DVec3) -> [u8; 3] + Sync,
+        shade: impl Fn(&Raster<Option<(DVec3, Face)>>, Range<u32>) -> Vec<[u8; 3]> + Sync,
     ) -> Result<Raster<[u8; 3]>, DrawError> {
         let draw = |fb: &mut Framebuffer<_>, i| self.pass(fb, i, cubemap::demo::kept);
-        let shade =
-            |d: Option<(DVec3, Face)>| d.map_or(BACKGROUND, |(d, f)| sample(self.env, f, d));
-        Ok(banded(
-            self.viewport(),
-            None,
-            passes,
-            draw,
-            pixelwise(shade),
-        )?)
+        Ok(banded(self.viewport(), None, passes, draw, shade)?)
     }
 }
 
@@ -138,9 +132,22 @@ impl Live for LiveMirror<'_> {
     /// cores: the same bytes as looking up in the fragment shader.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
         // Each filter's lookup called directly (not through a function pointer).
+        let env = self.env;
         match filter {
-            Filter::Bilinear => self.deferred(passes, CubeMap::bilinear_on),
-            Filter::Nearest | Filter::Mipmapped => self.deferred(passes, CubeMap::nearest_on),
+            // Four neighbouring pixels a step where they are on one face.
+            Filter::Bilinear => self.deferred(
+                passes,
+                pixelwise_fours(
+                    |d: Option<(DVec3, Face)>| d.map_or(BACKGROUND, |(d, f)| env.bilinear_on(f, d)),
+                    |d| cubemap::demo::on_one_face(d, |d| d, |f, r| env.bilinear_four_on(f, r)),
+                ),
+            ),
+            Filter::Nearest | Filter::Mipmapped => self.deferred(
+                passes,
+                pixelwise(|d: Option<(DVec3, Face)>| {
+                    d.map_or(BACKGROUND, |(d, f)| env.nearest_on(f, d))
+                }),
+            ),
         }
     }
 

@@ -320,3 +320,28 @@ fn a_turned_camera_sees_the_world_in_the_mirror() {
         );
     }
 }
+
+/// The viewer's bilinear frame of the mirror and the glass (the lookups
+/// deferred, four neighbouring pixels a step where they are on one face)
+/// is the fragment shader's `sample_bilinear` at every pixel.
+#[test]
+fn the_deferred_bilinear_frame_is_the_fragment_shaders_lookup() {
+    use pipeline::live::{Live, Pass};
+    let env = CubeMap::procedural(32);
+    let quad = Quad {
+        width: 101,
+        height: 67,
+        ..Quad::default()
+    };
+    for (material, eta) in [(Material::Mirror, 0.0), (Material::Glass, 0.6667)] {
+        let live = mirror(&quad, &env, material, eta);
+        let want =
+            reflection::demo::render_with(&live, Interpolation::Smooth, CubeMap::sample_bilinear)
+                .expect("in front of the eye");
+        let passes = [Pass::whole(live.viewport(), Interpolation::Smooth)];
+        let frame = live
+            .frame(&passes, scenes::Filter::Bilinear)
+            .expect("drawn");
+        assert!(frame == want, "{material:?}");
+    }
+}
