@@ -99,6 +99,16 @@ impl Mipmap {
     /// [`Mipmap::bilinear`]'s, so the same bits.
     #[inline(always)]
     pub fn bilinear_lanes(&self, level: usize, uv: [Vec2; 4]) -> [[f32; 3]; 4] {
+        let read = self.read_lanes(level, uv);
+        four(
+            #[inline(always)]
+            |n| rgb(read[n]),
+        )
+    }
+
+    /// [`Mipmap::bilinear_lanes`], the colours in their lanes.
+    #[inline(always)]
+    fn read_lanes(&self, level: usize, uv: [Vec2; 4]) -> [Vec4; 4] {
         let t = self.level(level);
         let places = four(
             #[inline(always)]
@@ -110,7 +120,44 @@ impl Mipmap {
         );
         four(
             #[inline(always)]
-            |n| rgb(blend(texels[n], places[n])),
+            |n| blend(texels[n], places[n]),
+        )
+    }
+
+    /// [`Mipmap::trilinear`] at four points, `lod[n]` and `uv[n]` giving
+    /// lane `n`: where all four read the same two levels, each read four
+    /// lanes at once ([`Mipmap::bilinear_lanes`]), else each point alone.
+    /// Each lane's operations are [`Mipmap::trilinear`]'s: the same bits.
+    #[inline(always)]
+    pub fn trilinear_lanes(&self, lod: [f32; 4], uv: [Vec2; 4]) -> [[f32; 3]; 4] {
+        let top = (self.levels.len() - 1) as f32;
+        let lod = four(
+            #[inline(always)]
+            |n| lod[n].clamp(0.0, top),
+        );
+        // lod >= 0: truncating is flooring.
+        let l0 = lod[0] as u32 as usize;
+        if lod.iter().any(|&l| l as u32 as usize != l0) {
+            return four(|n| self.trilinear(lod[n], uv[n]));
+        }
+        let f = four(
+            #[inline(always)]
+            |n| lod[n] - l0 as f32,
+        );
+        let a = self.read_lanes(l0, uv);
+        if f.iter().all(|&f| f == 0.0) {
+            return four(
+                #[inline(always)]
+                |n| rgb(a[n]),
+            );
+        }
+        let b = self.read_lanes(l0 + 1, uv);
+        four(
+            #[inline(always)]
+            |n| match f[n] {
+                0.0 => rgb(a[n]), // a + 0 (b - a): the next level does not count
+                f => rgb(a[n] + f * (b[n] - a[n])),
+            },
         )
     }
 
@@ -436,6 +483,35 @@ mod tests {
                     let lanes = mipmap.bilinear_lanes(level, uv);
                     assert_eq!(lanes.map(|c| c.map(f32::to_bits)), one_by_one, "{uv:?}");
                 }
+            }
+        }
+    }
+
+    /// Four trilinear reads side by side are four reads, bit for bit: each
+    /// lane of `trilinear_lanes` is `trilinear` of its own point and
+    /// level, where the four share their levels, where they do not, where
+    /// some or all sit on a level exactly (the next one not read), below
+    /// level 0 and past the last.
+    #[test]
+    fn trilinear_lanes_are_four_trilinear_reads() {
+        let (mut x, mut lod) = (numbers(-0.2, 1.2), numbers(-1.0, 9.0));
+        for mipmap in [distinct(), Mipmap::checkerboard(64, 8)] {
+            for k in 0..40_000 {
+                let uv = [(); 4].map(|_| Vec2::new(x(), x()));
+                let base = lod();
+                let lods: [f32; 4] = std::array::from_fn(|n| match k % 4 {
+                    0 => lod(),                                   // levels apart
+                    1 => base.floor() + 0.1 * n as f32 + 0.05,    // one pair of levels
+                    2 => base.floor() + [0.0, 0.5, 0.0, 0.25][n], // some exactly on a level
+                    _ => base.floor(),                            // all exactly on it
+                });
+                let one_by_one = std::array::from_fn::<_, 4, _>(|n| {
+                    mipmap.trilinear(lods[n], uv[n]).map(f32::to_bits)
+                });
+                let lanes = mipmap
+                    .trilinear_lanes(lods, uv)
+                    .map(|c| c.map(f32::to_bits));
+                assert_eq!(lanes, one_by_one, "{lods:?} {uv:?}");
             }
         }
     }

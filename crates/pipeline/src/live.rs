@@ -326,9 +326,8 @@ impl Texture<'_> {
     ) -> Vec<[u8; 3]> {
         let filter = self.filter(filter);
         let mut pixels = canvas::parallel::band_pixels(rows.len() * uv.width() as usize);
-        // Nearest through `&dyn Fn`, trilinear in a loop of its own with the
-        // bytes four lanes at once, bilinear four pixels a step: each the
-        // faster, measured (issue 30's notes in BENCHMARKS.md).
+        // Nearest through `&dyn Fn`, the two filters four pixels a step: each
+        // the faster, measured (issue 30's notes in BENCHMARKS.md).
         let each = |pixels: &mut Vec<_>, f: &dyn Fn(T) -> [u8; 3]| {
             for j in rows.clone() {
                 let row = uv.row(j).iter();
@@ -355,12 +354,18 @@ impl Texture<'_> {
             // The level of detail from the steps across the pixel's quad.
             (Shade::Checker, Filter::Mipmapped, Some(mipmap)) => {
                 let size = mipmap.size();
-                each_covered(
+                each_four_covered(
                     uv,
                     rows,
                     &mut pixels,
-                    #[inline(always)]
-                    |t: T| canvas::rgb_bytes(mipmap.trilinear(t.lod(size), t.uv())),
+                    |[a, b, c, d]: [T; 4]| {
+                        let lod = [a.lod(size), b.lod(size), c.lod(size), d.lod(size)];
+                        let uv = [a.uv(), b.uv(), c.uv(), d.uv()];
+                        let [a, b, c, d] = mipmap.trilinear_lanes(lod, uv);
+                        use canvas::rgb_bytes as bytes;
+                        [bytes(a), bytes(b), bytes(c), bytes(d)]
+                    },
+                    &|t| canvas::rgb_bytes(mipmap.trilinear(t.lod(size), t.uv())),
                 );
             }
             (Shade::Checker, _, _) => each(&mut pixels, &|t| self.nearest.sample(t.uv())),
@@ -379,25 +384,6 @@ impl Texture<'_> {
             }
         }
         pixels
-    }
-}
-
-/// `pixels` extended by the rows `rows` of `uv`, left to right: `read(t)`
-/// where the pipeline left texture coordinates `t`, [`BACKGROUND`] where
-/// it left none. A loop of its own for each `read`, the read inlined in it.
-#[inline(always)]
-fn each_covered<T: Copy>(
-    uv: &Raster<Option<T>>,
-    rows: Range<u32>,
-    pixels: &mut Vec<[u8; 3]>,
-    read: impl Fn(T) -> [u8; 3],
-) {
-    for j in rows {
-        let row = uv.row(j).iter();
-        pixels.extend(row.map(|t| match *t {
-            Some(t) => read(t),
-            None => BACKGROUND,
-        }));
     }
 }
 
