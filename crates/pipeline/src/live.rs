@@ -336,9 +336,7 @@ impl Texture<'_> {
         };
         match (shade, filter, self.mipmap) {
             (Shade::Checker, Filter::Bilinear, Some(mipmap)) => {
-                // Rounded by adding a half and truncating: the channels are >= 0.
-                let byte = |x: f32| (x.clamp(0.0, 255.0) + 0.5) as u8;
-                let texel = |[r, g, b]: [f32; 3]| [byte(r), byte(g), byte(b)];
+                use canvas::rgb_bytes as bytes;
                 each_four_covered(
                     uv,
                     rows,
@@ -346,9 +344,9 @@ impl Texture<'_> {
                     |[a, b, c, d]: [T; 4]| {
                         let [a, b, c, d] =
                             mipmap.bilinear_lanes(0, [a.uv(), b.uv(), c.uv(), d.uv()]);
-                        [texel(a), texel(b), texel(c), texel(d)]
+                        [bytes(a), bytes(b), bytes(c), bytes(d)]
                     },
-                    &|t| texel(mipmap.bilinear(0, t.uv())),
+                    &|t| bytes(mipmap.bilinear(0, t.uv())),
                 )
             }
             // The level of detail from the steps across the pixel's quad.
