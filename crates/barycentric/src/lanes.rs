@@ -8,25 +8,25 @@
 
 use crate::raster::{Row, Stepping};
 use crate::{Scissor, spans};
+use fearless_simd::Simd;
+use fearless_simd::prelude::*;
 use glam::DVec3;
 use scenes::Viewport;
 /// Pixels a step.
 pub const LANES: usize = 4;
 
-/// A number for each of a step's pixels: [`LANES`] `f64` lanes, one
-/// 256-bit register's worth, held as two 128-bit halves in every build:
-/// `wide` picks its registers when it is compiled, for the baseline
-/// processor, so `pipeline`'s AVX2 build gets the three-operand forms and
-/// more registers but not 256-bit arithmetic (BENCHMARKS.md, issue 30's
-/// third round). Eight lanes (`f64x8`) measured 1.6% fewer instructions
-/// on the floor and no faster.
-pub type Lane = wide::f64x4;
+/// A number for each of a step's pixels: [`LANES`] `f64` lanes, in the
+/// registers of the build `S` stands for (`fearless_simd`'s token of the
+/// processor's features): one 256-bit register with AVX2, two 128-bit
+/// halves with SSE2 or NEON. Eight lanes (`f64x8`) measured 1.6% fewer
+/// instructions on the floor and no faster.
+pub type Lane<S> = fearless_simd::f64x4<S>;
 
 /// Up to [`LANES`] neighbouring pixels of one row that a triangle covers:
 /// columns `i .. i + count` of row `j`. Lane `n` holds column `i + n`;
 /// lanes from `count` on lie past the span and hold no pixel.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Lanes {
+#[derive(Clone, Copy, Debug)]
+pub struct Lanes<S: Simd> {
     /// The first column.
     pub i: u32,
     /// The row, from the bottom.
@@ -34,20 +34,22 @@ pub struct Lanes {
     /// How many lanes hold a covered pixel, `1..=LANES`.
     pub count: usize,
     /// `weights[k]`: the window weight `λ_k` of each lane's centre.
-    pub weights: [Lane; 3],
+    pub weights: [Lane<S>; 3],
     /// `z_w` of each lane.
-    pub z_w: Lane,
+    pub z_w: Lane<S>,
 }
 
 /// [`crate::rasterize_scissored`]'s pixels, row by row from the bottom and left
-/// to right, [`LANES`] at a time: each pixel gets the very weights and
-/// `z_w` it gets there (the tests hold the two to the bit).
-#[inline(always)] // into the pipeline's loop, which may be compiled for wider registers
-pub fn rasterize_lanes(
+/// to right, [`LANES`] at a time in `simd`'s registers: each pixel gets
+/// the very weights and `z_w` it gets there (the tests hold the two to
+/// the bit).
+#[inline(always)] // into the pipeline's loop, compiled for each width of register
+pub fn rasterize_lanes<S: Simd>(
+    simd: S,
     window: [DVec3; 3],
     viewport: Viewport,
     scissor: Scissor,
-    mut visit: impl FnMut(&Lanes),
+    mut visit: impl FnMut(&Lanes<S>),
 ) {
     let Some(affine) = Stepping::new(window) else {
         return;
@@ -62,11 +64,11 @@ pub fn rasterize_lanes(
             let mut i = span.cut;
             // Whole steps, then the span's last few pixels.
             while span.end - i >= LANES as u32 {
-                visit(&lanes(&row, i, span.j, LANES));
+                visit(&lanes(simd, &row, i, span.j, LANES));
                 i += LANES as u32;
             }
             if i < span.end {
-                visit(&lanes(&row, i, span.j, (span.end - i) as usize));
+                visit(&lanes(simd, &row, i, span.j, (span.end - i) as usize));
             }
         },
     );
@@ -75,17 +77,17 @@ pub fn rasterize_lanes(
 /// The lanes of `row` from column `i`: [`Row::at`] in each lane, one
 /// vector operation for all of them.
 #[inline(always)]
-fn lanes(row: &Row, i: u32, j: u32, count: usize) -> Lanes {
+fn lanes<S: Simd>(simd: S, row: &Row, i: u32, j: u32, count: usize) -> Lanes<S> {
     // k = i - first + n, exactly (an integer far below 2^53).
-    let offsets = Lane::from_array(std::array::from_fn(|n| n as f64));
-    let k = Lane::splat((i - row.first) as f64) + offsets;
-    let l1 = Lane::splat(row.l[0]) + k * Lane::splat(row.step[0]);
-    let l2 = Lane::splat(row.l[1]) + k * Lane::splat(row.step[1]);
+    let offsets = Lane::simd_from(simd, [0.0, 1.0, 2.0, 3.0]);
+    let k = Lane::splat(simd, (i - row.first) as f64) + offsets;
+    let l1 = Lane::splat(simd, row.l[0]) + k * Lane::splat(simd, row.step[0]);
+    let l2 = Lane::splat(simd, row.l[1]) + k * Lane::splat(simd, row.step[1]);
     Lanes {
         i,
         j,
         count,
-        weights: [Lane::splat(1.0) - l1 - l2, l1, l2],
-        z_w: Lane::splat(row.z_w) + k * Lane::splat(row.z_step),
+        weights: [Lane::splat(simd, 1.0) - l1 - l2, l1, l2],
+        z_w: Lane::splat(simd, row.z_w) + k * Lane::splat(simd, row.z_step),
     }
 }

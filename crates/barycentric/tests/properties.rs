@@ -368,17 +368,23 @@ fn lanes_are_the_scalar_pixels_in_order() {
     };
     let mut scalar = Vec::new();
     rasterize_scissored(window, vp, scissor, |f: Fragment| scalar.push(f));
-    let mut laned = Vec::new();
-    rasterize_lanes(window, vp, scissor, |q: &Lanes| {
-        let [l0, l1, l2] = q.weights.map(Lane::to_array);
-        let pixels = (0..q.count).map(|n| Fragment {
-            i: q.i + n as u32,
-            j: q.j,
-            weights: [l0[n], l1[n], l2[n]],
-            z_w: q.z_w.to_array()[n],
-        });
-        laned.extend(pixels);
-    });
-    assert!(!scalar.is_empty());
-    assert_eq!(scalar, laned);
+    // In every build the processor runs, and the baseline.
+    for level in [
+        fearless_simd::Level::new(),
+        fearless_simd::Level::baseline(),
+    ] {
+        let mut laned = Vec::new();
+        fearless_simd::dispatch!(level, simd => rasterize_lanes(simd, window, vp, scissor, |q: &Lanes<_>| {
+            let [l0, l1, l2] = q.weights.map(|w: Lane<_>| *w);
+            let pixels = (0..q.count).map(|n| Fragment {
+                i: q.i + n as u32,
+                j: q.j,
+                weights: [l0[n], l1[n], l2[n]],
+                z_w: q.z_w[n],
+            });
+            laned.extend(pixels);
+        }));
+        assert!(!scalar.is_empty());
+        assert_eq!(scalar, laned, "{level:?}");
+    }
 }

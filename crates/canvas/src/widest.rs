@@ -1,17 +1,19 @@
-//! One source compiled twice: for the baseline processor (on x86-64,
-//! SSE2) and for AVX2, the build picked when the program runs
-//! ([`widest`]). The two builds do the same operations, so they give the
-//! same bits; the AVX2 build only has wider registers, more of them, and
-//! instructions the baseline lacks (byte shuffles, three-operand forms).
-//! The tests run both ([`baseline`]).
+//! One source compiled for every width of vector the processor may have,
+//! the widest it has picked when the program runs ([`level`]): on x86-64
+//! SSE2 as the baseline and AVX2's 256-bit registers where the processor
+//! has them (`fearless_simd`'s levels, whose tokens prove the features are
+//! there, so no `unsafe` here). The builds do the same operations, so
+//! they give the same bits; the tests run the baseline too ([`baseline`]).
+
+use fearless_simd::{Level, Simd};
 
 thread_local! {
     /// Set by [`baseline`]: this thread runs the baseline build.
     static BASELINE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
-/// `f` with this thread in the baseline build even where AVX2 is there:
-/// the tests hold each build to the reference.
+/// `f` with this thread in the baseline build even where the processor
+/// has wider vectors: the tests hold each build to the reference.
 pub fn baseline<R>(f: impl FnOnce() -> R) -> R {
     /// Puts the setting back, even when `f` panics.
     struct Restore(bool);
@@ -24,22 +26,21 @@ pub fn baseline<R>(f: impl FnOnce() -> R) -> R {
     f()
 }
 
-/// `f()` compiled for AVX2 too, and run in that build where the processor
-/// has AVX2 (and [`baseline`] does not say otherwise). `f` and what it
-/// calls must be inlined into it (`#[inline(always)]`) to be compiled so.
-#[inline(always)]
-pub fn widest<R>(f: impl FnOnce() -> R) -> R {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") && !BASELINE.get() {
-        // SAFETY: `avx2` needs AVX2, and the processor has it (checked just above).
-        return unsafe { avx2(f) };
+/// The build this thread runs: the processor's widest, or the baseline
+/// inside [`baseline`].
+#[inline]
+pub fn level() -> Level {
+    if BASELINE.get() {
+        Level::baseline()
+    } else {
+        Level::new()
     }
-    f()
 }
 
-/// `f()` compiled with AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn avx2<R>(f: impl FnOnce() -> R) -> R {
-    f()
+/// `f()` compiled for each [`level`] and run in this thread's. `f` and
+/// what it calls must be inlined into it (`#[inline(always)]`) to be
+/// compiled so.
+#[inline(always)]
+pub fn widest<R>(f: impl FnOnce() -> R) -> R {
+    fearless_simd::dispatch!(level(), simd => simd.vectorize(f))
 }

@@ -16,7 +16,6 @@
 use crate::lanes::depth_test;
 use crate::{Framebuffer, divide};
 use barycentric::{LANES, Lanes, rasterize_lanes};
-use canvas::widest::widest;
 use clipping::{ClipVertex, Polygon, clip_triangle_for};
 use rational::{Interpolation, TriangleVaryings};
 
@@ -115,40 +114,38 @@ fn draw_piece<P: Copy, const N: usize>(
     let width = fbs[0].color.width() as usize;
     let window = [n0, n1, n2].map(|n| viewport.window(n));
     // Four pixels a step, as `draw` draws without an observer (`crate::lanes`).
-    widest(
-        #[inline(always)]
-        || {
-            rasterize_lanes(
-                window,
-                viewport,
-                scissor,
-                #[inline(always)]
-                |q: &Lanes| {
-                    let at = (q.j - row0) as usize * width + q.i as usize;
-                    for ((fb, varyings), mode) in fbs.iter_mut().zip(&varyings).zip(MODES) {
-                        let Some(varyings) = varyings else {
+    fearless_simd::dispatch!(canvas::widest::level(), simd => {
+        rasterize_lanes(
+            simd,
+            window,
+            viewport,
+            scissor,
+            #[inline(always)]
+            |q: &Lanes<_>| {
+                let at = (q.j - row0) as usize * width + q.i as usize;
+                for ((fb, varyings), mode) in fbs.iter_mut().zip(&varyings).zip(MODES) {
+                    let Some(varyings) = varyings else {
+                        continue;
+                    };
+                    let (passed, z_w) = depth_test(q.z_w, fb.depth.pixels(), at, q.count);
+                    if passed == 0 {
+                        continue; // the depth test "less" fails at all four
+                    }
+                    let values = varyings.at_lanes(mode, &q.weights);
+                    let count = q.count.min(LANES);
+                    let colors = &mut fb.color.pixels_mut()[at..at + count];
+                    let depths = &mut fb.depth.pixels_mut()[at..at + count];
+                    for n in 0..count {
+                        if passed & (1 << n) == 0 {
                             continue;
-                        };
-                        let (passed, z_w) = depth_test(q.z_w, fb.depth.pixels(), at, q.count);
-                        if passed == 0 {
-                            continue; // the depth test "less" fails at all four
                         }
-                        let values = varyings.at_lanes(mode, &q.weights);
-                        let count = q.count.min(LANES);
-                        let colors = &mut fb.color.pixels_mut()[at..at + count];
-                        let depths = &mut fb.depth.pixels_mut()[at..at + count];
-                        for n in 0..count {
-                            if passed & (1 << n) == 0 {
-                                continue;
-                            }
-                            if let Some(colour) = fragment_shader(mode, values[n]) {
-                                colors[n] = colour;
-                                depths[n] = z_w[n];
-                            }
+                        if let Some(colour) = fragment_shader(mode, values[n]) {
+                            colors[n] = colour;
+                            depths[n] = z_w[n];
                         }
                     }
-                },
-            );
-        },
-    );
+                }
+            },
+        );
+    });
 }

@@ -16,6 +16,8 @@ use barycentric::Scissor;
 use barycentric::{Fragment, LANES, Lane, Lanes, rasterize_lanes};
 use canvas::Raster;
 use clipping::ClipVertex;
+use fearless_simd::Simd;
+use fearless_simd::prelude::*;
 use rational::Interpolation;
 use scenes::Viewport;
 
@@ -74,7 +76,6 @@ struct Target<'a, P> {
 }
 
 pub use canvas::widest::baseline;
-use canvas::widest::widest;
 
 /// One piece's fragments: [`fill_lanes`], in the widest build the
 /// processor runs ([`widest`]).
@@ -84,15 +85,19 @@ fn fill<P: Copy, const N: usize, const D: bool>(
     target: Target<P>,
     shade: &mut impl FnMut(&FragmentInput<N>) -> Option<P>,
 ) {
-    widest(
-        #[inline(always)]
-        || fill_lanes::<P, N, D>(piece, interpolation, target, shade),
-    );
+    fearless_simd::dispatch!(canvas::widest::level(), simd => fill_lanes::<_, P, N, D>(
+        simd,
+        piece,
+        interpolation,
+        target,
+        shade
+    ));
 }
 
 /// Steps 5 to 7 for one piece, [`LANES`] pixels a step.
 #[inline(always)]
-fn fill_lanes<P: Copy, const N: usize, const D: bool>(
+fn fill_lanes<S: Simd, P: Copy, const N: usize, const D: bool>(
+    simd: S,
     p: &Piece<N>,
     interpolation: Interpolation,
     target: Target<P>,
@@ -107,11 +112,12 @@ fn fill_lanes<P: Copy, const N: usize, const D: bool>(
         width,
     } = target;
     rasterize_lanes(
+        simd,
         p.window,
         viewport,
         scissor,
         #[inline(always)]
-        |q: &Lanes| {
+        |q: &Lanes<S>| {
             // The lanes' place in both buffers (the scissor keeps them inside).
             let at = (q.j - row0) as usize * width + q.i as usize;
             let (passed, z_w) = depth_test(q.z_w, depth.pixels(), at, q.count);
@@ -119,8 +125,11 @@ fn fill_lanes<P: Copy, const N: usize, const D: bool>(
                 return;
             }
             let values = p.varyings.at_lanes(interpolation, &q.weights);
-            let derivatives = D.then(|| derivatives(&p.steps, &q.weights, &values, (q.i, q.j)));
-            let weights = q.weights.map(Lane::to_array);
+            let derivatives = match D {
+                true => Some(derivatives(&p.steps, &q.weights, &values, (q.i, q.j))),
+                false => None,
+            };
+            let weights = [*q.weights[0], *q.weights[1], *q.weights[2]];
             let count = q.count.min(LANES);
             let colors = &mut color.pixels_mut()[at..at + count];
             let depths = &mut depth.pixels_mut()[at..at + count];
@@ -132,7 +141,7 @@ fn fill_lanes<P: Copy, const N: usize, const D: bool>(
                     i: q.i + n as u32,
                     j: q.j,
                     weights: [weights[0][n], weights[1][n], weights[2][n]],
-                    z_w: q.z_w.to_array()[n],
+                    z_w: q.z_w[n],
                 };
                 let d = derivatives.map(|d| d[n]);
                 let input = FragmentInput::with_derivatives(values[n], fragment, &p.steps, d);
@@ -152,36 +161,44 @@ fn fill_lanes<P: Copy, const N: usize, const D: bool>(
 /// other pixel (after this one at an even column or row, before it at an
 /// odd one), then the difference of the two values rounded to `f32`.
 #[inline(always)]
-fn derivatives<const N: usize>(
+fn derivatives<S: Simd, const N: usize>(
     s: &Steps<N>,
-    weights: &[Lane; 3],
+    weights: &[Lane<S>; 3],
     values: &[[f32; N]; LANES],
     (i, j): (u32, u32),
 ) -> [[[f32; N]; 2]; LANES] {
     let [la, lb, lc] = *weights;
-    let inv_w = s.inv_w.map(Lane::splat);
-    let q = la * inv_w[0] + lb * inv_w[1] + lc * inv_w[2];
-    let v: [Lane; N] =
-        std::array::from_fn(|m| Lane::from_array(std::array::from_fn(|n| values[n][m] as f64)));
+    // Every step written out or in a loop, no closure but inlined ones:
+    // each must be compiled in the caller's build, whose registers it picks.
+    let simd = la.simd;
+    let q = la * Lane::splat(simd, s.inv_w[0])
+        + lb * Lane::splat(simd, s.inv_w[1])
+        + lc * Lane::splat(simd, s.inv_w[2]);
+    let mut v = [Lane::splat(simd, 0.0); N];
+    for (m, v) in v.iter_mut().enumerate() {
+        let lanes = [values[0][m], values[1][m], values[2][m], values[3][m]].map(f64::from);
+        *v = Lane::simd_from(la.simd, lanes);
+    }
     let mut out = [[[0.0; N]; 2]; LANES];
     for (axis, (&d_inv_w, d)) in s.d_inv_w.iter().zip(&s.d).enumerate() {
         let after: [bool; LANES] = match axis {
             0 => std::array::from_fn(|n| (i + n as u32).is_multiple_of(2)),
             _ => [j.is_multiple_of(2); LANES],
         };
-        let even = Lane::from_array(after.map(f64::from)).simd_gt(Lane::splat(0.5));
-        let dq = Lane::splat(d_inv_w);
+        let after_lanes = [after[0], after[1], after[2], after[3]].map(f64::from);
+        let even = Lane::simd_from(la.simd, after_lanes).simd_gt(Lane::splat(simd, 0.5));
+        let dq = Lane::splat(simd, d_inv_w);
         let r = match s.interpolation {
-            Interpolation::NoPerspective => Lane::splat(0.0), // not used
-            Interpolation::Smooth => Lane::splat(1.0) / even.select(q + dq, q - dq),
+            Interpolation::NoPerspective => Lane::splat(simd, 0.0), // not used
+            Interpolation::Smooth => Lane::splat(simd, 1.0) / even.select(q + dq, q - dq),
         };
         for (m, &d) in d.iter().enumerate() {
-            let d = Lane::splat(d);
+            let d = Lane::splat(simd, d);
             let step = match s.interpolation {
                 Interpolation::NoPerspective => d,
                 Interpolation::Smooth => (d - v[m] * dq) * r,
             };
-            let other = even.select(v[m] + step, v[m] - step).to_array();
+            let other = *even.select(v[m] + step, v[m] - step);
             for n in 0..LANES {
                 let (value, other) = (values[n][m], other[n] as f32);
                 out[n][axis][m] = if after[n] {
@@ -200,15 +217,20 @@ fn derivatives<const N: usize>(
 /// NaN stays NaN and passes, -0 stays -0), against the z-buffer's
 /// `depth[at + n]`.
 #[inline(always)]
-pub(crate) fn depth_test(z_w: Lane, depth: &[f64], at: usize, count: usize) -> (u32, [f64; LANES]) {
+pub(crate) fn depth_test<S: Simd>(
+    z_w: Lane<S>,
+    depth: &[f64],
+    at: usize,
+    count: usize,
+) -> (u32, [f64; LANES]) {
     let stored: [f64; LANES] = match depth.get(at..at + LANES) {
         Some(whole) => whole.try_into().expect("LANES values"),
         // The row's (and the buffer's) last pixels: the lanes past them hold none.
         None => std::array::from_fn(|n| depth.get(at + n).copied().unwrap_or(0.0)),
     };
-    let (zero, one) = (Lane::splat(0.0), Lane::splat(1.0));
+    let (zero, one) = (Lane::splat(z_w.simd, 0.0), Lane::splat(z_w.simd, 1.0));
     let z = z_w.simd_lt(zero).select(zero, z_w);
     let z = z.simd_gt(one).select(one, z);
-    let fails = z.simd_ge(Lane::from_array(stored)).to_bitmask();
-    (!fails & ((1 << count) - 1), z.to_array())
+    let fails = z.simd_ge(Lane::simd_from(z_w.simd, stored)).to_bitmask() as u32;
+    (!fails & ((1 << count) - 1), *z)
 }

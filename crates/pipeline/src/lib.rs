@@ -89,7 +89,7 @@
 //!
 //! | a pixel at a time ([`draw_scalar`]) | four at a time ([`draw`]) |
 //! | --- | --- |
-//! | `λ = λ(first) + k a` for the `k`-th pixel of the span | the same for `k, k+1, k+2, k+3` in one [`barycentric::Lane`] (`wide::f64x4`) ([`barycentric::rasterize_lanes`]) |
+//! | `λ = λ(first) + k a` for the `k`-th pixel of the span | the same for `k, k+1, k+2, k+3` in one [`barycentric::Lane`] (`fearless_simd::f64x4`) ([`barycentric::rasterize_lanes`]) |
 //! | `z_w`, clamped, against the z-buffer | four depths, one compare, a bit per lane |
 //! | `1/w = Σ λ_k / w_k`, its reciprocal, `v = (Σ λ_k v_k/w_k) · w` | the same sums across the lanes ([`rational::TriangleVaryings::at_lanes`]) |
 //! | the fragment shader | still one pixel at a time, for the lanes that passed |
@@ -101,8 +101,9 @@
 //! arithmetic in the reference's order, so the two paths write the same
 //! bits; `tests/lanes.rs` (at the workspace's root) holds them to it on
 //! random triangles, in every scene and on any number of threads. On
-//! x86-64 the lanes are compiled twice, for the baseline processor and for
-//! AVX2, and the processor picks (the same operations, so the same bits;
+//! x86-64 the lanes are compiled for each width of register the processor
+//! may have, SSE2's 128 bits as the baseline and AVX2's 256, and the
+//! processor picks (the same operations, so the same bits;
 //! [`canvas::widest`]).
 //! What a GPU adds beyond this: `f32` throughout (twice the lanes a
 //! register), the shaders themselves in lanes, and fixed-function units

@@ -2,6 +2,8 @@
 
 use crate::{internal, noperspective, smooth};
 use barycentric::{LANES, Lane};
+use fearless_simd::Simd;
+use fearless_simd::prelude::*;
 pub use scenes::Interpolation;
 
 /// The internal variables of one vertex (slide 25): `v/w` for each of its
@@ -63,30 +65,52 @@ impl<const N: usize> TriangleVaryings<N> {
     /// feature, the student's [`smooth`] and [`noperspective`], a pixel at
     /// a time.
     #[inline(always)]
-    pub fn at_lanes(&self, mode: Interpolation, weights: &[Lane; 3]) -> [[f32; N]; LANES] {
+    pub fn at_lanes<S: Simd>(
+        &self,
+        mode: Interpolation,
+        weights: &[Lane<S>; 3],
+    ) -> [[f32; N]; LANES] {
         if cfg!(feature = "exercise") {
-            let w = weights.map(Lane::to_array);
+            let w = weights.map(|w| *w);
             return std::array::from_fn(|n| self.at(mode, [w[0][n], w[1][n], w[2][n]]));
         }
         let [la, lb, lc] = *weights;
-        // Σ λ_k x_k in every lane, added in the reference's order.
-        let blend =
-            |[a, b, c]: [f64; 3]| la * Lane::splat(a) + lb * Lane::splat(b) + lc * Lane::splat(c);
-        // by_varying[j][n]: varying j at lane n, rounded to f32 as `at` does.
-        let by_varying: [[f32; LANES]; N] = match mode {
+        // Every step written out or in a loop, no closure: each must be
+        // compiled in the caller's build, whose registers it picks.
+        let simd = la.simd;
+        // out[n][j]: varying j at lane n, rounded to f32 as `at` does.
+        let mut out = [[0.0; N]; LANES];
+        match mode {
             Interpolation::Smooth => {
                 let [a, b, c] = &self.internal;
-                let w = Lane::splat(1.0) / blend([a.inv_w, b.inv_w, c.inv_w]);
-                std::array::from_fn(|j| {
-                    let v = blend([a.v_over_w[j], b.v_over_w[j], c.v_over_w[j]]) * w;
-                    v.to_array().map(|v| v as f32)
-                })
+                // Σ λ_k x_k in every lane, added in the reference's order.
+                let q = la * Lane::splat(simd, a.inv_w)
+                    + lb * Lane::splat(simd, b.inv_w)
+                    + lc * Lane::splat(simd, c.inv_w);
+                let w = Lane::splat(simd, 1.0) / q;
+                let by_varying = a.v_over_w.iter().zip(&b.v_over_w).zip(&c.v_over_w);
+                for (j, ((&a, &b), &c)) in by_varying.enumerate() {
+                    let v = (la * Lane::splat(simd, a)
+                        + lb * Lane::splat(simd, b)
+                        + lc * Lane::splat(simd, c))
+                        * w;
+                    for (pixel, v) in out.iter_mut().zip(*v) {
+                        pixel[j] = v as f32;
+                    }
+                }
             }
             Interpolation::NoPerspective => {
                 let [a, b, c] = &self.varyings;
-                std::array::from_fn(|j| blend([a[j], b[j], c[j]]).to_array().map(|v| v as f32))
+                for (j, ((&a, &b), &c)) in a.iter().zip(b).zip(c).enumerate() {
+                    let v = la * Lane::splat(simd, a)
+                        + lb * Lane::splat(simd, b)
+                        + lc * Lane::splat(simd, c);
+                    for (pixel, v) in out.iter_mut().zip(*v) {
+                        pixel[j] = v as f32;
+                    }
+                }
             }
-        };
-        std::array::from_fn(|n| std::array::from_fn(|j| by_varying[j][n]))
+        }
+        out
     }
 }
