@@ -210,7 +210,7 @@ impl CubeMap {
     /// [`CubeMap::bilinear_on`] of four directions on one face `f`, `r[k]`
     /// giving lane `k`: each step taken for all four before the next, so
     /// that their chains of dependent operations run side by side (as
-    /// `canvas::Mipmap::bilinear_lanes`); a lane whose texels are not all
+    /// [`canvas::Mipmap::bilinear_lanes`]); a lane whose texels are not all
     /// on the face is read alone. Each lane's operations are
     /// [`CubeMap::bilinear_on`]'s, so the same bits.
     #[inline(always)]
