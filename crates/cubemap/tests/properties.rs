@@ -130,6 +130,16 @@ fn bilinear_filtering_is_seamless() {
     assert!(worst <= 3, "largest jump across a face edge: {worst}");
 }
 
+/// A xorshift in `[-1, 1)` from `seed`: the same numbers every run.
+fn numbers(mut seed: u64) -> impl FnMut() -> f64 {
+    move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+}
+
 /// A cube map whose texels all differ (so a wrong texel shows).
 fn distinct(size: u32) -> CubeMap {
     let faces = [0u32, 1, 2, 3, 4, 5].map(|f| {
@@ -193,13 +203,7 @@ fn bilinear_one_by_one(map: &CubeMap, r: DVec3) -> Option<[u8; 3]> {
 fn bilinear_is_the_texels_fetched_one_by_one_and_blended_a_channel_at_a_time() {
     for size in [1, 2, 7, 64] {
         let map = distinct(size);
-        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut next = numbers(0x9e37_79b9_7f4a_7c15_u64);
         for k in 0..50_000 {
             let mut r = DVec3::new(next(), next(), next());
             if k % 2 == 0 {
@@ -229,13 +233,7 @@ fn nearest_is_the_texel_at_the_floor_of_s_n_and_t_n_clamped() {
     };
     for size in [1, 2, 7, 64] {
         let map = distinct(size);
-        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut next = numbers(0x2545_f491_4f6c_dd1d_u64);
         for k in 0..50_000 {
             let mut r = DVec3::new(next(), next(), next());
             if k % 2 == 0 {
@@ -262,13 +260,7 @@ fn nearest_is_the_texel_at_the_floor_of_s_n_and_t_n_clamped() {
 fn bilinear_four_on_one_face_is_four_lookups() {
     for size in [1, 2, 7, 64] {
         let map = distinct(size);
-        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut next = numbers(0x9e37_79b9_7f4a_7c15_u64);
         for f in Face::ALL {
             for k in 0..5_000 {
                 // Directions on face f: its axis 1, the others within the face.
