@@ -77,8 +77,9 @@ struct Target<'a, P> {
 
 pub use canvas::widest::baseline;
 
-/// One piece's fragments: [`fill_lanes`], in the widest build the
-/// processor runs ([`widest`]).
+/// One piece's fragments: [`fill_lanes`], compiled for each width of
+/// register and run in the widest this thread may use
+/// (`canvas::widest::level`).
 fn fill<P: Copy, const N: usize, const D: bool>(
     piece: &Piece<N>,
     interpolation: Interpolation,
@@ -94,7 +95,11 @@ fn fill<P: Copy, const N: usize, const D: bool>(
     ));
 }
 
-/// Steps 5 to 7 for one piece, [`LANES`] pixels a step.
+/// Steps 5 to 7 for one piece, [`LANES`] pixels a step in `simd`'s
+/// registers. All it calls on a lane is inlined into it, and no closure
+/// here works on a lane but one that is inlined too: a function compiled
+/// apart is compiled for the baseline, where each lane operation would be
+/// a call.
 #[inline(always)]
 fn fill_lanes<S: Simd, P: Copy, const N: usize, const D: bool>(
     simd: S,
