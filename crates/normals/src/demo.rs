@@ -3,8 +3,8 @@
 //! inspected as the comparison binaries show them.
 
 pub use crate::drawing::{
-    Decoding, LIGHT, TILE_TEXELS, colour, draw_normals, eye_normals, lit_colour, map_for,
-    normal_at, normal_colour, pixel_colour, quad_frame, render,
+    Decoding, LIGHT, NormalMap, TILE_TEXELS, colour, draw_normals, eye_normals, lit_colour,
+    map_for, normal_at, normal_colour, pixel_colour, quad_frame, render,
 };
 
 use crate::drawing::draw_bumps;
@@ -27,7 +27,7 @@ pub const COMPARISON: BumpsComparison = BumpsComparison;
 /// A `bumps` view read: the quad, its normal map (read now), its convention.
 struct Bumps<'a> {
     quad: &'a Quad,
-    map: Raster<[u8; 3]>,
+    map: NormalMap,
     convention: Convention,
     shade: Shade,
 }
@@ -40,7 +40,7 @@ impl<'a> Bumps<'a> {
         let map = map_for(quad, path.as_deref()).map_err(|e| DrawError::Refused(e.to_string()))?;
         Ok(Bumps {
             quad,
-            map,
+            map: NormalMap::new(map),
             convention: *convention,
             shade: view.shade,
         })
@@ -63,7 +63,7 @@ impl<'a> Bumps<'a> {
     ) -> Result<Raster<Option<(DVec3, Vec2)>>, DrawError> {
         Ok(render(
             self.quad,
-            &self.map,
+            self.map.texels(),
             self.convention,
             decoding,
             interpolation,
@@ -103,7 +103,7 @@ impl Comparison for BumpsComparison {
         at: (u32, u32),
     ) -> Option<Result<scenes::inspection::Inspection, DrawError>> {
         Some(Bumps::of(view).and_then(|b| {
-            crate::inspect::inspection(b.quad, &b.map, b.convention, b.shade, at)
+            crate::inspect::inspection(b.quad, b.map.texels(), b.convention, b.shade, at)
                 .map_err(DrawError::from)
         }))
     }
@@ -144,8 +144,9 @@ impl Comparison for BumpsComparison {
 pub struct LiveBumps<'a> {
     /// The quad's geometry, camera and checks.
     pub quad: &'a Quad,
-    /// The tangent-space normal map.
-    pub map: &'a Raster<[u8; 3]>,
+    /// The tangent-space normal map, with its eye normals kept from
+    /// frame to frame.
+    pub map: &'a NormalMap,
     /// How the map stores `y`.
     pub convention: Convention,
     /// Lit, the normal image, the checkerboard or the uv image.
@@ -164,7 +165,7 @@ impl Live for LiveBumps<'_> {
         if self.shade == Shade::Uv {
             return Ok(Picture::from(&shade_uv(&self.uvs(interpolation)?)));
         }
-        let (quad, map, convention) = (self.quad, self.map, self.convention);
+        let (quad, map, convention) = (self.quad, self.map.texels(), self.convention);
         let normals = render(quad, map, convention, Decoding::Right, interpolation)?;
         Ok(Picture::from(&colour(&normals, self.shade, quad.checks)))
     }
@@ -177,12 +178,14 @@ impl Live for LiveBumps<'_> {
     /// the shading) runs once a pixel, rows on both cores: the same bytes
     /// as shading in the pipeline, since the shader is a pure function of
     /// `(u, v)` and never discards. Each texel's eye-space normal is
-    /// worked out once a frame ([`eye_normals`]: a texel a few pixels
-    /// wide, decoded once instead of at each of them).
+    /// worked out once ([`eye_normals`]: a texel a few pixels wide,
+    /// decoded once instead of at each of them), and kept for the frames
+    /// that follow while the tilt and the convention stay
+    /// ([`NormalMap::eye_normals`]).
     fn frame(&self, passes: &[Pass], _: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
         let draw = |fb: &mut Framebuffer<_>, i| draw_bumps(fb, self.quad, i, Some, None);
         let frame = quad_frame(self.quad);
-        let eye = eye_normals(self.map, &frame, self.convention, Decoding::Right);
+        let eye = self.map.eye_normals(&frame, self.convention);
         let (shade, checks) = (self.shade, self.quad.checks);
         let colour = pixelwise(|uv: Option<Vec2>| {
             let normal = |uv| (canvas::sample_nearest(&eye, uv), uv);
@@ -214,8 +217,14 @@ impl Live for LiveBumps<'_> {
         at: (u32, u32),
         _: Filter,
     ) -> Result<scenes::inspection::Inspection, DrawError> {
-        crate::inspect::inspection(self.quad, self.map, self.convention, self.shade, at)
-            .map_err(DrawError::from)
+        crate::inspect::inspection(
+            self.quad,
+            self.map.texels(),
+            self.convention,
+            self.shade,
+            at,
+        )
+        .map_err(DrawError::from)
     }
 }
 

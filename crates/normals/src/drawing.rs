@@ -8,6 +8,7 @@ use glam::{DVec3, Mat4, Vec2, Vec3};
 use pipeline::{FragmentInput, Framebuffer, Seen};
 use scenes::inspection::Observer;
 use scenes::{Convention, Interpolation, NeedsClipping, Quad, Shade};
+use std::sync::{Arc, Mutex};
 
 /// Texels a checker square in the procedural map.
 pub const TILE_TEXELS: u32 = 32;
@@ -65,6 +66,65 @@ pub fn eye_normals(
     decoding: Decoding,
 ) -> Raster<DVec3> {
     map.par_map(|_, _, texel| normal_of(texel, frame, convention, decoding))
+}
+
+/// A normal map, and its texels' eye-space normals ([`eye_normals`],
+/// decoded [`Decoding::Right`]) kept for the tangent frame and the
+/// convention they were worked out for: a program drawing frame after
+/// frame decodes the map once while the quad's tilt and the convention
+/// stay the same, not once a frame.
+pub struct NormalMap {
+    texels: Raster<[u8; 3]>,
+    kept: Mutex<Option<KeptNormals>>,
+}
+
+/// [`NormalMap`]'s last eye normals and what they were worked out for.
+struct KeptNormals {
+    frame: TangentFrame,
+    convention: Convention,
+    normals: Arc<Raster<DVec3>>,
+}
+
+impl NormalMap {
+    /// `texels`, with no eye normals worked out yet.
+    pub fn new(texels: Raster<[u8; 3]>) -> Self {
+        NormalMap {
+            texels,
+            kept: Mutex::new(None),
+        }
+    }
+
+    /// The tangent-space normal map's texels.
+    pub fn texels(&self) -> &Raster<[u8; 3]> {
+        &self.texels
+    }
+
+    /// `eye_normals(texels, frame, convention, Decoding::Right)`: the kept
+    /// ones where `frame` and `convention` are those they were worked out
+    /// for, else worked out now and kept.
+    pub fn eye_normals(&self, frame: &TangentFrame, convention: Convention) -> Arc<Raster<DVec3>> {
+        let mut kept = self
+            .kept
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        match &*kept {
+            Some(k) if k.frame == *frame && k.convention == convention => k.normals.clone(),
+            _ => {
+                let normals = Arc::new(eye_normals(
+                    &self.texels,
+                    frame,
+                    convention,
+                    Decoding::Right,
+                ));
+                *kept = Some(KeptNormals {
+                    frame: *frame,
+                    convention,
+                    normals: normals.clone(),
+                });
+                normals
+            }
+        }
+    }
 }
 
 /// One texel decoded and out of tangent space ([`normal_at`]).

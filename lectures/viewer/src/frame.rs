@@ -26,7 +26,7 @@ pub struct Assets {
     /// `skybox`'s and `mirror`'s environment.
     pub cube: Option<CubeMap>,
     /// `bumps`' tangent-space normal map.
-    pub normal_map: Option<Raster<[u8; 3]>>,
+    pub normal_map: Option<normals::demo::NormalMap>,
     /// The view's checkerboard as a mipmapped texture.
     pub checker: Mipmap,
     /// `--texture`: the file's texels (for nearest, as the binaries read
@@ -84,9 +84,9 @@ impl Assets {
             false => None,
         };
         let normal_map = match (&view.scene, view.normal_map()) {
-            (SceneRequest::Bumps(quad, ..), path) => {
-                Some(normals::demo::map_for(quad, path).map_err(|e| e.to_string())?)
-            }
+            (SceneRequest::Bumps(quad, ..), path) => Some(normals::demo::NormalMap::new(
+                normals::demo::map_for(quad, path).map_err(|e| e.to_string())?,
+            )),
             _ => None,
         };
         let texture = match (&view.texture, view.has_texture()) {

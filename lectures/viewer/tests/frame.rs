@@ -120,6 +120,38 @@ fn bumps_in_every_shading_is_the_normals_binarys_picture() {
 }
 
 #[test]
+fn bumps_frames_after_a_tilt_or_a_convention_changes_are_the_binarys_pictures() {
+    // One set of textures for the whole run, as the viewer keeps them:
+    // the eye normals its normal map keeps must follow the tilt and the
+    // convention (a frame drawn with the last ones is another picture).
+    let mut state = small(SceneName::Bumps);
+    let assets = Assets::load(&state).expect("procedural textures");
+    let inputs = [
+        Input::Drag { dx: 0.0, dy: 0.0 },
+        Input::Drag { dx: 0.0, dy: 23.0 },
+        Input::Key(Key::Char('g')),
+        Input::Drag { dx: 0.0, dy: -23.0 },
+        Input::Key(Key::Char('g')),
+    ];
+    let mut pictures = Vec::new();
+    for input in inputs {
+        apply(&mut state, input);
+        assert!(assets.serve(&state), "the same textures serve the view");
+        // The frame on screen (`frame::picture` of one panel at nearest
+        // is the panel, drawn without the kept normals).
+        let viewer = Picture::from(&frame::render(&state, &assets).expect("the viewer draws it"));
+        assert!(
+            viewer == binary_picture(&state),
+            "the viewer and `{:?}` differ",
+            state.binary_args()
+        );
+        pictures.push(viewer);
+    }
+    // Each change is seen: no two frames in a row alike.
+    assert!(pictures.windows(2).all(|p| p[0] != p[1]));
+}
+
+#[test]
 fn the_viewers_own_line_opens_the_same_view() {
     let mut state = small(SceneName::Quad);
     let inputs = [
