@@ -55,13 +55,27 @@ pub fn shade_with<P>(
     material: Material,
     eta: f64,
 ) -> Option<P> {
+    shade_with_unit(env, sample, view, q, n.try_normalize()?, material, eta)
+}
+
+/// [`shade_with`] once `n` is normalized (`n_hat = n.try_normalize()`):
+/// the pipeline's fragment shader, whose normal is the same at every
+/// fragment, normalizes it once a draw instead of once a fragment (the
+/// same bits).
+#[inline]
+fn shade_with_unit<P>(
+    env: &CubeMap,
+    sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
+    view: DMat3,
+    q: DVec3,
+    n_hat: DVec3,
+    material: Material,
+    eta: f64,
+) -> Option<P> {
     let w = (-q).try_normalize()?;
     sample(
         env,
-        world_from_eye(
-            view,
-            environment_direction(w, n.try_normalize()?, material, eta),
-        ),
+        world_from_eye(view, environment_direction(w, n_hat, material, eta)),
     )
 }
 
@@ -143,7 +157,9 @@ fn draw_viewed<P: Copy>(
     let (quad, env, material, eta) = (mirror.quad, mirror.env, mirror.material, mirror.eta);
     let scene = quad.scene();
     scene.ensure_unclipped()?; // defined only in front of the near plane
-    let n = quad_normal(quad);
+    let Some(n_hat) = quad_normal(quad).try_normalize() else {
+        return Ok(()); // every fragment would be discarded
+    };
     pipeline::draw(
         fb,
         mode,
@@ -152,7 +168,7 @@ fn draw_viewed<P: Copy>(
         vertex_shader(&scene),
         |position: &FragmentInput<3>| {
             let q = DVec3::from_array(position.value.map(f64::from));
-            shade_with(env, sample, view, q, n, material, eta)
+            shade_with_unit(env, sample, view, q, n_hat, material, eta)
         },
         observe,
     );
@@ -170,7 +186,9 @@ pub fn draw_both_with<P: Copy>(
     let (quad, env, material, eta) = (mirror.quad, mirror.env, mirror.material, mirror.eta);
     let scene = quad.scene();
     scene.ensure_unclipped()?; // defined only in front of the near plane
-    let n = quad_normal(quad);
+    let Some(n_hat) = quad_normal(quad).try_normalize() else {
+        return Ok(()); // every fragment would be discarded
+    };
     let identity = DMat3::IDENTITY;
     pipeline::both::draw_both(
         framebuffers,
@@ -179,7 +197,7 @@ pub fn draw_both_with<P: Copy>(
         vertex_shader(&scene),
         |_, q| {
             let q = DVec3::from_array(q.map(f64::from));
-            shade_with(env, sample, identity, q, n, material, eta)
+            shade_with_unit(env, sample, identity, q, n_hat, material, eta)
         },
     );
     Ok(())
