@@ -31,6 +31,38 @@ pub fn checker(uv: Vec2, checks: u32) -> [u8; 3] {
     if k.rem_euclid(2) == 0 { LIGHT } else { DARK }
 }
 
+/// [`checker`] at four points, `uv[n]` giving lane `n`, each step taken
+/// for the four in one vector's lanes (a pixel at a time, the floors'
+/// conversions and comparisons were most of a nearest frame's shading).
+/// Each lane does `checker`'s operations: the same `f32` products, the
+/// same truncation toward zero and the same comparison, so the same
+/// colours. `None` where a product is NaN or `2^30` or more in magnitude,
+/// past which a lane's 32-bit truncation is not `checker`'s 64-bit one:
+/// those four are for `checker` itself.
+#[inline]
+pub fn checker_four(uv: [Vec2; 4], checks: u32) -> Option<[[u8; 3]; 4]> {
+    use wide::f32x4;
+    // Two pixels a vector, (u, v) side by side as they are stored: a
+    // gather of four u's went through memory, and stalled on it.
+    let n = f32x4::splat(checks as f32);
+    let pair = |p: Vec2, q: Vec2| f32x4::from([p.x, p.y, q.x, q.y]) * n;
+    let (ab, cd) = (pair(uv[0], uv[1]), pair(uv[2], uv[3]));
+    let limit = f32x4::splat((1u32 << 30) as f32);
+    if (ab.abs().simd_lt(limit) & cd.abs().simd_lt(limit)).to_bitmask() != 0b1111 {
+        return None;
+    }
+    // floor(x) = t - (t > x), t = x truncated; only k's parity counts.
+    let parities = |x: f32x4| {
+        let t = x.fast_trunc_int();
+        let above = t.round_float().simd_gt(x).to_bitmask();
+        let t = t.to_array();
+        let pixel = |l: usize| ((t[l] ^ t[l + 1]) as u32 ^ (above >> l) ^ (above >> (l + 1))) & 1;
+        [pixel(0), pixel(2)]
+    };
+    let ([a, b], [c, d]) = (parities(ab), parities(cd));
+    Some([a, b, c, d].map(|odd| if odd == 0 { LIGHT } else { DARK }))
+}
+
 /// `floor(x)` as an integer, for the finite `x` of texture lookups. The
 /// same value as `x.floor() as i64`, without the call into the C library
 /// that `f32::floor` becomes on a baseline x86-64 target: this is the
@@ -111,6 +143,43 @@ pub fn shade_uv(uv: &UvBuffer) -> Raster<[u16; 3]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// [`checker_four`] is [`checker`] in each lane, or declines: at the
+    /// check boundaries (each side of every `k / checks`), at negative
+    /// coordinates and far outside `[0, 1]`, where a product nears `2^30`,
+    /// at the specials, and at a million random points.
+    #[test]
+    fn checker_four_is_checker_in_every_lane() {
+        let edges = (-40..=40).flat_map(|k| {
+            let e = k as f32 / 8.0;
+            [e, e.next_down(), e.next_up()]
+        });
+        let far = [1e6, -1e6, 2.5e7, -3.3e7, 1.3e8, -1.3e8, 1.4e8, 2e8];
+        let specials = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 0.0];
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let random = std::iter::repeat_with(move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 40) as f32 / (1u64 << 22) as f32 - 1.0 // in [-1, 3)
+        })
+        .take(1 << 20);
+        let values: Vec<f32> = edges.chain(far).chain(specials).chain(random).collect();
+        let mut declined = 0;
+        for checks in [1, 8, 100] {
+            for (k, w) in values.windows(5).enumerate() {
+                let uv: [Vec2; 4] = std::array::from_fn(|n| Vec2::new(w[n], w[(n + 1 + k) % 5]));
+                match checker_four(uv, checks) {
+                    Some(four) => {
+                        assert_eq!(four, uv.map(|uv| checker(uv, checks)), "{uv:?} {checks}")
+                    }
+                    None => declined += 1,
+                }
+            }
+        }
+        // It declines only near the specials and the far products.
+        assert!(declined < 200, "{declined} fours declined");
+    }
 
     /// [`round_byte`] is `round`, clamped: at every step of 1/1024 in
     /// `[-2, 258)`, at each side of every half, and at the odd values.

@@ -366,7 +366,21 @@ impl Texture<'_> {
                     &|t| canvas::rgb_bytes(mipmap.trilinear(t.lod(size), t.uv())),
                 );
             }
-            (Shade::Checker, _, _) => each(&mut pixels, &|t| self.nearest.sample(t.uv())),
+            // The checkerboard's rule four pixels a step, in a vector's lanes.
+            (Shade::Checker, _, _) => match self.nearest {
+                Nearest::Checks(checks) => each_four_covered(
+                    uv,
+                    rows,
+                    &mut pixels,
+                    |[a, b, c, d]: [T; 4]| {
+                        let uv = [a.uv(), b.uv(), c.uv(), d.uv()];
+                        canvas::checker_four(uv, checks)
+                            .unwrap_or_else(|| uv.map(|uv| canvas::checker(uv, checks)))
+                    },
+                    &|t| canvas::checker(t.uv(), checks),
+                ),
+                Nearest::Texels(_) => each(&mut pixels, &|t| self.nearest.sample(t.uv())),
+            },
             // The uv image, each 16-bit channel's high byte (`SCENES.md`).
             (Shade::Uv, _, _) => {
                 for j in rows.clone() {
