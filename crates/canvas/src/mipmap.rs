@@ -110,9 +110,14 @@ impl Mipmap {
     #[inline(always)]
     fn read_lanes(&self, level: usize, uv: [Vec2; 4]) -> [Vec4; 4] {
         let t = self.level(level);
-        let places = four(
+        let places = places_four(t, uv).unwrap_or_else(
             #[inline(always)]
-            |n| place(t, uv[n]),
+            || {
+                four(
+                    #[inline(always)]
+                    |n| place(t, uv[n]),
+                )
+            },
         );
         let texels = four(
             #[inline(always)]
@@ -257,6 +262,41 @@ fn place(t: &Raster<Vec4>, uv: Vec2) -> Place {
         fx: x - i as f32,
         fy: y - j as f32,
     }
+}
+
+/// [`place`] of four points, `uv[n]` giving lane `n`, in a vector's lanes,
+/// two points a vector as they are stored: each lane does `place`'s
+/// operations (the same product and difference, the same truncation and
+/// comparison), so the same places. `None` where a coordinate is NaN or
+/// `2^30` or more in magnitude, past which a lane's truncation is not
+/// `floor`'s: those four are for `place` itself.
+#[inline(always)]
+fn places_four(t: &Raster<Vec4>, uv: [Vec2; 4]) -> Option<[Place; 4]> {
+    use wide::f32x4;
+    let (w, h) = (t.width() as f32, t.height() as f32);
+    let (size, half) = (f32x4::from([w, h, w, h]), f32x4::splat(0.5));
+    let pair = |p: Vec2, q: Vec2| f32x4::from([p.x, p.y, q.x, q.y]) * size - half;
+    let (ab, cd) = (pair(uv[0], uv[1]), pair(uv[2], uv[3]));
+    let limit = f32x4::splat((1u32 << 30) as f32);
+    if (ab.abs().simd_lt(limit) & cd.abs().simd_lt(limit)).to_bitmask() != 0b1111 {
+        return None;
+    }
+    // floor(x) = t - (x < t), t = x truncated; then x - floor(x).
+    let places = |x: f32x4| {
+        let t = x.fast_trunc_int();
+        let below = x.simd_lt(t.round_float());
+        let floor = t - below.select(f32x4::ONE, f32x4::ZERO).fast_trunc_int();
+        let (i, f) = (floor.to_array(), (x - floor.round_float()).to_array());
+        let at = |l: usize| Place {
+            i: i[l],
+            j: i[l + 1],
+            fx: f[l],
+            fy: f[l + 1],
+        };
+        [at(0), at(2)]
+    };
+    let ([a, b], [c, d]) = (places(ab), places(cd));
+    Some([a, b, c, d])
 }
 
 /// The texels at `(i, j)`, `(i + 1, j)`, `(i, j + 1)`, `(i + 1, j + 1)`
@@ -485,6 +525,37 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Four places in a vector's lanes are four places, bit for bit, or
+    /// declined: at and either side of every texel centre, off the
+    /// level, far off it and at the specials.
+    #[test]
+    fn places_four_are_four_places() {
+        let level = Raster::new(64, 32, Vec4::ZERO);
+        let centres = (-70..140).flat_map(|k| {
+            let c = (k as f32 + 0.5) / 64.0;
+            [c, c.next_down(), c.next_up()]
+        });
+        let specials = [f32::NAN, f32::INFINITY, -1e7, 1e7, 2e7, -0.0, 0.0];
+        let mut x = numbers(-0.2, 1.2);
+        let random = std::iter::repeat_with(move || x()).take(100_000);
+        let values: Vec<f32> = centres.chain(specials).chain(random).collect();
+        let mut declined = 0;
+        for (k, w) in values.windows(5).enumerate() {
+            let uv: [Vec2; 4] = std::array::from_fn(|n| Vec2::new(w[n], w[(n + 1 + k) % 5]));
+            let Some(lanes) = places_four(&level, uv) else {
+                declined += 1;
+                continue;
+            };
+            for (lane, uv) in lanes.iter().zip(uv) {
+                let p = place(&level, uv);
+                let same = (lane.i, lane.j, lane.fx.to_bits(), lane.fy.to_bits())
+                    == (p.i, p.j, p.fx.to_bits(), p.fy.to_bits());
+                assert!(same, "{uv:?}");
+            }
+        }
+        assert!(declined < 100, "{declined} fours declined");
     }
 
     /// Four trilinear reads side by side are four reads, bit for bit: each
