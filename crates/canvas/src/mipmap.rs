@@ -538,8 +538,8 @@ mod tests {
             [c, c.next_down(), c.next_up()]
         });
         let specials = [f32::NAN, f32::INFINITY, -1e7, 1e7, 2e7, -0.0, 0.0];
-        let mut x = numbers(-0.2, 1.2);
-        let random = std::iter::repeat_with(move || x()).take(100_000);
+        let x = numbers(-0.2, 1.2);
+        let random = std::iter::repeat_with(x).take(100_000);
         let values: Vec<f32> = centres.chain(specials).chain(random).collect();
         let mut declined = 0;
         for (k, w) in values.windows(5).enumerate() {
