@@ -4,7 +4,7 @@
 
 pub use crate::drawing::{
     Decoding, LIGHT, NormalMap, TILE_TEXELS, colour, draw_normals, eye_normals, lit_colour,
-    map_for, normal_at, normal_colour, pixel_colour, quad_frame, render,
+    map_for, normal_at, normal_colour, pixel_colour, quad_frame, render, texel_colour,
 };
 
 use crate::drawing::draw_bumps;
@@ -177,21 +177,33 @@ impl Live for LiveBumps<'_> {
     /// shader (the normal map's texel, `n = 2c - 1` out of tangent space,
     /// the shading) runs once a pixel, rows on both cores: the same bytes
     /// as shading in the pipeline, since the shader is a pure function of
-    /// `(u, v)` and never discards. Each texel's eye-space normal is
-    /// worked out once ([`eye_normals`]: a texel a few pixels wide,
-    /// decoded once instead of at each of them), and kept for the frames
-    /// that follow while the tilt and the convention stay
-    /// ([`NormalMap::eye_normals`]).
+    /// `(u, v)` and never discards. Lit and normal, the shader's colour is
+    /// a function of the texel it reads and of the check it is on, so each
+    /// texel's two colours are worked out once
+    /// ([`NormalMap::texel_colours`]: a texel a few pixels wide, decoded
+    /// and lit once instead of at each of them), and kept for the frames
+    /// that follow while the tilt, the convention and the shading stay.
     fn frame(&self, passes: &[Pass], _: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
         let draw = |fb: &mut Framebuffer<_>, i| draw_bumps(fb, self.quad, i, Some, None);
-        let frame = quad_frame(self.quad);
-        let eye = self.map.eye_normals(&frame, self.convention);
         let (shade, checks) = (self.shade, self.quad.checks);
-        let colour = pixelwise(|uv: Option<Vec2>| {
-            let normal = |uv| (canvas::sample_nearest(&eye, uv), uv);
-            pixel_colour(uv.map(normal), shade, checks)
-        });
-        Ok(banded(self.viewport(), None, passes, draw, colour)?)
+        let frame = match shade {
+            Shade::Lit | Shade::Normal => {
+                let (tangent, convention) = (quad_frame(self.quad), self.convention);
+                let colours = self.map.texel_colours(&tangent, convention, shade);
+                let colour = pixelwise(|uv: Option<Vec2>| {
+                    uv.map_or(canvas::BACKGROUND, |uv| texel_colour(&colours, uv, checks))
+                });
+                banded(self.viewport(), None, passes, draw, colour)?
+            }
+            // No normal read: the checkerboard, the uv image.
+            Shade::Checker | Shade::Uv => {
+                let colour = pixelwise(|uv: Option<Vec2>| {
+                    pixel_colour(uv.map(|uv| (DVec3::Z, uv)), shade, checks)
+                });
+                banded(self.viewport(), None, passes, draw, colour)?
+            }
+        };
+        Ok(frame)
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {

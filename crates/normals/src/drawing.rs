@@ -68,29 +68,39 @@ pub fn eye_normals(
     map.par_map(|_, _, texel| normal_of(texel, frame, convention, decoding))
 }
 
-/// A normal map, and its texels' eye-space normals ([`eye_normals`],
-/// decoded [`Decoding::Right`]) kept for the tangent frame and the
-/// convention they were worked out for: a program drawing frame after
-/// frame decodes the map once while the quad's tilt and the convention
-/// stay the same, not once a frame.
+/// A normal map, with what a program drawing frame after frame keeps of
+/// it: each texel's tangent-space normal for the convention it was read
+/// in (decoded once, whatever the tilt), and each texel's pixel colours
+/// for the tangent frame, the convention and the shading they were
+/// worked out for (once while those stay, not at every pixel of every
+/// frame).
 pub struct NormalMap {
     texels: Raster<[u8; 3]>,
-    kept: Mutex<Option<KeptNormals>>,
+    kept: Mutex<Kept>,
 }
 
-/// [`NormalMap`]'s last eye normals and what they were worked out for.
-struct KeptNormals {
+/// What [`NormalMap`] keeps, and what for.
+#[derive(Default)]
+struct Kept {
+    tangent: Option<(Convention, Arc<Raster<DVec3>>)>,
+    colours: Option<KeptColours>,
+}
+
+/// [`NormalMap::texel_colours`] and the frame, convention and shading
+/// they were worked out for.
+struct KeptColours {
     frame: TangentFrame,
     convention: Convention,
-    normals: Arc<Raster<DVec3>>,
+    shade: Shade,
+    colours: Arc<Raster<[[u8; 3]; 2]>>,
 }
 
 impl NormalMap {
-    /// `texels`, with no eye normals worked out yet.
+    /// `texels`, with nothing worked out yet.
     pub fn new(texels: Raster<[u8; 3]>) -> Self {
         NormalMap {
             texels,
-            kept: Mutex::new(None),
+            kept: Mutex::new(Kept::default()),
         }
     }
 
@@ -99,31 +109,66 @@ impl NormalMap {
         &self.texels
     }
 
-    /// `eye_normals(texels, frame, convention, Decoding::Right)`: the kept
-    /// ones where `frame` and `convention` are those they were worked out
-    /// for, else worked out now and kept.
-    pub fn eye_normals(&self, frame: &TangentFrame, convention: Convention) -> Arc<Raster<DVec3>> {
+    /// Each texel's pixel colours, on a light check and on a dark one,
+    /// for `shade` [`Shade::Lit`] or [`Shade::Normal`]:
+    /// [`pixel_colour`] of the texel's eye normal ([`eye_normals`],
+    /// decoded [`Decoding::Right`]), so that a pixel's colour is the
+    /// entry of the texel it samples and of its check. The kept ones
+    /// where `frame`, `convention` and `shade` are those they were worked
+    /// out for.
+    pub fn texel_colours(
+        &self,
+        frame: &TangentFrame,
+        convention: Convention,
+        shade: Shade,
+    ) -> Arc<Raster<[[u8; 3]; 2]>> {
         let mut kept = self
             .kept
             .lock()
             .unwrap_or_else(|poisoned| poisoned.into_inner());
-        match &*kept {
-            Some(k) if k.frame == *frame && k.convention == convention => k.normals.clone(),
-            _ => {
-                let normals = Arc::new(eye_normals(
-                    &self.texels,
-                    frame,
-                    convention,
-                    Decoding::Right,
-                ));
-                *kept = Some(KeptNormals {
-                    frame: *frame,
-                    convention,
-                    normals: normals.clone(),
-                });
-                normals
-            }
+        if let Some(k) = &kept.colours
+            && (k.frame, k.convention, k.shade) == (*frame, convention, shade)
+        {
+            return k.colours.clone();
         }
+        let tangent = match &kept.tangent {
+            Some((c, tangent)) if *c == convention => tangent.clone(),
+            _ => {
+                let decoded = self
+                    .texels
+                    .par_map(|_, _, texel| tangent_normal(texel, convention, Decoding::Right));
+                let decoded = Arc::new(decoded);
+                kept.tangent = Some((convention, decoded.clone()));
+                decoded
+            }
+        };
+        let colours = Arc::new(tangent.par_map(|_, _, n_t| {
+            let n = frame.to_frame(n_t).unwrap_or(frame.n);
+            match shade {
+                Shade::Lit => [lit(n, LIGHT_ALBEDO), lit(n, DARK_ALBEDO)],
+                _ => [normal_colour(n); 2],
+            }
+        }));
+        kept.colours = Some(KeptColours {
+            frame: *frame,
+            convention,
+            shade,
+            colours: colours.clone(),
+        });
+        colours
+    }
+}
+
+/// [`NormalMap::texel_colours`]' colour at texture coordinates `uv`: the
+/// entry of the texel [`canvas::sample_nearest`] reads, on the check
+/// [`checker`] finds there.
+#[inline]
+pub fn texel_colour(colours: &Raster<[[u8; 3]; 2]>, uv: Vec2, checks: u32) -> [u8; 3] {
+    let [light, dark] = canvas::sample_nearest(colours, uv);
+    if checker(uv, checks) == canvas::LIGHT {
+        light
+    } else {
+        dark
     }
 }
 
@@ -134,15 +179,23 @@ fn normal_of(
     convention: Convention,
     decoding: Decoding,
 ) -> DVec3 {
-    let mut n_t = match decoding {
+    let n_t = tangent_normal(texel, convention, decoding);
+    frame.to_frame(n_t).unwrap_or(frame.n)
+}
+
+/// One texel decoded as `decoding` says, in tangent space: `n_t = 2 c -
+/// 1` (or a mistake's), green negated where the map's convention and the
+/// reading differ.
+fn tangent_normal(texel: [u8; 3], convention: Convention, decoding: Decoding) -> DVec3 {
+    let n_t = match decoding {
         Decoding::Without2cMinus1 => DVec3::from_array(texel.map(|c| c as f64 / 255.0)),
         _ => decode(texel.map(u32::from), 255).unwrap_or(DVec3::Z),
     };
     let dx = convention == Convention::Dx;
-    if dx != (decoding == Decoding::GreenFlipped) {
-        n_t = flip_green(n_t);
+    match dx != (decoding == Decoding::GreenFlipped) {
+        true => flip_green(n_t),
+        false => n_t,
     }
-    frame.to_frame(n_t).unwrap_or(frame.n)
 }
 
 /// The eye-space normal at every pixel of the quad (`None` off it), the
@@ -221,10 +274,20 @@ pub fn normal_colour(n: DVec3) -> [u8; 3] {
 /// 0.75 max(0, n · l))` with the directional light [`LIGHT`].
 pub fn lit_colour(n: DVec3, uv: Vec2, checks: u32) -> [u8; 3] {
     let albedo = if checker(uv, checks) == canvas::LIGHT {
-        [235.0, 225.0, 200.0]
+        LIGHT_ALBEDO
     } else {
-        [150.0, 70.0, 60.0]
+        DARK_ALBEDO
     };
+    lit(n, albedo)
+}
+
+/// The diffuse colour of a light check.
+const LIGHT_ALBEDO: [f64; 3] = [235.0, 225.0, 200.0];
+/// The diffuse colour of a dark check.
+const DARK_ALBEDO: [f64; 3] = [150.0, 70.0, 60.0];
+
+/// `albedo (0.25 + 0.75 max(0, n · l))`, each channel rounded to a byte.
+fn lit(n: DVec3, albedo: [f64; 3]) -> [u8; 3] {
     let diffuse = 0.25 + 0.75 * n.dot(LIGHT.normalize()).max(0.0);
     albedo.map(|a| canvas::round_byte_f64(a * diffuse))
 }

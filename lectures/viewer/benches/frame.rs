@@ -180,6 +180,32 @@ fn hd_difference(bencher: divan::Bencher, scene: SceneName) {
     );
 }
 
+/// The quad tipped a degree further every frame, as a drag does: what
+/// the scenes keep from frame to frame for one tilt (the bumps' eye
+/// normals) worked out again each frame. Beside `correct`, which redraws
+/// an unchanged view.
+#[divan::bench(args = [SceneName::Quad, SceneName::Mirror, SceneName::Bumps], consts = THREADS)]
+fn tilting<const T: usize>(bencher: divan::Bencher, scene: SceneName) {
+    let state = State {
+        scene,
+        panel: Panel::Correct,
+        ..State::default()
+    };
+    let assets = Assets::load(&state).expect("procedural textures");
+    let (w, h) = state.size();
+    let mut buffer = vec![0u32; (w * h) as usize];
+    let mut tilted = state.clone();
+    let mut step = 0;
+    canvas::parallel::with_threads(T, || {
+        bencher.bench_local(|| {
+            step = (step + 1) % 20;
+            let quad = tilted.view_mut().quad_mut().expect("a scene with the quad");
+            quad.tilt_deg = 40.0 + step as f32;
+            frame(&tilted, &assets, &mut buffer);
+        });
+    });
+}
+
 /// The inspector's cost: the correct panel with a pixel pinned (the
 /// frame, then the inspection at the pixel and its panel drawn), beside
 /// `correct` without one. Mipmapped also draws the pixel's `dFdx(uv)` and

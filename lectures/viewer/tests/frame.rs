@@ -122,23 +122,32 @@ fn bumps_in_every_shading_is_the_normals_binarys_picture() {
 #[test]
 fn bumps_frames_after_a_tilt_or_a_convention_changes_are_the_binarys_pictures() {
     // One set of textures for the whole run, as the viewer keeps them:
-    // the eye normals its normal map keeps must follow the tilt and the
-    // convention (a frame drawn with the last ones is another picture).
+    // the texel colours its normal map keeps must follow the tilt, the
+    // convention and the shading (a frame drawn with the last ones is
+    // another picture).
     let mut state = small(SceneName::Bumps);
     let assets = Assets::load(&state).expect("procedural textures");
-    let inputs = [
-        Input::Drag { dx: 0.0, dy: 0.0 },
-        Input::Drag { dx: 0.0, dy: 23.0 },
-        Input::Key(Key::Char('g')),
-        Input::Drag { dx: 0.0, dy: -23.0 },
-        Input::Key(Key::Char('g')),
+    let (tilt, flip) = (|dy| Input::Drag { dx: 0.0, dy }, Input::Key(Key::Char('g')));
+    let steps = [
+        (tilt(0.0), Shade::Lit),
+        (tilt(23.0), Shade::Lit),
+        (flip, Shade::Lit),
+        (tilt(-23.0), Shade::Lit),
+        (flip, Shade::Lit),
+        (tilt(0.0), Shade::Normal),
+        (tilt(11.0), Shade::Normal),
+        (flip, Shade::Normal),
+        (tilt(0.0), Shade::Lit),
+        (tilt(0.0), Shade::Checker),
+        (tilt(0.0), Shade::Normal),
     ];
     let mut pictures = Vec::new();
-    for input in inputs {
+    for (input, shade) in steps {
         apply(&mut state, input);
+        state.view_mut().shade = shade;
         assert!(assets.serve(&state), "the same textures serve the view");
         // The frame on screen (`frame::picture` of one panel at nearest
-        // is the panel, drawn without the kept normals).
+        // is the panel, drawn without the kept colours).
         let viewer = Picture::from(&frame::render(&state, &assets).expect("the viewer draws it"));
         assert!(
             viewer == binary_picture(&state),
