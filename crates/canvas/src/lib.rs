@@ -39,9 +39,9 @@ pub use read::{
     max_alloc, read_file, read_texture, read_texture_exposed, rgb8, tone_map, untone,
 };
 pub use texture::{
-    BACKGROUND, DARK, LIGHT, UV_BACKGROUND, UvBuffer, checker, checker_four, round_byte,
-    round_byte_f64, round_bytes, sample_nearest, set_uv, shade_checker, shade_texture, shade_uv,
-    uv_rgb16,
+    BACKGROUND, DARK, LIGHT, UV_BACKGROUND, UvBuffer, checker, checker_four, nearest_four,
+    round_byte, round_byte_f64, round_bytes, sample_nearest, set_uv, shade_checker, shade_texture,
+    shade_uv, uv_rgb16,
 };
 pub use tiny_skia;
 

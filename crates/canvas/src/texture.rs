@@ -129,6 +129,30 @@ pub fn sample_nearest<P: Copy>(map: &Raster<P>, uv: Vec2) -> P {
     map.get(texel(uv.x, map.width()), texel(uv.y, map.height()))
 }
 
+/// [`sample_nearest`] at four points, `uv[n]` giving lane `n`: the texel
+/// indices in a vector's lanes, two points a vector as they are stored.
+/// Each lane does `sample_nearest`'s product and truncation, and `as
+/// u32`'s clamp below 0, so the same texels. `None` where a product is
+/// NaN or `2^30` or more in magnitude: those four are for
+/// `sample_nearest` itself.
+#[inline]
+pub fn nearest_four<P: Copy>(map: &Raster<P>, uv: [Vec2; 4]) -> Option<[P; 4]> {
+    use wide::{f32x4, i32x4};
+    let (w, h) = (map.width(), map.height());
+    let size = f32x4::from([w as f32, h as f32, w as f32, h as f32]);
+    let pair = |p: Vec2, q: Vec2| f32x4::from([p.x, p.y, q.x, q.y]) * size;
+    let (ab, cd) = (pair(uv[0], uv[1]), pair(uv[2], uv[3]));
+    let limit = f32x4::splat((1u32 << 30) as f32);
+    if (ab.abs().simd_lt(limit) & cd.abs().simd_lt(limit)).to_bitmask() != 0b1111 {
+        return None;
+    }
+    let last = i32x4::from([w as i32 - 1, h as i32 - 1, w as i32 - 1, h as i32 - 1]);
+    let texels = |x: f32x4| x.fast_trunc_int().max(i32x4::ZERO).min(last).to_array();
+    let (ab, cd) = (texels(ab), texels(cd));
+    let at = |t: [i32; 4], l: usize| map.get(t[l] as u32, t[l + 1] as u32);
+    Some([at(ab, 0), at(ab, 2), at(cd, 0), at(cd, 2)])
+}
+
 /// Each covered pixel coloured by the texel [`sample_nearest`] reads from
 /// `texture`, the rest [`BACKGROUND`].
 pub fn shade_texture(uv: &UvBuffer, texture: &Raster<[u8; 3]>) -> Raster<[u8; 3]> {
@@ -143,6 +167,48 @@ pub fn shade_uv(uv: &UvBuffer) -> Raster<[u16; 3]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// [`nearest_four`] is [`sample_nearest`] in each lane, or declines:
+    /// at and either side of every texel's edges, below 0 and past 1, far
+    /// outside, at the specials and at random points, on a square and an
+    /// oblong texture.
+    #[test]
+    fn nearest_four_is_sample_nearest_in_every_lane() {
+        for (w, h) in [(8, 8), (37, 5)] {
+            let map = Raster::from_rows(w, h, (0..w * h).collect());
+            let edges = (-10..=50).flat_map(|k| {
+                let e = k as f32 / w as f32;
+                [e, e.next_down(), e.next_up()]
+            });
+            let specials = [
+                f32::NAN,
+                f32::INFINITY,
+                f32::NEG_INFINITY,
+                -0.0,
+                1e8,
+                -1e8,
+                3e8,
+            ];
+            let mut x = 0x2545_f491_4f6c_dd1du64;
+            let random = std::iter::repeat_with(move || {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                (x >> 40) as f32 / (1u64 << 23) as f32 - 0.5 // in [-0.5, 1.5)
+            })
+            .take(100_000);
+            let values: Vec<f32> = edges.chain(specials).chain(random).collect();
+            let mut declined = 0;
+            for (k, v) in values.windows(5).enumerate() {
+                let uv: [Vec2; 4] = std::array::from_fn(|n| Vec2::new(v[n], v[(n + 1 + k) % 5]));
+                match nearest_four(&map, uv) {
+                    Some(four) => assert_eq!(four, uv.map(|uv| sample_nearest(&map, uv)), "{uv:?}"),
+                    None => declined += 1,
+                }
+            }
+            assert!(declined < 100, "{declined} fours declined");
+        }
+    }
 
     /// [`checker_four`] is [`checker`] in each lane, or declines: at the
     /// check boundaries (each side of every `k / checks`), at negative

@@ -5,13 +5,14 @@
 pub use crate::drawing::{
     Decoding, LIGHT, NormalMap, TILE_TEXELS, colour, draw_normals, eye_normals, lit_colour,
     map_for, normal_at, normal_colour, pixel_colour, quad_frame, render, texel_colour,
+    texel_colours_four,
 };
 
 use crate::drawing::draw_bumps;
 use canvas::{Picture, Raster, UvBuffer, shade_uv};
 use glam::{DVec3, Vec2};
 use pipeline::Framebuffer;
-use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise};
+use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise, pixelwise_fours};
 use scenes::{
     Comparison, Convention, DrawError, Filter, Interpolation, Memory, NeedsClipping, Offer, Quad,
     SceneName, SceneRequest, Shade, View, Viewport,
@@ -190,9 +191,17 @@ impl Live for LiveBumps<'_> {
             Shade::Lit | Shade::Normal => {
                 let (tangent, convention) = (quad_frame(self.quad), self.convention);
                 let colours = self.map.texel_colours(&tangent, convention, shade);
-                let colour = pixelwise(|uv: Option<Vec2>| {
-                    uv.map_or(canvas::BACKGROUND, |uv| texel_colour(&colours, uv, checks))
-                });
+                let colour = pixelwise_fours(
+                    |uv: Option<Vec2>| {
+                        uv.map_or(canvas::BACKGROUND, |uv| texel_colour(&colours, uv, checks))
+                    },
+                    |four| match four {
+                        [Some(a), Some(b), Some(c), Some(d)] => {
+                            Some(texel_colours_four(&colours, [a, b, c, d], checks))
+                        }
+                        _ => None,
+                    },
+                );
                 banded(self.viewport(), None, passes, draw, colour)?
             }
             // No normal read: the checkerboard, the uv image.

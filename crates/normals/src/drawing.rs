@@ -159,6 +159,31 @@ impl NormalMap {
     }
 }
 
+/// [`texel_colour`] at four points, `uv[n]` giving lane `n`: the texels
+/// and the checks found four at a time ([`canvas::nearest_four`],
+/// [`canvas::checker_four`]), the same colours; each alone where either
+/// declines.
+#[inline]
+pub fn texel_colours_four(
+    colours: &Raster<[[u8; 3]; 2]>,
+    uv: [Vec2; 4],
+    checks: u32,
+) -> [[u8; 3]; 4] {
+    match (
+        canvas::nearest_four(colours, uv),
+        canvas::checker_four(uv, checks),
+    ) {
+        (Some(texels), Some(checks)) => {
+            let pick = |n: usize| match checks[n] == canvas::LIGHT {
+                true => texels[n][0],
+                false => texels[n][1],
+            };
+            [pick(0), pick(1), pick(2), pick(3)]
+        }
+        _ => uv.map(|uv| texel_colour(colours, uv, checks)),
+    }
+}
+
 /// [`NormalMap::texel_colours`]' colour at texture coordinates `uv`: the
 /// entry of the texel [`canvas::sample_nearest`] reads, on the check
 /// [`checker`] finds there.

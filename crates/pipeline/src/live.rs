@@ -379,7 +379,18 @@ impl Texture<'_> {
                     },
                     &|t| canvas::checker(t.uv(), checks),
                 ),
-                Nearest::Texels(_) => each(&mut pixels, &|t| self.nearest.sample(t.uv())),
+                // A file's texels, four pixels a step too.
+                Nearest::Texels(texels) => each_four_covered(
+                    uv,
+                    rows,
+                    &mut pixels,
+                    |[a, b, c, d]: [T; 4]| {
+                        let uv = [a.uv(), b.uv(), c.uv(), d.uv()];
+                        canvas::nearest_four(texels, uv)
+                            .unwrap_or_else(|| uv.map(|uv| canvas::sample_nearest(texels, uv)))
+                    },
+                    &|t| canvas::sample_nearest(texels, t.uv()),
+                ),
             },
             // The uv image, each 16-bit channel's high byte (`SCENES.md`).
             (Shade::Uv, _, _) => {

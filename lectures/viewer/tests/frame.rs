@@ -347,6 +347,16 @@ fn a_texture_file_is_the_pipeline_binarys_picture() {
         assert!(args.windows(2).any(|w| w[0] == "--texture"), "{args:?}");
         assert_same_as_binary(&state);
         let assets = Assets::load(&state).unwrap();
+        // The frame on screen at nearest (the texels read four pixels a
+        // step) is the binary's panel too.
+        for panel in [Panel::Affine, Panel::Correct] {
+            let state = State {
+                panel,
+                ..state.clone()
+            };
+            let shown = Picture::from(&frame::render(&state, &assets).unwrap());
+            assert!(shown == binary_picture(&state), "{scene:?} {panel:?}");
+        }
         let nearest = frame::picture(&state, &assets).unwrap();
         for filter in [Filter::Bilinear, Filter::Mipmapped] {
             let filtered = frame::picture(
