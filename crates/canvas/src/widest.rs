@@ -42,5 +42,12 @@ pub fn level() -> Level {
 /// compiled so.
 #[inline(always)]
 pub fn widest<R>(f: impl FnOnce() -> R) -> R {
-    fearless_simd::dispatch!(level(), simd => simd.vectorize(f))
+    at(level(), f)
+}
+
+/// [`widest`] in the build of `level`: another thread's ([`level`] taken
+/// there), for work it hands to threads of its own.
+#[inline(always)]
+pub fn at<R>(level: Level, f: impl FnOnce() -> R) -> R {
+    fearless_simd::dispatch!(level, simd => simd.vectorize(f))
 }

@@ -24,21 +24,38 @@ pub fn pack([r, g, b]: [u8; 3]) -> u32 {
 /// takes each byte alone (one thread, 1024 x 768: 7.9 against 2.3
 /// million instructions a frame).
 pub fn present(picture: &Raster<[u8; 3]>, buffer: &mut [u32], width: u32, height: u32) {
-    canvas::widest::widest(
-        #[inline(always)]
-        || present_rows(picture, buffer, width, height),
-    );
-}
-
-/// [`present`]'s loop, to be compiled in either build.
-#[inline(always)]
-fn present_rows(picture: &Raster<[u8; 3]>, buffer: &mut [u32], width: u32, height: u32) {
     let (w, h) = (width as usize, height as usize);
     if w == 0 {
         return; // a window with no columns (minimized) has no rows to fill
     }
-    for (y, row) in buffer.chunks_exact_mut(w).take(h).enumerate() {
-        let j = h - 1 - y;
+    // The rows shared out among the threads, each a run of whole rows,
+    // each thread in this thread's build.
+    let level = canvas::widest::level();
+    let rows_each = h.div_ceil(canvas::parallel::threads()).max(1);
+    let end = (w * h).min(buffer.len());
+    let parts: Vec<_> = buffer[..end]
+        .chunks_mut(rows_each * w)
+        .map(std::sync::Mutex::new)
+        .collect();
+    canvas::parallel::each(parts.len(), |k| {
+        let mut part = parts[k]
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner());
+        let first = k * rows_each;
+        canvas::widest::at(
+            level,
+            #[inline(always)]
+            || present_rows(picture, &mut part, w, h, first),
+        );
+    });
+}
+
+/// [`present`]'s loop over `rows`, the window's rows from `first` down,
+/// to be compiled in either build.
+#[inline(always)]
+fn present_rows(picture: &Raster<[u8; 3]>, rows: &mut [u32], w: usize, h: usize, first: usize) {
+    for (y, row) in rows.chunks_exact_mut(w).enumerate() {
+        let j = h - 1 - (first + y);
         if j < picture.height() as usize {
             let src = picture.row(j as u32);
             let n = src.len().min(w);

@@ -1,6 +1,6 @@
 //! The picture into the window's buffer: flipped to the window's top row
 //! first, cut or padded with black; a window of no columns left alone;
-//! in both builds ([`canvas::widest`]).
+//! in both builds ([`canvas::widest`]), its rows on 1, 2 and 7 threads.
 
 use canvas::Raster;
 use viewer::overlay::{pack, present};
@@ -26,14 +26,17 @@ fn present_flips_cuts_and_pads() {
                 }
             }
         }
-        for build in ["widest", "baseline"] {
+        for (build, threads) in ["widest", "baseline"]
+            .into_iter()
+            .flat_map(|b| [1, 2, 7].map(|t| (b, t)))
+        {
             let mut buffer = vec![u32::MAX; (w * h) as usize];
             let mut draw = || present(&picture, &mut buffer, w, h);
-            match build {
+            canvas::parallel::with_threads(threads, || match build {
                 "baseline" => canvas::widest::baseline(draw),
                 _ => draw(),
-            }
-            assert_eq!(buffer, expected, "{w} x {h}, {build}");
+            });
+            assert_eq!(buffer, expected, "{w} x {h}, {build}, {threads} threads");
         }
     }
 }
