@@ -273,14 +273,8 @@ fn place(t: &Raster<Vec4>, uv: Vec2) -> Place {
 #[inline(always)]
 fn places_four(t: &Raster<Vec4>, uv: [Vec2; 4]) -> Option<[Place; 4]> {
     use wide::f32x4;
-    let (w, h) = (t.width() as f32, t.height() as f32);
-    let (size, half) = (f32x4::from([w, h, w, h]), f32x4::splat(0.5));
-    let pair = |p: Vec2, q: Vec2| f32x4::from([p.x, p.y, q.x, q.y]) * size - half;
-    let (ab, cd) = (pair(uv[0], uv[1]), pair(uv[2], uv[3]));
-    let limit = f32x4::splat((1u32 << 30) as f32);
-    if (ab.abs().simd_lt(limit) & cd.abs().simd_lt(limit)).to_bitmask() != 0b1111 {
-        return None;
-    }
+    let size = [t.width() as f32, t.height() as f32];
+    let [ab, cd] = crate::texture::scaled_pairs(uv, size, 0.5)?;
     // floor(x) = t - (x < t), t = x truncated; then x - floor(x).
     let places = |x: f32x4| {
         let t = x.fast_trunc_int();

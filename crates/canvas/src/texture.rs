@@ -41,18 +41,10 @@ pub fn checker(uv: Vec2, checks: u32) -> [u8; 3] {
 /// those four are for `checker` itself.
 #[inline]
 pub fn checker_four(uv: [Vec2; 4], checks: u32) -> Option<[[u8; 3]; 4]> {
-    use wide::f32x4;
-    // Two pixels a vector, (u, v) side by side as they are stored: a
-    // gather of four u's went through memory, and stalled on it.
-    let n = f32x4::splat(checks as f32);
-    let pair = |p: Vec2, q: Vec2| f32x4::from([p.x, p.y, q.x, q.y]) * n;
-    let (ab, cd) = (pair(uv[0], uv[1]), pair(uv[2], uv[3]));
-    let limit = f32x4::splat((1u32 << 30) as f32);
-    if (ab.abs().simd_lt(limit) & cd.abs().simd_lt(limit)).to_bitmask() != 0b1111 {
-        return None;
-    }
+    let n = checks as f32;
+    let [ab, cd] = scaled_pairs(uv, [n, n], 0.0)?;
     // floor(x) = t - (t > x), t = x truncated; only k's parity counts.
-    let parities = |x: f32x4| {
+    let parities = |x: wide::f32x4| {
         let t = x.fast_trunc_int();
         let above = t.round_float().simd_gt(x).to_bitmask();
         let t = t.to_array();
@@ -61,6 +53,28 @@ pub fn checker_four(uv: [Vec2; 4], checks: u32) -> Option<[[u8; 3]; 4]> {
     };
     let ([a, b], [c, d]) = (parities(ab), parities(cd));
     Some([a, b, c, d].map(|odd| if odd == 0 { LIGHT } else { DARK }))
+}
+
+/// Four points' `(u, v)` two to a vector, as they are stored: `(u0, v0,
+/// u1, v1)` and `(u2, v2, u3, v3)`, each lane `x scale - offset` with
+/// `u` scaled by `scale[0]` and `v` by `scale[1]` (the product and the
+/// difference the reads take a point at a time; a vector of four `u`
+/// gathered from four points went through memory and stalled on it).
+/// `None` where a lane is NaN or `2^30` or more in magnitude, past which
+/// a lane's 32-bit truncation is not the reads' floor.
+#[inline(always)]
+pub(crate) fn scaled_pairs(
+    uv: [Vec2; 4],
+    [su, sv]: [f32; 2],
+    offset: f32,
+) -> Option<[wide::f32x4; 2]> {
+    use wide::f32x4;
+    let (scale, offset) = (f32x4::from([su, sv, su, sv]), f32x4::splat(offset));
+    let pair = |p: Vec2, q: Vec2| f32x4::from([p.x, p.y, q.x, q.y]) * scale - offset;
+    let (ab, cd) = (pair(uv[0], uv[1]), pair(uv[2], uv[3]));
+    let limit = f32x4::splat((1u32 << 30) as f32);
+    let within = ab.abs().simd_lt(limit) & cd.abs().simd_lt(limit);
+    (within.to_bitmask() == 0b1111).then_some([ab, cd])
 }
 
 /// `floor(x)` as an integer, for the finite `x` of texture lookups. The
@@ -139,13 +153,7 @@ pub fn sample_nearest<P: Copy>(map: &Raster<P>, uv: Vec2) -> P {
 pub fn nearest_four<P: Copy>(map: &Raster<P>, uv: [Vec2; 4]) -> Option<[P; 4]> {
     use wide::{f32x4, i32x4};
     let (w, h) = (map.width(), map.height());
-    let size = f32x4::from([w as f32, h as f32, w as f32, h as f32]);
-    let pair = |p: Vec2, q: Vec2| f32x4::from([p.x, p.y, q.x, q.y]) * size;
-    let (ab, cd) = (pair(uv[0], uv[1]), pair(uv[2], uv[3]));
-    let limit = f32x4::splat((1u32 << 30) as f32);
-    if (ab.abs().simd_lt(limit) & cd.abs().simd_lt(limit)).to_bitmask() != 0b1111 {
-        return None;
-    }
+    let [ab, cd] = scaled_pairs(uv, [w as f32, h as f32], 0.0)?;
     let last = i32x4::from([w as i32 - 1, h as i32 - 1, w as i32 - 1, h as i32 - 1]);
     let texels = |x: f32x4| x.fast_trunc_int().max(i32x4::ZERO).min(last).to_array();
     let (ab, cd) = (texels(ab), texels(cd));

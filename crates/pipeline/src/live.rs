@@ -326,8 +326,8 @@ impl Texture<'_> {
     ) -> Vec<[u8; 3]> {
         let filter = self.filter(filter);
         let mut pixels = canvas::parallel::band_pixels(rows.len() * uv.width() as usize);
-        // Nearest through `&dyn Fn`, the two filters four pixels a step: each
-        // the faster, measured (issue 30's notes in BENCHMARKS.md).
+        // The reads four pixels a step where all four are covered (issue
+        // 30's notes in BENCHMARKS.md); `each` for the shadings left.
         let each = |pixels: &mut Vec<_>, f: &dyn Fn(T) -> [u8; 3]| {
             for j in rows.clone() {
                 let row = uv.row(j).iter();
@@ -366,31 +366,18 @@ impl Texture<'_> {
                     &|t| canvas::rgb_bytes(mipmap.trilinear(t.lod(size), t.uv())),
                 );
             }
-            // The checkerboard's rule four pixels a step, in a vector's lanes.
+            // The checkerboard's rule or a file's texels, four pixels a
+            // step in a vector's lanes.
             (Shade::Checker, _, _) => match self.nearest {
-                Nearest::Checks(checks) => each_four_covered(
-                    uv,
-                    rows,
-                    &mut pixels,
-                    |[a, b, c, d]: [T; 4]| {
-                        let uv = [a.uv(), b.uv(), c.uv(), d.uv()];
-                        canvas::checker_four(uv, checks)
-                            .unwrap_or_else(|| uv.map(|uv| canvas::checker(uv, checks)))
-                    },
-                    &|t| canvas::checker(t.uv(), checks),
-                ),
-                // A file's texels, four pixels a step too.
-                Nearest::Texels(texels) => each_four_covered(
-                    uv,
-                    rows,
-                    &mut pixels,
-                    |[a, b, c, d]: [T; 4]| {
-                        let uv = [a.uv(), b.uv(), c.uv(), d.uv()];
-                        canvas::nearest_four(texels, uv)
-                            .unwrap_or_else(|| uv.map(|uv| canvas::sample_nearest(texels, uv)))
-                    },
-                    &|t| canvas::sample_nearest(texels, t.uv()),
-                ),
+                Nearest::Checks(n) => {
+                    let (four, one) = (|p| canvas::checker_four(p, n), |p| canvas::checker(p, n));
+                    each_four_read(uv, rows, &mut pixels, four, one)
+                }
+                Nearest::Texels(texels) => {
+                    let four = |p| canvas::nearest_four(texels, p);
+                    let one = |p| canvas::sample_nearest(texels, p);
+                    each_four_read(uv, rows, &mut pixels, four, one)
+                }
             },
             // The uv image, each 16-bit channel's high byte (`SCENES.md`).
             (Shade::Uv, _, _) => {
@@ -431,6 +418,23 @@ fn each_four_covered<T: Copy>(
         }
         pixels.extend(fours.remainder().iter().map(one));
     }
+}
+
+/// [`each_four_covered`] of a read at each pixel's `(u, v)`: `four` of
+/// the four points where it takes them (`Some`), else `one` at each.
+#[inline(always)]
+fn each_four_read<T: TexCoord>(
+    uv: &Raster<Option<T>>,
+    rows: Range<u32>,
+    pixels: &mut Vec<[u8; 3]>,
+    four: impl Fn([Vec2; 4]) -> Option<[[u8; 3]; 4]>,
+    one: impl Fn(Vec2) -> [u8; 3],
+) {
+    let fours = |[a, b, c, d]: [T; 4]| {
+        let uv = [a.uv(), b.uv(), c.uv(), d.uv()];
+        four(uv).unwrap_or_else(|| uv.map(&one))
+    };
+    each_four_covered(uv, rows, pixels, fours, &|t| one(t.uv()));
 }
 
 /// What a uv buffer holds at a covered pixel, as [`Texture::shade`]
