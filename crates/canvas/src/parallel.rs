@@ -5,13 +5,13 @@
 //! shaded in any order on any number of threads and the picture is the
 //! same, byte for byte. The rows are cut into bands, several per thread,
 //! which the threads take one at a time as they finish the last (a
-//! band of sky costs less than a band of mipmapped floor), with nothing but
-//! the standard library's scoped threads.
+//! band of sky costs less than a band of mipmapped floor): threads of a
+//! pool kept for the program's life (rayon's), so that a frame starts
+//! none.
 
 use crate::Raster;
 use std::cell::Cell;
 use std::ops::Range;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 thread_local! {
     static THREADS: Cell<Option<usize>> = const { Cell::new(None) };
@@ -57,40 +57,39 @@ pub fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> 
 }
 
 /// `f(0)`, ..., `f(jobs - 1)`, the jobs shared out among [`threads`]
-/// threads, each taking the next job as it finishes one; the results in
-/// job order (a panic in a job is passed on).
+/// threads of a pool kept for the program's life ([`pool`]), a thread
+/// that finishes a job taking another; the results in job order (a panic
+/// in a job is passed on).
 pub fn each<T: Send>(jobs: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
     let threads = threads().min(jobs);
     if threads < 2 {
         return (0..jobs).map(f).collect();
     }
-    let next = AtomicUsize::new(0);
-    let mut done: Vec<(usize, T)> = std::thread::scope(|s| {
-        let workers: Vec<_> = (0..threads)
-            .map(|_| {
-                s.spawn(|| {
-                    let mut mine = vec![];
-                    loop {
-                        let k = next.fetch_add(1, Ordering::Relaxed);
-                        if k >= jobs {
-                            return mine;
-                        }
-                        mine.push((k, f(k)));
-                    }
-                })
-            })
-            .collect();
-        let mut all = vec![];
-        for w in workers {
-            match w.join() {
-                Ok(mine) => all.extend(mine),
-                Err(panic) => std::panic::resume_unwind(panic),
-            }
-        }
-        all
-    });
-    done.sort_by_key(|(k, _)| *k);
-    done.into_iter().map(|(_, t)| t).collect()
+    use rayon::prelude::*;
+    let f = &f; // shared by reference: `f` is Sync
+    pool(threads).install(|| (0..jobs).into_par_iter().with_max_len(1).map(f).collect())
+}
+
+/// The pool of `threads` threads, started the first time it is asked for
+/// and kept: starting two threads for each call (std's scoped threads)
+/// cost 95 us a call on two cores, twice a frame.
+fn pool(threads: usize) -> std::sync::Arc<rayon::ThreadPool> {
+    static POOLS: std::sync::Mutex<Vec<(usize, std::sync::Arc<rayon::ThreadPool>)>> =
+        std::sync::Mutex::new(Vec::new());
+    let mut pools = POOLS
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    if let Some((_, pool)) = pools.iter().find(|(n, _)| *n == threads) {
+        return pool.clone();
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .thread_name(|k| format!("band-{k}"))
+        .build()
+        .map(std::sync::Arc::new)
+        .unwrap_or_else(|e| panic!("cannot start {threads} threads: {e}"));
+    pools.push((threads, pool.clone()));
+    pool
 }
 
 /// Rows `0..height` cut into bands, bottom first: about sixteen for each
@@ -227,6 +226,29 @@ mod tests {
         assert_eq!(with_threads(5, threads), 5);
         let one_row = Raster::new(4, 1, 1u8);
         assert!(with_threads(4, || one_row.par_map(|_, _, p| p)) == one_row);
+    }
+
+    /// The pool's jobs: every one run once, the results in job order,
+    /// on 1, 2 and 7 threads and again on a pool already started; a panic
+    /// in a job reaches the caller, and the pool still works after it.
+    #[test]
+    fn each_runs_every_job_once_in_order_and_passes_a_panic_on() {
+        for threads in [1, 2, 7, 2] {
+            let runs = std::sync::atomic::AtomicUsize::new(0);
+            let done = with_threads(threads, || {
+                each(100, |k| {
+                    runs.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    k * k
+                })
+            });
+            assert_eq!(done, (0..100).map(|k| k * k).collect::<Vec<_>>());
+            assert_eq!(runs.into_inner(), 100, "{threads} threads");
+        }
+        let caught = std::panic::catch_unwind(|| {
+            with_threads(2, || each(8, |k| if k == 5 { panic!("job 5") } else { k }))
+        });
+        assert!(caught.is_err());
+        assert_eq!(with_threads(2, || each(3, |k| k)), [0, 1, 2]);
     }
 
     #[test]
