@@ -57,7 +57,8 @@ pub fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> 
 }
 
 /// `f(0)`, ..., `f(jobs - 1)`, the jobs shared out among [`threads`]
-/// threads of a pool kept for the program's life ([`pool`]), a thread
+/// threads of a pool kept for the program's life (one for each number
+/// of threads, started when first asked for), a thread
 /// that finishes a job taking another; the results in job order (a panic
 /// in a job is passed on).
 pub fn each<T: Send>(jobs: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
