@@ -51,3 +51,18 @@ pub use tiny_skia;
 pub fn quoted(path: &std::path::Path) -> String {
     format!("{path:?}")
 }
+
+/// What the crate's tests share.
+#[cfg(test)]
+mod testing {
+    /// A xorshift in `[lo, hi)`: the same cases every run.
+    pub(crate) fn numbers(lo: f32, hi: f32) -> impl FnMut() -> f32 {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            lo + (hi - lo) * ((seed >> 40) as f32 / (1u64 << 24) as f32)
+        }
+    }
+}

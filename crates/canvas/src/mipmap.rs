@@ -379,16 +379,7 @@ pub fn level_of_detail(dx: Vec2, dy: Vec2, size: u32) -> f32 {
 mod tests {
     use super::*;
 
-    /// A xorshift in `[lo, hi)`: the same cases every run.
-    fn numbers(lo: f32, hi: f32) -> impl FnMut() -> f32 {
-        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
-        move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            lo + (hi - lo) * ((seed >> 40) as f32 / (1u64 << 24) as f32)
-        }
-    }
+    use crate::testing::numbers;
 
     /// `rgb_bytes` is each channel clamped, a half added and truncated, at
     /// every step of 1/64 from -2 to 258, and at the infinities and NaN.

@@ -175,6 +175,7 @@ pub fn shade_uv(uv: &UvBuffer) -> Raster<[u16; 3]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::testing::numbers;
 
     /// [`nearest_four`] is [`sample_nearest`] in each lane, or declines:
     /// at and either side of every texel's edges, below 0 and past 1, far
@@ -197,14 +198,7 @@ mod tests {
                 -1e8,
                 3e8,
             ];
-            let mut x = 0x2545_f491_4f6c_dd1du64;
-            let random = std::iter::repeat_with(move || {
-                x ^= x << 13;
-                x ^= x >> 7;
-                x ^= x << 17;
-                (x >> 40) as f32 / (1u64 << 23) as f32 - 0.5 // in [-0.5, 1.5)
-            })
-            .take(100_000);
+            let random = std::iter::repeat_with(numbers(-0.5, 1.5)).take(100_000);
             let values: Vec<f32> = edges.chain(specials).chain(random).collect();
             let mut declined = 0;
             for (k, v) in values.windows(5).enumerate() {
@@ -230,14 +224,7 @@ mod tests {
         });
         let far = [1e6, -1e6, 2.5e7, -3.3e7, 1.3e8, -1.3e8, 1.4e8, 2e8];
         let specials = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 0.0];
-        let mut x = 0x9e37_79b9_7f4a_7c15u64;
-        let random = std::iter::repeat_with(move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 40) as f32 / (1u64 << 22) as f32 - 1.0 // in [-1, 3)
-        })
-        .take(1 << 20);
+        let random = std::iter::repeat_with(numbers(-1.0, 3.0)).take(1 << 20);
         let values: Vec<f32> = edges.chain(far).chain(specials).chain(random).collect();
         let mut declined = 0;
         for checks in [1, 8, 100] {

@@ -145,8 +145,8 @@ impl Comparison for BumpsComparison {
 pub struct LiveBumps<'a> {
     /// The quad's geometry, camera and checks.
     pub quad: &'a Quad,
-    /// The tangent-space normal map, with its eye normals kept from
-    /// frame to frame.
+    /// The tangent-space normal map, with its texels' colours kept from
+    /// frame to frame ([`NormalMap::texel_colours`]).
     pub map: &'a NormalMap,
     /// How the map stores `y`.
     pub convention: Convention,
@@ -204,7 +204,8 @@ impl Live for LiveBumps<'_> {
                 );
                 banded(self.viewport(), None, passes, draw, colour)?
             }
-            // No normal read: the checkerboard, the uv image.
+            // The checkerboard, the uv image: shadings of `(u, v)` alone,
+            // which read no normal (`pixel_colour` is handed a placeholder).
             Shade::Checker | Shade::Uv => {
                 let colour = pixelwise(|uv: Option<Vec2>| {
                     pixel_colour(uv.map(|uv| (DVec3::Z, uv)), shade, checks)
