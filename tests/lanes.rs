@@ -1,16 +1,21 @@
 //! The fast path against the reference: `pipeline::draw` without an
 //! observer runs four pixels a step (`pipeline`'s lanes), with one a pixel
-//! at a time (`pipeline::draw_scalar`, the lecture's loop). They must
+//! at a time (`pipeline::draw_scalar`, the lecture's loop), and
+//! `pipeline::draw_lanes` runs the fragment shader in the lanes too. They must
 //! write the same bits, call the fragment shader for the same pixels in
 //! the same order, and do so in every scene, on random triangles, in
 //! bands and on any number of threads.
 
+use barycentric::Lane;
 use barycentric::Scissor;
 use clipping::ClipVertex;
 use cubemap::CubeMap;
 use glam::{DVec4, Vec2};
 use pipeline::live::{Pass, banded, pixelwise};
-use pipeline::{FragmentInput, Framebuffer, Seen, draw, draw_scalar, draw_with_derivatives};
+use pipeline::{
+    FragmentInput, Framebuffer, LaneShader, Seen, draw, draw_lanes, draw_scalar,
+    draw_with_derivatives,
+};
 use proptest::prelude::*;
 use scenes::{Convention, Floor, Interpolation, Material, Quad, Skybox, Viewport};
 
@@ -20,17 +25,18 @@ const MODES: [Interpolation; 2] = [Interpolation::NoPerspective, Interpolation::
 /// and depth, of its varyings and of their derivatives.
 type Call = ((u32, u32), [u64; 4], [u32; 3], [u32; 3], [u32; 3]);
 
-/// Random triangles in clip space (some behind the eye), drawn three
+/// Random triangles in clip space (some behind the eye), drawn four
 /// ways into a frame buffer with a random scissor: [`draw`] (the lanes),
-/// [`draw_with_derivatives`] (the derivatives in the lanes too) and
-/// [`draw_scalar`]; the shader discards some fragments and reads the
-/// derivatives.
+/// [`draw_with_derivatives`] (the derivatives in the lanes too),
+/// [`draw_scalar`], and [`draw_lanes`] (the shader in the lanes too:
+/// [`Discarding`], which sees no calls); the shader discards some
+/// fragments and reads the derivatives.
 fn both_ways(
     viewport: Viewport,
     scissor: Scissor,
     clip: &[([f64; 4], [f64; 3])],
     mode: Interpolation,
-) -> [(Framebuffer<[f32; 3]>, Vec<Call>); 3] {
+) -> [(Framebuffer<[f32; 3]>, Vec<Call>); 4] {
     let triangles: Vec<[usize; 3]> = (0..clip.len() / 3)
         .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
         .collect();
@@ -53,11 +59,33 @@ fn both_ways(
         match way {
             0 => draw(&mut fb, mode, clip, &triangles, vertex, shader, None),
             1 => draw_with_derivatives(&mut fb, mode, clip, &triangles, vertex, shader),
+            3 => draw_lanes(&mut fb, mode, clip, &triangles, vertex, &Discarding),
             _ => draw_scalar(&mut fb, mode, clip, &triangles, vertex, shader),
         }
         (fb, calls)
     };
-    [run(0), run(1), run(2)]
+    [run(0), run(1), run(2), run(3)]
+}
+
+/// The shader of [`both_ways`] as a [`LaneShader`]: its varyings, where
+/// the third is below 0.8 (the comparison made in the lanes).
+struct Discarding;
+
+impl LaneShader<3> for Discarding {
+    type Output = [f32; 3];
+
+    fn one(&self, v: [f32; 3]) -> Option<[f32; 3]> {
+        (v[2] < 0.8).then_some(v)
+    }
+
+    #[inline(always)]
+    fn lanes<S: fearless_simd::Simd>(&self, v: &[Lane<S>; 3]) -> [Option<[f32; 3]>; 4] {
+        use fearless_simd::prelude::*;
+        let kept = v[2].simd_lt(Lane::splat(v[2].simd, 0.8)).to_bitmask();
+        let [x, y, z] = [*v[0], *v[1], *v[2]];
+        let at = |n: usize| (kept & (1 << n) != 0).then_some([x[n], y[n], z[n]].map(|c| c as f32));
+        [at(0), at(1), at(2), at(3)]
+    }
 }
 
 fn vertex() -> impl Strategy<Value = ([f64; 4], [f64; 3])> {
@@ -85,8 +113,9 @@ proptest! {
             true => pipeline::lanes::baseline(|| both_ways(viewport, scissor, &clip, mode)),
             false => both_ways(viewport, scissor, &clip, mode),
         };
-        let [lanes, derived, (scalar, scalar_calls)] = both(baseline);
-        for (fb, calls) in [lanes, derived] {
+        let [lanes, derived, (scalar, scalar_calls), (in_lanes, _)] = both(baseline);
+        let no_calls = (in_lanes, scalar_calls.clone());
+        for (fb, calls) in [lanes, derived, no_calls] {
             prop_assert_eq!(&calls, &scalar_calls);
             prop_assert_eq!(fb.depth.pixels().iter().map(|d| d.to_bits()).collect::<Vec<_>>(),
                 scalar.depth.pixels().iter().map(|d| d.to_bits()).collect::<Vec<_>>());
@@ -110,7 +139,7 @@ fn a_covering_triangle_calls_the_shader_at_every_pixel_both_ways() {
         ([-2.0, 6.0, 1.0, 2.0], [0.0, 1.0, 0.5]),
     ];
     for mode in MODES {
-        let [(_, lanes), (_, derived), (_, scalar)] =
+        let [(_, lanes), (_, derived), (_, scalar), _] =
             both_ways(viewport, Scissor::all(viewport), &clip, mode);
         assert_eq!(lanes.len(), 13 * 9);
         assert_eq!(lanes, scalar);
@@ -206,6 +235,18 @@ fn every_scene() {
                             seen,
                         )
                         .expect("in front of the eye");
+                    });
+                    // The viewer's pass, its shader in lanes
+                    // (`reflection::lanes`), against the scalar shader.
+                    same_both_ways(viewport, None, |fb, seen| {
+                        match seen {
+                            None => reflection::demo::draw_kept(fb, &mirror, mode),
+                            Some(seen) => {
+                                let kept = cubemap::demo::kept;
+                                reflection::demo::draw_with(fb, &mirror, mode, kept, Some(seen))
+                            }
+                        }
+                        .expect("in front of the eye")
                     });
                 }
             }

@@ -79,6 +79,7 @@ pub mod demo;
 mod drawing;
 mod face;
 pub mod inspect;
+pub mod lanes;
 // The reference solution. Exercise mode keeps it compiled: while one
 // exercise is judged, the others are the reference's (`judge::yours`).
 // Only `cargo test --doc` leaves it out there, so that its examples do

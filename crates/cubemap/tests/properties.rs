@@ -278,3 +278,66 @@ fn bilinear_four_on_one_face_is_four_lookups() {
         }
     }
 }
+
+/// The faces of `r`, four at a time in a vector's lanes, in the widest
+/// build or the baseline's.
+fn faces_in_lanes(r: [DVec3; 4], baseline: bool) -> [Option<Face>; 4] {
+    #[inline(always)]
+    fn lanes<S: fearless_simd::Simd>(simd: S, r: [DVec3; 4]) -> [Option<Face>; 4] {
+        use fearless_simd::SimdFrom;
+        let axis = |a: fn(DVec3) -> f64| cubemap::lanes::Lane::simd_from(simd, r.map(a));
+        cubemap::lanes::faces([axis(|r| r.x), axis(|r| r.y), axis(|r| r.z)])
+    }
+    let run = || fearless_simd::dispatch!(canvas::widest::level(), simd => lanes(simd, r));
+    match baseline {
+        true => canvas::widest::baseline(run),
+        false => run(),
+    }
+}
+
+/// `faces` is `face` in each lane, in both builds: at every direction
+/// whose coordinates are among the specials (zeros of both signs,
+/// infinities, NaN, ties of magnitude), whatever the other lanes hold,
+/// and at random directions, a third of them with two coordinates tied.
+#[test]
+fn faces_in_lanes_are_face_in_each_lane() {
+    let specials = [
+        f64::NEG_INFINITY,
+        -1.0,
+        -0.5,
+        -0.0,
+        0.0,
+        0.5,
+        1.0,
+        f64::INFINITY,
+        f64::NAN,
+    ];
+    let mut all = Vec::new();
+    for x in specials {
+        for y in specials {
+            for z in specials {
+                all.push(DVec3::new(x, y, z));
+            }
+        }
+    }
+    let mut next = numbers(0x5851_f42d_4c95_7f2d_u64);
+    for k in 0..40_000 {
+        let mut r = DVec3::new(next(), next(), next());
+        match k % 3 {
+            0 => r.y = r.x * next().signum(),
+            1 => r.z = r.y * next().signum(),
+            _ => {}
+        }
+        all.push(r);
+    }
+    for baseline in [false, true] {
+        for (k, four) in all.chunks_exact(4).enumerate() {
+            // Each four also shifted by one, so that every direction meets other neighbours.
+            let r = [four[0], four[1], four[2], four[3]];
+            let shifted = [all[(4 * k + 1) % all.len()], r[0], r[1], r[2]];
+            for r in [r, shifted] {
+                assert_eq!(faces_in_lanes(r, baseline), r.map(face), "{r:?}");
+            }
+        }
+    }
+}

@@ -3,8 +3,9 @@
 //! pixels of a row ([`rasterize_lanes`]), and their depth test and their
 //! varyings are worked out across the lanes, each operation once for all
 //! of them, and so are `dFdx`, `dFdy` for a shader that takes them
-//! ([`crate::draw_with_derivatives`]). Only the fragment shader still
-//! runs a pixel at a time.
+//! ([`crate::draw_with_derivatives`]). The fragment shader runs a pixel
+//! at a time, unless it is written for lanes too ([`LaneShader`],
+//! [`crate::draw_lanes`]).
 //!
 //! Every lane does exactly the arithmetic of the scalar reference
 //! ([`crate::draw_scalar`]) for its pixel, in the same order, so the two
@@ -28,10 +29,7 @@ pub(crate) fn stages<V, P: Copy, const N: usize, const D: bool>(
     interpolation: Interpolation,
     vertices: &[V],
     triangles: &[[usize; 3]],
-    (vertex_shader, mut fragment_shader): (
-        impl Fn(&V) -> ClipVertex<N>,
-        impl FnMut(&FragmentInput<N>) -> Option<P>,
-    ),
+    (vertex_shader, mut fragment_shader): (impl Fn(&V) -> ClipVertex<N>, impl Shading<N, P>),
 ) {
     if !framebuffer.same_size() {
         return;
@@ -84,7 +82,7 @@ fn fill<P: Copy, const N: usize, const D: bool>(
     piece: &Piece<N>,
     interpolation: Interpolation,
     target: Target<P>,
-    shade: &mut impl FnMut(&FragmentInput<N>) -> Option<P>,
+    shade: &mut impl Shading<N, P>,
 ) {
     fearless_simd::dispatch!(canvas::widest::level(), simd => fill_lanes::<_, P, N, D>(
         simd,
@@ -106,7 +104,7 @@ fn fill_lanes<S: Simd, P: Copy, const N: usize, const D: bool>(
     p: &Piece<N>,
     interpolation: Interpolation,
     target: Target<P>,
-    shade: &mut impl FnMut(&FragmentInput<N>) -> Option<P>,
+    shade: &mut impl Shading<N, P>,
 ) {
     let Target {
         color,
@@ -129,34 +127,135 @@ fn fill_lanes<S: Simd, P: Copy, const N: usize, const D: bool>(
             if passed == 0 {
                 return;
             }
-            let values = p.varyings.at_lanes(interpolation, &q.weights);
-            let derivatives = match D {
-                true => Some(derivatives(&p.steps, &q.weights, &values, (q.i, q.j))),
-                false => None,
-            };
-            let weights = [*q.weights[0], *q.weights[1], *q.weights[2]];
             let count = q.count.min(LANES);
             let colors = &mut color.pixels_mut()[at..at + count];
             let depths = &mut depth.pixels_mut()[at..at + count];
-            for n in 0..count {
-                if passed & (1 << n) == 0 {
-                    continue;
-                }
-                let fragment = Fragment {
-                    i: q.i + n as u32,
-                    j: q.j,
-                    weights: [weights[0][n], weights[1][n], weights[2][n]],
-                    z_w: q.z_w[n],
-                };
-                let d = derivatives.map(|d| d[n]);
-                let input = FragmentInput::with_derivatives(values[n], fragment, &p.steps, d);
-                if let Some(colour) = shade(&input) {
-                    colors[n] = colour;
-                    depths[n] = z_w[n];
-                }
-            }
+            let out = Out {
+                passed,
+                z_w: &z_w,
+                colors,
+                depths,
+            };
+            shade.lanes::<S, D>(p, interpolation, q, out);
         },
     );
+}
+
+/// Where the fragment stage writes a step's lanes: the lanes of `passed`
+/// (a bit a lane) that the shader keeps get their colour in `colors` and
+/// their depth from `z_w` in `depths`.
+pub(crate) struct Out<'a, P> {
+    passed: u32,
+    z_w: &'a [f64; LANES],
+    colors: &'a mut [P],
+    depths: &'a mut [f64],
+}
+
+/// The fragment stage of [`fill_lanes`]: the lanes `q` of piece `p`
+/// interpolated as `interpolation` says and shaded, their colours (or
+/// discards) written to `out`.
+pub(crate) trait Shading<const N: usize, P> {
+    /// The lanes shaded, `D`: with their derivatives.
+    fn lanes<S: Simd, const D: bool>(
+        &mut self,
+        p: &Piece<N>,
+        interpolation: Interpolation,
+        q: &Lanes<S>,
+        out: Out<P>,
+    );
+}
+
+/// A fragment shader a fragment at a time ([`crate::draw`]'s closure),
+/// called on the lanes that passed, in order.
+pub(crate) struct EachFragment<F>(pub(crate) F);
+
+impl<const N: usize, P: Copy, F: FnMut(&FragmentInput<N>) -> Option<P>> Shading<N, P>
+    for EachFragment<F>
+{
+    #[inline(always)]
+    fn lanes<S: Simd, const D: bool>(
+        &mut self,
+        p: &Piece<N>,
+        interpolation: Interpolation,
+        q: &Lanes<S>,
+        out: Out<P>,
+    ) {
+        let values = &p.varyings.at_lanes(interpolation, &q.weights);
+        let derivatives = match D {
+            true => Some(derivatives(&p.steps, &q.weights, values, (q.i, q.j))),
+            false => None,
+        };
+        let weights = [*q.weights[0], *q.weights[1], *q.weights[2]];
+        for n in 0..out.colors.len() {
+            if out.passed & (1 << n) == 0 {
+                continue;
+            }
+            let fragment = Fragment {
+                i: q.i + n as u32,
+                j: q.j,
+                weights: [weights[0][n], weights[1][n], weights[2][n]],
+                z_w: q.z_w[n],
+            };
+            let d = derivatives.map(|d| d[n]);
+            let input = FragmentInput::with_derivatives(values[n], fragment, &p.steps, d);
+            if let Some(colour) = (self.0)(&input) {
+                out.colors[n] = colour;
+                out.depths[n] = out.z_w[n];
+            }
+        }
+    }
+}
+
+/// A fragment shader of the varyings alone that shades the lanes in a
+/// vector's lanes ([`crate::draw_lanes`]).
+pub(crate) struct InLanes<'a, F>(pub(crate) &'a F);
+
+impl<const N: usize, F: LaneShader<N>> Shading<N, F::Output> for InLanes<'_, F> {
+    #[inline(always)]
+    fn lanes<S: Simd, const D: bool>(
+        &mut self,
+        p: &Piece<N>,
+        interpolation: Interpolation,
+        q: &Lanes<S>,
+        out: Out<F::Output>,
+    ) {
+        let shaded = self
+            .0
+            .lanes(&p.varyings.at_lanes_widened(interpolation, &q.weights));
+        let lanes = out.colors.iter_mut().zip(out.depths.iter_mut());
+        for (n, ((colour, depth), shaded)) in lanes.zip(shaded).enumerate() {
+            if let Some(shaded) = shaded
+                && out.passed & (1 << n) != 0
+            {
+                *colour = shaded;
+                *depth = out.z_w[n];
+            }
+        }
+    }
+}
+
+/// A fragment shader that needs nothing but the fragment's varyings,
+/// written twice: for one fragment, the lecture's ([`LaneShader::one`]),
+/// and for [`LANES`] fragments at once, each step one vector operation
+/// for all of them ([`LaneShader::lanes`]), as a GPU runs a shader. The
+/// two must give the same colours, bit for bit ([`crate::draw_lanes`]
+/// draws with the second, the reference with the first).
+pub trait LaneShader<const N: usize> {
+    /// What it writes to a pixel.
+    type Output: Copy;
+
+    /// The colour of a fragment whose varyings are `varyings`, or `None`:
+    /// discarded.
+    fn one(&self, varyings: [f32; N]) -> Option<Self::Output>;
+
+    /// [`LaneShader::one`] of [`LANES`] fragments, `varyings[j]` varying
+    /// `j` of each, lane `n` of fragment `n` (each an `f32` value, held
+    /// as an `f64`), in the registers of their build `S`. Called on every
+    /// lane of a step, also those that hold no fragment (their colours are
+    /// thrown away): it must give an answer, and not panic, whatever a
+    /// lane holds. To be compiled in that build, it must be
+    /// `#[inline(always)]`, and so must all it calls on lanes.
+    fn lanes<S: Simd>(&self, varyings: &[Lane<S>; N]) -> [Option<Self::Output>; LANES];
 }
 
 /// `[dFdx, dFdy]` at each of the lanes whose window weights are

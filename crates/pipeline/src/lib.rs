@@ -92,7 +92,7 @@
 //! | `λ = λ(first) + k a` for the `k`-th pixel of the span | the same for `k, k+1, k+2, k+3` in one [`barycentric::Lane`] (`fearless_simd::f64x4`) ([`barycentric::rasterize_lanes`]) |
 //! | `z_w`, clamped, against the z-buffer | four depths, one compare, a bit per lane |
 //! | `1/w = Σ λ_k / w_k`, its reciprocal, `v = (Σ λ_k v_k/w_k) · w` | the same sums across the lanes ([`rational::TriangleVaryings::at_lanes`]) |
-//! | the fragment shader | still one pixel at a time, for the lanes that passed |
+//! | the fragment shader | one pixel at a time for the lanes that passed; or, written for lanes ([`LaneShader`], [`draw_lanes`]), once for all four |
 //!
 //! The rasterizer plugs each pixel in on its own (slide 12's step taken
 //! `k` at once) rather than adding `a` pixel after pixel: a running sum
@@ -105,9 +105,17 @@
 //! may have, SSE2's 128 bits as the baseline and AVX2's 256, and the
 //! processor picks (the same operations, so the same bits;
 //! [`canvas::widest`]).
-//! What a GPU adds beyond this: `f32` throughout (twice the lanes a
-//! register), the shaders themselves in lanes, and fixed-function units
-//! for the texture reads and the depth test.
+//! A fragment shader can run in the lanes too, as a GPU runs every
+//! shader: a [`LaneShader`] is written twice, once for one fragment (the
+//! lecture's, what [`draw`] calls) and once for four, each step one vector
+//! operation, and [`draw_lanes`] draws with the second. The mirror's
+//! bounce is one (the `reflection` crate's `lanes` module): its square
+//! root and divide for four fragments at once made the mirror's frame
+//! 24% faster (BENCHMARKS.md, issue 30). A shader as light as the sky's choice of
+//! face gains nothing: taking its four answers out of the lanes costs
+//! what the lanes save. What a GPU adds beyond this: `f32` throughout
+//! (twice the lanes a register), and fixed-function units for the
+//! texture reads and the depth test.
 //!
 //! [`live`] is the same drawing for a window, frame after frame: the
 //! texture read through a filter, several scissored passes into one frame
@@ -133,5 +141,6 @@ mod stages_figure;
 
 pub use barycentric::Scissor;
 pub use stages::{
-    FragmentInput, Framebuffer, Seen, divide, draw, draw_scalar, draw_with_derivatives,
+    FragmentInput, Framebuffer, LaneShader, Seen, divide, draw, draw_lanes, draw_scalar,
+    draw_with_derivatives,
 };

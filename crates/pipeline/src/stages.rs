@@ -8,6 +8,8 @@ use rational::{Interpolation, TriangleVaryings};
 use scenes::Viewport;
 use scenes::inspection::Observer;
 
+pub use crate::lanes::LaneShader;
+
 /// The frame buffer: a colour per pixel and a depth per pixel, of the
 /// whole window or of a band of its rows ([`Framebuffer::band`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -160,11 +162,37 @@ pub fn draw<V, P: Copy, const N: usize>(
     fragment_shader: impl FnMut(&FragmentInput<N>) -> Option<P>,
     observe: Option<Observer<'_, Seen<N>>>,
 ) {
-    let (fb, mode, shaders) = (framebuffer, interpolation, (vertex_shader, fragment_shader));
+    let shaders = (vertex_shader, crate::lanes::EachFragment(fragment_shader));
+    let (fb, mode) = (framebuffer, interpolation);
     match observe {
         None => crate::lanes::stages::<_, _, N, false>(fb, mode, vertices, triangles, shaders),
-        Some(observe) => stages(fb, mode, vertices, triangles, shaders, observe),
+        Some(observe) => {
+            let shaders = (shaders.0, shaders.1.0);
+            stages(fb, mode, vertices, triangles, shaders, observe)
+        }
     }
+}
+
+/// [`draw`] with a fragment shader of the varyings alone that runs
+/// [`barycentric::LANES`] fragments at once in a vector's lanes, as a
+/// GPU runs its shaders ([`LaneShader`]); what [`draw`] draws with
+/// [`LaneShader::one`], bit for bit.
+pub fn draw_lanes<V, const N: usize, F: LaneShader<N>>(
+    framebuffer: &mut Framebuffer<F::Output>,
+    interpolation: Interpolation,
+    vertices: &[V],
+    triangles: &[[usize; 3]],
+    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    fragment_shader: &F,
+) {
+    let shaders = (vertex_shader, crate::lanes::InLanes(fragment_shader));
+    crate::lanes::stages::<_, _, N, false>(
+        framebuffer,
+        interpolation,
+        vertices,
+        triangles,
+        shaders,
+    );
 }
 
 /// [`draw`] without an observer, for a fragment shader that takes
@@ -180,7 +208,7 @@ pub fn draw_with_derivatives<V, P: Copy, const N: usize>(
     vertex_shader: impl Fn(&V) -> ClipVertex<N>,
     fragment_shader: impl FnMut(&FragmentInput<N>) -> Option<P>,
 ) {
-    let shaders = (vertex_shader, fragment_shader);
+    let shaders = (vertex_shader, crate::lanes::EachFragment(fragment_shader));
     crate::lanes::stages::<_, _, N, true>(framebuffer, interpolation, vertices, triangles, shaders);
 }
 

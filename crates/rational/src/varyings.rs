@@ -58,6 +58,58 @@ impl<const N: usize> TriangleVaryings<N> {
         }
     }
 
+    /// [`TriangleVaryings::at_lanes`] with each varying left in a vector's
+    /// lanes, `lanes[j][n]` varying `j` at pixel `n`: the value `at` gives,
+    /// rounded to `f32` as it does, held as an `f64` (which it is exactly),
+    /// for a fragment shader that runs in the lanes too. With the
+    /// `exercise` feature, the student's functions, a pixel at a time.
+    #[inline(always)]
+    pub fn at_lanes_widened<S: Simd>(
+        &self,
+        mode: Interpolation,
+        weights: &[Lane<S>; 3],
+    ) -> [Lane<S>; N] {
+        let simd = weights[0].simd;
+        if cfg!(feature = "exercise") {
+            let values = self.at_lanes(mode, weights);
+            return std::array::from_fn(|j| {
+                let lanes = [values[0][j], values[1][j], values[2][j], values[3][j]];
+                Lane::simd_from(simd, lanes.map(f64::from))
+            });
+        }
+        let [la, lb, lc] = *weights;
+        // `v as f32` in every lane, then back to f64 (exactly).
+        let rounded = |v: Lane<S>| simd.widen_f32x8(simd.narrow_f64x4(v, v)).0;
+        let mut out = [Lane::splat(simd, 0.0); N];
+        match mode {
+            Interpolation::Smooth => {
+                let [a, b, c] = &self.internal;
+                let q = la * Lane::splat(simd, a.inv_w)
+                    + lb * Lane::splat(simd, b.inv_w)
+                    + lc * Lane::splat(simd, c.inv_w);
+                let w = Lane::splat(simd, 1.0) / q;
+                let by_varying = a.v_over_w.iter().zip(&b.v_over_w).zip(&c.v_over_w);
+                for (out, ((&a, &b), &c)) in out.iter_mut().zip(by_varying) {
+                    let v = (la * Lane::splat(simd, a)
+                        + lb * Lane::splat(simd, b)
+                        + lc * Lane::splat(simd, c))
+                        * w;
+                    *out = rounded(v);
+                }
+            }
+            Interpolation::NoPerspective => {
+                let [a, b, c] = &self.varyings;
+                for (out, ((&a, &b), &c)) in out.iter_mut().zip(a.iter().zip(b).zip(c)) {
+                    let v = la * Lane::splat(simd, a)
+                        + lb * Lane::splat(simd, b)
+                        + lc * Lane::splat(simd, c);
+                    *out = rounded(v);
+                }
+            }
+        }
+        out
+    }
+
     /// [`TriangleVaryings::at`] at [`LANES`] pixels at once, `weights[k]`
     /// the weights `λ_k` of each: the same formulas with the same
     /// roundings (`smooth`: `(Σ λ_k v_k/w_k) · 1/(Σ λ_k/w_k)`), each

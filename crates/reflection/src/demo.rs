@@ -3,18 +3,18 @@
 //! inspected as the comparison binaries show them.
 
 pub use crate::drawing::{
-    LiveMirror, draw_both_with, draw_with, environment_direction, quad_normal, render,
+    LiveMirror, draw_both_with, draw_kept, draw_with, environment_direction, quad_normal, render,
     render_viewed, render_with, shade, shade_with, sphere, world_from_eye,
 };
 
 use canvas::{BACKGROUND, Picture, Raster};
-use cubemap::{CubeMap, Face};
+use cubemap::Face;
 use glam::DVec3;
 use pipeline::Framebuffer;
 use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise, pixelwise_fours};
 use scenes::{
-    Comparison, DrawError, Filter, Interpolation, Material, Memory, NeedsClipping, Offer,
-    SceneName, SceneRequest, View, Viewport,
+    Comparison, DrawError, Filter, Interpolation, Material, Memory, Offer, SceneName, SceneRequest,
+    View, Viewport,
 };
 use std::ops::Range;
 
@@ -93,16 +93,6 @@ impl Comparison for MirrorComparison {
 
 /// `mirror` live: [`draw_with`] into one frame buffer, pass after pass.
 impl LiveMirror<'_> {
-    /// [`draw_with`] of this mirror into `fb`.
-    fn pass<P: Copy>(
-        &self,
-        fb: &mut Framebuffer<P>,
-        interpolation: Interpolation,
-        sample: impl Fn(&CubeMap, DVec3) -> Option<P> + Copy,
-    ) -> Result<(), NeedsClipping> {
-        draw_with(fb, self, interpolation, sample, None)
-    }
-
     /// [`Live::frame`] with the deferred lookups `shade` (of each band's
     /// kept directions and faces).
     fn deferred(
@@ -110,7 +100,7 @@ impl LiveMirror<'_> {
         passes: &[Pass],
         shade: impl Fn(&Raster<Option<(DVec3, Face)>>, Range<u32>) -> Vec<[u8; 3]> + Sync,
     ) -> Result<Raster<[u8; 3]>, DrawError> {
-        let draw = |fb: &mut Framebuffer<_>, i| self.pass(fb, i, cubemap::demo::kept);
+        let draw = |fb: &mut Framebuffer<_>, i| draw_kept(fb, self, i);
         Ok(banded(self.viewport(), None, passes, draw, shade)?)
     }
 }

@@ -63,7 +63,7 @@ pub fn shade_with<P>(
 /// fragment, normalizes it once a draw instead of once a fragment (the
 /// same bits).
 #[inline]
-fn shade_with_unit<P>(
+pub(crate) fn shade_with_unit<P>(
     env: &CubeMap,
     sample: impl Fn(&CubeMap, DVec3) -> Option<P>,
     view: DMat3,
@@ -171,6 +171,41 @@ fn draw_viewed<P: Copy>(
             shade_with_unit(env, sample, view, q, n_hat, material, eta)
         },
         observe,
+    );
+    Ok(())
+}
+
+/// [`draw_with`] of [`cubemap::demo::kept`], the viewer's pass: each
+/// fragment's world direction and its face kept for the lookup after
+/// the pass, the fragment shader four fragments at a time in a vector's
+/// lanes ([`crate::lanes::KeptBounce`]; the same pixels, bit for bit).
+pub fn draw_kept(
+    fb: &mut Framebuffer<Option<(DVec3, cubemap::Face)>>,
+    mirror: &LiveMirror,
+    mode: Interpolation,
+) -> Result<(), NeedsClipping> {
+    let (quad, env, material, eta) = (mirror.quad, mirror.env, mirror.material, mirror.eta);
+    let scene = quad.scene();
+    scene.ensure_unclipped()?; // defined only in front of the near plane
+    let Some(n_hat) = quad_normal(quad).try_normalize() else {
+        return Ok(()); // every fragment would be discarded
+    };
+    let view = DMat3::IDENTITY;
+    let shader = crate::lanes::KeptBounce {
+        env,
+        view,
+        n_hat,
+        material,
+        eta,
+    };
+    let (positions, triangles) = (&scene.positions, &scene.triangles);
+    pipeline::draw_lanes(
+        fb,
+        mode,
+        positions,
+        triangles,
+        vertex_shader(&scene),
+        &shader,
     );
     Ok(())
 }

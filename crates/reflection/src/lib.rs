@@ -153,6 +153,7 @@ pub use judged::{bounce, refract};
 pub mod demo;
 mod drawing;
 pub mod inspect;
+pub mod lanes;
 pub mod probe;
 
 use glam::DVec3;

@@ -184,3 +184,103 @@ proptest! {
         }
     }
 }
+
+/// The mirror's fragment shader four fragments at a time, in the widest
+/// build or the baseline's: what it keeps of each of `q`.
+fn kept_in_lanes(
+    shader: &reflection::lanes::KeptBounce,
+    q: [DVec3; 4],
+    baseline: bool,
+) -> [Option<Option<(DVec3, cubemap::Face)>>; 4] {
+    use pipeline::LaneShader;
+    #[inline(always)]
+    fn lanes<S: fearless_simd::Simd>(
+        simd: S,
+        shader: &reflection::lanes::KeptBounce,
+        q: [DVec3; 4],
+    ) -> [Option<Option<(DVec3, cubemap::Face)>>; 4] {
+        use fearless_simd::SimdFrom;
+        let axis = |a: fn(DVec3) -> f64| cubemap::lanes::Lane::simd_from(simd, q.map(a));
+        shader.lanes(&[axis(|q| q.x), axis(|q| q.y), axis(|q| q.z)])
+    }
+    let run = || fearless_simd::dispatch!(canvas::widest::level(), simd => lanes(simd, shader, q));
+    match baseline {
+        true => canvas::widest::baseline(run),
+        false => run(),
+    }
+}
+
+/// The mirror's shader in lanes is its shader a fragment at a time, bit
+/// for bit, in both builds: for the mirror (in the lanes) and glass (a
+/// fragment at a time), the identity and a turned camera, normals along
+/// an axis and tilted, at random eye positions (each an `f32`, as the
+/// varyings are) and at the specials: the eye itself (no `w`), zeros of
+/// both signs, infinities, NaN, positions whose bounce ties two axes.
+#[test]
+fn the_mirror_shader_in_lanes_is_the_shader_a_fragment_at_a_time() {
+    use pipeline::LaneShader;
+    let env = cubemap::CubeMap::procedural(16);
+    let f32s = |v: DVec3| DVec3::from_array(v.to_array().map(|c| c as f32 as f64));
+    let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+    };
+    let specials = [
+        f64::NEG_INFINITY,
+        -1.0,
+        -0.0,
+        0.0,
+        1.0,
+        f64::INFINITY,
+        f64::NAN,
+    ];
+    let mut positions = Vec::new();
+    for x in specials {
+        for y in specials {
+            for z in specials {
+                positions.push(DVec3::new(x, y, z));
+            }
+        }
+    }
+    for _ in 0..20_000 {
+        positions.push(f32s(DVec3::new(next(), next(), next() - 3.0)));
+    }
+    let turned = DMat3::from_rotation_y(0.7) * DMat3::from_rotation_x(-0.3);
+    let normals = [
+        DVec3::Z,
+        DVec3::new(0.0, 0.6, 0.8),
+        DVec3::new(0.3, -0.4, 0.5).normalize(),
+    ];
+    for material in [scenes::Material::Mirror, scenes::Material::Glass] {
+        for view in [DMat3::IDENTITY, turned] {
+            for n_hat in normals {
+                let shader = reflection::lanes::KeptBounce {
+                    env: &env,
+                    view,
+                    n_hat,
+                    material,
+                    eta: 1.0 / 1.5,
+                };
+                for baseline in [false, true] {
+                    for four in positions.chunks_exact(4) {
+                        let q = [four[0], four[1], four[2], four[3]];
+                        let one = q.map(|q| shader.one(q.to_array().map(|c| c as f32)));
+                        let bits = |k: [Option<Option<(DVec3, cubemap::Face)>>; 4]| {
+                            k.map(|k| {
+                                k.map(|k| k.map(|(d, f)| (d.to_array().map(f64::to_bits), f)))
+                            })
+                        };
+                        assert_eq!(
+                            bits(kept_in_lanes(&shader, q, baseline)),
+                            bits(one),
+                            "{q:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

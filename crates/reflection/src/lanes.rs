@@ -1,0 +1,84 @@
+//! The mirror's fragment shader four fragments at a time, as a GPU runs
+//! it: `w = normalize(-q)`, the bounce `B(w) = 2 (w·n) n - w`, `V⁻¹` and
+//! the face of the direction, each step one vector operation for the
+//! four ([`KeptBounce`]), for the viewer's frames.
+
+use cubemap::lanes::{Lane, faces};
+use cubemap::{CubeMap, Face};
+use fearless_simd::prelude::*;
+use glam::{DMat3, DVec3};
+use pipeline::LaneShader;
+use scenes::Material;
+
+/// The mirror's fragment shader of the viewer's frames: each fragment's
+/// world direction `V⁻¹ B(w)` (or refracted direction) and its face kept
+/// for the lookup after the pass ([`cubemap::demo::kept`]), discarded where
+/// `w` or the direction has none. The mirror's bounce runs in the lanes;
+/// glass, and the student's bounce (the `exercise` feature), a fragment
+/// at a time.
+#[derive(Clone, Copy)]
+pub struct KeptBounce<'a> {
+    /// The environment.
+    pub env: &'a CubeMap,
+    /// The camera's rotation `V`.
+    pub view: DMat3,
+    /// The quad's unit normal in eye space.
+    pub n_hat: DVec3,
+    /// Mirror or glass.
+    pub material: Material,
+    /// Glass's ratio of refractive indices.
+    pub eta: f64,
+}
+
+impl LaneShader<3> for KeptBounce<'_> {
+    type Output = Option<(DVec3, Face)>;
+
+    fn one(&self, q: [f32; 3]) -> Option<Self::Output> {
+        let q = DVec3::from_array(q.map(f64::from));
+        let kept = cubemap::demo::kept;
+        crate::drawing::shade_with_unit(
+            self.env,
+            kept,
+            self.view,
+            q,
+            self.n_hat,
+            self.material,
+            self.eta,
+        )
+    }
+
+    #[inline(always)]
+    fn lanes<S: Simd>(&self, q: &[Lane<S>; 3]) -> [Option<Self::Output>; 4] {
+        if cfg!(feature = "exercise") || self.material != Material::Mirror {
+            let [x, y, z] = [*q[0], *q[1], *q[2]];
+            let one = |n: usize| self.one([x[n], y[n], z[n]].map(|c| c as f32));
+            return [one(0), one(1), one(2), one(3)];
+        }
+        let simd = q[0].simd;
+        let splat = |v: f64| Lane::splat(simd, v);
+        // w = (-q).try_normalize(): glam's order, 1 / sqrt(dot), then w * rcp.
+        let (x, y, z) = (-q[0], -q[1], -q[2]);
+        let rcp = splat(1.0) / ((x * x + y * y) + z * z).sqrt();
+        let normal = (rcp.is_finite() & rcp.simd_gt(splat(0.0))).to_bitmask() as u32;
+        let (wx, wy, wz) = (x * rcp, y * rcp, z * rcp);
+        // B(w) = 2 (w·n) n - w.
+        let n = self.n_hat;
+        let s = splat(2.0) * ((wx * splat(n.x) + wy * splat(n.y)) + wz * splat(n.z));
+        let (bx, by, bz) = (
+            s * splat(n.x) - wx,
+            s * splat(n.y) - wy,
+            s * splat(n.z) - wz,
+        );
+        // V⁻¹ B = Vᵀ B: component c is column c of V dotted with B, glam's order.
+        let m = self.view;
+        let row = |c: DVec3| (splat(c.x) * bx + splat(c.y) * by) + splat(c.z) * bz;
+        let (dx, dy, dz) = (row(m.x_axis), row(m.y_axis), row(m.z_axis));
+        let faces = faces([dx, dy, dz]);
+        let [dx, dy, dz] = [*dx, *dy, *dz];
+        let kept = |k: usize| match faces[k] {
+            Some(f) if normal & (1 << k) != 0 => Some(Some((DVec3::new(dx[k], dy[k], dz[k]), f))),
+            _ => None,
+        };
+        [kept(0), kept(1), kept(2), kept(3)]
+    }
+}
