@@ -237,17 +237,27 @@ fn every_scene() {
                         .expect("in front of the eye");
                     });
                     // The viewer's pass, its shader in lanes
-                    // (`reflection::lanes`), against the scalar shader.
-                    same_both_ways(viewport, None, |fb, seen| {
-                        match seen {
-                            None => reflection::demo::draw_kept(fb, &mirror, mode),
-                            Some(seen) => {
-                                let kept = cubemap::demo::kept;
-                                reflection::demo::draw_with(fb, &mirror, mode, kept, Some(seen))
+                    // (`reflection::lanes`), against the scalar shader,
+                    // with either filter.
+                    for bilinear in [false, true] {
+                        let sample = match bilinear {
+                            true => CubeMap::sample_bilinear,
+                            false => CubeMap::sample_nearest,
+                        };
+                        same_both_ways(viewport, [1, 2, 3], |fb, seen| {
+                            match seen {
+                                None => reflection::demo::draw_bounced(fb, &mirror, mode, bilinear),
+                                Some(seen) => reflection::demo::draw_with(
+                                    fb,
+                                    &mirror,
+                                    mode,
+                                    sample,
+                                    Some(seen),
+                                ),
                             }
-                        }
-                        .expect("in front of the eye")
-                    });
+                            .expect("in front of the eye")
+                        });
+                    }
                 }
             }
             for pitch_deg in [5.0, 20.0, 60.0] {

@@ -3,20 +3,17 @@
 //! inspected as the comparison binaries show them.
 
 pub use crate::drawing::{
-    LiveMirror, draw_both_with, draw_kept, draw_with, environment_direction, quad_normal, render,
-    render_viewed, render_with, shade, shade_with, sphere, world_from_eye,
+    LiveMirror, draw_both_with, draw_bounced, draw_with, environment_direction, quad_normal,
+    render, render_viewed, render_with, shade, shade_with, sphere, world_from_eye,
 };
 
 use canvas::{BACKGROUND, Picture, Raster};
-use cubemap::Face;
-use glam::DVec3;
 use pipeline::Framebuffer;
-use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise, pixelwise_fours};
+use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise};
 use scenes::{
     Comparison, DrawError, Filter, Interpolation, Material, Memory, Offer, SceneName, SceneRequest,
     View, Viewport,
 };
-use std::ops::Range;
 
 /// What `cargo run -p reflection` draws: the `mirror` scene, through
 /// [`render`].
@@ -92,19 +89,6 @@ impl Comparison for MirrorComparison {
 }
 
 /// `mirror` live: [`draw_with`] into one frame buffer, pass after pass.
-impl LiveMirror<'_> {
-    /// [`Live::frame`] with the deferred lookups `shade` (of each band's
-    /// kept directions and faces).
-    fn deferred(
-        &self,
-        passes: &[Pass],
-        shade: impl Fn(&Raster<Option<(DVec3, Face)>>, Range<u32>) -> Vec<[u8; 3]> + Sync,
-    ) -> Result<Raster<[u8; 3]>, DrawError> {
-        let draw = |fb: &mut Framebuffer<_>, i| draw_kept(fb, self, i);
-        Ok(banded(self.viewport(), None, passes, draw, shade)?)
-    }
-}
-
 impl Live for LiveMirror<'_> {
     /// The fragment shader bounces (or refracts) and reads the cube map,
     /// nearest ([`render`]).
@@ -116,29 +100,22 @@ impl Live for LiveMirror<'_> {
         self.quad.scene().viewport
     }
 
-    /// Deferred: the passes leave each pixel's world direction (the
-    /// shader's `V⁻¹ B(w)` or refracted direction, where its lookup would
-    /// not discard it) and its face, then the lookups run once a pixel, rows on both
-    /// cores: the same bytes as looking up in the fragment shader.
+    /// The whole fragment shader in the pass, four fragments at a time
+    /// in a vector's lanes ([`draw_bounced`]), rows on every core: the
+    /// same bytes as [`render_with`] with either filter's lookup. (It
+    /// once left each pixel's direction and face for lookups after the
+    /// pass; 40 bytes a pixel cleared, written and read again cost more
+    /// than the lookups, as the quad has no fragment drawn twice.)
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
-        // Each filter's lookup called directly (not through a function pointer).
-        let env = self.env;
-        match filter {
-            // Four neighbouring pixels a step where they are on one face.
-            Filter::Bilinear => self.deferred(
-                passes,
-                pixelwise_fours(
-                    |d: Option<(DVec3, Face)>| d.map_or(BACKGROUND, |(d, f)| env.bilinear_on(f, d)),
-                    |d| cubemap::demo::on_one_face(d, |d| d, |f, r| env.bilinear_four_on(f, r)),
-                ),
-            ),
-            Filter::Nearest | Filter::Mipmapped => self.deferred(
-                passes,
-                pixelwise(|d: Option<(DVec3, Face)>| {
-                    d.map_or(BACKGROUND, |(d, f)| env.nearest_on(f, d))
-                }),
-            ),
-        }
+        let bilinear = filter == Filter::Bilinear;
+        let draw = |fb: &mut Framebuffer<_>, i| draw_bounced(fb, self, i, bilinear);
+        Ok(banded(
+            self.viewport(),
+            BACKGROUND,
+            passes,
+            draw,
+            pixelwise(|p| p),
+        )?)
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {

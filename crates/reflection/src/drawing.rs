@@ -7,7 +7,7 @@ use canvas::{BACKGROUND, Raster};
 use clipping::ClipVertex;
 use cubemap::CubeMap;
 use glam::{DMat3, DMat4, DVec3, Mat4, Vec3};
-use pipeline::{FragmentInput, Framebuffer, Seen, draw};
+use pipeline::{FragmentInput, Framebuffer, LaneShader, Seen, draw};
 use scenes::inspection::Observer;
 use scenes::{Interpolation, Material, NeedsClipping, Quad, Viewport, perspective};
 
@@ -175,14 +175,31 @@ fn draw_viewed<P: Copy>(
     Ok(())
 }
 
-/// [`draw_with`] of [`cubemap::demo::kept`], the viewer's pass: each
-/// fragment's world direction and its face kept for the lookup after
-/// the pass, the fragment shader four fragments at a time in a vector's
-/// lanes ([`crate::lanes::KeptBounce`]; the same pixels, bit for bit).
-pub fn draw_kept(
-    fb: &mut Framebuffer<Option<(DVec3, cubemap::Face)>>,
+/// [`render_with`] into `fb` (its scissor rectangle, its depth test), the
+/// cube map read nearest or, with `bilinear`, bilinear: the viewer's
+/// pass, the whole fragment shader four fragments at a time in a
+/// vector's lanes ([`crate::lanes::Bounced`]; the same pixels, bit for
+/// bit).
+pub fn draw_bounced(
+    fb: &mut Framebuffer<[u8; 3]>,
     mirror: &LiveMirror,
     mode: Interpolation,
+    bilinear: bool,
+) -> Result<(), NeedsClipping> {
+    draw_in_lanes(fb, mirror, mode, |kept| crate::lanes::Bounced {
+        kept,
+        bilinear,
+    })
+}
+
+/// The mirror drawn into `fb` with the fragment shader `shader` makes of
+/// its bounce ([`crate::lanes::KeptBounce`]), in the lanes
+/// ([`pipeline::draw_lanes`]).
+fn draw_in_lanes<'a, F: LaneShader<3>>(
+    fb: &mut Framebuffer<F::Output>,
+    mirror: &LiveMirror<'a>,
+    mode: Interpolation,
+    shader: impl FnOnce(crate::lanes::KeptBounce<'a>) -> F,
 ) -> Result<(), NeedsClipping> {
     let (quad, env, material, eta) = (mirror.quad, mirror.env, mirror.material, mirror.eta);
     let scene = quad.scene();
@@ -191,13 +208,13 @@ pub fn draw_kept(
         return Ok(()); // every fragment would be discarded
     };
     let view = DMat3::IDENTITY;
-    let shader = crate::lanes::KeptBounce {
+    let shader = shader(crate::lanes::KeptBounce {
         env,
         view,
         n_hat,
         material,
         eta,
-    };
+    });
     let (positions, triangles) = (&scene.positions, &scene.triangles);
     pipeline::draw_lanes(
         fb,

@@ -82,3 +82,51 @@ impl LaneShader<3> for KeptBounce<'_> {
         [kept(0), kept(1), kept(2), kept(3)]
     }
 }
+
+/// The mirror's whole fragment shader in the lanes, the cube map read
+/// in the pass: [`KeptBounce`], then at each kept direction the texel,
+/// nearest ([`CubeMap::nearest_on`]) or, with `bilinear`, bilinear
+/// ([`CubeMap::bilinear_on`]; four on one face side by side,
+/// [`CubeMap::bilinear_four_on`]). What the slide-41 shader gives with
+/// either filter, bit for bit.
+#[derive(Clone, Copy)]
+pub struct Bounced<'a> {
+    /// The bounce and its face.
+    pub kept: KeptBounce<'a>,
+    /// Bilinear, else nearest.
+    pub bilinear: bool,
+}
+
+impl Bounced<'_> {
+    /// The texel at the kept direction `d` on its face `f`.
+    #[inline(always)]
+    fn read(&self, (d, f): (DVec3, Face)) -> [u8; 3] {
+        match self.bilinear {
+            true => self.kept.env.bilinear_on(f, d),
+            false => self.kept.env.nearest_on(f, d),
+        }
+    }
+}
+
+impl LaneShader<3> for Bounced<'_> {
+    type Output = [u8; 3];
+
+    fn one(&self, q: [f32; 3]) -> Option<[u8; 3]> {
+        self.kept.one(q).flatten().map(|kept| self.read(kept))
+    }
+
+    #[inline(always)]
+    fn lanes<S: Simd>(&self, q: &[Lane<S>; 3]) -> [Option<[u8; 3]>; 4] {
+        let kept = self.kept.lanes(q).map(Option::flatten);
+        if self.bilinear
+            && let [Some((a, f)), Some((b, g)), Some((c, h)), Some((d, e))] = kept
+            && f == g
+            && f == h
+            && f == e
+        {
+            return self.kept.env.bilinear_four_on(f, [a, b, c, d]).map(Some);
+        }
+        let read = |k: Option<(DVec3, Face)>| k.map(|k| self.read(k));
+        [read(kept[0]), read(kept[1]), read(kept[2]), read(kept[3])]
+    }
+}

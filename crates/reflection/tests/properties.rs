@@ -185,20 +185,20 @@ proptest! {
     }
 }
 
-/// The mirror's fragment shader four fragments at a time, in the widest
-/// build or the baseline's: what it keeps of each of `q`.
-fn kept_in_lanes(
-    shader: &reflection::lanes::KeptBounce,
+/// A fragment shader of the mirror four fragments at a time, in the
+/// widest build or the baseline's: its colours (or what it keeps) at
+/// each of `q`.
+fn in_lanes<F: pipeline::LaneShader<3>>(
+    shader: &F,
     q: [DVec3; 4],
     baseline: bool,
-) -> [Option<Option<(DVec3, cubemap::Face)>>; 4] {
-    use pipeline::LaneShader;
+) -> [Option<F::Output>; 4] {
     #[inline(always)]
-    fn lanes<S: fearless_simd::Simd>(
+    fn lanes<S: fearless_simd::Simd, F: pipeline::LaneShader<3>>(
         simd: S,
-        shader: &reflection::lanes::KeptBounce,
+        shader: &F,
         q: [DVec3; 4],
-    ) -> [Option<Option<(DVec3, cubemap::Face)>>; 4] {
+    ) -> [Option<F::Output>; 4] {
         use fearless_simd::SimdFrom;
         let axis = |a: fn(DVec3) -> f64| cubemap::lanes::Lane::simd_from(simd, q.map(a));
         shader.lanes(&[axis(|q| q.x), axis(|q| q.y), axis(|q| q.z)])
@@ -211,7 +211,7 @@ fn kept_in_lanes(
 }
 
 /// The mirror's shader in lanes is its shader a fragment at a time, bit
-/// for bit, in both builds: for the mirror (in the lanes) and glass (a
+/// for bit, in both builds, what it keeps and the texel it reads: for the mirror (in the lanes) and glass (a
 /// fragment at a time), the identity and a turned camera, normals along
 /// an axis and tilted, at random eye positions (each an `f32`, as the
 /// varyings are) and at the specials: the eye itself (no `w`), zeros of
@@ -273,11 +273,16 @@ fn the_mirror_shader_in_lanes_is_the_shader_a_fragment_at_a_time() {
                                 k.map(|k| k.map(|(d, f)| (d.to_array().map(f64::to_bits), f)))
                             })
                         };
-                        assert_eq!(
-                            bits(kept_in_lanes(&shader, q, baseline)),
-                            bits(one),
-                            "{q:?}"
-                        );
+                        assert_eq!(bits(in_lanes(&shader, q, baseline)), bits(one), "{q:?}");
+                        // The texel read too, with either filter.
+                        for bilinear in [false, true] {
+                            let read = reflection::lanes::Bounced {
+                                kept: shader,
+                                bilinear,
+                            };
+                            let one = q.map(|q| read.one(q.to_array().map(|c| c as f32)));
+                            assert_eq!(in_lanes(&read, q, baseline), one, "{q:?} {bilinear}");
+                        }
                     }
                 }
             }
