@@ -236,6 +236,20 @@ fn every_scene() {
                         )
                         .expect("in front of the eye");
                     });
+                    // The heat map's pass in lanes, both modes at once,
+                    // against the scalar shader in each mode.
+                    let mut both = [0, 1].map(|_| Framebuffer::new(viewport, None));
+                    let [a, c] = &mut both;
+                    reflection::demo::draw_both_looked([a, c], &mirror).expect("in front");
+                    for (fb, mode) in both.iter().zip(MODES) {
+                        let mut scalar = Framebuffer::new(viewport, None);
+                        let looked = cubemap::demo::direction;
+                        let seen: &mut dyn FnMut(&Seen<3>) = &mut |_| {};
+                        reflection::demo::draw_with(&mut scalar, &mirror, mode, looked, Some(seen))
+                            .expect("in front");
+                        assert!(fb.color == scalar.color, "{mode:?} {material:?}");
+                        assert!(fb.color.pixels().iter().any(Option::is_some));
+                    }
                     // The viewer's pass, its shader in lanes
                     // (`reflection::lanes`), against the scalar shader,
                     // with either filter.

@@ -11,12 +11,15 @@
 //! of them (it may discard in one mode and not in the other, so each mode
 //! keeps its own z-buffer). [`draw_both`] does the shared work once and
 //! the rest per mode: the same pixels, bit for bit, as two calls of
-//! [`draw`](crate::draw) (`tests/both.rs`).
+//! [`draw`](crate::draw) (`tests/both.rs`). [`draw_both_lanes`] does the
+//! same for a fragment shader written for lanes ([`LaneShader`]), as two
+//! calls of [`crate::draw_lanes`].
 
-use crate::lanes::depth_test;
-use crate::{Framebuffer, divide};
+use crate::lanes::{Out, depth_test};
+use crate::{Framebuffer, LaneShader, divide};
 use barycentric::{LANES, Lanes, rasterize_lanes};
 use clipping::{ClipVertex, Polygon, clip_triangle_for};
+use fearless_simd::Simd;
 use rational::{Interpolation, TriangleVaryings};
 
 /// The two modes, in the order [`draw_both`] takes its frame buffers.
@@ -32,13 +35,128 @@ pub fn draw_both<V, P: Copy, const N: usize>(
     vertices: &[V],
     triangles: &[[usize; 3]],
     vertex_shader: impl Fn(&V) -> ClipVertex<N>,
-    mut fragment_shader: impl FnMut(Interpolation, [f32; N]) -> Option<P>,
+    fragment_shader: impl FnMut(Interpolation, [f32; N]) -> Option<P>,
+) {
+    let shader = EachFragment(fragment_shader);
+    both(framebuffers, vertices, triangles, vertex_shader, shader);
+}
+
+/// [`draw_both`] with a fragment shader that runs in the lanes
+/// ([`LaneShader`], the same in both modes): what [`crate::draw_lanes`]
+/// draws in each mode.
+pub fn draw_both_lanes<V, const N: usize, F: LaneShader<N>>(
+    framebuffers: [&mut Framebuffer<F::Output>; 2],
+    vertices: &[V],
+    triangles: &[[usize; 3]],
+    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    fragment_shader: &F,
+) {
+    let shader = InLanes(fragment_shader);
+    both(framebuffers, vertices, triangles, vertex_shader, shader);
+}
+
+/// The fragment stage of [`draw_both`]: a step's lanes in one mode, or a
+/// whole drawing where the two modes cannot share the rasterization.
+trait Both<const N: usize, P> {
+    /// The lanes `q` of a piece with `varyings`, in `mode`, written to `out`.
+    fn lanes<S: Simd>(
+        &mut self,
+        mode: Interpolation,
+        varyings: &TriangleVaryings<N>,
+        q: &Lanes<S>,
+        out: Out<P>,
+    );
+
+    /// [`crate::draw`] of the triangles into `fb`, in `mode`.
+    fn draw<V>(
+        &mut self,
+        fb: &mut Framebuffer<P>,
+        mode: Interpolation,
+        vertices: &[V],
+        triangles: &[[usize; 3]],
+        vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    );
+}
+
+/// A fragment shader of the mode and the varyings, a fragment at a time.
+struct EachFragment<F>(F);
+
+impl<const N: usize, P: Copy, F: FnMut(Interpolation, [f32; N]) -> Option<P>> Both<N, P>
+    for EachFragment<F>
+{
+    #[inline(always)]
+    fn lanes<S: Simd>(
+        &mut self,
+        mode: Interpolation,
+        varyings: &TriangleVaryings<N>,
+        q: &Lanes<S>,
+        out: Out<P>,
+    ) {
+        let values = varyings.at_lanes(mode, &q.weights);
+        let lanes = out.colors.iter_mut().zip(out.depths.iter_mut());
+        for (n, ((colour, depth), values)) in lanes.zip(values).enumerate() {
+            if out.passed & (1 << n) == 0 {
+                continue;
+            }
+            if let Some(shaded) = (self.0)(mode, values) {
+                *colour = shaded;
+                *depth = out.z_w[n];
+            }
+        }
+    }
+
+    fn draw<V>(
+        &mut self,
+        fb: &mut Framebuffer<P>,
+        mode: Interpolation,
+        vertices: &[V],
+        triangles: &[[usize; 3]],
+        vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    ) {
+        let shader = |f: &crate::FragmentInput<N>| (self.0)(mode, f.value);
+        crate::draw(fb, mode, vertices, triangles, vertex_shader, shader, None);
+    }
+}
+
+/// A fragment shader in the lanes, the same in both modes.
+struct InLanes<'a, F>(&'a F);
+
+impl<const N: usize, F: LaneShader<N>> Both<N, F::Output> for InLanes<'_, F> {
+    #[inline(always)]
+    fn lanes<S: Simd>(
+        &mut self,
+        mode: Interpolation,
+        varyings: &TriangleVaryings<N>,
+        q: &Lanes<S>,
+        out: Out<F::Output>,
+    ) {
+        out.write(self.0.lanes(&varyings.at_lanes_widened(mode, &q.weights)));
+    }
+
+    fn draw<V>(
+        &mut self,
+        fb: &mut Framebuffer<F::Output>,
+        mode: Interpolation,
+        vertices: &[V],
+        triangles: &[[usize; 3]],
+        vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    ) {
+        crate::draw_lanes(fb, mode, vertices, triangles, vertex_shader, self.0);
+    }
+}
+
+/// [`draw_both`] with the fragment stage `shader`.
+fn both<V, P: Copy, const N: usize>(
+    framebuffers: [&mut Framebuffer<P>; 2],
+    vertices: &[V],
+    triangles: &[[usize; 3]],
+    vertex_shader: impl Fn(&V) -> ClipVertex<N>,
+    mut shader: impl Both<N, P>,
 ) {
     let [a, c] = framebuffers;
     if !alike(a, c) {
         for (fb, mode) in [a, c].into_iter().zip(MODES) {
-            let shader = |f: &crate::FragmentInput<N>| fragment_shader(mode, f.value);
-            crate::draw(fb, mode, vertices, triangles, &vertex_shader, shader, None);
+            shader.draw(fb, mode, vertices, triangles, &vertex_shader);
         }
         return;
     }
@@ -55,14 +173,13 @@ pub fn draw_both<V, P: Copy, const N: usize>(
             let fans = polygons.each_ref().map(|polygon| polygon.fan());
             let [fan_a, fan_c] = fans;
             for pieces in fan_a.zip(fan_c) {
-                draw_piece(&mut fbs, [pieces.0, pieces.1], &mut fragment_shader);
+                draw_piece(&mut fbs, [pieces.0, pieces.1], &mut shader);
             }
         } else {
             // Never seen: clipping places its vertices by clip coordinates
             // alone. Should it not, each mode is drawn as `draw` draws it.
             for (fb, mode) in fbs.iter_mut().zip(MODES) {
-                let shader = |f: &crate::FragmentInput<N>| fragment_shader(mode, f.value);
-                crate::draw(fb, mode, &[p, q, r], &[[0, 1, 2]], |v| *v, shader, None);
+                shader.draw(fb, mode, &[p, q, r], &[[0, 1, 2]], |v| *v);
             }
         }
     }
@@ -95,7 +212,7 @@ fn same_positions<const N: usize>(polygons: &[Polygon<N>; 2]) -> bool {
 fn draw_piece<P: Copy, const N: usize>(
     fbs: &mut [&mut Framebuffer<P>; 2],
     pieces: [[ClipVertex<N>; 3]; 2],
-    fragment_shader: &mut impl FnMut(Interpolation, [f32; N]) -> Option<P>,
+    shader: &mut impl Both<N, P>,
 ) {
     let piece = pieces[0];
     let (Some(n0), Some(n1), Some(n2)) = (
@@ -131,19 +248,14 @@ fn draw_piece<P: Copy, const N: usize>(
                     if passed == 0 {
                         continue; // the depth test "less" fails at all four
                     }
-                    let values = varyings.at_lanes(mode, &q.weights);
                     let count = q.count.min(LANES);
-                    let colors = &mut fb.color.pixels_mut()[at..at + count];
-                    let depths = &mut fb.depth.pixels_mut()[at..at + count];
-                    for n in 0..count {
-                        if passed & (1 << n) == 0 {
-                            continue;
-                        }
-                        if let Some(colour) = fragment_shader(mode, values[n]) {
-                            colors[n] = colour;
-                            depths[n] = z_w[n];
-                        }
-                    }
+                    let out = Out {
+                        passed,
+                        z_w: &z_w,
+                        colors: &mut fb.color.pixels_mut()[at..at + count],
+                        depths: &mut fb.depth.pixels_mut()[at..at + count],
+                    };
+                    shader.lanes(mode, varyings, q, out);
                 }
             },
         );

@@ -145,10 +145,27 @@ fn fill_lanes<S: Simd, P: Copy, const N: usize, const D: bool>(
 /// (a bit a lane) that the shader keeps get their colour in `colors` and
 /// their depth from `z_w` in `depths`.
 pub(crate) struct Out<'a, P> {
-    passed: u32,
-    z_w: &'a [f64; LANES],
-    colors: &'a mut [P],
-    depths: &'a mut [f64],
+    pub(crate) passed: u32,
+    pub(crate) z_w: &'a [f64; LANES],
+    pub(crate) colors: &'a mut [P],
+    pub(crate) depths: &'a mut [f64],
+}
+
+impl<P: Copy> Out<'_, P> {
+    /// `shaded[n]` written to each lane `n` that passed and is not
+    /// discarded, with its depth.
+    #[inline(always)]
+    pub(crate) fn write(self, shaded: [Option<P>; LANES]) {
+        let lanes = self.colors.iter_mut().zip(self.depths.iter_mut());
+        for (n, ((colour, depth), shaded)) in lanes.zip(shaded).enumerate() {
+            if let Some(shaded) = shaded
+                && self.passed & (1 << n) != 0
+            {
+                *colour = shaded;
+                *depth = self.z_w[n];
+            }
+        }
+    }
 }
 
 /// The fragment stage of [`fill_lanes`]: the lanes `q` of piece `p`
@@ -219,18 +236,8 @@ impl<const N: usize, F: LaneShader<N>> Shading<N, F::Output> for InLanes<'_, F> 
         q: &Lanes<S>,
         out: Out<F::Output>,
     ) {
-        let shaded = self
-            .0
-            .lanes(&p.varyings.at_lanes_widened(interpolation, &q.weights));
-        let lanes = out.colors.iter_mut().zip(out.depths.iter_mut());
-        for (n, ((colour, depth), shaded)) in lanes.zip(shaded).enumerate() {
-            if let Some(shaded) = shaded
-                && out.passed & (1 << n) != 0
-            {
-                *colour = shaded;
-                *depth = out.z_w[n];
-            }
-        }
+        let varyings = p.varyings.at_lanes_widened(interpolation, &q.weights);
+        out.write(self.0.lanes(&varyings));
     }
 }
 

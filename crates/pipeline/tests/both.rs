@@ -208,3 +208,117 @@ proptest! {
         prop_assert!(reference == once);
     }
 }
+
+/// A fragment shader in the lanes, the same in both modes: it keeps the
+/// first varying and discards where the second is in `[0.30, 0.45)`.
+struct Banded;
+
+impl pipeline::LaneShader<2> for Banded {
+    type Output = Option<(u32, u32)>;
+
+    fn one(&self, v: [f32; 2]) -> Option<Option<(u32, u32)>> {
+        (!(0.30..0.45).contains(&v[1])).then_some(Some((v[0].to_bits(), v[1].to_bits())))
+    }
+
+    #[inline(always)]
+    fn lanes<S: fearless_simd::Simd>(
+        &self,
+        v: &[barycentric::Lane<S>; 2],
+    ) -> [Option<Option<(u32, u32)>>; 4] {
+        use fearless_simd::prelude::*;
+        let splat = |c: f32| barycentric::Lane::splat(v[1].simd, f64::from(c));
+        let inside = v[1].simd_ge(splat(0.30)) & v[1].simd_lt(splat(0.45));
+        let inside = inside.to_bitmask();
+        let [a, b] = [*v[0], *v[1]];
+        let kept = |n: usize| {
+            let bits = ((a[n] as f32).to_bits(), (b[n] as f32).to_bits());
+            (inside & (1 << n) == 0).then_some(Some(bits))
+        };
+        [kept(0), kept(1), kept(2), kept(3)]
+    }
+}
+
+/// [`pipeline::both::draw_both_lanes`] against [`pipeline::draw`] of
+/// the shader a fragment at a time in each mode, into copies of `fbs`.
+fn both_ways_in_lanes(
+    fbs: &Buffers,
+    vertices: &[ClipVertex<2>],
+    triangles: &[[usize; 3]],
+) -> (Buffers, Buffers) {
+    use pipeline::LaneShader;
+    let mut reference = fbs.clone();
+    for (fb, mode) in reference.iter_mut().zip(MODES) {
+        let shader = |f: &FragmentInput<2>| Banded.one(f.value);
+        draw(fb, mode, vertices, triangles, |v| *v, shader, None);
+    }
+    let mut once = fbs.clone();
+    let [a, c] = &mut once;
+    pipeline::both::draw_both_lanes([a, c], vertices, triangles, |v| *v, &Banded);
+    (reference, once)
+}
+
+/// The same with the fragment shader in the lanes: on the scenes, in a
+/// band of rows, for frame buffers of different pixels, and on random and
+/// hostile triangles.
+#[test]
+fn in_lanes_it_is_two_draws_of_the_shader() {
+    let scenes = [
+        Quad::default().scene(),
+        Floor::default().scene(),
+        Floor {
+            pitch_deg: 60.0,
+            ..Floor::default()
+        }
+        .scene(),
+    ];
+    for scene in &scenes {
+        let vertices = shaded(scene);
+        let vp = scene.viewport;
+        let whole = [0, 1].map(|_| Framebuffer::new(vp, None));
+        let band = [0, 1].map(|_| Framebuffer::band(vp, 100..237, None));
+        let mut apart = [0, 1].map(|_| Framebuffer::new(vp, None));
+        apart[1].scissor = Scissor {
+            x: 10,
+            y: 20,
+            width: 300,
+            height: 200,
+        };
+        for fbs in [whole, band, apart] {
+            let (reference, once) = both_ways_in_lanes(&fbs, &vertices, &scene.triangles);
+            assert!(reference == once);
+            assert!(once[1].color.pixels().iter().any(Option::is_some), "drawn");
+        }
+    }
+    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let specials = [f64::NAN, f64::INFINITY, 0.0, 1e30];
+    for k in 0..300 {
+        let mut vertices = Vec::new();
+        for _ in 0..9 {
+            let mut clip = [0.0; 4];
+            for c in &mut clip {
+                let r = next();
+                *c = match k % 5 {
+                    0 => specials[(r * 4.0) as usize % 4],
+                    _ => r * 6.0 - 3.0,
+                };
+            }
+            let varyings = [next(), next()];
+            let clip = DVec4::from_array(clip);
+            vertices.push(ClipVertex { clip, varyings });
+        }
+        let triangles = [[0, 1, 2], [3, 4, 5], [6, 7, 8]];
+        let vp = Viewport {
+            width: 37,
+            height: 23,
+        };
+        let fbs = [0, 1].map(|_| Framebuffer::new(vp, None));
+        let (reference, once) = both_ways_in_lanes(&fbs, &vertices, &triangles);
+        assert!(reference == once, "{vertices:?}");
+    }
+}

@@ -3,8 +3,8 @@
 //! inspected as the comparison binaries show them.
 
 pub use crate::drawing::{
-    LiveMirror, draw_both_with, draw_bounced, draw_with, environment_direction, quad_normal,
-    render, render_viewed, render_with, shade, shade_with, sphere, world_from_eye,
+    LiveMirror, draw_both_looked, draw_both_with, draw_bounced, draw_with, environment_direction,
+    quad_normal, render, render_viewed, render_with, shade, shade_with, sphere, world_from_eye,
 };
 
 use canvas::{BACKGROUND, Picture, Raster};
@@ -119,8 +119,7 @@ impl Live for LiveMirror<'_> {
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
-        let direction = cubemap::demo::direction;
-        let lookups = |fbs: [&mut Framebuffer<_>; 2]| draw_both_with(fbs, self, direction);
+        let lookups = |fbs: [&mut Framebuffer<_>; 2]| draw_both_looked(fbs, self);
         Ok(banded_heat_map(
             self.viewport(),
             lookups,

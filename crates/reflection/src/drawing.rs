@@ -255,6 +255,40 @@ pub fn draw_both_with<P: Copy>(
     Ok(())
 }
 
+/// [`draw_both_with`] of [`cubemap::demo::direction`], the heat map's
+/// pass: the unit direction each fragment looks up, in both modes, the
+/// fragment shader four fragments at a time in a vector's lanes
+/// ([`crate::lanes::Looked`]; the same pixels, bit for bit).
+pub fn draw_both_looked(
+    framebuffers: [&mut Framebuffer<Option<Vec3>>; 2],
+    mirror: &LiveMirror,
+) -> Result<(), NeedsClipping> {
+    let (quad, env, material, eta) = (mirror.quad, mirror.env, mirror.material, mirror.eta);
+    let scene = quad.scene();
+    scene.ensure_unclipped()?; // defined only in front of the near plane
+    let Some(n_hat) = quad_normal(quad).try_normalize() else {
+        return Ok(()); // every fragment would be discarded
+    };
+    let view = DMat3::IDENTITY;
+    let kept = crate::lanes::KeptBounce {
+        env,
+        view,
+        n_hat,
+        material,
+        eta,
+    };
+    let shader = crate::lanes::Looked(kept);
+    let (positions, triangles) = (&scene.positions, &scene.triangles);
+    pipeline::both::draw_both_lanes(
+        framebuffers,
+        positions,
+        triangles,
+        vertex_shader(&scene),
+        &shader,
+    );
+    Ok(())
+}
+
 /// The quad's vertex shader: `gl_Position = P M p`, and the eye-space
 /// position `M p` as the varyings.
 fn vertex_shader(scene: &scenes::Scene) -> impl Fn(&Vec3) -> ClipVertex<3> + use<> {

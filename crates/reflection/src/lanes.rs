@@ -6,7 +6,7 @@
 use cubemap::lanes::{Lane, faces};
 use cubemap::{CubeMap, Face};
 use fearless_simd::prelude::*;
-use glam::{DMat3, DVec3};
+use glam::{DMat3, DVec3, Vec3};
 use pipeline::LaneShader;
 use scenes::Material;
 
@@ -49,10 +49,30 @@ impl LaneShader<3> for KeptBounce<'_> {
 
     #[inline(always)]
     fn lanes<S: Simd>(&self, q: &[Lane<S>; 3]) -> [Option<Self::Output>; 4] {
-        if cfg!(feature = "exercise") || self.material != Material::Mirror {
+        let Some((d, normal)) = self.bounced(q) else {
             let [x, y, z] = [*q[0], *q[1], *q[2]];
             let one = |n: usize| self.one([x[n], y[n], z[n]].map(|c| c as f32));
             return [one(0), one(1), one(2), one(3)];
+        };
+        let faces = faces(d);
+        let [dx, dy, dz] = [*d[0], *d[1], *d[2]];
+        let kept = |k: usize| match faces[k] {
+            Some(f) if normal & (1 << k) != 0 => Some(Some((DVec3::new(dx[k], dy[k], dz[k]), f))),
+            _ => None,
+        };
+        [kept(0), kept(1), kept(2), kept(3)]
+    }
+}
+
+impl KeptBounce<'_> {
+    /// The world directions `V⁻¹ B(w)` of the four fragments at eye
+    /// positions `q`, with a bit set for each whose `w = normalize(-q)`
+    /// exists; `None` where they are not worked out in the lanes (glass,
+    /// or the student's bounce).
+    #[inline(always)]
+    fn bounced<S: Simd>(&self, q: &[Lane<S>; 3]) -> Option<([Lane<S>; 3], u32)> {
+        if cfg!(feature = "exercise") || self.material != Material::Mirror {
+            return None;
         }
         let simd = q[0].simd;
         let splat = |v: f64| Lane::splat(simd, v);
@@ -72,14 +92,7 @@ impl LaneShader<3> for KeptBounce<'_> {
         // V⁻¹ B = Vᵀ B: component c is column c of V dotted with B, glam's order.
         let m = self.view;
         let row = |c: DVec3| (splat(c.x) * bx + splat(c.y) * by) + splat(c.z) * bz;
-        let (dx, dy, dz) = (row(m.x_axis), row(m.y_axis), row(m.z_axis));
-        let faces = faces([dx, dy, dz]);
-        let [dx, dy, dz] = [*dx, *dy, *dz];
-        let kept = |k: usize| match faces[k] {
-            Some(f) if normal & (1 << k) != 0 => Some(Some((DVec3::new(dx[k], dy[k], dz[k]), f))),
-            _ => None,
-        };
-        [kept(0), kept(1), kept(2), kept(3)]
+        Some(([row(m.x_axis), row(m.y_axis), row(m.z_axis)], normal))
     }
 }
 
@@ -128,5 +141,49 @@ impl LaneShader<3> for Bounced<'_> {
         }
         let read = |k: Option<(DVec3, Face)>| k.map(|k| self.read(k));
         [read(kept[0]), read(kept[1]), read(kept[2]), read(kept[3])]
+    }
+}
+
+/// The mirror's fragment shader of the heat map, in the lanes: the unit
+/// direction `V⁻¹ B(w)` each fragment looks up ([`KeptBounce`]'s, then
+/// normalized in `f32` as [`cubemap::demo::direction`] does), to compare
+/// the two modes' lookups.
+#[derive(Clone, Copy)]
+pub struct Looked<'a>(pub KeptBounce<'a>);
+
+impl LaneShader<3> for Looked<'_> {
+    type Output = Option<Vec3>;
+
+    fn one(&self, q: [f32; 3]) -> Option<Option<Vec3>> {
+        let KeptBounce {
+            env,
+            view,
+            n_hat,
+            material,
+            eta,
+        } = self.0;
+        let q = DVec3::from_array(q.map(f64::from));
+        let direction = cubemap::demo::direction;
+        crate::drawing::shade_with_unit(env, direction, view, q, n_hat, material, eta)
+    }
+
+    #[inline(always)]
+    fn lanes<S: Simd>(&self, q: &[Lane<S>; 3]) -> [Option<Option<Vec3>>; 4] {
+        let Some((d, normal)) = self.0.bounced(q) else {
+            let [x, y, z] = [*q[0], *q[1], *q[2]];
+            let one = |n: usize| self.one([x[n], y[n], z[n]].map(|c| c as f32));
+            return [one(0), one(1), one(2), one(3)];
+        };
+        let simd = q[0].simd;
+        // `d.as_vec3().try_normalize()`, glam's order, in `f32` lanes.
+        let narrow = |v: Lane<S>| simd.split_f32x8(simd.narrow_f64x4(v, v)).0;
+        let (x, y, z) = (narrow(d[0]), narrow(d[1]), narrow(d[2]));
+        let rcp = fearless_simd::f32x4::splat(simd, 1.0) / ((x * x + y * y) + z * z).sqrt();
+        let zero = fearless_simd::f32x4::splat(simd, 0.0);
+        let unit = (rcp.is_finite() & rcp.simd_gt(zero)).to_bitmask() as u32;
+        let [x, y, z] = [*(x * rcp), *(y * rcp), *(z * rcp)];
+        let looked =
+            |k: usize| (normal & unit & (1 << k) != 0).then(|| Some(Vec3::new(x[k], y[k], z[k])));
+        [looked(0), looked(1), looked(2), looked(3)]
     }
 }

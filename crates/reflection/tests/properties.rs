@@ -211,7 +211,8 @@ fn in_lanes<F: pipeline::LaneShader<3>>(
 }
 
 /// The mirror's shader in lanes is its shader a fragment at a time, bit
-/// for bit, in both builds, what it keeps and the texel it reads: for the mirror (in the lanes) and glass (a
+/// for bit, in both builds, what it keeps, the texel it reads and the
+/// unit direction of the heat map: for the mirror (in the lanes) and glass (a
 /// fragment at a time), the identity and a turned camera, normals along
 /// an axis and tilted, at random eye positions (each an `f32`, as the
 /// varyings are) and at the specials: the eye itself (no `w`), zeros of
@@ -274,6 +275,14 @@ fn the_mirror_shader_in_lanes_is_the_shader_a_fragment_at_a_time() {
                             })
                         };
                         assert_eq!(bits(in_lanes(&shader, q, baseline)), bits(one), "{q:?}");
+                        // The heat map's unit direction.
+                        let looked = reflection::lanes::Looked(shader);
+                        let one = q.map(|q| looked.one(q.to_array().map(|c| c as f32)));
+                        let f32_bits = |k: [Option<Option<glam::Vec3>>; 4]| {
+                            k.map(|k| k.map(|k| k.map(|d| d.to_array().map(f32::to_bits))))
+                        };
+                        let lanes = f32_bits(in_lanes(&looked, q, baseline));
+                        assert_eq!(lanes, f32_bits(one), "{q:?}");
                         // The texel read too, with either filter.
                         for bilinear in [false, true] {
                             let read = reflection::lanes::Bounced {
