@@ -305,6 +305,17 @@ fn every_scene() {
                         seen,
                     );
                 });
+                // The heat map's pass, its shader in lanes, both modes at
+                // once, against the scalar shader in this mode.
+                let mut both = [0, 1].map(|_| Framebuffer::new(viewport, None));
+                let [a, c] = &mut both;
+                cubemap::demo::draw_both_directions([a, c], &sky);
+                let mut scalar = Framebuffer::new(viewport, None);
+                let seen: &mut dyn FnMut(&Seen<3>) = &mut |_| {};
+                let direction = cubemap::demo::direction;
+                cubemap::demo::draw_with(&mut scalar, &sky, &map, mode, direction, Some(seen));
+                let drawn = &both[MODES.iter().position(|&m| m == mode).expect("a mode")];
+                assert!(drawn.color == scalar.color, "{mode:?}");
             }
         }
     }

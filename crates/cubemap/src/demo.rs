@@ -3,8 +3,9 @@
 //! inspected as the comparison binaries show them.
 
 pub use crate::drawing::{
-    PROCEDURAL_SIZE, clip_from_world, cube, degrees_apart, direction, draw_both_with, draw_with,
-    kept, kept_varying, map_for, map_for_exposed, on_one_face, render, render_with, sampler,
+    PROCEDURAL_SIZE, clip_from_world, cube, degrees_apart, direction, draw_both_directions,
+    draw_both_with, draw_with, kept, kept_varying, map_for, map_for_exposed, on_one_face, render,
+    render_with, sampler,
 };
 
 use crate::{CubeMap, Face};
@@ -144,7 +145,7 @@ impl Live for LiveSkybox<'_> {
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {
         let lookups = |fbs: [&mut Framebuffer<_>; 2]| {
-            draw_both_with(fbs, self.sky, self.map, direction);
+            draw_both_directions(fbs, self.sky);
             Ok::<_, DrawError>(())
         };
         banded_heat_map(self.viewport(), lookups, degrees_apart)

@@ -116,6 +116,22 @@ pub fn draw_both_with<P: Copy>(
     );
 }
 
+/// [`draw_both_with`] of [`direction`], the heat map's pass: the unit
+/// direction each fragment looks up, in both modes, the fragment shader
+/// four fragments at a time in a vector's lanes
+/// ([`crate::lanes::Direction`]; the same pixels, bit for bit).
+pub fn draw_both_directions(framebuffers: [&mut Framebuffer<Option<Vec3>>; 2], sky: &Skybox) {
+    let (corners, triangles) = cube();
+    let shader = crate::lanes::Direction;
+    pipeline::both::draw_both_lanes(
+        framebuffers,
+        &corners,
+        &triangles,
+        vertex_shader(sky),
+        &shader,
+    );
+}
+
 /// The cube's vertex shader: `gl_Position = P V p`, and the corner
 /// itself as the varying, the direction to look the map up in.
 fn vertex_shader(sky: &Skybox) -> impl Fn(&DVec3) -> ClipVertex<3> + use<> {

@@ -1,7 +1,10 @@
-//! The cube map's face four directions at a time, as a GPU's shader
-//! runs it: each step of [`crate::face`] one vector operation for the
-//! four ([`faces`]), for a fragment shader in a vector's lanes
-//! ([`pipeline::LaneShader`]: the mirror's, in the `reflection` crate).
+//! The cube map's shaders four directions at a time, as a GPU runs
+//! them, each step one vector operation for the four: the face of a
+//! direction ([`faces`], for the mirror's shader in the `reflection`
+//! crate) and the heat map's unit direction ([`Direction`]), fragment
+//! shaders in a vector's lanes ([`pipeline::LaneShader`]). The skybox's
+//! own pass keeps its shader a fragment at a time: choosing a face is too
+//! light to gain from the lanes (BENCHMARKS.md, issue 30).
 
 use crate::Face;
 use fearless_simd::prelude::*;
@@ -48,4 +51,34 @@ pub fn faces<S: Simd>([x, y, z]: [Lane<S>; 3]) -> [Option<Face>; 4] {
             })
         },
     )
+}
+
+/// The skybox's fragment shader of the heat map, in the lanes: the unit
+/// direction each fragment looks up, its `p` normalized in `f32` as
+/// [`crate::demo::direction`] does (glam's order: `1 / sqrt(p · p)`,
+/// then `p` times it), to compare the two modes' lookups.
+#[derive(Clone, Copy)]
+pub struct Direction;
+
+impl pipeline::LaneShader<3> for Direction {
+    type Output = Option<glam::Vec3>;
+
+    fn one(&self, p: [f32; 3]) -> Option<Option<glam::Vec3>> {
+        glam::Vec3::from_array(p).try_normalize().map(Some)
+    }
+
+    #[inline(always)]
+    fn lanes<S: Simd>(&self, p: &[Lane<S>; 3]) -> [Option<Option<glam::Vec3>>; 4] {
+        let simd = p[0].simd;
+        // Each lane an f32 held as an f64: narrowed exactly.
+        let narrow = |v: Lane<S>| simd.split_f32x8(simd.narrow_f64x4(v, v)).0;
+        let (x, y, z) = (narrow(p[0]), narrow(p[1]), narrow(p[2]));
+        let rcp = fearless_simd::f32x4::splat(simd, 1.0) / ((x * x + y * y) + z * z).sqrt();
+        let zero = fearless_simd::f32x4::splat(simd, 0.0);
+        let unit = (rcp.is_finite() & rcp.simd_gt(zero)).to_bitmask() as u32;
+        let [x, y, z] = [*(x * rcp), *(y * rcp), *(z * rcp)];
+        let looked =
+            |k: usize| (unit & (1 << k) != 0).then(|| Some(glam::Vec3::new(x[k], y[k], z[k])));
+        [looked(0), looked(1), looked(2), looked(3)]
+    }
 }

@@ -341,3 +341,59 @@ fn faces_in_lanes_are_face_in_each_lane() {
         }
     }
 }
+
+/// The heat map's shader in lanes is the shader a fragment at a time, bit
+/// for bit, in both builds: at every `f32` direction of the specials
+/// (zeros of both signs, infinities, NaN, the largest and the smallest
+/// `f32`, whose squares leave its range) and at random ones.
+#[test]
+fn the_heat_map_shader_in_lanes_is_the_shader_a_fragment_at_a_time() {
+    use pipeline::LaneShader;
+    #[inline(always)]
+    fn lanes<S: fearless_simd::Simd>(simd: S, p: [DVec3; 4]) -> [Option<Option<glam::Vec3>>; 4] {
+        use fearless_simd::SimdFrom;
+        let axis = |a: fn(DVec3) -> f64| cubemap::lanes::Lane::simd_from(simd, p.map(a));
+        cubemap::lanes::Direction.lanes(&[axis(|p| p.x), axis(|p| p.y), axis(|p| p.z)])
+    }
+    let specials = [
+        f32::NEG_INFINITY,
+        -1.0,
+        -0.0,
+        0.0,
+        1e-30,
+        f32::MIN_POSITIVE,
+        1.0,
+        f32::MAX,
+        f32::INFINITY,
+        f32::NAN,
+    ];
+    let mut all = Vec::new();
+    for x in specials {
+        for y in specials {
+            for z in specials {
+                all.push([x, y, z]);
+            }
+        }
+    }
+    let mut next = numbers(0x2545_f491_4f6c_dd1d_u64);
+    for _ in 0..40_000 {
+        all.push([next(), next(), next()].map(|c| (c * 3.0) as f32));
+    }
+    let bits = |k: [Option<Option<glam::Vec3>>; 4]| {
+        k.map(|k| k.map(|k| k.map(|d| d.to_array().map(f32::to_bits))))
+    };
+    for baseline in [false, true] {
+        for four in all.chunks_exact(4) {
+            let p = [four[0], four[1], four[2], four[3]];
+            let one = p.map(|p| cubemap::lanes::Direction.one(p));
+            let wide = p.map(|p| DVec3::from_array(p.map(f64::from)));
+            let run =
+                || fearless_simd::dispatch!(canvas::widest::level(), simd => lanes(simd, wide));
+            let got = match baseline {
+                true => canvas::widest::baseline(run),
+                false => run(),
+            };
+            assert_eq!(bits(got), bits(one), "{p:?}");
+        }
+    }
+}
