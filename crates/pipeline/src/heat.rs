@@ -79,9 +79,66 @@ pub fn heat(t: f32) -> [u8; 3] {
     [r, g, b]
 }
 
+/// `heat(decades(x[n]))` for the four distances `x`, lane `n` the `n`-th:
+/// each step of [`decades`] and [`heat`] one operation on four lanes
+/// ([`Vec4`] here holds four pixels, not a colour), each lane doing the
+/// scalar arithmetic in its order, so the same colours. The decade and
+/// the colour segment are chosen by comparisons and selects instead of
+/// branches; the lanes a choice leaves out are thrown away.
+#[inline]
+pub fn heat_four(x: [f32; 4]) -> [[u8; 3]; 4] {
+    let x = Vec4::from_array(x);
+    // decades: the segment of the first decade x is below, else 1; a
+    // decade no lane is in is not worked out (far apart, the common case
+    // on the floor, all four are 1).
+    let (mut t, mut placed) = (Vec4::ONE, glam::BVec4A::FALSE);
+    for k in 0..3 {
+        let (lo, hi) = (HEAT_DECADES[k], HEAT_DECADES[k + 1]);
+        let below = x.cmplt(Vec4::splat(hi));
+        let here = below & !placed;
+        if here.any() {
+            let within = (k as f32 + ((x - lo) / (hi - lo)).max(Vec4::ZERO)) / 3.0;
+            t = Vec4::select(here, within, t);
+        }
+        placed |= below;
+    }
+    if !placed.any() {
+        return [heat(1.0); 4];
+    }
+    // heat: the ramp's segment k and the fraction f, then each channel.
+    let x = t.clamp(Vec4::ZERO, Vec4::ONE) * 3.0;
+    let (one, two) = (x.cmpge(Vec4::ONE), x.cmpge(Vec4::splat(2.0)));
+    let k = Vec4::select(one, Vec4::ONE, Vec4::ZERO) + Vec4::select(two, Vec4::ONE, Vec4::ZERO);
+    let f = x - k;
+    let channel = |c: usize| {
+        let stop = |s: usize| Vec4::splat(HEAT_STOPS[s][c]);
+        let a = Vec4::select(two, stop(2), Vec4::select(one, stop(1), stop(0)));
+        let b = Vec4::select(two, stop(3), Vec4::select(one, stop(2), stop(1)));
+        canvas::round_bytes(a + f * (b - a))
+    };
+    let [r, g, b] = [channel(0), channel(1), channel(2)];
+    [0, 1, 2, 3].map(|n| [r[n], g[n], b[n]])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// [`heat_four`] is [`heat`] of [`decades`] in each lane: at every
+    /// 2^-12 of [-1, 30], at the decades' edges and a float either side
+    /// of them, at the specials, and at each of them beside the others.
+    #[test]
+    fn heat_four_is_heat_of_decades_in_each_lane() {
+        let sweep = (-(1 << 12)..=(30 << 12)).map(|n| n as f32 / (1 << 12) as f32);
+        let edges = HEAT_DECADES.iter().chain(&[0.0, 1.0 / 3.0, 2.0 / 3.0]);
+        let edges = edges.flat_map(|&e: &f32| [e.next_down(), e, e.next_up()]);
+        let specials = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, f32::MAX];
+        let all: Vec<f32> = sweep.chain(edges).chain(specials).collect();
+        for k in 0..all.len() {
+            let x = [0, 1, 2, 3].map(|n| all[(k + n * 977) % all.len()]);
+            assert_eq!(heat_four(x), x.map(|x| heat(decades(x))), "{x:?}");
+        }
+    }
 
     /// [`heat`] (its segment by comparisons, its channels in lanes) is the
     /// ramp written channel by channel with the truncation it stands for:

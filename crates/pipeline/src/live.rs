@@ -18,7 +18,9 @@ use scenes::inspection::{Inspection, Line, Value};
 use scenes::{DrawError, Filter, Interpolation, Scene, Shade, Viewport};
 use std::ops::Range;
 
-pub use crate::heat::{HEAT_DECADES, ONE_PANEL_ONLY, decades, heat, heat_map, heat_pixel};
+pub use crate::heat::{
+    HEAT_DECADES, ONE_PANEL_ONLY, decades, heat, heat_four, heat_map, heat_pixel,
+};
 
 /// One pass: the pixels of `scissor`, the varyings interpolated as
 /// `interpolation` says.
@@ -607,8 +609,9 @@ impl LiveUv<'_> {
 /// frame: each band drawn by `draw` in both modes at once
 /// ([`crate::both::draw_both`]: `noperspective` into the first frame
 /// buffer, `smooth` into the second, one rasterization for the two), and
-/// compared pixel by pixel (the same bytes as drawing the two panels
-/// whole).
+/// compared pixel by pixel, the colours of four pixels at a time in a
+/// vector's lanes where both panels cover them ([`heat_four`]; the same
+/// bytes as drawing the two panels whole).
 pub fn banded_heat_map<T: Copy + Send + Sync + 'static, E: Send>(
     viewport: Viewport,
     draw: impl Fn([&mut Framebuffer<Option<T>>; 2]) -> Result<(), E> + Sync,
@@ -617,9 +620,25 @@ pub fn banded_heat_map<T: Copy + Send + Sync + 'static, E: Send>(
     canvas::parallel::try_par_bands(viewport.width, viewport.height, |rows| {
         let [mut a, mut c] = [0, 1].map(|_| band(viewport, rows.clone(), None));
         draw([&mut a, &mut c])?;
-        let pixels = a.color.pixels().iter().zip(c.color.pixels());
-        let mut heat = canvas::parallel::band_pixels(a.color.pixels().len());
-        heat.extend(pixels.map(|(&p, &q)| heat_pixel(p, q, &apart)));
+        let (p, q) = (a.color.pixels(), c.color.pixels());
+        let mut heat = canvas::parallel::band_pixels(p.len());
+        // Four pixels a step where both panels cover all four (the colours
+        // in a vector's lanes, `heat_four`), else a pixel at a time.
+        let one = |(&p, &q): (&Option<T>, &Option<T>)| heat_pixel(p, q, &apart);
+        let (mut p4, mut q4) = (p.chunks_exact(4), q.chunks_exact(4));
+        for (p, q) in (&mut p4).zip(&mut q4) {
+            match (p, q) {
+                (
+                    &[Some(p0), Some(p1), Some(p2), Some(p3)],
+                    &[Some(q0), Some(q1), Some(q2), Some(q3)],
+                ) => {
+                    let x = [apart(p0, q0), apart(p1, q1), apart(p2, q2), apart(p3, q3)];
+                    heat.extend(heat_four(x));
+                }
+                _ => heat.extend(p.iter().zip(q).map(one)),
+            }
+        }
+        heat.extend(p4.remainder().iter().zip(q4.remainder()).map(one));
         keep(a);
         keep(c);
         Ok(heat)
