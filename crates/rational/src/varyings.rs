@@ -77,35 +77,10 @@ impl<const N: usize> TriangleVaryings<N> {
                 Lane::simd_from(simd, lanes.map(f64::from))
             });
         }
-        let [la, lb, lc] = *weights;
-        // `v as f32` in every lane, then back to f64 (exactly).
-        let rounded = |v: Lane<S>| simd.widen_f32x8(simd.narrow_f64x4(v, v)).0;
-        let mut out = [Lane::splat(simd, 0.0); N];
-        match mode {
-            Interpolation::Smooth => {
-                let [a, b, c] = &self.internal;
-                let q = la * Lane::splat(simd, a.inv_w)
-                    + lb * Lane::splat(simd, b.inv_w)
-                    + lc * Lane::splat(simd, c.inv_w);
-                let w = Lane::splat(simd, 1.0) / q;
-                let by_varying = a.v_over_w.iter().zip(&b.v_over_w).zip(&c.v_over_w);
-                for (out, ((&a, &b), &c)) in out.iter_mut().zip(by_varying) {
-                    let v = (la * Lane::splat(simd, a)
-                        + lb * Lane::splat(simd, b)
-                        + lc * Lane::splat(simd, c))
-                        * w;
-                    *out = rounded(v);
-                }
-            }
-            Interpolation::NoPerspective => {
-                let [a, b, c] = &self.varyings;
-                for (out, ((&a, &b), &c)) in out.iter_mut().zip(a.iter().zip(b).zip(c)) {
-                    let v = la * Lane::splat(simd, a)
-                        + lb * Lane::splat(simd, b)
-                        + lc * Lane::splat(simd, c);
-                    *out = rounded(v);
-                }
-            }
+        let mut out = self.unrounded(mode, weights);
+        for v in &mut out {
+            // `v as f32` in every lane, then back to f64 (exactly).
+            *v = simd.widen_f32x8(simd.narrow_f64x4(*v, *v)).0;
         }
         out
     }
@@ -126,12 +101,25 @@ impl<const N: usize> TriangleVaryings<N> {
             let w = weights.map(|w| *w);
             return std::array::from_fn(|n| self.at(mode, [w[0][n], w[1][n], w[2][n]]));
         }
+        // out[n][j]: varying j at lane n, rounded to f32 as `at` does.
+        let mut out = [[0.0; N]; LANES];
+        for (j, v) in self.unrounded(mode, weights).iter().enumerate() {
+            for (pixel, v) in out.iter_mut().zip(**v) {
+                pixel[j] = v as f32;
+            }
+        }
+        out
+    }
+
+    /// The reference's interpolation of each varying in `f64` at the
+    /// lanes' weights, before its rounding to `f32`.
+    #[inline(always)]
+    fn unrounded<S: Simd>(&self, mode: Interpolation, weights: &[Lane<S>; 3]) -> [Lane<S>; N] {
         let [la, lb, lc] = *weights;
         // Every step written out or in a loop, no closure: each must be
         // compiled in the caller's build, whose registers it picks.
         let simd = la.simd;
-        // out[n][j]: varying j at lane n, rounded to f32 as `at` does.
-        let mut out = [[0.0; N]; LANES];
+        let mut out = [Lane::splat(simd, 0.0); N];
         match mode {
             Interpolation::Smooth => {
                 let [a, b, c] = &self.internal;
@@ -141,25 +129,19 @@ impl<const N: usize> TriangleVaryings<N> {
                     + lc * Lane::splat(simd, c.inv_w);
                 let w = Lane::splat(simd, 1.0) / q;
                 let by_varying = a.v_over_w.iter().zip(&b.v_over_w).zip(&c.v_over_w);
-                for (j, ((&a, &b), &c)) in by_varying.enumerate() {
-                    let v = (la * Lane::splat(simd, a)
+                for (out, ((&a, &b), &c)) in out.iter_mut().zip(by_varying) {
+                    *out = (la * Lane::splat(simd, a)
                         + lb * Lane::splat(simd, b)
                         + lc * Lane::splat(simd, c))
                         * w;
-                    for (pixel, v) in out.iter_mut().zip(*v) {
-                        pixel[j] = v as f32;
-                    }
                 }
             }
             Interpolation::NoPerspective => {
                 let [a, b, c] = &self.varyings;
-                for (j, ((&a, &b), &c)) in a.iter().zip(b).zip(c).enumerate() {
-                    let v = la * Lane::splat(simd, a)
+                for (out, ((&a, &b), &c)) in out.iter_mut().zip(a.iter().zip(b).zip(c)) {
+                    *out = la * Lane::splat(simd, a)
                         + lb * Lane::splat(simd, b)
                         + lc * Lane::splat(simd, c);
-                    for (pixel, v) in out.iter_mut().zip(*v) {
-                        pixel[j] = v as f32;
-                    }
                 }
             }
         }

@@ -201,30 +201,36 @@ fn draw_in_lanes<'a, F: LaneShader<3>>(
     mode: Interpolation,
     shader: impl FnOnce(crate::lanes::KeptBounce<'a>) -> F,
 ) -> Result<(), NeedsClipping> {
+    let Some((scene, kept)) = bounce_in_lanes(mirror)? else {
+        return Ok(()); // every fragment would be discarded
+    };
+    let (positions, triangles) = (&scene.positions, &scene.triangles);
+    let (vertex_shader, shader) = (vertex_shader(&scene), shader(kept));
+    pipeline::draw_lanes(fb, mode, positions, triangles, vertex_shader, &shader);
+    Ok(())
+}
+
+/// The mirror's scene and its bounce for a shader in the lanes
+/// ([`crate::lanes::KeptBounce`], the camera `V = I`); `None` where the
+/// quad has no normal (every fragment would be discarded).
+fn bounce_in_lanes<'a>(
+    mirror: &LiveMirror<'a>,
+) -> Result<Option<(scenes::Scene, crate::lanes::KeptBounce<'a>)>, NeedsClipping> {
     let (quad, env, material, eta) = (mirror.quad, mirror.env, mirror.material, mirror.eta);
     let scene = quad.scene();
     scene.ensure_unclipped()?; // defined only in front of the near plane
     let Some(n_hat) = quad_normal(quad).try_normalize() else {
-        return Ok(()); // every fragment would be discarded
+        return Ok(None);
     };
     let view = DMat3::IDENTITY;
-    let shader = shader(crate::lanes::KeptBounce {
+    let kept = crate::lanes::KeptBounce {
         env,
         view,
         n_hat,
         material,
         eta,
-    });
-    let (positions, triangles) = (&scene.positions, &scene.triangles);
-    pipeline::draw_lanes(
-        fb,
-        mode,
-        positions,
-        triangles,
-        vertex_shader(&scene),
-        &shader,
-    );
-    Ok(())
+    };
+    Ok(Some((scene, kept)))
 }
 
 /// [`draw_with`] in both modes at once, `noperspective` into
@@ -263,29 +269,12 @@ pub fn draw_both_looked(
     framebuffers: [&mut Framebuffer<Option<Vec3>>; 2],
     mirror: &LiveMirror,
 ) -> Result<(), NeedsClipping> {
-    let (quad, env, material, eta) = (mirror.quad, mirror.env, mirror.material, mirror.eta);
-    let scene = quad.scene();
-    scene.ensure_unclipped()?; // defined only in front of the near plane
-    let Some(n_hat) = quad_normal(quad).try_normalize() else {
+    let Some((scene, kept)) = bounce_in_lanes(mirror)? else {
         return Ok(()); // every fragment would be discarded
     };
-    let view = DMat3::IDENTITY;
-    let kept = crate::lanes::KeptBounce {
-        env,
-        view,
-        n_hat,
-        material,
-        eta,
-    };
-    let shader = crate::lanes::Looked(kept);
     let (positions, triangles) = (&scene.positions, &scene.triangles);
-    pipeline::both::draw_both_lanes(
-        framebuffers,
-        positions,
-        triangles,
-        vertex_shader(&scene),
-        &shader,
-    );
+    let (vertex_shader, shader) = (vertex_shader(&scene), crate::lanes::Looked(kept));
+    pipeline::both::draw_both_lanes(framebuffers, positions, triangles, vertex_shader, &shader);
     Ok(())
 }
 
