@@ -113,6 +113,18 @@
 //! if (d == vec3(0.0)) d = 2.0 * dot(w, uNormal) * uNormal - w;
 //! ```
 //!
+//! ## Four fragments at a time
+//!
+//! A GPU runs this shader for many fragments at once, each instruction
+//! for all of them. The viewer does the same four at a time ([`lanes`]):
+//! `w`, its square root and divide, the bounce and `V⁻¹` for four eye
+//! positions in the lanes of one vector, then each lane's texel. It is
+//! the same arithmetic in the same order as [`bounce`] a fragment at a
+//! time, so the same pixels (`tests/properties.rs` holds the two to the
+//! bit), and the viewer's mirror frames take a quarter to a half less
+//! time for it (BENCHMARKS.md, issue 30). With the `exercise` feature the
+//! viewer runs your [`bounce`], a fragment at a time.
+//!
 //! ## The figure
 //!
 //! `cargo run -p reflection` draws the `mirror` scene ([`demo`]): the quad
