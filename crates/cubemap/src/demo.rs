@@ -12,7 +12,7 @@ use crate::{CubeMap, Face};
 use canvas::{BACKGROUND, Picture, Raster};
 use glam::Vec3;
 use pipeline::Framebuffer;
-use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise, pixelwise_fours};
+use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise_fours};
 use scenes::{
     Comparison, DrawError, Filter, Interpolation, Memory, Offer, SceneName, SceneRequest, Skybox,
     View, Viewport,
@@ -118,10 +118,11 @@ impl Live for LiveSkybox<'_> {
 
     /// Deferred, as GPUs' deferred renderers do: the passes leave each
     /// pixel's direction and its face (where the lookup would not discard
-    /// it), then
-    /// the lookups run once a pixel, rows on both cores: the same bytes as
-    /// looking up in the fragment shader, which is a pure function of the
-    /// direction.
+    /// it), then the lookups run once a pixel, rows on both cores, four
+    /// neighbouring pixels side by side where they are on one face
+    /// (nearest in a vector's lanes, [`crate::lanes::nearest_rows`]): the
+    /// same bytes as looking up in the fragment shader, which is a pure
+    /// function of the direction.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
         // Each filter's lookup called directly: through `sampler`'s function
         // pointer it was a call a pixel that the compiler cannot inline.
@@ -136,10 +137,12 @@ impl Live for LiveSkybox<'_> {
                     |p| on_one_face(p, Vec3::as_dvec3, |f, r| map.bilinear_four_on(f, r)),
                 ),
             ),
-            Filter::Nearest | Filter::Mipmapped => self.deferred(
-                passes,
-                pixelwise(|p| widened(p).map_or(BACKGROUND, |(p, f)| map.nearest_on(f, p))),
-            ),
+            // Four a step in a vector's lanes (the bilinear lookups run
+            // there, in the widest build, were 3-9% slower: BENCHMARKS.md).
+            Filter::Nearest | Filter::Mipmapped => self
+                .deferred(passes, |kept: &Raster<_>, rows| {
+                    crate::lanes::nearest_rows(map, kept, rows)
+                }),
         }
     }
 

@@ -51,7 +51,7 @@ pub fn direction(face: Face, s: f64, t: f64) -> DVec3 {
 /// `[f(0), f(1), f(2), f(3)]`, written out (an array's `map` is not
 /// always inlined).
 #[inline(always)]
-fn four<T>(f: impl Fn(usize) -> T) -> [T; 4] {
+pub(crate) fn four<T>(f: impl Fn(usize) -> T) -> [T; 4] {
     [f(0), f(1), f(2), f(3)]
 }
 
@@ -129,6 +129,12 @@ impl CubeMap {
         let at = 3 * (j as usize * self.size as usize + i as usize);
         let texel = &self.faces[f.index()].as_raw()[at..at + 3];
         [texel[0], texel[1], texel[2]]
+    }
+
+    /// The bytes of face `f`, three a texel, row after row from the top.
+    #[inline(always)]
+    pub(crate) fn face_bytes(&self, f: Face) -> &[u8] {
+        self.faces[f.index()].as_raw()
     }
 
     /// `floor(x)` clamped to the face's texels, for `x >= 0` (so

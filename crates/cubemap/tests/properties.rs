@@ -279,6 +279,64 @@ fn bilinear_four_on_one_face_is_four_lookups() {
     }
 }
 
+/// `nearest_four` of four directions on face `f`, in a vector's lanes, in
+/// the widest build or the baseline's.
+fn nearest_in_lanes(map: &CubeMap, f: Face, r: [DVec3; 4], baseline: bool) -> [[u8; 3]; 4] {
+    #[inline(always)]
+    fn lanes<S: fearless_simd::Simd>(
+        simd: S,
+        map: &CubeMap,
+        f: Face,
+        r: [DVec3; 4],
+    ) -> [[u8; 3]; 4] {
+        use fearless_simd::SimdFrom;
+        let axis = |a: fn(DVec3) -> f64| cubemap::lanes::Lane::simd_from(simd, r.map(a));
+        cubemap::lanes::nearest_four(map, f, [axis(|r| r.x), axis(|r| r.y), axis(|r| r.z)])
+    }
+    let run = || fearless_simd::dispatch!(canvas::widest::level(), simd => lanes(simd, map, f, r));
+    match baseline {
+        true => canvas::widest::baseline(run),
+        false => run(),
+    }
+}
+
+/// Four nearest lookups side by side on one face are four lookups, bit
+/// for bit, in both builds: each lane of `nearest_four` is `nearest_on` of
+/// its own direction, at random directions on the face, at its edges and
+/// corners (`s`, `t` of 0 and 1, where the texel is clamped) and at texel
+/// boundaries (`s size` a whole number, where flooring decides).
+#[test]
+fn nearest_four_on_one_face_is_four_lookups() {
+    for size in [1, 2, 7, 64] {
+        let map = distinct(size);
+        let n = f64::from(size);
+        let mut next = numbers(0x2f3a_91c4_55e0_1b77_u64);
+        let mut st = || match (next() * 4.0) as i32 {
+            0 => next().abs().round(),
+            1 => ((next().abs() * n).floor() / n).min(1.0),
+            _ => next().abs(),
+        };
+        for f in Face::ALL {
+            let mut all = Vec::new();
+            while all.len() < 8_000 {
+                let (s, t) = (st(), st());
+                let r = direction(f, s, t) * (0.5 + st() * 3.0);
+                if face(r) == Some(f) {
+                    all.push(r);
+                }
+            }
+            for baseline in [false, true] {
+                for four in all.chunks_exact(4) {
+                    let r = [four[0], four[1], four[2], four[3]];
+                    let one_by_one = r.map(|r| map.nearest_on(f, r));
+                    let got = nearest_in_lanes(&map, f, r, baseline);
+                    assert_eq!(got, one_by_one, "{r:?} on {size}, baseline {baseline}");
+                }
+            }
+        }
+    }
+}
+
 /// The faces of `r`, four at a time in a vector's lanes, in the widest
 /// build or the baseline's.
 fn faces_in_lanes(r: [DVec3; 4], baseline: bool) -> [Option<Face>; 4] {

@@ -91,14 +91,17 @@ fn a_horizontal_cross_gives_the_same_faces() {
     assert!(CubeMap::from_cross(&image::RgbImage::new(100, 96)).is_err());
 }
 
-/// The viewer's bilinear frame (the lookups deferred, four neighbouring
-/// pixels a step where they are on one face) is the fragment shader's
-/// `sample_bilinear` at every pixel, at sizes whose rows end in a part of
-/// a four, across the faces' edges, on 1, 2 and 7 threads.
+/// The viewer's frames (the lookups deferred, four neighbouring pixels a
+/// step where they are on one face: nearest in a vector's lanes, bilinear
+/// each step for the four at once) are the fragment shader's
+/// `sample_nearest` or `sample_bilinear` at every pixel, bit for bit, at
+/// sizes whose rows end in a part of a four, across the faces' edges, on
+/// 1, 2 and 7 threads, and in the baseline build on one.
 #[test]
-fn the_deferred_bilinear_frame_is_the_fragment_shaders_lookup() {
+fn the_deferred_frames_are_the_fragment_shaders_lookup() {
     use cubemap::demo::{LiveSkybox, render_with};
     use pipeline::live::{Live, Pass};
+    use scenes::Filter;
     let map = CubeMap::procedural(32);
     for sky in [
         Skybox {
@@ -119,15 +122,26 @@ fn the_deferred_bilinear_frame_is_the_fragment_shaders_lookup() {
             map: &map,
         };
         for mode in [Interpolation::Smooth, Interpolation::NoPerspective] {
-            let want = render_with(&sky, &map, mode, CubeMap::sample_bilinear);
             let passes = [Pass::whole(live.viewport(), mode)];
-            for threads in [1, 2, 7] {
-                let frame = canvas::parallel::with_threads(threads, || {
-                    live.frame(&passes, scenes::Filter::Bilinear)
+            for filter in [Filter::Nearest, Filter::Mipmapped, Filter::Bilinear] {
+                let want = match filter {
+                    Filter::Bilinear => render_with(&sky, &map, mode, CubeMap::sample_bilinear),
+                    _ => render_with(&sky, &map, mode, CubeMap::sample_nearest),
+                };
+                for threads in [1, 2, 7] {
+                    let frame =
+                        canvas::parallel::with_threads(threads, || live.frame(&passes, filter));
+                    assert!(
+                        frame.expect("drawn") == want,
+                        "{filter:?} {mode:?} on {threads} threads"
+                    );
+                }
+                let baseline = canvas::parallel::with_threads(1, || {
+                    canvas::widest::baseline(|| live.frame(&passes, filter))
                 });
                 assert!(
-                    frame.expect("drawn") == want,
-                    "{mode:?} on {threads} threads"
+                    baseline.expect("drawn") == want,
+                    "{filter:?} {mode:?} in the baseline build"
                 );
             }
         }
