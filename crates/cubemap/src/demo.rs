@@ -9,10 +9,10 @@ pub use crate::drawing::{
 };
 
 use crate::{CubeMap, Face};
-use canvas::{BACKGROUND, Picture, Raster};
+use canvas::{Picture, Raster};
 use glam::Vec3;
 use pipeline::Framebuffer;
-use pipeline::live::{Live, Pass, banded, banded_heat_map, pixelwise_fours};
+use pipeline::live::{Live, Pass, banded, banded_heat_map};
 use scenes::{
     Comparison, DrawError, Filter, Interpolation, Memory, Offer, SceneName, SceneRequest, Skybox,
     View, Viewport,
@@ -120,30 +120,14 @@ impl Live for LiveSkybox<'_> {
     /// pixel's direction and its face (where the lookup would not discard
     /// it), then the lookups run once a pixel, rows on both cores, four
     /// neighbouring pixels side by side where they are on one face
-    /// (nearest in a vector's lanes, [`crate::lanes::nearest_rows`]): the
+    /// (in a vector's lanes, [`crate::lanes::look_up_rows`]): the
     /// same bytes as looking up in the fragment shader, which is a pure
     /// function of the direction.
     fn frame(&self, passes: &[Pass], filter: Filter) -> Result<Raster<[u8; 3]>, DrawError> {
-        // Each filter's lookup called directly: through `sampler`'s function
-        // pointer it was a call a pixel that the compiler cannot inline.
-        let map = self.map;
-        let widened = |p: Option<(Vec3, Face)>| p.map(|(p, f)| (p.as_dvec3(), f));
-        match filter {
-            // Four neighbouring pixels a step where they are on one face.
-            Filter::Bilinear => self.deferred(
-                passes,
-                pixelwise_fours(
-                    |p| widened(p).map_or(BACKGROUND, |(p, f)| map.bilinear_on(f, p)),
-                    |p| on_one_face(p, Vec3::as_dvec3, |f, r| map.bilinear_four_on(f, r)),
-                ),
-            ),
-            // Four a step in a vector's lanes (the bilinear lookups run
-            // there, in the widest build, were 3-9% slower: BENCHMARKS.md).
-            Filter::Nearest | Filter::Mipmapped => self
-                .deferred(passes, |kept: &Raster<_>, rows| {
-                    crate::lanes::nearest_rows(map, kept, rows)
-                }),
-        }
+        let bilinear = filter == Filter::Bilinear;
+        self.deferred(passes, |kept: &Raster<_>, rows| {
+            crate::lanes::look_up_rows(self.map, kept, rows, bilinear)
+        })
     }
 
     fn difference(&self) -> Result<Raster<[u8; 3]>, DrawError> {

@@ -3,8 +3,8 @@
 //! direction ([`faces`], for the mirror's shader in the `reflection`
 //! crate), the heat map's unit direction ([`Direction`]), fragment
 //! shaders in a vector's lanes ([`pipeline::LaneShader`]), and the
-//! skybox's deferred nearest lookups ([`nearest_rows`],
-//! [`nearest_four`]). The skybox's own pass keeps its shader a fragment
+//! skybox's deferred lookups ([`look_up_rows`], [`nearest_four`],
+//! [`bilinear_four`]). The skybox's own pass keeps its shader a fragment
 //! at a time: choosing a face is too light to gain from the lanes
 //! (BENCHMARKS.md, issue 30).
 
@@ -143,33 +143,165 @@ fn texel(bytes: &[u8], at: usize) -> [u8; 3] {
     [t[0], t[1], t[2]]
 }
 
-/// The skybox's deferred nearest lookups of rows `rows` of `kept` (each
-/// pixel's direction `p` and its face, as [`crate::demo::kept_varying`]
-/// leaves them), left to right, bottom row first: four neighbouring
-/// pixels on one face side by side in a vector's lanes ([`nearest_four`],
-/// in the widest build this thread may use), others one at a time. The
-/// same bytes as [`CubeMap::nearest_on`] at each pixel,
-/// [`canvas::BACKGROUND`] where nothing was kept.
-pub fn nearest_rows(
+/// Four `u64` lanes in the registers of the build `S`.
+type Bits<S> = fearless_simd::u64x4<S>;
+
+/// `2^52`: a whole number below it, added to it, is the low bits of the
+/// sum's mantissa.
+const TWO_52: f64 = 4_503_599_627_370_496.0;
+
+/// `k as f64` in each lane, for `k < 2^52`: `k` as the mantissa under
+/// the exponent of `2^52`, less `2^52` (exact).
+#[inline(always)]
+fn to_f64<S: Simd>(k: Bits<S>) -> Lane<S> {
+    (k | 0x4330_0000_0000_0000).bitcast::<Lane<S>>() - Lane::splat(k.simd, TWO_52)
+}
+
+/// The whole number `x` in each lane as bits, for whole `0 <= x < 2^52`:
+/// the mantissa of `x + 2^52` (exact).
+#[inline(always)]
+fn to_bits<S: Simd>(x: Lane<S>) -> Bits<S> {
+    (x + Lane::splat(x.simd, TWO_52)).bitcast::<Bits<S>>() & 0x000f_ffff_ffff_ffff
+}
+
+/// Eight bytes of a face from byte `at` on, as one little-endian number:
+/// two texels and two bytes beyond; at the face's end, the six bytes of
+/// its two texels.
+#[inline(always)]
+fn two_texels(bytes: &[u8], at: usize) -> u64 {
+    match bytes
+        .get(at..at + 8)
+        .and_then(|b| <[u8; 8]>::try_from(b).ok())
+    {
+        Some(eight) => u64::from_le_bytes(eight),
+        None => {
+            let b = &bytes[at..at + 6];
+            u64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], 0, 0])
+        }
+    }
+}
+
+/// Byte `at / 8` of each lane's `texels`, as `f64`.
+#[inline(always)]
+fn channel<S: Simd>(texels: Bits<S>, at: u32) -> Lane<S> {
+    to_f64((texels >> at) & 0xff)
+}
+
+/// The bilinear blend of each lane's four texels, a channel at a time:
+/// `top` holds a lane's texels `a`, `b` (bytes 0-2, 3-5), `bottom` its `c`,
+/// `d`; each channel `top + fy (bottom - top) + 1/2` truncated, with `top
+/// = a + fx (b - a)` and `bottom = c + fx (d - c)` (the operations of
+/// [`CubeMap::bilinear_on`]'s blend, so the same bytes), packed `r | g <<
+/// 8 | b << 16`.
+#[inline(always)]
+fn blend_lanes<S: Simd>(top: Bits<S>, bottom: Bits<S>, fx: Lane<S>, fy: Lane<S>) -> Bits<S> {
+    let simd = fx.simd;
+    let mut rgb = Bits::splat(simd, 0);
+    for c in 0..3 {
+        let (a, b) = (channel(top, 8 * c), channel(top, 24 + 8 * c));
+        let (c0, d) = (channel(bottom, 8 * c), channel(bottom, 24 + 8 * c));
+        let top = a + fx * (b - a);
+        let bottom = c0 + fx * (d - c0);
+        let v = top + fy * (bottom - top) + Lane::splat(simd, 0.5);
+        // v >= 0: truncating, and at most 255, is `as u8`.
+        rgb |= to_bits(v.trunc().min(Lane::splat(simd, 255.0))) << (8 * c);
+    }
+    rgb
+}
+
+/// [`CubeMap::bilinear_on`] of four directions `r` on one face `f`, lane
+/// `n` giving colour `n`: `x = s size - 1/2`, `i = floor(x)`, `fx = x -
+/// i` (and the same in `t`), the blend of the four texels around, a step
+/// for the four lanes at once, each channel in its own vector
+/// ([`blend_lanes`]). A lane whose four texels are not all on the face
+/// (it reads the next face's) is looked up alone, as are all four with
+/// the `exercise` feature. The same bytes as `bilinear_on`: each lane
+/// does its operations.
+#[inline(always)]
+pub fn bilinear_four<S: Simd>(map: &CubeMap, f: Face, r: [Lane<S>; 3]) -> [[u8; 3]; 4] {
+    if cfg!(feature = "exercise") {
+        let one = |n: usize| map.bilinear_on(f, direction(&r, n));
+        return [one(0), one(1), one(2), one(3)];
+    }
+    let simd = r[0].simd;
+    let (s, t) = face_coordinates(f, r);
+    let (half, one) = (Lane::splat(simd, 0.5), Lane::splat(simd, 1.0));
+    let n = Lane::splat(simd, f64::from(map.size()));
+    let (x, y) = (s * n - half, t * n - half);
+    // x, y >= -1/2: floor(x) + 1 is x + 1 truncated.
+    let (i0, j0) = ((x + one).trunc() - one, (y + one).trunc() - one);
+    let (fx, fy) = (x - i0, y - j0);
+    // 0 <= floor(x) < size - 1: all four texel centres on the face.
+    let (zero, inner) = (
+        Lane::splat(simd, 0.0),
+        Lane::splat(simd, f64::from(map.size() - 1)),
+    );
+    let on_face = i0.simd_ge(zero) & i0.simd_lt(inner) & j0.simd_ge(zero) & j0.simd_lt(inner);
+    // Lanes off the face read texel 0, then are looked up alone.
+    let at = to_bits(on_face.select(j0 * n + i0, zero));
+    let on_face = on_face.to_bitmask() as u32;
+    if on_face == 0 {
+        // A face of one texel, say: there is no row below to read.
+        return crate::map::four(|k| map.bilinear_on(f, direction(&r, k)));
+    }
+    let (row, bytes) = (3 * map.size() as usize, map.face_bytes(f));
+    let at = crate::map::four(
+        #[inline(always)]
+        |k| 3 * at[k] as usize,
+    );
+    let top = crate::map::four(
+        #[inline(always)]
+        |k| two_texels(bytes, at[k]),
+    );
+    let bottom = crate::map::four(
+        #[inline(always)]
+        |k| two_texels(bytes, at[k] + row),
+    );
+    let (top, bottom) = (Bits::simd_from(simd, top), Bits::simd_from(simd, bottom));
+    let rgb = blend_lanes(top, bottom, fx, fy);
+    crate::map::four(
+        #[inline(always)]
+        |k| match on_face & (1 << k) {
+            0 => map.bilinear_on(f, direction(&r, k)),
+            _ => {
+                let [r, g, b, _] = (rgb[k] as u32).to_le_bytes();
+                [r, g, b]
+            }
+        },
+    )
+}
+
+/// The skybox's deferred lookups of rows `rows` of `kept` (each pixel's
+/// direction `p` and its face, as [`crate::demo::kept_varying`] leaves
+/// them), left to right, bottom row first: nearest or, with `bilinear`,
+/// bilinear. Four neighbouring pixels on one face are looked up side by
+/// side in a vector's lanes ([`nearest_four`], [`bilinear_four`]), in the
+/// widest build this thread may use; others one at a time. The same
+/// bytes as [`CubeMap::nearest_on`] and [`CubeMap::bilinear_on`] at each
+/// pixel, [`canvas::BACKGROUND`] where nothing was kept.
+pub fn look_up_rows(
     map: &CubeMap,
     kept: &canvas::Raster<Option<(glam::Vec3, Face)>>,
     rows: std::ops::Range<u32>,
+    bilinear: bool,
 ) -> Vec<[u8; 3]> {
-    fearless_simd::dispatch!(canvas::widest::level(), simd => nearest_rows_in(
-        simd, map, kept, rows
+    fearless_simd::dispatch!(canvas::widest::level(), simd => look_up_rows_in(
+        simd, map, kept, rows, bilinear
     ))
 }
 
-/// [`nearest_rows`] in the build `S`.
+/// [`look_up_rows`] in the build `S`.
 #[inline(always)]
-fn nearest_rows_in<S: Simd>(
+fn look_up_rows_in<S: Simd>(
     simd: S,
     map: &CubeMap,
     kept: &canvas::Raster<Option<(glam::Vec3, Face)>>,
     rows: std::ops::Range<u32>,
+    bilinear: bool,
 ) -> Vec<[u8; 3]> {
     let read = |p: Option<(glam::Vec3, Face)>| match p {
         None => canvas::BACKGROUND,
+        Some((p, f)) if bilinear => map.bilinear_on(f, p.as_dvec3()),
         Some((p, f)) => map.nearest_on(f, p.as_dvec3()),
     };
     let mut pixels = canvas::parallel::band_pixels(rows.len() * kept.width() as usize);
@@ -180,15 +312,15 @@ fn nearest_rows_in<S: Simd>(
                 [Some((a, f)), Some((b, g)), Some((c, h)), Some((d, e))]
                     if f == g && f == h && f == e =>
                 {
-                    pixels.extend(nearest_four(
-                        map,
-                        f,
-                        [
-                            widened(simd, [a.x, b.x, c.x, d.x]),
-                            widened(simd, [a.y, b.y, c.y, d.y]),
-                            widened(simd, [a.z, b.z, c.z, d.z]),
-                        ],
-                    ));
+                    let r = [
+                        widened(simd, [a.x, b.x, c.x, d.x]),
+                        widened(simd, [a.y, b.y, c.y, d.y]),
+                        widened(simd, [a.z, b.z, c.z, d.z]),
+                    ];
+                    pixels.extend(match bilinear {
+                        true => bilinear_four(map, f, r),
+                        false => nearest_four(map, f, r),
+                    });
                 }
                 _ => pixels.extend(four.iter().map(|&p| read(p))),
             }

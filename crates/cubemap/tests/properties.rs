@@ -279,41 +279,57 @@ fn bilinear_four_on_one_face_is_four_lookups() {
     }
 }
 
-/// `nearest_four` of four directions on face `f`, in a vector's lanes, in
-/// the widest build or the baseline's.
-fn nearest_in_lanes(map: &CubeMap, f: Face, r: [DVec3; 4], baseline: bool) -> [[u8; 3]; 4] {
+/// `nearest_four` or, with `bilinear`, `bilinear_four` of four directions
+/// on face `f`, in a vector's lanes, in the widest build or the
+/// baseline's.
+fn four_in_lanes(
+    map: &CubeMap,
+    f: Face,
+    r: [DVec3; 4],
+    bilinear: bool,
+    baseline: bool,
+) -> [[u8; 3]; 4] {
     #[inline(always)]
     fn lanes<S: fearless_simd::Simd>(
         simd: S,
         map: &CubeMap,
         f: Face,
         r: [DVec3; 4],
+        bilinear: bool,
     ) -> [[u8; 3]; 4] {
         use fearless_simd::SimdFrom;
         let axis = |a: fn(DVec3) -> f64| cubemap::lanes::Lane::simd_from(simd, r.map(a));
-        cubemap::lanes::nearest_four(map, f, [axis(|r| r.x), axis(|r| r.y), axis(|r| r.z)])
+        let r = [axis(|r| r.x), axis(|r| r.y), axis(|r| r.z)];
+        match bilinear {
+            true => cubemap::lanes::bilinear_four(map, f, r),
+            false => cubemap::lanes::nearest_four(map, f, r),
+        }
     }
-    let run = || fearless_simd::dispatch!(canvas::widest::level(), simd => lanes(simd, map, f, r));
+    let run = || fearless_simd::dispatch!(canvas::widest::level(), simd => lanes(simd, map, f, r, bilinear));
     match baseline {
         true => canvas::widest::baseline(run),
         false => run(),
     }
 }
 
-/// Four nearest lookups side by side on one face are four lookups, bit
-/// for bit, in both builds: each lane of `nearest_four` is `nearest_on` of
-/// its own direction, at random directions on the face, at its edges and
-/// corners (`s`, `t` of 0 and 1, where the texel is clamped) and at texel
-/// boundaries (`s size` a whole number, where flooring decides).
+/// Four lookups side by side on one face in a vector's lanes are four
+/// lookups, bit for bit, in both builds: each lane of `nearest_four` is
+/// `nearest_on` of its own direction, each of `bilinear_four`
+/// `bilinear_on`'s, at random directions on the face, at its edges and
+/// corners (`s`, `t` of 0 and 1, where the texel is clamped or the
+/// bilinear lookup reads the next face) and at texel boundaries and
+/// centres (`s size` whole or half, where flooring decides), on faces of
+/// 1, 2, 7 and 64 texels, whatever the other lanes hold.
 #[test]
-fn nearest_four_on_one_face_is_four_lookups() {
+fn four_lookups_in_lanes_are_four_lookups() {
     for size in [1, 2, 7, 64] {
         let map = distinct(size);
         let n = f64::from(size);
         let mut next = numbers(0x2f3a_91c4_55e0_1b77_u64);
-        let mut st = || match (next() * 4.0) as i32 {
+        let mut st = || match (next().abs() * 5.0) as i32 {
             0 => next().abs().round(),
             1 => ((next().abs() * n).floor() / n).min(1.0),
+            2 => (((next().abs() * n).floor() + 0.5) / n).min(1.0),
             _ => next().abs(),
         };
         for f in Face::ALL {
@@ -325,12 +341,20 @@ fn nearest_four_on_one_face_is_four_lookups() {
                     all.push(r);
                 }
             }
-            for baseline in [false, true] {
-                for four in all.chunks_exact(4) {
-                    let r = [four[0], four[1], four[2], four[3]];
-                    let one_by_one = r.map(|r| map.nearest_on(f, r));
-                    let got = nearest_in_lanes(&map, f, r, baseline);
-                    assert_eq!(got, one_by_one, "{r:?} on {size}, baseline {baseline}");
+            for bilinear in [false, true] {
+                for baseline in [false, true] {
+                    for four in all.chunks_exact(4) {
+                        let r = [four[0], four[1], four[2], four[3]];
+                        let one_by_one = r.map(|r| match bilinear {
+                            true => map.bilinear_on(f, r),
+                            false => map.nearest_on(f, r),
+                        });
+                        let got = four_in_lanes(&map, f, r, bilinear, baseline);
+                        assert_eq!(
+                            got, one_by_one,
+                            "{r:?} on {size}, bilinear {bilinear}, baseline {baseline}"
+                        );
+                    }
                 }
             }
         }
