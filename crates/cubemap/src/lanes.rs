@@ -258,15 +258,16 @@ pub fn bilinear_four<S: Simd>(map: &CubeMap, f: Face, r: [Lane<S>; 3]) -> [[u8; 
         |k| two_texels(bytes, at[k] + row),
     );
     let (top, bottom) = (Bits::simd_from(simd, top), Bits::simd_from(simd, bottom));
-    let rgb = blend_lanes(top, bottom, fx, fy);
+    let rgb = blend_lanes(top, bottom, fx, fy).to_array();
+    let bytes = |k: usize| [rgb[k] as u8, (rgb[k] >> 8) as u8, (rgb[k] >> 16) as u8];
+    if on_face == 0b1111 {
+        return [bytes(0), bytes(1), bytes(2), bytes(3)];
+    }
     crate::map::four(
         #[inline(always)]
         |k| match on_face & (1 << k) {
             0 => map.bilinear_on(f, direction(&r, k)),
-            _ => {
-                let [r, g, b, _] = (rgb[k] as u32).to_le_bytes();
-                [r, g, b]
-            }
+            _ => bytes(k),
         },
     )
 }
