@@ -213,7 +213,7 @@ fn blend_lanes<S: Simd>(top: Bits<S>, bottom: Bits<S>, fx: Lane<S>, fy: Lane<S>)
 /// `n` giving colour `n`: `x = s size - 1/2`, `i = floor(x)`, `fx = x -
 /// i` (and the same in `t`), the blend of the four texels around, a step
 /// for the four lanes at once, each channel in its own vector
-/// ([`blend_lanes`]). A lane whose four texels are not all on the face
+/// (`blend_lanes`). A lane whose four texels are not all on the face
 /// (it reads the next face's) is looked up alone, as are all four with
 /// the `exercise` feature. The same bytes as `bilinear_on`: each lane
 /// does its operations.

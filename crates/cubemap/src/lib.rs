@@ -62,6 +62,24 @@
 //! edges and checks. `--cubemap DIR` takes six faces (`px.png` ...
 //! `nz.png`), `--cubemap FILE.png` a horizontal cross.
 //!
+//! ## Four lookups a step: how real hardware does it
+//!
+//! [`CubeMap::sample_nearest`] and [`CubeMap::sample_bilinear`] are the
+//! lookup for one direction, as the slides give it. A GPU's texture unit
+//! takes a quad of neighbouring pixels at once, and so does the viewer:
+//! its skybox keeps each pixel's direction and face, then looks up four
+//! neighbours on one face side by side ([`lanes::look_up_rows`]):
+//!
+//! | one direction ([`CubeMap::nearest_on`], [`CubeMap::bilinear_on`]) | four on one face ([`lanes::nearest_four`], [`lanes::bilinear_four`]) |
+//! | --- | --- |
+//! | `s = (sc / \|ma\| + 1) / 2`, `t` | the same for four directions in the lanes of one vector |
+//! | the texel `(floor(s n), floor(t n))`, clamped | four texel addresses at once, then four reads |
+//! | bilinear: four texels, a channel at a time blended by `fx`, `fy` | each lane's four texels as two 8-byte reads; each channel of the four pixels in its own vector |
+//! | an edge texel from the next face | that lane alone, as on the left |
+//!
+//! Each lane does its direction's arithmetic in the same order, so both
+//! give the same bytes (`tests/properties.rs`, `tests/skybox.rs`).
+//!
 //! ## Exercises
 //!
 //! In `src/exercise.rs`, each with its task (hints on request: `cargo run
