@@ -99,9 +99,10 @@ impl KeptBounce<'_> {
 /// The mirror's whole fragment shader in the lanes, the cube map read
 /// in the pass: [`KeptBounce`], then at each kept direction the texel,
 /// nearest ([`CubeMap::nearest_on`]) or, with `bilinear`, bilinear
-/// ([`CubeMap::bilinear_on`]; four on one face side by side,
-/// [`CubeMap::bilinear_four_on`]). What the slide-41 shader gives with
-/// either filter, bit for bit.
+/// ([`CubeMap::bilinear_on`]); four on one face are read side by side in
+/// the lanes ([`cubemap::lanes::nearest_four`],
+/// [`cubemap::lanes::bilinear_four`]). What the slide-41 shader gives
+/// with either filter, bit for bit.
 #[derive(Clone, Copy)]
 pub struct Bounced<'a> {
     /// The bounce and its face.
@@ -131,13 +132,22 @@ impl LaneShader<3> for Bounced<'_> {
     #[inline(always)]
     fn lanes<S: Simd>(&self, q: &[Lane<S>; 3]) -> [Option<[u8; 3]>; 4] {
         let kept = self.kept.lanes(q).map(Option::flatten);
-        if self.bilinear
-            && let [Some((a, f)), Some((b, g)), Some((c, h)), Some((d, e))] = kept
+        if let [Some((a, f)), Some((b, g)), Some((c, h)), Some((d, e))] = kept
             && f == g
             && f == h
             && f == e
         {
-            return self.kept.env.bilinear_four_on(f, [a, b, c, d]).map(Some);
+            let simd = q[0].simd;
+            let r = [
+                Lane::simd_from(simd, [a.x, b.x, c.x, d.x]),
+                Lane::simd_from(simd, [a.y, b.y, c.y, d.y]),
+                Lane::simd_from(simd, [a.z, b.z, c.z, d.z]),
+            ];
+            let [a, b, c, d] = match self.bilinear {
+                true => cubemap::lanes::bilinear_four(self.kept.env, f, r),
+                false => cubemap::lanes::nearest_four(self.kept.env, f, r),
+            };
+            return [Some(a), Some(b), Some(c), Some(d)];
         }
         let read = |k: Option<(DVec3, Face)>| k.map(|k| self.read(k));
         [read(kept[0]), read(kept[1]), read(kept[2]), read(kept[3])]

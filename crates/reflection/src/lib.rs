@@ -118,7 +118,10 @@
 //! A GPU runs this shader for many fragments at once, each instruction
 //! for all of them. The viewer does the same four at a time ([`lanes`]):
 //! `w`, its square root and divide, the bounce and `V⁻¹` for four eye
-//! positions in the lanes of one vector, then each lane's texel. It is
+//! positions in the lanes of one vector, then the texels, four side by
+//! side where the four directions point at one face (the cube map's
+//! lanes, [`cubemap::lanes::nearest_four`] and
+//! [`cubemap::lanes::bilinear_four`]), else a lane at a time. It is
 //! the same arithmetic in the same order as [`bounce`] a fragment at a
 //! time, so the same pixels (`tests/properties.rs` holds the two to the
 //! bit), and the viewer's mirror frames take a quarter to a half less
