@@ -109,6 +109,12 @@ fn direction<S: Simd>([x, y, z]: &[Lane<S>; 3], n: usize) -> DVec3 {
     DVec3::new(x[n], y[n], z[n])
 }
 
+/// `read` of each lane's direction of `r`, a direction at a time.
+#[inline(always)]
+fn each_lane<S: Simd>(r: &[Lane<S>; 3], read: impl Fn(DVec3) -> [u8; 3]) -> [[u8; 3]; 4] {
+    crate::map::four(|n| read(direction(r, n)))
+}
+
 /// [`CubeMap::nearest_on`] of four directions `r` on one face `f`, lane
 /// `n` giving texel `n`: `(s, t)` ([`crate::face_coordinates`]) and the
 /// texel `(floor(s size), floor(t size))`, clamped, worked out for the
@@ -119,8 +125,7 @@ fn direction<S: Simd>([x, y, z]: &[Lane<S>; 3], n: usize) -> DVec3 {
 #[inline(always)]
 pub fn nearest_four<S: Simd>(map: &CubeMap, f: Face, r: [Lane<S>; 3]) -> [[u8; 3]; 4] {
     if cfg!(feature = "exercise") {
-        let one = |n: usize| map.nearest_on(f, direction(&r, n));
-        return [one(0), one(1), one(2), one(3)];
+        return each_lane(&r, |d| map.nearest_on(f, d));
     }
     let simd = r[0].simd;
     let (s, t) = face_coordinates(f, r);
@@ -220,8 +225,7 @@ fn blend_lanes<S: Simd>(top: Bits<S>, bottom: Bits<S>, fx: Lane<S>, fy: Lane<S>)
 #[inline(always)]
 pub fn bilinear_four<S: Simd>(map: &CubeMap, f: Face, r: [Lane<S>; 3]) -> [[u8; 3]; 4] {
     if cfg!(feature = "exercise") {
-        let one = |n: usize| map.bilinear_on(f, direction(&r, n));
-        return [one(0), one(1), one(2), one(3)];
+        return each_lane(&r, |d| map.bilinear_on(f, d));
     }
     let simd = r[0].simd;
     let (s, t) = face_coordinates(f, r);
@@ -242,7 +246,7 @@ pub fn bilinear_four<S: Simd>(map: &CubeMap, f: Face, r: [Lane<S>; 3]) -> [[u8; 
     let on_face = on_face.to_bitmask() as u32;
     if on_face == 0 {
         // A face of one texel, say: there is no row below to read.
-        return crate::map::four(|k| map.bilinear_on(f, direction(&r, k)));
+        return each_lane(&r, |d| map.bilinear_on(f, d));
     }
     let (row, bytes) = (3 * map.size() as usize, map.face_bytes(f));
     let at = crate::map::four(
