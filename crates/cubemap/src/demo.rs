@@ -4,8 +4,8 @@
 
 pub use crate::drawing::{
     PROCEDURAL_SIZE, clip_from_world, cube, degrees_apart, direction, draw_both_directions,
-    draw_both_with, draw_with, kept, kept_varying, map_for, map_for_exposed, on_one_face, render,
-    render_with, sampler,
+    draw_both_with, draw_with, kept, kept_varying, map_for, map_for_exposed, render, render_with,
+    sampler,
 };
 
 use crate::{CubeMap, Face};

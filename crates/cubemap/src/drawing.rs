@@ -203,21 +203,3 @@ pub fn direction(_: &CubeMap, d: DVec3) -> Option<Option<Vec3>> {
 pub fn degrees_apart(a: Vec3, b: Vec3) -> f32 {
     (a - b).length().to_degrees()
 }
-
-/// Four neighbouring pixels' deferred lookups, `read` of all four at
-/// once ([`CubeMap::bilinear_four_on`]), where all four kept a direction
-/// on one face (`to` widens each kept direction); `None` where they did
-/// not.
-#[inline(always)]
-pub fn on_one_face<D: Copy>(
-    kept: [Option<(D, Face)>; 4],
-    to: impl Fn(D) -> DVec3,
-    read: impl Fn(Face, [DVec3; 4]) -> [[u8; 3]; 4],
-) -> Option<[[u8; 3]; 4]> {
-    match kept {
-        [Some((a, f)), Some((b, g)), Some((c, h)), Some((d, e))] if f == g && f == h && f == e => {
-            Some(read(f, [to(a), to(b), to(c), to(d)]))
-        }
-        _ => None,
-    }
-}

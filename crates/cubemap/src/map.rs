@@ -213,57 +213,6 @@ impl CubeMap {
         blend(texels, fx, fy)
     }
 
-    /// [`CubeMap::bilinear_on`] of four directions on one face `f`, `r[k]`
-    /// giving lane `k`: each step taken for all four before the next, so
-    /// that their chains of dependent operations run side by side (as
-    /// [`canvas::Mipmap::bilinear_lanes`]); a lane whose texels are not all
-    /// on the face is read alone. Each lane's operations are
-    /// [`CubeMap::bilinear_on`]'s, so the same bits.
-    #[inline(always)]
-    pub fn bilinear_four_on(&self, f: Face, r: [DVec3; 4]) -> [[u8; 3]; 4] {
-        let n = self.size as f64;
-        let st = four(
-            #[inline(always)]
-            |k| face_coordinates(f, r[k]),
-        );
-        let xy = four(
-            #[inline(always)]
-            |k| (st[k].0 * n - 0.5, st[k].1 * n - 0.5),
-        );
-        let ij = four(
-            #[inline(always)]
-            |k| ((xy[k].0 + 1.0) as u32, (xy[k].1 + 1.0) as u32),
-        );
-        let inner = self.size - 1;
-        let on_face =
-            |(i1, j1): (u32, u32)| i1.wrapping_sub(1) < inner && j1.wrapping_sub(1) < inner;
-        if !ij.iter().all(|&ij| on_face(ij)) {
-            return four(|k| self.bilinear_on(f, r[k]));
-        }
-        let fxy = four(
-            #[inline(always)]
-            |k| {
-                let (i0, j0) = (f64::from(ij[k].0) - 1.0, f64::from(ij[k].1) - 1.0);
-                (xy[k].0 - i0, xy[k].1 - j0)
-            },
-        );
-        let (side, bytes) = (self.size as usize, self.faces[f.index()].as_raw());
-        let texels = four(
-            #[inline(always)]
-            |k| {
-                let (i, j) = ((ij[k].0 - 1) as usize, (ij[k].1 - 1) as usize);
-                let (low, high) = (3 * (j * side + i), 3 * ((j + 1) * side + i));
-                let (p, q) = (&bytes[low..low + 6], &bytes[high..high + 6]);
-                let texel = |t: &[u8]| [t[0], t[1], t[2]];
-                [texel(p), texel(&p[3..]), texel(q), texel(&q[3..])]
-            },
-        );
-        four(
-            #[inline(always)]
-            |k| blend(texels[k], fxy[k].0, fxy[k].1),
-        )
-    }
-
     /// The procedural cube map: each face tinted its own colour, checkered
     /// 8 x 8, and labelled `+X` ... `-Z` upright, so orientation shows.
     pub fn procedural(size: u32) -> Self {

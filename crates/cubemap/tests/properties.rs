@@ -252,12 +252,12 @@ fn nearest_is_the_texel_at_the_floor_of_s_n_and_t_n_clamped() {
     }
 }
 
-/// Four lookups side by side on one face are four lookups, bit for bit:
-/// each lane of `bilinear_four_on` is `bilinear_on` of its own direction,
-/// inside the face and within a texel of its edges (where a lane is read
-/// alone), whatever the other three lanes hold.
+/// Four bilinear lookups side by side on one face are four lookups, bit
+/// for bit, in both builds: each lane of `bilinear_four` is `bilinear_on`
+/// of its own direction, inside the face and within a texel of its edges
+/// (where a lane is read alone), whatever the other three lanes hold.
 #[test]
-fn bilinear_four_on_one_face_is_four_lookups() {
+fn bilinear_four_near_the_edges_is_four_lookups() {
     for size in [1, 2, 7, 64] {
         let map = distinct(size);
         let mut next = numbers(0x9e37_79b9_7f4a_7c15_u64);
@@ -273,7 +273,10 @@ fn bilinear_four_on_one_face_is_four_lookups() {
                     continue;
                 }
                 let one_by_one = r.map(|r| map.bilinear_on(f, r));
-                assert_eq!(map.bilinear_four_on(f, r), one_by_one, "{r:?} on {size}");
+                for baseline in [false, true] {
+                    let got = four_in_lanes(&map, f, r, true, baseline);
+                    assert_eq!(got, one_by_one, "{r:?} on {size}, baseline {baseline}");
+                }
             }
         }
     }
